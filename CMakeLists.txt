@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(ReachIK VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Analytical whole-body reaching IK (Kallmann 2008) as an engine module")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(REACH_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
+option(REACH_BUILD_BENCH "Build the Google Benchmark suite (tests/bench)" ${PROJECT_IS_TOP_LEVEL})
+option(REACH_BUILD_ENGINE "Build reach::engine (needs Bullet)" ON)
+option(REACH_BUILD_DEMOS "Build the command-line programs in demos/" ON)
+option(REACH_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(cmake/ReachWarnings.cmake)
+
+if(REACH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(ik)
+if(REACH_BUILD_ENGINE)
+  add_subdirectory(engine)
+endif()
+if(REACH_BUILD_DEMOS)
+  add_subdirectory(demos)
+endif()
+if(REACH_BUILD_TESTS OR REACH_BUILD_BENCH)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Package export: find_package(ReachIK) gives reach::ik to outside projects.
+include(CMakePackageConfigHelpers)
+install(EXPORT ReachIKTargets NAMESPACE reach:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ReachIK)
+configure_package_config_file(cmake/ReachIKConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ReachIKConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ReachIK)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ReachIKConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ReachIKConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/ReachIKConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ReachIK)

@@ -1,0 +1,4 @@
+# Warnings are a build-tree concern: linked PRIVATE, never exported.
+add_library(reach_warnings INTERFACE)
+target_compile_options(reach_warnings INTERFACE
+  $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)

@@ -1,0 +1,16 @@
+# reach::ik: Eigen only. Swing-twist math, limb IK, limits, swivel search, behaviors.
+file(GLOB REACH_IK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+add_library(reach_ik ${REACH_IK_SOURCES})
+add_library(reach::ik ALIAS reach_ik)
+set_target_properties(reach_ik PROPERTIES EXPORT_NAME ik OUTPUT_NAME reach_ik
+                      POSITION_INDEPENDENT_CODE ON)
+target_include_directories(reach_ik PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(reach_ik PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:reach_warnings>)
+target_compile_features(reach_ik PUBLIC cxx_std_20)
+
+install(TARGETS reach_ik EXPORT ReachIKTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/reach DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,58 @@
+// Joint limits of a 7-DOF limb (paper "Joint Limits"): spherical ellipses for
+// the base and end swings (eq. 7), min/max ranges for v2, v3 and v4.
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace reach {
+
+using LimbConfig = Eigen::Matrix<double, 7, 1>;  // (v0..v6), rad; see limb.h
+
+// Which joint value a limit or a status is about.
+enum class LimbJoint : uint8_t {
+  kNone,
+  kBaseSwing,   // (v0, v1)
+  kBaseTwist,   // v2
+  kMidFlexion,  // v3
+  kMidTwist,    // v4
+  kEndSwing,    // (v5, v6)
+};
+const char* ToString(LimbJoint joint);
+
+// A swing s is valid when (sx/rx)^2 + (sy/ry)^2 <= 1 (paper eq. 7).
+struct SwingEllipse {
+  double rx = 0;  // semi-axis along x, rad, > 0
+  double ry = 0;  // semi-axis along y, rad, > 0
+};
+
+struct Range {
+  double min = 0;  // rad
+  double max = 0;  // rad
+};
+
+struct LimbLimits {
+  SwingEllipse base_swing;  // (v0, v1)
+  Range base_twist;         // v2
+  Range mid_flexion;        // v3, within [0, pi] (eq. 2 takes the minus sign)
+  Range mid_twist;          // v4
+  SwingEllipse end_swing;   // (v5, v6)
+};
+
+struct LimitCheck {
+  LimbJoint joint = LimbJoint::kNone;  // first violated joint, in v0..v6 order
+  // How far outside, rad, > 0 when violated. For a range: the distance to the
+  // nearest bound. For an ellipse: the radial excess |s| (1 - 1/sqrt(E)),
+  // where E is the left side of eq. 7.
+  double margin = 0;
+  bool ok() const { return joint == LimbJoint::kNone; }
+};
+
+// Left side of eq. 7.
+double EllipseValue(const SwingEllipse& e, const Eigen::Vector2d& swing);
+
+// Checks v0..v6 in order and returns the first violated joint.
+LimitCheck CheckLimits(const LimbLimits& limits, const LimbConfig& config);
+
+}  // namespace reach
