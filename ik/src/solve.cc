@@ -1,0 +1,350 @@
+#include "reach/ik/solve.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "reach/ik/math.h"
+#include "reach/ik/swing_twist.h"
+
+namespace reach {
+namespace {
+
+// Relative tolerance of the degenerate cases: the goal counts as at the base
+// when |e| <= kDegenerateTolerance (upper + lower), and as on the y axis when
+// its distance from that axis is <= kDegenerateTolerance |e| (the swivel
+// frame's u then turns by more than ~1e-7 rad per ulp of e).
+constexpr double kDegenerateTolerance = 1e-9;
+
+// Goals out of reach by less than kReachSlack (upper + lower) are solved at
+// the bound: a fully extended pose put through FK and back lands on |e| =
+// upper + lower only to rounding.
+constexpr double kReachSlack = 1e-12;
+
+// The orbit-circle frame of eq. 1 for the unit end direction n, or false when
+// n is (nearly) the y axis. With h = |(nx, nz)|, the projection of -y onto the
+// plane normal to n, -y + (y.n) n, has norm h and equals
+// (ny nx, -h^2, ny nz): written this way it loses no precision near the axis.
+// v = u x n works out to (-nz, 0, nx) / h. A mirrored limb takes u from +y and
+// v = n x u, which is -u and the same v.
+bool SwivelBasis(const Eigen::Vector3d& n, bool mirrored, Eigen::Vector3d* u, Eigen::Vector3d* v) {
+  const double h = std::sqrt(n.x() * n.x() + n.z() * n.z());
+  if (!(h > kDegenerateTolerance)) return false;
+  const double sign = mirrored ? -1.0 : 1.0;
+  const double k = sign * n.y() / h;
+  *u = Eigen::Vector3d(k * n.x(), -sign * h, k * n.z());
+  *v = Eigen::Vector3d(-n.z() / h, 0.0, n.x() / h);
+  return true;
+}
+
+bool ValidRange(const Range& r) {
+  return IsFinite(r.min) && IsFinite(r.max) && r.min <= r.max;
+}
+bool ValidEllipse(const SwingEllipse& e) {
+  return IsFinite(e.rx) && IsFinite(e.ry) && e.rx > 0 && e.ry > 0;
+}
+bool ValidLimits(const LimbLimits& l) {
+  return ValidEllipse(l.base_swing) && ValidRange(l.base_twist) && ValidRange(l.mid_flexion) &&
+         ValidRange(l.mid_twist) && ValidEllipse(l.end_swing);
+}
+
+bool ValidLength(double d) { return d > 0 && std::isfinite(d); }
+
+// The triangle base-mid-end of sides d1 (upper), d2 (mid to end point) and L
+// (|e|), as the four factors of Heron's formula. Each difference is taken
+// between input lengths, so no precision is lost at full extension or fold:
+//   A = d1 + d2 - L, B = L - d1 + d2, C = L + d1 - d2, D = d1 + d2 + L.
+struct Triangle {
+  double a, b, c, d;
+};
+Triangle MakeTriangle(double d1, double d2, double len) {
+  return Triangle{std::max(0.0, d1 + d2 - len), std::max(0.0, len - d1 + d2),
+                  std::max(0.0, len + d1 - d2), d1 + d2 + len};
+}
+
+// What the common stages (eqs. 1, 3, 4, 5-6) need from the flexion stage.
+struct Flexion {
+  double v3 = 0;
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  // q(0, v3, 0)
+  // (x, y) of f in eq. 4, up to a positive factor. For the plain limb f_y = 0
+  // and f_x = d2 sin(v3) >= 0, so (1, 0) gives the same atan2 and stays
+  // defined at full extension.
+  double fx = 1, fy = 0;
+};
+
+// Paper eq. 2 with the minus sign: v3 = pi - acos((d1^2 + d2^2 - L^2) / (2 d1 d2)).
+// With X that cosine, 1 + X = A D / (2 d1 d2) and 1 - X = B C / (2 d1 d2), so
+// the half angles come from the triangle without any trig:
+// sin(v3/2) ~ sqrt(A D), cos(v3/2) ~ sqrt(B C).
+Flexion PlainFlexion(const Triangle& t) {
+  Flexion f;
+  const double s = std::sqrt(t.a * t.d);
+  const double c = std::sqrt(t.b * t.c);
+  const double norm = std::sqrt(s * s + c * c);
+  f.q = Eigen::Quaterniond(c / norm, 0.0, s / norm, 0.0);
+  f.v3 = 2.0 * std::atan2(s, c);
+  return f;
+}
+
+// A position-only effector goal: the effector is the point w fixed in the mid
+// frame after flexion, so the base-effector distance is
+// |(0,0,d1) + R_y(v3) w|^2 = |w|^2 + d1^2 + 2 d1 (wz cos v3 - wx sin v3)
+//                          = |w|^2 + d1^2 + 2 d1 rho cos(v3 + gamma)
+// with rho = |(wx, wz)|, gamma = atan2(wx, wz).
+struct EffectorLink {
+  Eigen::Vector3d w;
+  double length;  // |w|, the mid-to-effector side of the triangle
+  double rho, gamma;
+  double reach_max, reach_min;  // |e| at cos(v3 + gamma) = 1 and -1
+};
+EffectorLink MakeEffectorLink(double d1, double d2, const Eigen::Vector3d& offset) {
+  EffectorLink l;
+  l.w = Eigen::Vector3d(0, 0, d2) + offset;
+  l.length = l.w.norm();
+  l.rho = std::sqrt(l.w.x() * l.w.x() + l.w.z() * l.w.z());
+  l.gamma = std::atan2(l.w.x(), l.w.z());
+  const double wy2 = l.w.y() * l.w.y();
+  l.reach_max = std::sqrt((d1 + l.rho) * (d1 + l.rho) + wy2);
+  l.reach_min = std::sqrt((d1 - l.rho) * (d1 - l.rho) + wy2);
+  return l;
+}
+// The flexion v3 (the branch continuous with eq. 2's minus sign) and eq. 4's f.
+Flexion EffectorFlexion(const EffectorLink& l, double v3) {
+  Flexion f;
+  f.v3 = v3;
+  f.q = Eigen::Quaterniond(std::cos(0.5 * v3), 0.0, std::sin(0.5 * v3), 0.0);
+  f.fx = l.w.x() * std::cos(v3) + l.w.z() * std::sin(v3);
+  f.fy = l.w.y();
+  return f;
+}
+double EffectorFlexionAngle(const EffectorLink& l, double d1, double len) {
+  if (!(l.rho > 0)) return 0;  // distance independent of v3
+  const double k = (len * len - l.length * l.length - d1 * d1) / (2.0 * d1 * l.rho);
+  return std::acos(std::clamp(k, -1.0, 1.0)) - l.gamma;
+}
+
+// Upper end of the flexion range for the folded closest pose, within [0, pi].
+double FoldLimit(const LimbLimits& limits) {
+  const double m = limits.mid_flexion.max;
+  return IsFinite(m) ? std::clamp(m, 0.0, kPi) : kPi;
+}
+
+// Eqs. 1, 3, 4 and 5-6 from the swivel frame and the triangle. n, u, v: the
+// orbit frame; d1, d2: triangle sides at the base (upper) and at the mid joint.
+void SolveFromTriangle(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
+                       const Eigen::Vector3d& v, double d1, double d2, double len,
+                       const Triangle& t, const Flexion& flex, double swivel,
+                       const LimbGoal& goal, LimbConfig* config) {
+  // Eq. 1: m = c + r (u cos phi + v sin phi) with c = n d1 cos(alpha),
+  // r = d1 sin(alpha); alpha (the angle at the base) from the same triangle:
+  // d1 cos(alpha) ~ d1^2 + L^2 - d2^2, d1 sin(alpha) ~ sqrt(A B C D).
+  double ca = len * len + (d1 - d2) * (d1 + d2);
+  double sa = std::sqrt(t.a * t.b * t.c * t.d);
+  const double cs_norm = std::sqrt(ca * ca + sa * sa);
+  ca /= cs_norm;
+  sa /= cs_norm;
+  const double cphi = std::cos(swivel);
+  const double sphi = std::sin(swivel);
+  const Eigen::Vector3d w = cphi * u + sphi * v;  // unit, normal to n
+  const Eigen::Vector3d m = ca * n + sa * w;      // m / d1
+
+  // Eq. 3: the swing taking z to m, about z x m. Its quaternion is the
+  // normalized (1 + z.m, z x m); the 2D axis-angle needs the angle itself.
+  const double hxy = std::sqrt(m.x() * m.x() + m.y() * m.y());
+  Eigen::Quaterniond q_swing;
+  if (hxy > 0) {
+    const double angle = std::atan2(hxy, m.z());
+    (*config)[0] = -m.y() * (angle / hxy);
+    (*config)[1] = m.x() * (angle / hxy);
+    q_swing = Eigen::Quaterniond(1.0 + m.z(), -m.y(), m.x(), 0.0);
+    q_swing.normalize();
+  } else if (m.z() > 0) {
+    (*config)[0] = (*config)[1] = 0;
+    q_swing = Eigen::Quaterniond::Identity();
+  } else {  // m = -z: swing pi about x (never within limits)
+    (*config)[0] = kPi;
+    (*config)[1] = 0;
+    q_swing = Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0);
+  }
+
+  // Eq. 4: v2 = atan2(fx gy - fy gx, fx gx + fy gy), g = q_swing^-1 e. Only the
+  // direction of (gx, gy) matters; it is that of the part of e normal to m,
+  // L sin(alpha) (sin(alpha) n - cos(alpha) w). Taking k = sin(alpha) n -
+  // cos(alpha) w keeps the direction defined at full extension (alpha = 0,
+  // where it is the limit -w of the bent limb, so v2 is continuous there).
+  const Eigen::Vector3d k = q_swing.conjugate() * (sa * n - ca * w);
+  const double p = flex.fx * k.x() + flex.fy * k.y();
+  const double q = flex.fx * k.y() - flex.fy * k.x();
+  const double hpq = std::sqrt(p * p + q * q);
+  Eigen::Quaterniond q_twist = Eigen::Quaterniond::Identity();
+  (*config)[2] = 0;
+  if (hpq > 0) {
+    (*config)[2] = std::atan2(q, p);
+    // Half-angle quaternion of the direction (p, q): (cos, sin)(v2/2) is
+    // proportional to (h + p, q) and to (q, h - p); take the one that does
+    // not cancel.
+    if (p >= 0) {
+      q_twist = Eigen::Quaterniond(hpq + p, 0.0, 0.0, q);
+    } else {
+      q_twist = Eigen::Quaterniond(q, 0.0, 0.0, hpq - p);
+    }
+    q_twist.normalize();
+  }
+  (*config)[3] = flex.v3;
+
+  if (!goal.has_orientation) {
+    (*config)[4] = (*config)[5] = (*config)[6] = 0;
+    return;
+  }
+  // Eqs. 5-6: q = (q(v0,v1,0) q(0,0,v2) q(0,v3,0))^-1 q_e = twist(v4) swing(v5,v6).
+  const Eigen::Quaterniond q_mid = q_swing * q_twist * flex.q;
+  const SwingTwistResult ts = DecomposeTwistSwing(q_mid.conjugate() * goal.orientation);
+  (*config)[4] = ts.value.twist;
+  (*config)[5] = ts.value.swing.x();
+  (*config)[6] = ts.value.swing.y();
+}
+
+LimbSolution Fail(LimbStatus status) {
+  LimbSolution s;
+  s.status = status;
+  s.tests = 1;
+  return s;
+}
+
+}  // namespace
+
+const char* ToString(LimbStatus status) {
+  switch (status) {
+    case LimbStatus::kReached: return "reached";
+    case LimbStatus::kUnreachableFar: return "unreachable_far";
+    case LimbStatus::kUnreachableNear: return "unreachable_near";
+    case LimbStatus::kDegenerate: return "degenerate";
+    case LimbStatus::kJointLimit: return "joint_limit";
+    case LimbStatus::kCollision: return "collision";
+    case LimbStatus::kInvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
+                   const SolveOptions& options) {
+  // Invalid input first. The orientation is only read (and so only checked)
+  // when the goal has one.
+  const double d1 = limb.upper;
+  const double d2 = limb.lower;
+  if (!IsFinite(goal.position) || !IsFinite(swivel) || !ValidLength(d1) || !ValidLength(d2) ||
+      !IsFinite(limb.end_offset) || (goal.has_orientation && !IsUnit(goal.orientation)) ||
+      (options.check_limits && !ValidLimits(limb.limits))) {
+    return Fail(LimbStatus::kInvalidInput);
+  }
+
+  // The point the triangle reaches: the end joint, or for a position-only
+  // effector goal the effector point itself (with its own lower side).
+  Eigen::Vector3d e = goal.position;
+  const bool effector_point =
+      goal.for_effector && !goal.has_orientation && !limb.end_offset.isZero(0.0);
+  if (goal.for_effector && goal.has_orientation) e -= goal.orientation * limb.end_offset;
+  EffectorLink link{};
+  double side = d2;
+  double reach_max = d1 + d2;
+  double reach_min = std::abs(d1 - d2);
+  if (effector_point) {
+    link = MakeEffectorLink(d1, d2, limb.end_offset);
+    side = link.length;
+    reach_max = link.reach_max;
+    reach_min = link.reach_min;
+  }
+
+  // Degenerate: no direction n, or no u (e on the y axis; paper "Swivel Angle").
+  const double scale = d1 + side;
+  const double len = e.norm();
+  if (!(len > kDegenerateTolerance * scale)) return Fail(LimbStatus::kDegenerate);
+  const Eigen::Vector3d n = e / len;
+  Eigen::Vector3d u, v;
+  if (!SwivelBasis(n, IsMirrored(limb.kind), &u, &v)) return Fail(LimbStatus::kDegenerate);
+
+  // Reach, and the closest pose when asked for.
+  LimbSolution sol;
+  sol.tests = 1;
+  sol.swivel = swivel;
+  sol.status = LimbStatus::kReached;
+  double len_used = std::clamp(len, reach_min, reach_max);
+  bool folded = false;
+  if (len > reach_max + kReachSlack * scale) {
+    sol.status = LimbStatus::kUnreachableFar;
+    sol.margin = len - reach_max;
+    len_used = reach_max;
+  } else if (len < reach_min - kReachSlack * scale) {
+    sol.status = LimbStatus::kUnreachableNear;
+    sol.margin = reach_min - len;
+    folded = true;
+  }
+  if (sol.status != LimbStatus::kReached && !options.closest_if_unreachable) {
+    sol.config.setZero();
+    return sol;
+  }
+
+  Flexion flex;
+  if (effector_point) {
+    double v3 = 0;
+    if (sol.status == LimbStatus::kUnreachableFar) {
+      v3 = -link.gamma;  // the longest reach: cos(v3 + gamma) = 1
+    } else if (folded) {
+      v3 = FoldLimit(limb.limits);
+    } else {
+      v3 = EffectorFlexionAngle(link, d1, len_used);
+    }
+    flex = EffectorFlexion(link, v3);
+    if (folded) len_used = (Eigen::Vector3d(0, 0, d1) + flex.q * link.w).norm();
+    SolveFromTriangle(n, u, v, d1, side, len_used, MakeTriangle(d1, side, len_used), flex, swivel,
+                      goal, &sol.config);
+  } else {
+    if (folded) {
+      // Folded to the flexion limit: the end lies on the goal ray at the
+      // distance eq. 2 gives for that flexion.
+      const double half = 0.5 * FoldLimit(limb.limits);
+      const double ch = std::cos(half);
+      len_used = std::sqrt((d1 - d2) * (d1 - d2) + 4.0 * d1 * d2 * ch * ch);
+    }
+    const Triangle t = MakeTriangle(d1, d2, len_used);
+    flex = PlainFlexion(t);
+    SolveFromTriangle(n, u, v, d1, d2, len_used, t, flex, swivel, goal, &sol.config);
+  }
+
+  if (!IsFinite(sol.config) || !IsFinite(sol.margin)) {
+    // Only reachable with lengths or coordinates near the double range
+    // (squares overflow): refuse rather than return NaN.
+    return Fail(LimbStatus::kInvalidInput);
+  }
+  if (sol.status == LimbStatus::kReached && options.check_limits) {
+    const LimitCheck check = CheckLimits(limb.limits, sol.config);
+    if (!check.ok()) {
+      sol.status = LimbStatus::kJointLimit;
+      sol.joint = check.joint;
+      sol.margin = check.margin;
+    }
+  }
+  return sol;
+}
+
+bool SwivelFromMid(const Limb& limb, const Eigen::Vector3d& end, const Eigen::Vector3d& mid,
+                   double* swivel) {
+  if (!IsFinite(end) || !IsFinite(mid)) return false;
+  const double scale = std::abs(limb.upper) + std::abs(limb.lower);
+  const double len = end.norm();
+  if (!(len > kDegenerateTolerance * scale)) return false;
+  const Eigen::Vector3d n = end / len;
+  Eigen::Vector3d u, v;
+  if (!SwivelBasis(n, IsMirrored(limb.kind), &u, &v)) return false;
+  // Inverse of eq. 1: the part of m normal to n is r (u cos phi + v sin phi).
+  const Eigen::Vector3d w = mid - mid.dot(n) * n;
+  if (!(w.norm() > kDegenerateTolerance * scale)) return false;
+  *swivel = std::atan2(w.dot(v), w.dot(u));
+  return true;
+}
+
+bool SwivelOf(const Limb& limb, const LimbConfig& config, double* swivel) {
+  const LimbPose pose = ForwardKinematics(limb, config);
+  return SwivelFromMid(limb, pose.end, pose.mid, swivel);
+}
+
+}  // namespace reach
