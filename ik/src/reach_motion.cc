@@ -1,0 +1,195 @@
+#include "reach/ik/reach_motion.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "reach/ik/math.h"
+
+namespace reach {
+namespace {
+
+// Rotation of angle |r| about r / |r|, exact for small |r| (series).
+Eigen::Quaterniond Exp(const Eigen::Vector3d& r) {
+  const double angle = r.norm();
+  const double half = 0.5 * angle;
+  const double k = angle < 1e-6 ? 0.5 - angle * angle / 48.0 : std::sin(half) / angle;
+  return Eigen::Quaterniond(std::cos(half), k * r.x(), k * r.y(), k * r.z());
+}
+
+// Inverse of Exp along the shortest arc: angle in [0, pi].
+Eigen::Vector3d Log(const Eigen::Quaterniond& q) {
+  const double sign = q.w() < 0 ? -1.0 : 1.0;
+  const double w = sign * q.w();
+  const Eigen::Vector3d v = sign * q.vec();
+  const double s = v.norm();
+  const double angle = 2.0 * std::atan2(s, w);
+  const double k = s < 1e-9 ? 2.0 / w : angle / s;
+  return k * v;
+}
+
+// Right Jacobian of Exp: d/dt Exp(r) = Exp(r) [J_r(r) r']^ (body angular velocity).
+Eigen::Vector3d RightJacobianTimes(const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
+  const double t = r.norm();
+  double a, b;
+  if (t < 1e-4) {
+    a = 0.5 - t * t / 24.0;
+    b = 1.0 / 6.0 - t * t / 120.0;
+  } else {
+    a = (1.0 - std::cos(t)) / (t * t);
+    b = (t - std::sin(t)) / (t * t * t);
+  }
+  const Eigen::Vector3d rv = r.cross(v);
+  return v - a * rv + b * r.cross(rv);
+}
+
+// Quintic from (0, v0, a0) at tau = 0 to (delta, 0, 0) at tau = 1; derivatives in tau.
+void Quintic(const Eigen::Vector3d& delta, const Eigen::Vector3d& v0, const Eigen::Vector3d& a0,
+             Eigen::Vector3d c[6]) {
+  c[0].setZero();
+  c[1] = v0;
+  c[2] = 0.5 * a0;
+  c[3] = 10.0 * delta - 6.0 * v0 - 1.5 * a0;
+  c[4] = -15.0 * delta + 8.0 * v0 + 1.5 * a0;
+  c[5] = 6.0 * delta - 3.0 * v0 - 0.5 * a0;
+}
+
+bool ValidLaw(const FittsLaw& law) {
+  return std::isfinite(law.a) && law.a >= 0 && std::isfinite(law.b) && law.b >= 0 &&
+         std::isfinite(law.width) && law.width > 0 && std::isfinite(law.min_duration) &&
+         law.min_duration > 0;
+}
+
+bool ValidTarget(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation) {
+  return IsFinite(position) && IsUnit(orientation);
+}
+
+}  // namespace
+
+const char* ToString(ReachMotionStatus status) {
+  switch (status) {
+    case ReachMotionStatus::kOk: return "ok";
+    case ReachMotionStatus::kInvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+ReachMotionStatus FittsDuration(const FittsLaw& law, double distance, double* duration) {
+  if (!ValidLaw(law) || !std::isfinite(distance) || distance < 0) {
+    return ReachMotionStatus::kInvalidInput;
+  }
+  *duration = std::max(law.min_duration, law.a + law.b * std::log2(1.0 + distance / law.width));
+  return ReachMotionStatus::kOk;
+}
+
+void ReachMotion::Set(double start_time, const HandState& from,
+                      const Eigen::Vector3d& to_position,
+                      const Eigen::Quaterniond& to_orientation, double duration) {
+  const double T = duration;
+  Quintic(to_position - from.position, from.velocity * T, from.acceleration * (T * T), c_);
+  c_[0] = from.position;
+  start_orientation_ = from.orientation.normalized();
+  target_orientation_ = to_orientation.normalized();
+  target_position_ = to_position;
+  // The angular velocity in the start frame; Exp's Jacobian is I at r = 0, so
+  // r'(0) = omega_body T continues the current rotation. Angular acceleration
+  // is not carried over (the orientation is C1 across a retarget).
+  const Eigen::Vector3d omega_body = start_orientation_.conjugate() * from.angular_velocity;
+  Quintic(Log(start_orientation_.conjugate() * target_orientation_), omega_body * T,
+          Eigen::Vector3d::Zero(), r_);
+  start_time_ = start_time;
+  duration_ = T;
+}
+
+ReachMotionStatus ReachMotion::Start(double start_time, const Eigen::Vector3d& from_position,
+                                     const Eigen::Quaterniond& from_orientation,
+                                     const Eigen::Vector3d& to_position,
+                                     const Eigen::Quaterniond& to_orientation,
+                                     double duration) {
+  if (!std::isfinite(start_time) || !std::isfinite(duration) || duration <= 0 ||
+      !ValidTarget(from_position, from_orientation) || !ValidTarget(to_position, to_orientation)) {
+    return ReachMotionStatus::kInvalidInput;
+  }
+  HandState from;
+  from.position = from_position;
+  from.orientation = from_orientation;
+  Set(start_time, from, to_position, to_orientation, duration);
+  return ReachMotionStatus::kOk;
+}
+
+ReachMotionStatus ReachMotion::Start(double start_time, const Eigen::Vector3d& from_position,
+                                     const Eigen::Quaterniond& from_orientation,
+                                     const Eigen::Vector3d& to_position,
+                                     const Eigen::Quaterniond& to_orientation,
+                                     const FittsLaw& law) {
+  if (!IsFinite(from_position) || !IsFinite(to_position)) return ReachMotionStatus::kInvalidInput;
+  double duration = 0;
+  if (FittsDuration(law, (to_position - from_position).norm(), &duration) !=
+      ReachMotionStatus::kOk) {
+    return ReachMotionStatus::kInvalidInput;
+  }
+  return Start(start_time, from_position, from_orientation, to_position, to_orientation,
+               duration);
+}
+
+ReachMotionStatus ReachMotion::Retarget(double time, const Eigen::Vector3d& to_position,
+                                        const Eigen::Quaterniond& to_orientation,
+                                        double duration) {
+  if (!std::isfinite(time) || !std::isfinite(duration) || duration <= 0 ||
+      !ValidTarget(to_position, to_orientation)) {
+    return ReachMotionStatus::kInvalidInput;
+  }
+  HandState from;
+  Evaluate(time, &from);
+  Set(time, from, to_position, to_orientation, duration);
+  return ReachMotionStatus::kOk;
+}
+
+ReachMotionStatus ReachMotion::Retarget(double time, const Eigen::Vector3d& to_position,
+                                        const Eigen::Quaterniond& to_orientation,
+                                        const FittsLaw& law) {
+  if (!std::isfinite(time) || !IsFinite(to_position)) return ReachMotionStatus::kInvalidInput;
+  HandState from;
+  Evaluate(time, &from);
+  double duration = 0;
+  if (FittsDuration(law, (to_position - from.position).norm(), &duration) !=
+      ReachMotionStatus::kOk) {
+    return ReachMotionStatus::kInvalidInput;
+  }
+  return Retarget(time, to_position, to_orientation, duration);
+}
+
+ReachMotionStatus ReachMotion::Evaluate(double t, HandState* out) const {
+  const bool valid = std::isfinite(t);
+  if (duration_ <= 0 || (valid && t >= start_time_ + duration_)) {
+    out->position = target_position_;
+    out->velocity.setZero();
+    out->acceleration.setZero();
+    out->orientation = target_orientation_;
+    out->angular_velocity.setZero();
+    out->done = true;
+    return valid ? ReachMotionStatus::kOk : ReachMotionStatus::kInvalidInput;
+  }
+  const double T = duration_;
+  const double tau = valid ? std::clamp((t - start_time_) / T, 0.0, 1.0) : 0.0;
+  // Horner for the value and its first two derivatives in tau.
+  Eigen::Vector3d p = c_[5], dp = 5.0 * c_[5], ddp = 20.0 * c_[5];
+  Eigen::Vector3d r = r_[5], dr = 5.0 * r_[5];
+  for (int i = 4; i >= 0; --i) {
+    p = p * tau + c_[i];
+    r = r * tau + r_[i];
+    if (i >= 1) {
+      dp = dp * tau + static_cast<double>(i) * c_[i];
+      dr = dr * tau + static_cast<double>(i) * r_[i];
+    }
+    if (i >= 2) ddp = ddp * tau + static_cast<double>(i * (i - 1)) * c_[i];
+  }
+  out->position = p;
+  out->velocity = dp / T;
+  out->acceleration = ddp / (T * T);
+  out->orientation = (start_orientation_ * Exp(r)).normalized();
+  out->angular_velocity = out->orientation * RightJacobianTimes(r, dr / T);
+  out->done = false;
+  return valid ? ReachMotionStatus::kOk : ReachMotionStatus::kInvalidInput;
+}
+
+}  // namespace reach
