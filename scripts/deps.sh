@@ -9,6 +9,8 @@ packages=(
   libbullet-dev          # reach::engine (float64 build)
   libgtest-dev libgmock-dev libbenchmark-dev  # tests, tests/bench
   liborocos-kdl-dev      # the KDL peer in tests/bench
+  libtinyxml2-dev libassimp-dev  # reach::scene
+  assimp-testmodels      # the default character (X/BCN_Epileptic.X) and CMU BVH
 )
 
 missing=()

@@ -1,0 +1,19 @@
+# reach::scene: engine + tinyxml2 + assimp. Their headers stay in scene/src.
+find_package(tinyxml2 REQUIRED)
+find_package(assimp REQUIRED)
+
+file(GLOB REACH_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+if(NOT REACH_SCENE_SOURCES)
+  return()
+endif()
+add_library(reach_scene ${REACH_SCENE_SOURCES})
+add_library(reach::scene ALIAS reach_scene)
+target_include_directories(reach_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(reach_scene PUBLIC reach::engine
+                      PRIVATE tinyxml2::tinyxml2 assimp::assimp reach_warnings)
+# Where the Debian assimp-testmodels package puts its files (the default
+# character and the CMU BVH come from there, not from this repository).
+target_compile_definitions(reach_scene PUBLIC
+  REACH_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+  REACH_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
