@@ -103,7 +103,7 @@ class SwingTriangulation {
   Eigen::Vector2d Position(VertexId v) const;
 
   // Triangles are indexed 0..TriangleCount()-1; an edit renumbers them (a
-  // stale hint is still a valid start). TriangleCount() = 2 (VertexCount() - 2)
+  // stale hint is still a valid start). TriangleCount() = 2 (VertexCount() - 3)
   // since the hull is the frame's 4 vertices.
   int TriangleCount() const { return static_cast<int>(triangles_.size()); }
   // Vertices of triangle t, counter-clockwise.
