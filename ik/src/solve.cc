@@ -107,7 +107,8 @@ EffectorLink MakeEffectorLink(double d1, double d2, const Eigen::Vector3d& offse
   l.reach_min = std::sqrt((d1 - l.rho) * (d1 - l.rho) + wy2);
   return l;
 }
-// The flexion v3 (the branch continuous with eq. 2's minus sign) and eq. 4's f.
+// The flexion v3 and eq. 4's f. Of the two flexions at a distance, Solve takes
+// v3 + gamma in [0, pi]: eq. 2's minus sign when the offset is zero.
 Flexion EffectorFlexion(const EffectorLink& l, double v3) {
   Flexion f;
   f.v3 = v3;
@@ -267,7 +268,7 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   sol.tests = 1;
   sol.swivel = swivel;
   sol.status = LimbStatus::kReached;
-  double len_used = std::clamp(len, reach_min, reach_max);
+  double len_used = std::min(std::max(len, reach_min), reach_max);
   bool folded = false;
   if (len > reach_max + kReachSlack * scale) {
     sol.status = LimbStatus::kUnreachableFar;

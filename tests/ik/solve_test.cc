@@ -1,0 +1,804 @@
+#include "reach/ik/solve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "reach/ik/limb.h"
+#include "reach/ik/math.h"
+
+namespace reach {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+constexpr LimbKind kKinds[] = {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg,
+                               LimbKind::kLeftLeg};
+
+bool IsArm(LimbKind k) { return k == LimbKind::kRightArm || k == LimbKind::kLeftArm; }
+
+// The CLI's default lengths.
+Limb TestLimb(LimbKind k) { return IsArm(k) ? MakeLimb(k, 0.30, 0.26) : MakeLimb(k, 0.44, 0.42); }
+
+// Every field of a solution is a finite number and the status a known one.
+void ExpectAllFinite(const LimbSolution& s, const std::string& what) {
+  EXPECT_TRUE(s.config.allFinite()) << what;
+  EXPECT_TRUE(std::isfinite(s.swivel)) << what;
+  EXPECT_TRUE(std::isfinite(s.margin)) << what;
+  EXPECT_LE(static_cast<int>(s.status), static_cast<int>(LimbStatus::kInvalidInput)) << what;
+  EXPECT_LE(static_cast<int>(s.joint), static_cast<int>(LimbJoint::kEndSwing)) << what;
+}
+
+// A uniform point of the ellipse e shrunk by `scale`.
+Eigen::Vector2d RandomSwingIn(std::mt19937_64& rng, const SwingEllipse& e, double scale) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Vector2d s;
+  do {
+    s = Eigen::Vector2d(u(rng), u(rng));
+  } while (s.squaredNorm() > 1.0);
+  return scale * Eigen::Vector2d(s.x() * e.rx, s.y() * e.ry);
+}
+
+// Uniform in [lo, hi] shrunk by 1% at each end.
+double RandomIn(std::mt19937_64& rng, double lo, double hi) {
+  std::uniform_real_distribution<double> u(lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo));
+  return u(rng);
+}
+
+// A configuration strictly within `l`, with the flexion at least
+// `min_flexion` so that the swivel is well defined.
+LimbConfig RandomConfig(std::mt19937_64& rng, const LimbLimits& l, double min_flexion) {
+  LimbConfig c;
+  const Eigen::Vector2d base = RandomSwingIn(rng, l.base_swing, 0.98);
+  const Eigen::Vector2d end = RandomSwingIn(rng, l.end_swing, 0.98);
+  c << base.x(), base.y(), RandomIn(rng, l.base_twist.min, l.base_twist.max),
+      RandomIn(rng, std::max(l.mid_flexion.min, min_flexion), l.mid_flexion.max),
+      RandomIn(rng, l.mid_twist.min, l.mid_twist.max), end.x(), end.y();
+  return c;
+}
+
+LimbGoal GoalOf(const LimbPose& p, bool effector) {
+  LimbGoal g;
+  g.position = effector ? p.effector : p.end;
+  g.orientation = p.end_rotation;
+  g.for_effector = effector;
+  return g;
+}
+
+// ---------------------------------------------------------------------------
+// The paper's formulas written out on their own, sharing nothing with the
+// library: a quaternion is (w, x, y, z), q(a) is the rotation of angle |a|
+// about a ("Base Twist"), a point p is rotated as q p q^-1.
+struct PaperQuat {
+  double w, x, y, z;
+};
+PaperQuat Mul(const PaperQuat& a, const PaperQuat& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+PaperQuat Inverse(const PaperQuat& q) { return {q.w, -q.x, -q.y, -q.z}; }
+PaperQuat Q(double ax, double ay, double az) {
+  const double n = std::sqrt(ax * ax + ay * ay + az * az);
+  if (n == 0) return {1, 0, 0, 0};
+  const double s = std::sin(n / 2) / n;
+  return {std::cos(n / 2), ax * s, ay * s, az * s};
+}
+Eigen::Vector3d Rotate(const PaperQuat& q, const Eigen::Vector3d& p) {
+  const PaperQuat r = Mul(Mul(q, {0, p.x(), p.y(), p.z()}), Inverse(q));
+  return {r.x, r.y, r.z};
+}
+Eigen::Quaterniond ToEigen(const PaperQuat& q) { return Eigen::Quaterniond(q.w, q.x, q.y, q.z); }
+PaperQuat FromEigen(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+
+struct PaperPose {
+  Eigen::Vector3d mid, end;
+  PaperQuat end_rotation;
+};
+PaperPose PaperForwardKinematics(double d1, double d2, const LimbConfig& v) {
+  const PaperQuat base = Mul(Q(v[0], v[1], 0), Q(0, 0, v[2]));
+  const PaperQuat flexed = Mul(base, Q(0, v[3], 0));
+  PaperPose p;
+  p.mid = Rotate(base, {0, 0, d1});
+  p.end = p.mid + Rotate(flexed, {0, 0, d2});
+  p.end_rotation = Mul(Mul(flexed, Q(0, 0, v[4])), Q(v[5], v[6], 0));
+  return p;
+}
+
+// The orbit frame of eq. 1 ("Swivel Angle"); mirrored limbs project +y and
+// take v = n x u (limb.h).
+void PaperOrbitFrame(const Eigen::Vector3d& e, bool mirrored, Eigen::Vector3d* n,
+                     Eigen::Vector3d* u, Eigen::Vector3d* v) {
+  const Eigen::Vector3d y = mirrored ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(0, -1, 0);
+  *n = e / e.norm();
+  const Eigen::Vector3d p = y - y.dot(*n) * *n;
+  *u = p / p.norm();
+  *v = mirrored ? n->cross(*u) : u->cross(*n);
+}
+
+// Paper eqs. 1-6, literally.
+LimbConfig PaperSolve(double d1, double d2, bool mirrored, const Eigen::Vector3d& e,
+                      const PaperQuat& qe, double phi) {
+  Eigen::Vector3d n, u, v;
+  PaperOrbitFrame(e, mirrored, &n, &u, &v);
+  const double le = e.norm();
+  const double v3 = kPi - std::acos((d1 * d1 + d2 * d2 - le * le) / (2 * d1 * d2));  // eq. 2
+  // (acos arguments clamped to [-1, 1] only against rounding.)
+  const double cos_alpha = (d1 * d1 + le * le - d2 * d2) / (2 * d1 * le);
+  const double alpha = std::acos(std::clamp(cos_alpha, -1.0, 1.0));
+  const Eigen::Vector3d c = n * d1 * std::cos(alpha);
+  const double r = d1 * std::sin(alpha);
+  const Eigen::Vector3d m = c + r * (u * std::cos(phi) + v * std::sin(phi));  // eq. 1
+  const Eigen::Vector3d z(0, 0, 1);
+  const Eigen::Vector3d axis = z.cross(m);
+  const Eigen::Vector3d s = axis / axis.norm() * std::acos(std::min(1.0, z.dot(m) / d1));  // eq. 3
+  const double v0 = s.x(), v1 = s.y();
+  const Eigen::Vector3d f = Rotate(Q(0, v3, 0), {0, 0, d2}) + Eigen::Vector3d(0, 0, d1);
+  const Eigen::Vector3d g = Rotate(Inverse(Q(v0, v1, 0)), e);
+  const double v2 = std::atan2(f.x() * g.y() - f.y() * g.x(), f.x() * g.x() + f.y() * g.y());  // eq. 4
+  const PaperQuat q = Mul(Inverse(Mul(Mul(Q(v0, v1, 0), Q(0, 0, v2)), Q(0, v3, 0))), qe);
+  const double v4 = 2 * std::atan2(q.z, q.w);  // eq. 5
+  const double beta =
+      std::atan2(std::sqrt(q.x * q.x + q.y * q.y), std::sqrt(q.z * q.z + q.w * q.w));
+  const double k = 2 * beta / std::sin(beta);
+  const double v5 = k * (std::cos(v4 / 2) * q.x + std::sin(v4 / 2) * q.y);  // eq. 6
+  const double v6 = k * (-std::sin(v4 / 2) * q.x + std::cos(v4 / 2) * q.y);
+  LimbConfig out;
+  out << v0, v1, v2, v3, v4, v5, v6;
+  return out;
+}
+
+// The inverse of eq. 1 in the same terms.
+double PaperSwivel(const Eigen::Vector3d& e, const Eigen::Vector3d& m, bool mirrored) {
+  Eigen::Vector3d n, u, v;
+  PaperOrbitFrame(e, mirrored, &n, &u, &v);
+  const Eigen::Vector3d w = m - m.dot(n) * n;
+  return std::atan2(w.dot(v), w.dot(u));
+}
+
+double JointDistance(const LimbConfig& a, const LimbConfig& b) {
+  LimbConfig d = a - b;
+  d[2] = WrapAngle(d[2]);
+  d[4] = WrapAngle(d[4]);
+  return d.cwiseAbs().maxCoeff();
+}
+
+TEST(ForwardKinematics, MatchesThePaperFormulas) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    for (int i = 0; i < 2000; ++i) {
+      LimbConfig c;
+      for (int j = 0; j < 7; ++j) c[j] = u(rng);
+      const LimbPose lib = ForwardKinematics(limb, c);
+      const PaperPose paper = PaperForwardKinematics(limb.upper, limb.lower, c);
+      EXPECT_LE((lib.mid - paper.mid).norm(), 1e-14) << ToString(k) << " seed 41 case " << i;
+      EXPECT_LE((lib.end - paper.end).norm(), 1e-14) << ToString(k) << " seed 41 case " << i;
+      EXPECT_LE(lib.end_rotation.angularDistance(ToEigen(paper.end_rotation)), 1e-13)
+          << ToString(k) << " seed 41 case " << i;
+    }
+  }
+}
+
+TEST(LimbSolve, AgreesWithThePaperFormulas) {
+  const std::uint64_t seed = 42;
+  std::mt19937_64 rng(seed);
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    const bool mirrored = IsMirrored(k);
+    for (int i = 0; i < 5000; ++i) {
+      const LimbConfig c = RandomConfig(rng, limb.limits, Deg(10));
+      const PaperPose p = PaperForwardKinematics(limb.upper, limb.lower, c);
+      const double phi = PaperSwivel(p.end, p.mid, mirrored);
+      LimbGoal goal;
+      goal.position = p.end;
+      goal.orientation = ToEigen(p.end_rotation).normalized();
+      const LimbSolution lib = Solve(limb, goal, phi);
+      const LimbConfig paper =
+          PaperSolve(limb.upper, limb.lower, mirrored, p.end, FromEigen(goal.orientation), phi);
+      const std::string where =
+          std::string(ToString(k)) + " seed " + std::to_string(seed) + " case " + std::to_string(i);
+      ASSERT_EQ(lib.status, LimbStatus::kReached) << where;
+      EXPECT_LE(JointDistance(lib.config, paper), 1e-9) << where;
+      EXPECT_LE(JointDistance(lib.config, c), 1e-9) << where;
+      // And the paper's own FK of the library's answer lands on the goal.
+      const PaperPose back = PaperForwardKinematics(limb.upper, limb.lower, lib.config);
+      EXPECT_LE((back.mid - p.mid).norm(), 1e-12) << where;
+      EXPECT_LE((back.end - p.end).norm(), 1e-12) << where;
+      EXPECT_LE(ToEigen(back.end_rotation).angularDistance(goal.orientation), 1e-12) << where;
+    }
+  }
+}
+
+// FK -> Solve at the true swivel -> the same pose and joint values, on every
+// limb, with end-joint goals and (every other case) effector goals.
+TEST(LimbSolve, RoundTripsRandomReachablePoses) {
+  const std::uint64_t seed = 43;
+  std::mt19937_64 rng(seed);
+  constexpr int kCases = 100000;
+  for (LimbKind k : kKinds) {
+    Limb limb = TestLimb(k);
+    limb.end_offset = IsArm(k) ? Eigen::Vector3d(0.01, -0.02, 0.08)
+                               : Eigen::Vector3d(-0.12, 0.0, 0.06);  // palm / sole
+    int failures = 0;
+    double worst_position = 0, worst_angle = 0, worst_joint = 0;
+    for (int i = 0; i < kCases && failures < 10; ++i) {
+      const LimbConfig c = RandomConfig(rng, limb.limits, Deg(5));
+      const LimbPose p = ForwardKinematics(limb, c);
+      double phi = 0;
+      ASSERT_TRUE(SwivelOf(limb, c, &phi)) << ToString(k) << " seed " << seed << " case " << i;
+      const LimbSolution s = Solve(limb, GoalOf(p, i % 2 == 1), phi);
+      const LimbPose q = ForwardKinematics(limb, s.config);
+      const double position = std::max({(q.mid - p.mid).norm(), (q.end - p.end).norm(),
+                                        (q.effector - p.effector).norm()});
+      const double angle = q.end_rotation.angularDistance(p.end_rotation);
+      const double joint = JointDistance(s.config, c);
+      worst_position = std::max(worst_position, position);
+      worst_angle = std::max(worst_angle, angle);
+      worst_joint = std::max(worst_joint, joint);
+      if (s.status != LimbStatus::kReached || position > 1e-9 || angle > 1e-9 || joint > 1e-9 ||
+          std::abs(s.swivel - phi) != 0 || s.tests != 1) {
+        ++failures;
+        ADD_FAILURE() << ToString(k) << " seed " << seed << " case " << i << ": "
+                      << ToString(s.status) << " position " << position << " angle " << angle
+                      << " joint " << joint << "\n  config " << c.transpose() << "\n  solved "
+                      << s.config.transpose();
+      }
+    }
+    EXPECT_EQ(failures, 0) << ToString(k);
+    RecordProperty(std::string(ToString(k)) + "_worst_position_m", std::to_string(worst_position));
+    RecordProperty(std::string(ToString(k)) + "_worst_angle_rad", std::to_string(worst_angle));
+  }
+}
+
+// Position-only goals leave the end swing and the mid twist neutral.
+TEST(LimbSolve, RoundTripsPositionOnlyGoals) {
+  const std::uint64_t seed = 44;
+  std::mt19937_64 rng(seed);
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    for (int i = 0; i < 10000; ++i) {
+      LimbConfig c = RandomConfig(rng, limb.limits, Deg(5));
+      c[4] = c[5] = c[6] = 0;
+      const LimbPose p = ForwardKinematics(limb, c);
+      double phi = 0;
+      ASSERT_TRUE(SwivelOf(limb, c, &phi));
+      LimbGoal goal;
+      goal.position = p.end;
+      goal.orientation = Eigen::Quaterniond(0.3, 0.1, 0.2, 0.4);  // ignored (not unit)
+      goal.has_orientation = false;
+      const LimbSolution s = Solve(limb, goal, phi);
+      const std::string where =
+          std::string(ToString(k)) + " seed " + std::to_string(seed) + " case " + std::to_string(i);
+      ASSERT_EQ(s.status, LimbStatus::kReached) << where;
+      EXPECT_LE(JointDistance(s.config, c), 1e-9) << where;
+      EXPECT_EQ(s.config[4], 0.0);
+      EXPECT_EQ(s.config[5], 0.0);
+      EXPECT_EQ(s.config[6], 0.0);
+    }
+  }
+}
+
+// A position-only effector goal: the effector is a point fixed in the mid
+// frame after flexion; its swivel is measured about the base-effector axis.
+TEST(LimbSolve, RoundTripsPositionOnlyEffectorGoals) {
+  const std::uint64_t seed = 45;
+  std::mt19937_64 rng(seed);
+  for (LimbKind k : kKinds) {
+    Limb limb = TestLimb(k);
+    limb.end_offset = IsArm(k) ? Eigen::Vector3d(0.01, -0.02, 0.08)
+                               : Eigen::Vector3d(-0.12, 0.03, 0.06);
+    // The distance to the effector goes as cos(v3 + gamma); Solve takes the
+    // branch v3 + gamma in [0, pi], which is eq. 2's when the offset is zero.
+    const Eigen::Vector3d w = Eigen::Vector3d(0, 0, limb.lower) + limb.end_offset;
+    const double gamma = std::atan2(w.x(), w.z());
+    for (int i = 0; i < 10000; ++i) {
+      LimbConfig c = RandomConfig(rng, limb.limits, std::max(Deg(5), Deg(5) - gamma));
+      c[4] = c[5] = c[6] = 0;
+      const LimbPose p = ForwardKinematics(limb, c);
+      double phi = 0;
+      ASSERT_TRUE(SwivelFromMid(limb, p.effector, p.mid, &phi));
+      LimbGoal goal;
+      goal.position = p.effector;
+      goal.has_orientation = false;
+      goal.for_effector = true;
+      const LimbSolution s = Solve(limb, goal, phi, {.check_limits = false});
+      const std::string where =
+          std::string(ToString(k)) + " seed " + std::to_string(seed) + " case " + std::to_string(i);
+      ASSERT_EQ(s.status, LimbStatus::kReached) << where;
+      const LimbPose q = ForwardKinematics(limb, s.config);
+      EXPECT_LE((q.effector - p.effector).norm(), 1e-12) << where;
+      EXPECT_LE((q.mid - p.mid).norm(), 1e-12) << where;
+      EXPECT_LE(JointDistance(s.config, c), 1e-9) << where;
+    }
+  }
+}
+
+TEST(LimbSolve, ReturnsTheSwivelItWasGiven) {
+  std::mt19937_64 rng(46);
+  std::uniform_real_distribution<double> swivel(-kPi + 1e-6, kPi);
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    for (int i = 0; i < 2000; ++i) {
+      const LimbConfig c = RandomConfig(rng, limb.limits, Deg(10));
+      const LimbPose p = ForwardKinematics(limb, c);
+      const double phi = swivel(rng);
+      const LimbSolution s = Solve(limb, GoalOf(p, false), phi, {.check_limits = false});
+      ASSERT_EQ(s.status, LimbStatus::kReached);
+      double back = 0;
+      ASSERT_TRUE(SwivelOf(limb, s.config, &back));
+      EXPECT_LE(std::abs(WrapAngle(back - phi)), 1e-10) << ToString(k) << " seed 46 case " << i;
+      const LimbPose q = ForwardKinematics(limb, s.config);
+      EXPECT_LE((q.end - p.end).norm(), 1e-12);
+      EXPECT_LE(q.end_rotation.angularDistance(p.end_rotation), 1e-12);
+    }
+  }
+}
+
+// The swivel convention (limb.h, DESIGN.md): 0 is the mid joint toward the
+// projection of -y (+y for left limbs); positive turns it outward.
+TEST(LimbSolve, SwivelZeroIsDownForArmsAndOutwardForLegs) {
+  const Eigen::Vector3d up(0, 1, 0), forward(0, 0, 1), left(1, 0, 0);
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    const Eigen::Matrix3d axes = CanonicalAxes(k);
+    // Arms reach forward at shoulder height, legs straight down a bit bent.
+    const Eigen::Vector3d goal_body = IsArm(k) ? Eigen::Vector3d(0, 0, 0.4)
+                                               : Eigen::Vector3d(0, -0.7, 0);
+    LimbGoal goal;
+    goal.position = axes.transpose() * goal_body;
+    goal.has_orientation = false;
+    const SolveOptions no_limits{.check_limits = false};
+    const LimbPose at0 = ForwardKinematics(limb, Solve(limb, goal, 0.0, no_limits).config);
+    const LimbPose at90 = ForwardKinematics(limb, Solve(limb, goal, kPi / 2, no_limits).config);
+    const Eigen::Vector3d m0 = axes * at0.mid, m90 = axes * at90.mid;
+    const double outward = (k == LimbKind::kRightArm || k == LimbKind::kRightLeg) ? -1.0 : 1.0;
+    SCOPED_TRACE(ToString(k));
+    if (IsArm(k)) {
+      EXPECT_LT(m0.dot(up), -0.1);                 // elbow down
+      EXPECT_GT(outward * m90.dot(left), 0.1);     // elbow out to the side
+    } else {
+      EXPECT_GT(outward * m0.dot(left), 0.1);      // knee out to the side
+      EXPECT_GT(m90.dot(forward), 0.1);            // knee forward
+    }
+  }
+}
+
+// The same swivel gives mirror-image elbows and knees for mirror-image goals.
+TEST(LimbSolve, MirroredLimbsGiveMirrorImagePoses) {
+  const Eigen::Matrix3d mirror = Eigen::Vector3d(-1, 1, 1).asDiagonal();  // body x -> -x
+  const Eigen::Matrix3d reflect_y = Eigen::Vector3d(1, -1, 1).asDiagonal();
+  const std::pair<LimbKind, LimbKind> pairs[] = {{LimbKind::kRightArm, LimbKind::kLeftArm},
+                                                 {LimbKind::kRightLeg, LimbKind::kLeftLeg}};
+  std::mt19937_64 rng(47);
+  std::uniform_real_distribution<double> swivel(Deg(-15), Deg(130));
+  for (const auto& [right_kind, left_kind] : pairs) {
+    const Limb right = TestLimb(right_kind);
+    const Limb left = TestLimb(left_kind);
+    const Eigen::Matrix3d ar = CanonicalAxes(right_kind), al = CanonicalAxes(left_kind);
+    for (int i = 0; i < 2000; ++i) {
+      const LimbConfig c = RandomConfig(rng, right.limits, Deg(10));
+      const LimbPose p = ForwardKinematics(right, c);
+      // The right goal in the body, mirrored, in the left limb's frame. An
+      // orientation is a frame: mirror its axes, then flip its y axis so it
+      // stays right-handed like every canonical frame.
+      const Eigen::Vector3d goal_body = ar * p.end;
+      const Eigen::Matrix3d frame_body = ar * p.end_rotation.toRotationMatrix();
+      LimbGoal rg = GoalOf(p, false);
+      LimbGoal lg;
+      lg.position = al.transpose() * (mirror * goal_body);
+      lg.orientation = Eigen::Quaterniond(al.transpose() * mirror * frame_body * reflect_y);
+      const double phi = swivel(rng);
+      const LimbSolution rs = Solve(right, rg, phi);
+      const LimbSolution ls = Solve(left, lg, phi);
+      const std::string where = std::string(ToString(right_kind)) + " seed 47 case " +
+                                std::to_string(i);
+      ASSERT_EQ(rs.status == LimbStatus::kReached || rs.status == LimbStatus::kJointLimit, true)
+          << where;
+      EXPECT_EQ(rs.status, ls.status) << where;
+      EXPECT_EQ(rs.joint, ls.joint) << where;
+      const Eigen::Vector3d rm = ar * ForwardKinematics(right, rs.config).mid;
+      const Eigen::Vector3d lm = al * ForwardKinematics(left, ls.config).mid;
+      EXPECT_LE((lm - mirror * rm).norm(), 1e-12) << where;
+      // In joint space the mirror is (-v0, v1, -v2, v3, -v4, -v5, v6).
+      const Eigen::Matrix<double, 7, 1> sign =
+          (Eigen::Matrix<double, 7, 1>() << -1, 1, -1, 1, -1, -1, 1).finished();
+      EXPECT_LE(JointDistance(ls.config, sign.cwiseProduct(rs.config)), 1e-10) << where;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// One test per status.
+
+TEST(LimbSolve, ReportsReached) {
+  const Limb limb = TestLimb(LimbKind::kRightArm);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0.3, -0.2, 0.25);
+  goal.has_orientation = false;
+  const LimbSolution s = Solve(limb, goal, Deg(30));
+  EXPECT_EQ(s.status, LimbStatus::kReached);
+  EXPECT_TRUE(s.ok());
+  EXPECT_EQ(s.joint, LimbJoint::kNone);
+  EXPECT_EQ(s.margin, 0.0);
+  EXPECT_EQ(s.tests, 1);
+  EXPECT_EQ(s.swivel, Deg(30));
+  EXPECT_LE((ForwardKinematics(limb, s.config).end - goal.position).norm(), 1e-14);
+  EXPECT_STREQ(ToString(s.status), "reached");
+}
+
+TEST(LimbSolve, ReportsUnreachableFarWithTheDistance) {
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    const double reach = limb.upper + limb.lower;
+    LimbGoal goal;
+    goal.position = Eigen::Vector3d(0.3, -0.5, 0.8).normalized() * (reach + 0.123);
+    const LimbSolution s = Solve(limb, goal, 0.5);
+    EXPECT_EQ(s.status, LimbStatus::kUnreachableFar) << ToString(k);
+    EXPECT_NEAR(s.margin, 0.123, 1e-15);
+    EXPECT_EQ(s.config, LimbConfig::Zero());
+    ExpectAllFinite(s, ToString(k));
+  }
+  EXPECT_STREQ(ToString(LimbStatus::kUnreachableFar), "unreachable_far");
+}
+
+TEST(LimbSolve, ReportsUnreachableNearWithTheDistance) {
+  for (LimbKind k : kKinds) {
+    Limb limb = TestLimb(k);
+    limb.lower = limb.upper - 0.1;  // |upper - lower| = 0.1
+    LimbGoal goal;
+    goal.position = Eigen::Vector3d(0.3, -0.5, 0.8).normalized() * 0.07;
+    const LimbSolution s = Solve(limb, goal, 0.5);
+    EXPECT_EQ(s.status, LimbStatus::kUnreachableNear) << ToString(k);
+    EXPECT_NEAR(s.margin, 0.03, 1e-15);
+    EXPECT_EQ(s.config, LimbConfig::Zero());
+  }
+  EXPECT_STREQ(ToString(LimbStatus::kUnreachableNear), "unreachable_near");
+}
+
+TEST(LimbSolve, SolvesTheExactReachBounds) {
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    const Eigen::Vector3d n = Eigen::Vector3d(0.6, -0.48, 0.64);
+    LimbGoal goal;
+    goal.position = n * (limb.upper + limb.lower);
+    goal.has_orientation = false;
+    const SolveOptions no_limits{.check_limits = false};
+    // Fully extended: r = 0, the swivel only turns the limb about itself.
+    for (double phi : {-2.0, 0.0, 1.0}) {
+      const LimbSolution s = Solve(limb, goal, phi, no_limits);
+      ASSERT_EQ(s.status, LimbStatus::kReached) << ToString(k);
+      // |e| is d1 + d2 only to rounding, and v3 goes as its square root.
+      EXPECT_LE(s.config[3], 1e-7);
+      EXPECT_LE((ForwardKinematics(limb, s.config).end - goal.position).norm(), 1e-14);
+    }
+    // Folded flat (v3 = pi): just past the flexion limit.
+    goal.position = n * (limb.upper - limb.lower);
+    const LimbSolution folded = Solve(limb, goal, 0.3, no_limits);
+    ASSERT_EQ(folded.status, LimbStatus::kReached) << ToString(k);
+    EXPECT_NEAR(folded.config[3], kPi, 1e-12);
+    EXPECT_LE((ForwardKinematics(limb, folded.config).end - goal.position).norm(), 1e-14);
+    EXPECT_EQ(Solve(limb, goal, 0.3).status, LimbStatus::kJointLimit);
+  }
+}
+
+TEST(LimbSolve, ReportsDegenerateAtTheBaseAndOnTheYAxis) {
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    const std::vector<Eigen::Vector3d> degenerate = {
+        {0, 0, 0},       {0, 0.4, 0}, {0, -0.4, 0}, {1e-12, 0.4, -1e-12},
+        {0, 1e-12, 0},  // at the base (and unreachable near, but degenerate first)
+    };
+    for (const Eigen::Vector3d& p : degenerate) {
+      LimbGoal goal;
+      goal.position = p;
+      const LimbSolution s = Solve(limb, goal, 0.2, {.closest_if_unreachable = true});
+      EXPECT_EQ(s.status, LimbStatus::kDegenerate) << ToString(k) << " " << p.transpose();
+      EXPECT_EQ(s.config, LimbConfig::Zero());
+      ExpectAllFinite(s, ToString(k));
+    }
+    // Close to the axis but clear of the tolerance: solved.
+    LimbGoal goal;
+    goal.position = Eigen::Vector3d(1e-6, 0.4, 0);
+    EXPECT_NE(Solve(limb, goal, 0.2, {.check_limits = false}).status, LimbStatus::kDegenerate);
+  }
+  EXPECT_STREQ(ToString(LimbStatus::kDegenerate), "degenerate");
+}
+
+TEST(LimbSolve, ReportsInvalidInputAndNeverNaN) {
+  const Limb good_limb = TestLimb(LimbKind::kRightArm);
+  LimbGoal good_goal;
+  good_goal.position = Eigen::Vector3d(0.3, -0.2, 0.25);
+  good_goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  ASSERT_NE(Solve(good_limb, good_goal, 0.5).status, LimbStatus::kInvalidInput);
+
+  struct Case {
+    std::string name;
+    std::function<void(Limb&, LimbGoal&, double&)> spoil;
+  };
+  std::vector<Case> cases;
+  for (double bad : {kNaN, kInf, -kInf}) {
+    const std::string b = std::to_string(bad);
+    for (int i = 0; i < 3; ++i) {
+      cases.push_back({"position[" + std::to_string(i) + "]=" + b,
+                       [=](Limb&, LimbGoal& g, double&) { g.position[i] = bad; }});
+      cases.push_back({"end_offset[" + std::to_string(i) + "]=" + b,
+                       [=](Limb& l, LimbGoal&, double&) { l.end_offset[i] = bad; }});
+    }
+    for (int i = 0; i < 4; ++i) {
+      cases.push_back({"orientation[" + std::to_string(i) + "]=" + b,
+                       [=](Limb&, LimbGoal& g, double&) { g.orientation.coeffs()[i] = bad; }});
+    }
+    cases.push_back({"swivel=" + b, [=](Limb&, LimbGoal&, double& s) { s = bad; }});
+    cases.push_back({"upper=" + b, [=](Limb& l, LimbGoal&, double&) { l.upper = bad; }});
+    cases.push_back({"lower=" + b, [=](Limb& l, LimbGoal&, double&) { l.lower = bad; }});
+  }
+  for (double bad : {0.0, -0.0, -0.3}) {
+    const std::string b = std::to_string(bad);
+    cases.push_back({"upper=" + b, [=](Limb& l, LimbGoal&, double&) { l.upper = bad; }});
+    cases.push_back({"lower=" + b, [=](Limb& l, LimbGoal&, double&) { l.lower = bad; }});
+  }
+  for (double scale : {0.0, 0.5, 1.0 + 2e-6, 1.0 - 2e-6, 2.0}) {
+    cases.push_back({"orientation*" + std::to_string(scale), [=](Limb&, LimbGoal& g, double&) {
+                       g.orientation.coeffs() *= scale;
+                     }});
+  }
+  cases.push_back({"effector goal, NaN offset", [](Limb& l, LimbGoal& g, double&) {
+                     g.for_effector = true;
+                     l.end_offset.x() = kNaN;
+                   }});
+  cases.push_back({"bad limits: rx = 0", [](Limb& l, LimbGoal&, double&) {
+                     l.limits.base_swing.rx = 0;
+                   }});
+  cases.push_back({"bad limits: min > max", [](Limb& l, LimbGoal&, double&) {
+                     l.limits.mid_twist = {0.5, -0.5};
+                   }});
+  cases.push_back({"bad limits: NaN", [](Limb& l, LimbGoal&, double&) {
+                     l.limits.mid_flexion.max = kNaN;
+                   }});
+  cases.push_back({"NaN swivel and goal at the base (invalid comes first)",
+                   [](Limb&, LimbGoal& g, double& s) {
+                     s = kNaN;
+                     g.position.setZero();
+                   }});
+
+  for (const Case& c : cases) {
+    for (bool closest : {false, true}) {
+      Limb limb = good_limb;
+      LimbGoal goal = good_goal;
+      double swivel = 0.5;
+      c.spoil(limb, goal, swivel);
+      const LimbSolution s = Solve(limb, goal, swivel, {.closest_if_unreachable = closest});
+      EXPECT_EQ(s.status, LimbStatus::kInvalidInput) << c.name;
+      EXPECT_EQ(s.config, LimbConfig::Zero()) << c.name;
+      EXPECT_EQ(s.joint, LimbJoint::kNone) << c.name;
+      ExpectAllFinite(s, c.name);
+    }
+  }
+  // Quaternions are checked with IsUnit's tolerance: 1e-7 off is accepted.
+  LimbGoal nearly = good_goal;
+  nearly.orientation.coeffs() *= 1.0 + 1e-7;
+  EXPECT_NE(Solve(good_limb, nearly, 0.5).status, LimbStatus::kInvalidInput);
+  // A position-only goal does not read (or check) its orientation.
+  LimbGoal position_only = good_goal;
+  position_only.has_orientation = false;
+  position_only.orientation.coeffs().setConstant(kNaN);
+  EXPECT_NE(Solve(good_limb, position_only, 0.5).status, LimbStatus::kInvalidInput);
+  // Limits are only checked (and so only validated) when asked for.
+  Limb no_limits = good_limb;
+  no_limits.limits = LimbLimits{};
+  EXPECT_EQ(Solve(no_limits, good_goal, 0.5, {.check_limits = false}).status,
+            LimbStatus::kReached);
+  EXPECT_STREQ(ToString(LimbStatus::kInvalidInput), "invalid_input");
+}
+
+// Garbage of every kind: whatever the status, no field is ever NaN.
+TEST(LimbSolve, NeverOutputsNaN) {
+  const std::uint64_t seed = 48;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 9);
+  const double scales[] = {0.0, 1e-300, 1e-12, 1e-3, 0.3, 1.0, 1e3, 1e150, 1e300, kInf};
+  for (int i = 0; i < 20000; ++i) {
+    Limb limb = TestLimb(kKinds[i % 4]);
+    limb.upper = std::abs(u(rng)) * scales[pick(rng)];
+    limb.lower = std::abs(u(rng)) * scales[pick(rng)];
+    if (i % 3 == 0) limb.end_offset = Eigen::Vector3d(u(rng), u(rng), u(rng)) * scales[pick(rng)];
+    LimbGoal goal;
+    goal.position = Eigen::Vector3d(u(rng), u(rng), u(rng)) * scales[pick(rng)];
+    if (i % 7 == 0) goal.position[i % 3] = 0;
+    goal.orientation = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng));
+    if (i % 2 == 0) goal.orientation.normalize();
+    goal.has_orientation = i % 5 != 0;
+    goal.for_effector = i % 4 == 1;
+    const double swivel = u(rng) * scales[pick(rng)];
+    SolveOptions options;
+    options.check_limits = i % 6 != 0;
+    options.closest_if_unreachable = i % 2 == 1;
+    const LimbSolution s = Solve(limb, goal, swivel, options);
+    ExpectAllFinite(s, "seed " + std::to_string(seed) + " case " + std::to_string(i));
+  }
+}
+
+// Build a pose that breaks exactly one joint, solve for it at its own swivel,
+// and check the joint and the margin.
+TEST(LimbSolve, ReportsEachViolatedJointWithItsMargin) {
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    const LimbLimits& l = limb.limits;
+    LimbConfig inside;
+    inside << 0.2 * l.base_swing.rx, -0.3 * l.base_swing.ry,
+        0.5 * (l.base_twist.min + l.base_twist.max), Deg(60),
+        0.5 * (l.mid_twist.min + l.mid_twist.max), 0.2 * l.end_swing.rx, 0.3 * l.end_swing.ry;
+    ASSERT_TRUE(CheckLimits(l, inside).ok());
+    struct Case {
+      LimbJoint joint;
+      std::function<void(LimbConfig&)> spoil;
+      double margin;
+    };
+    const Case cases[] = {
+        {LimbJoint::kBaseSwing, [&](LimbConfig& c) { c[0] = 1.08 * l.base_swing.rx; c[1] = 0; },
+         0.08 * l.base_swing.rx},
+        {LimbJoint::kBaseTwist, [&](LimbConfig& c) { c[2] = l.base_twist.max + 0.1; }, 0.1},
+        {LimbJoint::kBaseTwist, [&](LimbConfig& c) { c[2] = l.base_twist.min - 0.05; }, 0.05},
+        {LimbJoint::kMidFlexion, [&](LimbConfig& c) { c[3] = l.mid_flexion.max + Deg(4); },
+         Deg(4)},
+        {LimbJoint::kMidTwist, [&](LimbConfig& c) { c[4] = l.mid_twist.max + 0.2; }, 0.2},
+        {LimbJoint::kMidTwist, [&](LimbConfig& c) { c[4] = l.mid_twist.min - 0.1; }, 0.1},
+        {LimbJoint::kEndSwing, [&](LimbConfig& c) { c[5] = 0; c[6] = -1.25 * l.end_swing.ry; },
+         0.25 * l.end_swing.ry},
+    };
+    for (const Case& c : cases) {
+      LimbConfig config = inside;
+      c.spoil(config);
+      const LimbPose p = ForwardKinematics(limb, config);
+      double phi = 0;
+      ASSERT_TRUE(SwivelOf(limb, config, &phi));
+      const LimbSolution s = Solve(limb, GoalOf(p, false), phi);
+      SCOPED_TRACE(std::string(ToString(k)) + " " + ToString(c.joint));
+      EXPECT_EQ(s.status, LimbStatus::kJointLimit);
+      EXPECT_EQ(s.joint, c.joint);
+      EXPECT_NEAR(s.margin, c.margin, 1e-9);
+      // The pose that was tested comes back, and without the check it is reached.
+      EXPECT_LE(JointDistance(s.config, config), 1e-9);
+      EXPECT_EQ(Solve(limb, GoalOf(p, false), phi, {.check_limits = false}).status,
+                LimbStatus::kReached);
+    }
+  }
+  EXPECT_STREQ(ToString(LimbStatus::kJointLimit), "joint_limit");
+  EXPECT_STREQ(ToString(LimbStatus::kCollision), "collision");
+}
+
+TEST(LimbSolve, ClosestPoseModeExtendsTowardFarGoals) {
+  for (LimbKind k : kKinds) {
+    const Limb limb = TestLimb(k);
+    const double reach = limb.upper + limb.lower;
+    const Eigen::Vector3d n = Eigen::Vector3d(0.5, -0.3, 0.8).normalized();
+    LimbGoal goal;
+    goal.position = n * (reach + 0.2);
+    goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()));
+    const LimbSolution s = Solve(limb, goal, 0.7, {.closest_if_unreachable = true});
+    SCOPED_TRACE(ToString(k));
+    EXPECT_EQ(s.status, LimbStatus::kUnreachableFar);
+    EXPECT_NEAR(s.margin, 0.2, 1e-15);
+    ExpectAllFinite(s, ToString(k));
+    EXPECT_EQ(s.config[3], 0.0);  // fully extended
+    const LimbPose p = ForwardKinematics(limb, s.config);
+    EXPECT_LE((p.end - n * reach).norm(), 1e-14);
+    EXPECT_LE((p.mid - n * limb.upper).norm(), 1e-14);
+    EXPECT_LE(p.end_rotation.angularDistance(goal.orientation), 1e-14);  // still oriented
+    // Continuous with the bent limb just inside reach at the same swivel.
+    goal.position = n * reach * (1 - 1e-10);
+    const LimbSolution inside = Solve(limb, goal, 0.7, {.check_limits = false});
+    ASSERT_EQ(inside.status, LimbStatus::kReached);
+    EXPECT_LE(JointDistance(inside.config, s.config), 1e-4);
+  }
+}
+
+TEST(LimbSolve, ClosestPoseModeFoldsTowardNearGoals) {
+  for (LimbKind k : kKinds) {
+    Limb limb = TestLimb(k);
+    limb.lower = limb.upper - 0.1;
+    const Eigen::Vector3d n = Eigen::Vector3d(0.5, -0.3, 0.8).normalized();
+    LimbGoal goal;
+    goal.position = n * 0.04;
+    goal.has_orientation = false;
+    const double phi = 0.9;
+    const LimbSolution s = Solve(limb, goal, phi, {.closest_if_unreachable = true});
+    SCOPED_TRACE(ToString(k));
+    EXPECT_EQ(s.status, LimbStatus::kUnreachableNear);
+    EXPECT_NEAR(s.margin, 0.06, 1e-15);
+    ExpectAllFinite(s, ToString(k));
+    const double fold = limb.limits.mid_flexion.max;
+    EXPECT_NEAR(s.config[3], fold, 1e-12);  // folded to the flexion limit
+    const LimbPose p = ForwardKinematics(limb, s.config);
+    // Pointing at the goal, at the distance that flexion gives, at the swivel.
+    const double d = std::sqrt(limb.upper * limb.upper + limb.lower * limb.lower +
+                               2 * limb.upper * limb.lower * std::cos(fold));
+    EXPECT_LE((p.end - n * d).norm(), 1e-14);
+    double back = 0;
+    ASSERT_TRUE(SwivelOf(limb, s.config, &back));
+    EXPECT_NEAR(back, phi, 1e-12);
+  }
+}
+
+TEST(LimbSolve, PlacesTheEffectorForEffectorGoals) {
+  std::mt19937_64 rng(49);
+  Limb limb = TestLimb(LimbKind::kRightArm);
+  limb.end_offset = Eigen::Vector3d(0.02, -0.01, 0.09);
+  for (int i = 0; i < 2000; ++i) {
+    const LimbConfig c = RandomConfig(rng, limb.limits, Deg(10));
+    const LimbPose p = ForwardKinematics(limb, c);
+    const LimbSolution s = Solve(limb, GoalOf(p, true), Deg(40), {.check_limits = false});
+    ASSERT_EQ(s.status, LimbStatus::kReached) << "seed 49 case " << i;
+    const LimbPose q = ForwardKinematics(limb, s.config);
+    EXPECT_LE((q.effector - p.effector).norm(), 1e-13) << "seed 49 case " << i;
+    EXPECT_LE(q.end_rotation.angularDistance(p.end_rotation), 1e-13) << "seed 49 case " << i;
+  }
+}
+
+// Position-only effector goals are out of reach by the effector's own reach:
+// |(0,0,d1) + R_y(v3) w| over v3, w = (0,0,lower) + end_offset.
+TEST(LimbSolve, EffectorReachUsesTheEffectorLink) {
+  Limb limb = TestLimb(LimbKind::kRightArm);
+  limb.end_offset = Eigen::Vector3d(0.03, 0.04, 0.06);
+  const Eigen::Vector3d w = Eigen::Vector3d(0, 0, limb.lower) + limb.end_offset;
+  const double rho = std::hypot(w.x(), w.z());
+  const double reach_max = std::hypot(limb.upper + rho, w.y());
+  const double reach_min = std::hypot(limb.upper - rho, w.y());
+  const Eigen::Vector3d n = Eigen::Vector3d(0.2, -0.4, 0.9).normalized();
+  LimbGoal goal;
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  goal.position = n * (reach_max + 0.05);
+  LimbSolution s = Solve(limb, goal, 0.3, {.closest_if_unreachable = true});
+  EXPECT_EQ(s.status, LimbStatus::kUnreachableFar);
+  EXPECT_NEAR(s.margin, 0.05, 1e-14);
+  // The closest pose puts the effector at its full reach toward the goal.
+  EXPECT_LE((ForwardKinematics(limb, s.config).effector - n * reach_max).norm(), 1e-13);
+  goal.position = n * (reach_max - 1e-6);
+  s = Solve(limb, goal, 0.3, {.check_limits = false});
+  EXPECT_EQ(s.status, LimbStatus::kReached);
+  EXPECT_LE((ForwardKinematics(limb, s.config).effector - goal.position).norm(), 1e-13);
+  goal.position = n * (reach_min - 0.01);
+  s = Solve(limb, goal, 0.3);
+  EXPECT_EQ(s.status, LimbStatus::kUnreachableNear);
+  EXPECT_NEAR(s.margin, 0.01, 1e-14);
+}
+
+TEST(SwivelFromMid, InvertsEquation1AndRefusesDegenerateFrames) {
+  const Limb limb = TestLimb(LimbKind::kRightArm);
+  double phi = 123.0;
+  EXPECT_FALSE(SwivelFromMid(limb, {0, 0, 0}, {0, 0, 0.3}, &phi));
+  EXPECT_FALSE(SwivelFromMid(limb, {0, 0.5, 0}, {0.3, 0, 0}, &phi));
+  EXPECT_FALSE(SwivelFromMid(limb, {0, 0, 0.5}, {0, 0, 0.3}, &phi));  // mid on the axis
+  EXPECT_FALSE(SwivelFromMid(limb, {kNaN, 0, 0.5}, {0, 0, 0.3}, &phi));
+  EXPECT_EQ(phi, 123.0);
+  // End along z: u = -y and v = u x n = -x.
+  ASSERT_TRUE(SwivelFromMid(limb, {0, 0, 0.5}, {0, -0.1, 0.2}, &phi));
+  EXPECT_NEAR(phi, 0.0, 1e-15);
+  ASSERT_TRUE(SwivelFromMid(limb, {0, 0, 0.5}, {-0.1, 0, 0.2}, &phi));
+  EXPECT_NEAR(phi, kPi / 2, 1e-15);
+  // Mirrored: u = +y, v = n x u = -x as well.
+  const Limb left = TestLimb(LimbKind::kLeftArm);
+  ASSERT_TRUE(SwivelFromMid(left, {0, 0, 0.5}, {0, 0.1, 0.2}, &phi));
+  EXPECT_NEAR(phi, 0.0, 1e-15);
+  ASSERT_TRUE(SwivelFromMid(left, {0, 0, 0.5}, {-0.1, 0, 0.2}, &phi));
+  EXPECT_NEAR(phi, kPi / 2, 1e-15);
+  // A straight limb has no swivel.
+  EXPECT_FALSE(SwivelOf(limb, LimbConfig::Zero(), &phi));
+}
+
+}  // namespace
+}  // namespace reach
