@@ -1,0 +1,268 @@
+#include "reach/ik/behavior.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "reach/ik/assert.h"
+
+namespace reach {
+namespace {
+
+BehaviorEditStatus FromTriangulation(TriangulationStatus status) {
+  switch (status) {
+    case TriangulationStatus::kOk: return BehaviorEditStatus::kOk;
+    case TriangulationStatus::kDuplicate: return BehaviorEditStatus::kDuplicate;
+    case TriangulationStatus::kOutsideFrame: return BehaviorEditStatus::kOutsideFrame;
+    case TriangulationStatus::kInvalidInput: return BehaviorEditStatus::kInvalidInput;
+    case TriangulationStatus::kUnknownVertex: return BehaviorEditStatus::kUnknownKey;
+    case TriangulationStatus::kFrameVertex: return BehaviorEditStatus::kFrameKey;
+  }
+  return BehaviorEditStatus::kInvalidInput;
+}
+
+bool ValidSwivel(const SwivelParams& p) {
+  return std::isfinite(p.initial) && std::isfinite(p.min) && std::isfinite(p.max) &&
+         p.min <= p.initial && p.initial <= p.max;
+}
+
+double FrameHalf(double semi_axis, double margin) {
+  REACH_ASSERT(std::isfinite(semi_axis) && semi_axis > 0, "swing ellipse semi-axes must be > 0");
+  REACH_ASSERT(std::isfinite(margin) && margin > 0, "frame margin must be > 0");
+  return std::min(semi_axis + margin, BodyBehavior::kMaxFrameHalf);
+}
+
+}  // namespace
+
+const char* ToString(BehaviorEditStatus status) {
+  switch (status) {
+    case BehaviorEditStatus::kOk: return "ok";
+    case BehaviorEditStatus::kDuplicate: return "duplicate";
+    case BehaviorEditStatus::kOutsideFrame: return "outside_frame";
+    case BehaviorEditStatus::kInvalidInput: return "invalid_input";
+    case BehaviorEditStatus::kLayoutMismatch: return "layout_mismatch";
+    case BehaviorEditStatus::kUnknownKey: return "unknown_key";
+    case BehaviorEditStatus::kFrameKey: return "frame_key";
+  }
+  return "unknown";
+}
+
+const char* ToString(BehaviorStatus status) {
+  switch (status) {
+    case BehaviorStatus::kOk: return "ok";
+    case BehaviorStatus::kClamped: return "clamped";
+    case BehaviorStatus::kInvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+BodyBehavior::BodyBehavior(const SwingEllipse& valid_range, const Posture& neutral,
+                           const SwivelSearch& default_search, double frame_margin)
+    : valid_range_(valid_range),
+      neutral_(neutral),
+      default_search_(default_search),
+      default_swivel_{default_search.initial, default_search.min, default_search.max},
+      triangulation_(FrameHalf(valid_range.rx, frame_margin),
+                     FrameHalf(valid_range.ry, frame_margin)) {
+  REACH_ASSERT(neutral_.has_layout(), "the neutral posture needs a layout");
+  REACH_ASSERT(neutral_.AllFinite(), "the neutral posture must be finite");
+  REACH_ASSERT(ValidSwivel(default_swivel_), "default search needs min <= initial <= max");
+  keys_.resize(kFrameVertexCount);
+  for (Key& key : keys_) {
+    key.posture = neutral_;
+    key.swivel = default_swivel_;
+  }
+}
+
+BehaviorEditStatus BodyBehavior::CheckPosture(const Posture& posture) const {
+  if (!posture.SameLayout(neutral_)) return BehaviorEditStatus::kLayoutMismatch;
+  if (!posture.AllFinite()) return BehaviorEditStatus::kInvalidInput;
+  return BehaviorEditStatus::kOk;
+}
+
+BodyBehavior::Key& BodyBehavior::At(KeyId key) {
+  REACH_ASSERT(HasKey(key), "no such key");
+  return keys_[static_cast<size_t>(key)];
+}
+
+const BodyBehavior::Key& BodyBehavior::At(KeyId key) const {
+  REACH_ASSERT(HasKey(key), "no such key");
+  return keys_[static_cast<size_t>(key)];
+}
+
+AddKeyResult BodyBehavior::Add(const Eigen::Vector2d& swing, const Posture& posture,
+                               const SwivelParams* swivel) {
+  AddKeyResult result;
+  result.status = CheckPosture(posture);
+  if (result.status != BehaviorEditStatus::kOk) return result;
+  if (swivel && !ValidSwivel(*swivel)) {
+    result.status = BehaviorEditStatus::kInvalidInput;
+    return result;
+  }
+  const InsertResult inserted = triangulation_.Insert(swing);
+  result.status = FromTriangulation(inserted.status);
+  result.key = inserted.vertex;
+  if (inserted.status != TriangulationStatus::kOk) return result;
+  if (keys_.size() <= static_cast<size_t>(inserted.vertex)) {
+    keys_.resize(static_cast<size_t>(inserted.vertex) + 1);
+  }
+  Key& key = keys_[static_cast<size_t>(inserted.vertex)];
+  key.posture = posture;
+  key.has_swivel = swivel != nullptr;
+  key.swivel = swivel ? *swivel : default_swivel_;
+  return result;
+}
+
+AddKeyResult BodyBehavior::AddKey(const Eigen::Vector2d& swing, const Posture& posture) {
+  return Add(swing, posture, nullptr);
+}
+
+AddKeyResult BodyBehavior::AddKey(const Eigen::Vector2d& swing, const Posture& posture,
+                                  const SwivelParams& swivel) {
+  return Add(swing, posture, &swivel);
+}
+
+BehaviorEditStatus BodyBehavior::RemoveKey(KeyId key) {
+  const BehaviorEditStatus status = FromTriangulation(triangulation_.Remove(key));
+  if (status == BehaviorEditStatus::kOk) keys_[static_cast<size_t>(key)] = Key{};
+  return status;
+}
+
+BehaviorEditStatus BodyBehavior::MoveKey(KeyId key, const Eigen::Vector2d& swing) {
+  return FromTriangulation(triangulation_.Move(key, swing));
+}
+
+BehaviorEditStatus BodyBehavior::SetPosture(KeyId key, const Posture& posture) {
+  if (!HasKey(key)) return BehaviorEditStatus::kUnknownKey;
+  const BehaviorEditStatus status = CheckPosture(posture);
+  if (status == BehaviorEditStatus::kOk) At(key).posture = posture;
+  return status;
+}
+
+BehaviorEditStatus BodyBehavior::SetSwivel(KeyId key, const SwivelParams& swivel) {
+  if (!HasKey(key)) return BehaviorEditStatus::kUnknownKey;
+  if (!ValidSwivel(swivel)) return BehaviorEditStatus::kInvalidInput;
+  Key& k = At(key);
+  k.swivel = swivel;
+  k.has_swivel = true;
+  return BehaviorEditStatus::kOk;
+}
+
+BehaviorEditStatus BodyBehavior::ClearSwivel(KeyId key) {
+  if (!HasKey(key)) return BehaviorEditStatus::kUnknownKey;
+  Key& k = At(key);
+  k.swivel = default_swivel_;
+  k.has_swivel = false;
+  return BehaviorEditStatus::kOk;
+}
+
+BehaviorSample BodyBehavior::MakeSample() const {
+  BehaviorSample sample;
+  sample.posture = Posture(layout());
+  sample.search = default_search_;
+  return sample;
+}
+
+BehaviorStatus BodyBehavior::Evaluate(const Eigen::Vector2d& s, BehaviorCursor* cursor,
+                                      BehaviorSample* out) const {
+  REACH_ASSERT(out != nullptr && out->posture.SameLayout(neutral_),
+               "Evaluate needs a sample from MakeSample()");
+  out->search = default_search_;
+  out->steps = 0;
+  if (!s.allFinite()) {
+    out->posture = neutral_;
+    out->keys = {kNoKey, kNoKey, kNoKey};
+    out->weights.setZero();
+    out->swing.setZero();
+    return out->status = BehaviorStatus::kInvalidInput;
+  }
+  // The closed frame counts as inside, so a clamped s always locates.
+  const double hx = triangulation_.half_x(), hy = triangulation_.half_y();
+  const Eigen::Vector2d q(std::clamp(s.x(), -hx, hx), std::clamp(s.y(), -hy, hy));
+  BehaviorStatus status = q == s ? BehaviorStatus::kOk : BehaviorStatus::kClamped;
+  const LocateResult where = triangulation_.Locate(q, cursor ? &cursor->triangle : nullptr);
+  out->swing = q;
+  out->steps = where.steps;
+  if (where.status != TriangulationStatus::kOk) {
+    // Not expected after clamping; keep the output valid regardless.
+    out->posture = neutral_;
+    out->keys = {kNoKey, kNoKey, kNoKey};
+    out->weights.setZero();
+    return out->status = BehaviorStatus::kInvalidInput;
+  }
+  const Key& a = keys_[static_cast<size_t>(where.vertices[0])];
+  const Key& b = keys_[static_cast<size_t>(where.vertices[1])];
+  const Key& c = keys_[static_cast<size_t>(where.vertices[2])];
+  const Eigen::Vector3d& w = where.barycentric;
+  if (Blend3(a.posture, b.posture, c.posture, w, &out->posture) != PostureStatus::kOk) {
+    out->posture = neutral_;
+    status = BehaviorStatus::kInvalidInput;
+  }
+  // Extended behaviors: the swivel params blend with the same weights. The
+  // weights are clamped and renormalized as Blend3 does, so the result keeps
+  // min <= initial <= max.
+  // As in Blend3, around the heaviest key: exact at vertices and where the
+  // keys agree (keys without params give exactly the default search).
+  const double wk[3] = {std::max(w[0], 0.0), std::max(w[1], 0.0), std::max(w[2], 0.0)};
+  const double total = wk[0] + wk[1] + wk[2];
+  if (total > 0) {
+    const SwivelParams* p[3] = {&a.swivel, &b.swivel, &c.swivel};
+    const int m = wk[0] >= wk[1] ? (wk[0] >= wk[2] ? 0 : 2) : (wk[1] >= wk[2] ? 1 : 2);
+    const auto blend = [&](double SwivelParams::*field) {
+      const double xm = p[m]->*field;
+      double v = xm;
+      for (int k = 0; k < 3; ++k) {
+        if (k != m) v += wk[k] / total * (p[k]->*field - xm);
+      }
+      return v;
+    };
+    out->search.min = blend(&SwivelParams::min);
+    out->search.max = blend(&SwivelParams::max);
+    out->search.initial = std::clamp(blend(&SwivelParams::initial), out->search.min,
+                                     out->search.max);
+  }
+  out->keys = where.vertices;
+  out->weights = w;
+  return out->status = status;
+}
+
+bool BodyBehavior::HasKey(KeyId key) const { return triangulation_.IsAlive(key); }
+
+std::vector<KeyId> BodyBehavior::Keys() const {
+  std::vector<KeyId> keys;
+  keys.reserve(static_cast<size_t>(KeyCount()));
+  for (KeyId k = 0; k < triangulation_.VertexIdEnd(); ++k) {
+    if (triangulation_.IsAlive(k)) keys.push_back(k);
+  }
+  return keys;
+}
+
+Eigen::Vector2d BodyBehavior::Swing(KeyId key) const {
+  REACH_ASSERT(HasKey(key), "no such key");
+  return triangulation_.Position(key);
+}
+
+const Posture& BodyBehavior::KeyPosture(KeyId key) const { return At(key).posture; }
+
+bool BodyBehavior::HasSwivel(KeyId key) const { return At(key).has_swivel; }
+
+SwivelParams BodyBehavior::Swivel(KeyId key) const { return At(key).swivel; }
+
+bool TargetSwing(const Eigen::Vector3d& target_bs, Eigen::Vector2d* swing, double* distance) {
+  if (!target_bs.allFinite()) return false;
+  const double d = target_bs.norm();
+  if (!(d > 0)) return false;
+  const Eigen::Vector3d dir = target_bs / d;
+  // z x dir = (-dir.y, dir.x, 0); its length is sin(angle).
+  const Eigen::Vector2d axis(-dir.y(), dir.x());
+  const double sin_angle = axis.norm();
+  const double angle = std::atan2(sin_angle, dir.z());
+  if (sin_angle > 0) {
+    *swing = axis * (angle / sin_angle);
+  } else {
+    *swing = dir.z() > 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(kPi, 0.0);
+  }
+  *distance = d;
+  return true;
+}
+
+}  // namespace reach
