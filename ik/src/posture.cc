@@ -211,7 +211,8 @@ PostureStatus Lerp(const Posture& a, const Posture& b, double t, Posture* out) {
   }
   t = std::clamp(t, 0.0, 1.0);
   if (a.all_set() && b.all_set()) {
-    out->values_ = a.values_ + t * (b.values_ - a.values_);
+    // (1 - t) a + t b rather than a + t (b - a): exact at both ends.
+    out->values_ = (1.0 - t) * a.values_ + t * b.values_;
     std::fill(out->mask_.begin(), out->mask_.end(), uint8_t{1});
     out->set_count_ = out->joint_count();
     return PostureStatus::kOk;
@@ -223,7 +224,7 @@ PostureStatus Lerp(const Posture& a, const Posture& b, double t, Posture* out) {
     const bool in_a = a.mask_[js] != 0, in_b = b.mask_[js] != 0;
     for (int i = offsets[j]; i < offsets[j + 1]; ++i) {
       const double va = a.values_[i], vb = b.values_[i];
-      out->values_[i] = in_a && in_b ? va + t * (vb - va) : in_a ? va : in_b ? vb : 0.0;
+      out->values_[i] = in_a && in_b ? (1.0 - t) * va + t * vb : in_a ? va : in_b ? vb : 0.0;
     }
     out->mask_[js] = in_a || in_b ? 1 : 0;
     set_count += out->mask_[js];
@@ -247,36 +248,45 @@ PostureStatus Blend3(const Posture& a, const Posture& b, const Posture& c,
     *out = a;
     return PostureStatus::kInvalidInput;
   }
+  // Written as x_m + sum_k w_k (x_k - x_m) around the heaviest key m rather
+  // than sum_k w_k x_k: exact at a vertex and where the keys agree (a joint
+  // no key varies stays bit-identical).
+  const Posture* keys[3] = {&a, &b, &c};
   if (a.all_set() && b.all_set() && c.all_set()) {
     const double total = w[0] + w[1] + w[2];
-    const double wa = w[0] / total, wb = w[1] / total, wc = w[2] / total;
-    out->values_ = wa * a.values_ + wb * b.values_ + wc * c.values_;
+    const int m = w[0] >= w[1] ? (w[0] >= w[2] ? 0 : 2) : (w[1] >= w[2] ? 1 : 2);
+    const int o1 = m == 0 ? 1 : 0, o2 = m == 2 ? 1 : 2;
+    const double w1 = w[o1] / total, w2 = w[o2] / total;
+    const Eigen::VectorXd& xm = keys[m]->values_;
+    out->values_ = xm + w1 * (keys[o1]->values_ - xm) + w2 * (keys[o2]->values_ - xm);
     std::fill(out->mask_.begin(), out->mask_.end(), uint8_t{1});
     out->set_count_ = out->joint_count();
     return PostureStatus::kOk;
   }
-  const Posture* keys[3] = {&a, &b, &c};
   const std::span<const int> offsets = a.layout_->offsets();
   int set_count = 0;
   for (int j = 0; j < a.joint_count(); ++j) {
     const size_t js = static_cast<size_t>(j);
     double wj[3];
     double total = 0;
+    int m = -1;
     for (int k = 0; k < 3; ++k) {
       wj[k] = keys[k]->mask_[js] != 0 ? w[k] : 0.0;
       total += wj[k];
+      if (wj[k] > 0.0 && (m < 0 || wj[k] > wj[m])) m = k;
     }
-    if (total <= 0.0) {
+    if (m < 0) {
       for (int i = offsets[j]; i < offsets[j + 1]; ++i) out->values_[i] = 0.0;
       out->mask_[js] = 0;
       continue;
     }
     for (int k = 0; k < 3; ++k) wj[k] /= total;
     for (int i = offsets[j]; i < offsets[j + 1]; ++i) {
-      // Zero weights are skipped so that a vertex gives exactly its key.
-      double v = 0;
+      const double xm = keys[m]->values_[i];
+      double v = xm;
+      // Keys that do not set the joint (weight 0) are skipped, not multiplied.
       for (int k = 0; k < 3; ++k) {
-        if (wj[k] > 0.0) v += wj[k] * keys[k]->values_[i];
+        if (k != m && wj[k] > 0.0) v += wj[k] * (keys[k]->values_[i] - xm);
       }
       out->values_[i] = v;
     }

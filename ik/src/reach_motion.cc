@@ -88,13 +88,14 @@ void ReachMotion::Set(double start_time, const HandState& from,
   Quintic(to_position - from.position, from.velocity * T, from.acceleration * (T * T), c_);
   c_[0] = from.position;
   start_orientation_ = from.orientation.normalized();
-  target_orientation_ = to_orientation.normalized();
+  // Kept as given (unit within kUnitTolerance) so that the motion ends on it exactly.
+  target_orientation_ = to_orientation;
   target_position_ = to_position;
   // The angular velocity in the start frame; Exp's Jacobian is I at r = 0, so
   // r'(0) = omega_body T continues the current rotation. Angular acceleration
   // is not carried over (the orientation is C1 across a retarget).
   const Eigen::Vector3d omega_body = start_orientation_.conjugate() * from.angular_velocity;
-  Quintic(Log(start_orientation_.conjugate() * target_orientation_), omega_body * T,
+  Quintic(Log(start_orientation_.conjugate() * to_orientation.normalized()), omega_body * T,
           Eigen::Vector3d::Zero(), r_);
   start_time_ = start_time;
   duration_ = T;

@@ -126,7 +126,7 @@ class Posture {
 
 // Interpolation between a and b, t clamped to [0, 1], written into *out (which
 // must share the layout and may alias a or b). Per joint:
-//   set in a and b  -> a + t (b - a)
+//   set in a and b  -> (1 - t) a + t b  (exactly a at t = 0, b at t = 1)
 //   set only in a   -> a's value;  set only in b -> b's value;  neither -> unset.
 // So interp(p_init, p_B, u) with a p_init that sets every joint leaves the
 // joints p_B does not control at p_init for every u. Values are plain numbers
