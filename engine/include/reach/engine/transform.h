@@ -1,0 +1,35 @@
+// A rigid transform as translation + unit quaternion: what a joint's local and
+// model-space placement is (no scale: the IK is metric).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace reach {
+
+struct Transform {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // m
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  // unit
+
+  static Transform Identity() { return {}; }
+
+  // this * other: apply `other` first, then this.
+  Transform operator*(const Transform& other) const {
+    return {translation + rotation * other.translation, rotation * other.rotation};
+  }
+  Eigen::Vector3d operator*(const Eigen::Vector3d& point) const {
+    return rotation * point + translation;
+  }
+  Transform Inverse() const {
+    const Eigen::Quaterniond inv = rotation.conjugate();
+    return {-(inv * translation), inv};
+  }
+  Eigen::Isometry3d ToIsometry() const {
+    Eigen::Isometry3d iso = Eigen::Isometry3d::Identity();
+    iso.linear() = rotation.toRotationMatrix();
+    iso.translation() = translation;
+    return iso;
+  }
+};
+
+}  // namespace reach
