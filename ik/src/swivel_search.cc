@@ -1,0 +1,707 @@
+// Automatic swivel angle determination (paper "Automatic Swivel Angle
+// Determination") and, beyond the paper, the swivel intervals where the joint
+// limits can hold, computed from closed forms so the search skips the rest.
+//
+// The interval maths. For a fixed goal the end position e, the flexion v3 and
+// the orbit circle of eq. 1 do not depend on phi; with w = u cos(phi) +
+// v sin(phi) (unit, normal to n) the base frame after swing and twist is
+//   B(phi) = [ sin(a) n - cos(a) w,  w x n,  cos(a) n + sin(a) w ]
+// (columns x, y, z; a = the angle at the base): z goes to the mid joint
+// (eq. 3) and x to the part of e normal to it (eq. 4 turns f, which lies in
+// the x-z plane, onto e). Every entry of B, and so of the mid-to-end rotation
+// M = R_y(v3)^T B^T Q_e = twist(v4) swing(v5, v6) (eqs. 5-6), is of the form
+// a + b cos(phi) + c sin(phi). Then
+//   v2 = atan2(B10 - B01, B00 + B11) and v4 = atan2(M10 - M01, M00 + M11)
+// (the twist of a rotation R: tan(t) = 2 qw qz / (qw^2 - qz^2)), so a twist
+// crosses its bound t where (R10 - R01) cos(t) - (R00 + R11) sin(t) = 0: a
+// first-order trigonometric polynomial, solved exactly. A swing taking z to
+// the unit vector p has angle b = acos(pz) and 2D axis-angle
+// (b / sin b) (-py, px), so eq. 7 holds iff
+//   G = py^2 / rx^2 + px^2 / ry^2 - K(pz) <= 0,   K(z) = (sin b / b)^2,
+// with p the base frame's z column (the mid direction) for the base swing and
+// (-M20, -M21, M22) for the end swing (M^T z = swing^T z). G is smooth but
+// not polynomial; its roots are bracketed on cells certified by bounds on
+// G' and G'' and refined by regula falsi (see ScanBand).
+#include "reach/ik/swivel_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+
+#include "reach/ik/assert.h"
+#include "reach/ik/math.h"
+
+namespace reach {
+namespace {
+
+// ---------------------------------------------------------------------------
+// Search parameters and the candidate lattice.
+
+bool ValidSearch(const SwivelSearch& s) {
+  return IsFinite(s.initial) && IsFinite(s.min) && IsFinite(s.max) && IsFinite(s.step) &&
+         IsFinite(s.growth) && s.min <= s.max && s.step > 0 && s.growth >= 0 &&
+         s.max_tests >= 1 && s.initial >= s.min && s.initial <= s.max;
+}
+
+// The candidates in the order the paper tries them: initial, then
+// initial + d_k and initial - d_k for k = 1, 2, ... with
+// d_k = k step + growth k (k - 1) / 2 (the increment grows by `growth` after
+// each pair). A side that passes its bound tries the bound itself once (unless
+// it was just tried) and stops; the lattice ends when both sides stopped. A
+// candidate within kBoundSnap of a bound is that bound, so that a range that
+// is a whole number of steps ends on its bound whatever the rounding.
+constexpr double kBoundSnap = 1e-9;  // rad
+
+class SwivelLattice {
+ public:
+  explicit SwivelLattice(const SwivelSearch& s)
+      : s_(s), last_up_(s.initial), last_down_(s.initial) {}
+
+  bool Next(double* phi) {
+    if (first_) {
+      first_ = false;
+      *phi = s_.initial;
+      return true;
+    }
+    while (up_open_ || down_open_) {
+      const double k = static_cast<double>(k_);
+      const double d = k * s_.step + 0.5 * s_.growth * k * (k - 1.0);
+      if (up_turn_) {
+        up_turn_ = false;
+        if (!up_open_) continue;
+        double c = s_.initial + d;
+        if (c >= s_.max - kBoundSnap) {
+          up_open_ = false;
+          c = s_.max;
+          if (!(c > last_up_)) continue;
+        }
+        last_up_ = c;
+        *phi = c;
+        return true;
+      }
+      up_turn_ = true;
+      ++k_;
+      if (!down_open_) continue;
+      double c = s_.initial - d;
+      if (c <= s_.min + kBoundSnap) {
+        down_open_ = false;
+        c = s_.min;
+        if (!(c < last_down_)) continue;
+      }
+      last_down_ = c;
+      *phi = c;
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  const SwivelSearch& s_;
+  double last_up_, last_down_;
+  long long k_ = 1;
+  bool first_ = true, up_turn_ = true, up_open_ = true, down_open_ = true;
+};
+
+// ---------------------------------------------------------------------------
+// Interval sets.
+
+// Valid sets are widened by this much on each side so that rounding in our
+// closed forms versus the solver's own stages never excludes a swivel the
+// plain check accepts (roots are refined to ~1e-12).
+constexpr double kPad = 1e-10;
+
+void Append(SwivelIntervalSet* set, double lo, double hi) {
+  if (set->count > 0 && lo <= set->items[set->count - 1].hi) {
+    set->items[set->count - 1].hi = std::max(set->items[set->count - 1].hi, hi);
+  } else if (set->count == kMaxSwivelIntervals) {
+    set->items[set->count - 1].hi = hi;  // full: bridge the gap (keeps every valid phi)
+  } else {
+    set->items[set->count++] = SwivelInterval{lo, hi};
+  }
+}
+
+void Whole(double lo, double hi, SwivelIntervalSet* set) {
+  set->count = 0;
+  Append(set, lo, hi);
+}
+
+// Widens every interval by kPad within [lo, hi], merging those that meet.
+void Pad(double lo, double hi, SwivelIntervalSet* set) {
+  int kept = 0;
+  for (int i = 0; i < set->count; ++i) {
+    const SwivelInterval& it = set->items[static_cast<size_t>(i)];
+    const double a = std::max(lo, it.lo - kPad), b = std::min(hi, it.hi + kPad);
+    if (kept > 0 && a <= set->items[static_cast<size_t>(kept - 1)].hi) {
+      set->items[static_cast<size_t>(kept - 1)].hi = b;
+    } else {
+      set->items[static_cast<size_t>(kept++)] = SwivelInterval{a, b};
+    }
+  }
+  set->count = kept;
+}
+
+void Intersect(const SwivelIntervalSet& a, const SwivelIntervalSet& b, SwivelIntervalSet* out) {
+  SwivelIntervalSet r;
+  int i = 0, j = 0;
+  while (i < a.count && j < b.count) {
+    const double lo = std::max(a.items[i].lo, b.items[j].lo);
+    const double hi = std::min(a.items[i].hi, b.items[j].hi);
+    if (lo <= hi) Append(&r, lo, hi);
+    if (a.items[i].hi < b.items[j].hi) {
+      ++i;
+    } else {
+      ++j;
+    }
+  }
+  *out = r;
+}
+
+// ---------------------------------------------------------------------------
+// a + b cos(phi) + c sin(phi), scalar, vector and matrix.
+
+struct Trig {
+  double a = 0, b = 0, c = 0;
+  double At(double cs, double sn) const { return a + b * cs + c * sn; }
+};
+struct TrigVec {
+  Eigen::Vector3d a, b, c;
+  Trig Component(int i) const { return Trig{a[i], b[i], c[i]}; }
+};
+struct TrigMat {
+  Eigen::Matrix3d a, b, c;
+  Trig Entry(int i, int j) const { return Trig{a(i, j), b(i, j), c(i, j)}; }
+};
+
+Trig Combine(const Trig& x, double kx, const Trig& y, double ky) {
+  return Trig{kx * x.a + ky * y.a, kx * x.b + ky * y.b, kx * x.c + ky * y.c};
+}
+
+constexpr double kTwoPi = 2.0 * kPi;
+
+// Search ranges up to this wide are analysed (a wider one repeats poses).
+constexpr double kMaxAnalysedRange = 4.0 * kPi;
+// Enough for the roots of four trig polynomials over kMaxAnalysedRange.
+constexpr int kMaxEvents = 32;
+
+struct Events {
+  std::array<double, kMaxEvents> x{};
+  int count = 0;
+  bool overflow = false;
+  void Add(double v) {
+    if (count == kMaxEvents) {
+      overflow = true;
+    } else {
+      x[static_cast<size_t>(count++)] = v;
+    }
+  }
+};
+
+// Adds the roots of t(phi) = 0 within (lo, hi).
+void AddRoots(const Trig& t, double lo, double hi, Events* ev) {
+  const double r = std::sqrt(t.b * t.b + t.c * t.c);
+  if (!(r > 0)) return;  // constant
+  const double ratio = -t.a / r;
+  if (!(std::abs(ratio) <= 1.0)) return;
+  const double delta = std::atan2(t.c, t.b);
+  const double psi = std::acos(ratio);  // r cos(phi - delta) = -a
+  for (const double root : {delta + psi, delta - psi}) {
+    for (double x = root + kTwoPi * std::ceil((lo - root) / kTwoPi); x < hi; x += kTwoPi) {
+      if (x > lo) ev->Add(x);
+    }
+  }
+}
+
+// The valid set of a constraint whose validity can only change at the events:
+// each segment between consecutive events is classified at its midpoint.
+template <typename Valid>
+void FromEvents(double lo, double hi, Events* ev, const Valid& valid, SwivelIntervalSet* out) {
+  out->count = 0;
+  std::sort(ev->x.begin(), ev->x.begin() + ev->count);
+  double x0 = lo;
+  for (int i = 0; i <= ev->count; ++i) {
+    const double x1 = i < ev->count ? ev->x[static_cast<size_t>(i)] : hi;
+    if (x1 < x0 || (x1 == x0 && i < ev->count)) continue;
+    if (valid(0.5 * (x0 + x1), x0, x1, out)) Append(out, x0, x1);
+    x0 = x1;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Twist constraints (v2, v4): v = atan2(num, den) within `range`.
+
+void TwistSet(const Trig& num, const Trig& den, const Range& range, double lo, double hi,
+              SwivelIntervalSet* out) {
+  const double t0 = std::max(range.min, -kPi);
+  const double t1 = std::min(range.max, kPi);
+  if (t0 <= -kPi && t1 >= kPi) return Whole(lo, hi, out);
+  if (t0 > t1) {
+    out->count = 0;
+    return;
+  }
+  Events ev;
+  for (const double t : {t0, t1}) {
+    AddRoots(Combine(num, std::cos(t), den, -std::sin(t)), lo, hi, &ev);
+  }
+  if (ev.overflow) return Whole(lo, hi, out);
+  FromEvents(lo, hi, &ev,
+             [&](double phi, double, double, SwivelIntervalSet*) {
+               const double cs = std::cos(phi), sn = std::sin(phi);
+               const double v = std::atan2(num.At(cs, sn), den.At(cs, sn));
+               return v >= range.min && v <= range.max;
+             },
+             out);
+}
+
+// ---------------------------------------------------------------------------
+// Swing constraints: the swing taking z to p(phi) within the ellipse.
+
+// Swing angles beyond kBetaCap are not analysed: K'' grows without bound
+// toward the singularity at pi. Up to it (z >= cos 3, by a fine numerical
+// scan of the closed forms): 0 < K'(z) <= 2/3 (the limit at z = 1) and
+// |K''(z)| <= 1.41; the bounds below are rounded up.
+constexpr double kBetaCap = 3.0;
+constexpr double kK1 = 0.67;
+constexpr double kK2 = 1.5;
+
+// First cell width of the scan, rad, and the width below which a cell that
+// cannot be certified is kept whole (valid) rather than split further.
+constexpr double kFirstCell = 0.3;
+constexpr double kMinCell = 1e-10;
+// Root refinement stops at this bracket width, rad.
+constexpr double kRootTolerance = 1e-12;
+
+// G and dG/dphi at one swivel.
+struct GValue {
+  double x, g, d;
+};
+
+struct SwingFn {
+  TrigVec p;
+  double irx2, iry2;  // 1 / rx^2, 1 / ry^2
+  // G of the file comment (<= 0 exactly when eq. 7 holds) and its derivative
+  // Q' - K'(z) z', with K'(z) = 2 (sin b - b cos b) / b^3 (sin b = s,
+  // cos b = pz for the unit p).
+  GValue operator()(double phi) const {
+    const double cs = std::cos(phi), sn = std::sin(phi);
+    const Eigen::Vector3d q = p.a + cs * p.b + sn * p.c;
+    const Eigen::Vector3d dq = cs * p.c - sn * p.b;
+    const double s = std::sqrt(q.x() * q.x() + q.y() * q.y());
+    const double b = std::atan2(s, q.z());
+    const double k = b > 1e-8 ? s / b : 1.0;
+    const double dk = b > 1e-3 ? 2.0 * (s - b * q.z()) / (b * b * b) : 2.0 / 3.0 - b * b / 15.0;
+    const double g = q.y() * q.y() * irx2 + q.x() * q.x() * iry2 - k * k;
+    const double d = 2.0 * (q.y() * dq.y() * irx2 + q.x() * dq.x() * iry2) - dk * dq.z();
+    return GValue{phi, g, d};
+  }
+};
+
+// The single root of g in the bracket [a, b] (g(a), g(b) on opposite sides
+// of 0, g monotone): Newton steps kept inside the bracket, bisection when a
+// step leaves it, and a step of half the tolerance across the root once
+// Newton has converged, so that the bracket itself closes. Returns the final
+// bracket's end on the side where g > 0 (the invalid side): the valid set
+// keeps the whole bracket.
+double RefineRoot(const SwingFn& g, GValue a, GValue b) {
+  const bool a_valid = a.g <= 0;
+  GValue x = std::abs(a.g) < std::abs(b.g) ? a : b;
+  for (int it = 0; it < 100 && b.x - a.x > kRootTolerance; ++it) {
+    double xn = x.d != 0 ? x.x - x.g / x.d : a.x - 1.0;
+    if (std::abs(xn - x.x) < 0.5 * kRootTolerance) {
+      xn = x.x + (x.x - a.x < b.x - x.x ? 0.5 : -0.5) * kRootTolerance;
+    }
+    if (!(xn > a.x && xn < b.x)) xn = 0.5 * (a.x + b.x);
+    x = g(xn);
+    if ((x.g <= 0) == a_valid) {
+      a = x;
+    } else {
+      b = x;
+    }
+  }
+  return a_valid ? b.x : a.x;
+}
+
+// Valid parts of [a, b], a segment where the swing angle stays within the
+// analysed band (so |G''| <= l2 there), appended to `out` in order. With G
+// and G' at both ends of a cell of width h, Taylor's bound gives
+//   G(x0 + t) >= G0 + G0' t - l2 t^2 / 2   and   G'(x0 + t) >= G0' - l2 t
+// (and the same from x1). A cell is settled when
+//  - G keeps one sign: the two quadratic bounds, each over its half of the
+//    cell, stay on the side of G0 and G1 (a concave bound's minimum over an
+//    interval is at an end), or
+//  - G changes sign once: G0 and G1 on opposite sides and G0', G1' of the
+//    same sign with |G0' + G1'| > l2 h (then G' cannot vanish in between:
+//    the two linear bounds cross above zero);
+// else it is halved. Cells narrower than kMinCell are kept as valid.
+void ScanBand(const SwingFn& g, double a, double b, double l2, SwivelIntervalSet* out) {
+  struct Cell {
+    GValue lo, hi;
+  };
+  // One sign over the cell, judged from the sign of v.g at both ends.
+  auto one_sign = [l2](const GValue& lo, const GValue& hi) {
+    const double half = 0.5 * (hi.x - lo.x);
+    const double slack = 0.5 * l2 * half * half;
+    const double sign = lo.g > 0 ? 1.0 : -1.0;
+    // Lower bounds of sign * G at the middle, from each end.
+    const double from_lo = sign * lo.g + half * sign * lo.d - slack;
+    const double from_hi = sign * hi.g - half * sign * hi.d - slack;
+    return sign * lo.g > 0 && sign * hi.g > 0 && from_lo > 0 && from_hi > 0;
+  };
+  constexpr int kStack = 64;
+  std::array<Cell, kStack> stack;
+  const int cells = std::max(1, static_cast<int>(std::ceil((b - a) / kFirstCell)));
+  const double width = (b - a) / cells;
+  GValue lo = g(a);
+  for (int i = 1; i <= cells; ++i) {
+    const GValue hi = g(i == cells ? b : a + i * width);
+    int top = 0;
+    stack[static_cast<size_t>(top++)] = Cell{lo, hi};
+    while (top > 0) {
+      const Cell c = stack[static_cast<size_t>(--top)];
+      const double h = c.hi.x - c.lo.x;
+      const bool v0 = c.lo.g <= 0, v1 = c.hi.g <= 0;
+      if (v0 == v1 && one_sign(c.lo, c.hi)) {
+        if (v0) Append(out, c.lo.x, c.hi.x);
+        continue;
+      }
+      if (v0 != v1 && c.lo.d * c.hi.d > 0 && std::abs(c.lo.d + c.hi.d) > l2 * h) {
+        const double root = RefineRoot(g, c.lo, c.hi);
+        if (v0) {
+          Append(out, c.lo.x, root);
+        } else {
+          Append(out, root, c.hi.x);
+        }
+        continue;
+      }
+      if (h < kMinCell || top + 2 > kStack) {
+        Append(out, c.lo.x, c.hi.x);
+        continue;
+      }
+      const GValue mid = g(0.5 * (c.lo.x + c.hi.x));
+      stack[static_cast<size_t>(top++)] = Cell{mid, c.hi};  // right half later
+      stack[static_cast<size_t>(top++)] = Cell{c.lo, mid};
+    }
+    lo = hi;
+  }
+}
+
+void SwingSet(const TrigVec& p, const SwingEllipse& limit, double lo, double hi,
+              SwivelIntervalSet* out) {
+  const double rmin = std::min(limit.rx, limit.ry);
+  const double rmax = std::max(limit.rx, limit.ry);
+  if (!(rmin > 0) || !IsFinite(rmax) || rmin >= kBetaCap) return Whole(lo, hi, out);
+  const double rcap = std::min(rmax, kBetaCap);
+  // Swing angle b = acos(pz): b <= rmin is inside the ellipse, b > rmax
+  // outside; only the band between needs G. Past kBetaCap the set is kept
+  // (conservatively) unless the whole ellipse lies within the cap.
+  const double z_in = std::cos(rmin);
+  const double z_cap = std::cos(rcap);
+  const bool beyond_cap_invalid = rmax <= kBetaCap;
+  const Trig z = p.Component(2);
+  Events ev;
+  AddRoots(Trig{z.a - z_in, z.b, z.c}, lo, hi, &ev);
+  if (rcap > rmin) AddRoots(Trig{z.a - z_cap, z.b, z.c}, lo, hi, &ev);
+  if (ev.overflow) return Whole(lo, hi, out);
+
+  SwingFn g{p, 1.0 / (limit.rx * limit.rx), 1.0 / (limit.ry * limit.ry)};
+  // |G''| <= 2 (pn^2 + pn) / rmin^2 + K'' zn^2 + K' zn over phi, with
+  // |p_xy| <= 1, |p'|, |p''| <= pn (the largest singular value of [b c]) and
+  // |pz'|, |pz''| <= zn; 1% margin for p being unit only to rounding.
+  const double bb = p.b.squaredNorm(), cc = p.c.squaredNorm(), bc = p.b.dot(p.c);
+  const double half_diff = 0.5 * (bb - cc);
+  const double pn = std::sqrt(0.5 * (bb + cc) + std::sqrt(half_diff * half_diff + bc * bc));
+  const double zn = std::sqrt(p.b.z() * p.b.z() + p.c.z() * p.c.z());
+  const double l2 =
+      1.01 * (2.0 * (pn * pn + pn) / (rmin * rmin) + kK2 * zn * zn + kK1 * zn);
+  FromEvents(lo, hi, &ev,
+             [&](double phi, double x0, double x1, SwivelIntervalSet* set) {
+               const Eigen::Vector3d q =
+                   p.a + std::cos(phi) * p.b + std::sin(phi) * p.c;
+               if (q.z() >= z_in) return true;
+               if (q.z() < z_cap) return !beyond_cap_invalid;
+               if (x1 > x0) {
+                 ScanBand(g, x0, x1, l2, set);
+                 return false;  // already appended
+               }
+               return g(phi).g <= 0;
+             },
+             out);
+}
+
+// ---------------------------------------------------------------------------
+// The per-joint valid sets of one goal.
+
+struct LimitSets {
+  SwivelIntervalSet base_swing, base_twist, mid_twist, end_swing;
+  bool mid_flexion_ok = true;
+
+  // The first joint (in CheckLimits' v0..v6 order) that the sets prove
+  // violated at phi, or kNone.
+  LimbJoint Classify(double phi) const {
+    if (!base_swing.Contains(phi)) return LimbJoint::kBaseSwing;
+    if (!base_twist.Contains(phi)) return LimbJoint::kBaseTwist;
+    if (!mid_flexion_ok) return LimbJoint::kMidFlexion;
+    if (!mid_twist.Contains(phi)) return LimbJoint::kMidTwist;
+    if (!end_swing.Contains(phi)) return LimbJoint::kEndSwing;
+    return LimbJoint::kNone;
+  }
+
+  void Intersection(SwivelIntervalSet* out) const {
+    if (!mid_flexion_ok) {
+      out->count = 0;
+      return;
+    }
+    Intersect(base_swing, base_twist, out);
+    Intersect(*out, mid_twist, out);
+    Intersect(*out, end_swing, out);
+  }
+};
+
+// The sets for a goal that Solve reaches (with or without limits) at some
+// swivel, its flexion being v3 (Solve's config[3], the same at every swivel).
+// Mirrors Solve's stages (solve.cc) in closed form. Anything not analysed
+// keeps the whole range, which is always safe.
+void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, double v3, double lo, double hi,
+                      LimitSets* sets) {
+  Whole(lo, hi, &sets->base_swing);
+  sets->base_twist = sets->mid_twist = sets->end_swing = sets->base_swing;
+  const LimbLimits& lim = limb.limits;
+  sets->mid_flexion_ok = v3 >= lim.mid_flexion.min - kPad && v3 <= lim.mid_flexion.max + kPad;
+  if (!(hi - lo <= kMaxAnalysedRange)) return;
+
+  // The triangle's far point and sides, as in Solve.
+  const double d1 = limb.upper;
+  double side = limb.lower;
+  Eigen::Vector3d e = goal.position;
+  const bool effector_point =
+      goal.for_effector && !goal.has_orientation && !limb.end_offset.isZero(0.0);
+  if (goal.for_effector && goal.has_orientation) e -= goal.orientation * limb.end_offset;
+  // Eq. 4's f, up to a positive factor: (1, 0) for the plain limb; for a
+  // position-only effector the mid-to-effector link w turned by v3.
+  double fx = 1, fy = 0, reach_min = std::abs(d1 - side), reach_max = d1 + side;
+  if (effector_point) {
+    const Eigen::Vector3d w = Eigen::Vector3d(0, 0, limb.lower) + limb.end_offset;
+    side = w.norm();
+    fx = w.x() * std::cos(v3) + w.z() * std::sin(v3);
+    fy = w.y();
+    const double rho = std::sqrt(w.x() * w.x() + w.z() * w.z());
+    reach_max = std::sqrt((d1 + rho) * (d1 + rho) + w.y() * w.y());
+    reach_min = std::sqrt((d1 - rho) * (d1 - rho) + w.y() * w.y());
+  }
+  const double len = e.norm();
+  if (!(len > 0)) return;
+  const Eigen::Vector3d n = e / len;
+  const double h = std::sqrt(n.x() * n.x() + n.z() * n.z());
+  if (!(h > 0)) return;
+  // Eq. 1's frame (solve.cc SwivelBasis) and the angle at the base.
+  const double sign = IsMirrored(limb.kind) ? -1.0 : 1.0;
+  const double ky = sign * n.y() / h;
+  const Eigen::Vector3d u(ky * n.x(), -sign * h, ky * n.z());
+  const Eigen::Vector3d v(-n.z() / h, 0.0, n.x() / h);
+  const double l = std::clamp(len, reach_min, reach_max);
+  const double ta = std::max(0.0, d1 + side - l), tb = std::max(0.0, l - d1 + side);
+  const double tc = std::max(0.0, l + d1 - side), td = d1 + side + l;
+  double ca = l * l + (d1 - side) * (d1 + side);
+  double sa = std::sqrt(ta * tb * tc * td);
+  const double cs_norm = std::sqrt(ca * ca + sa * sa);
+  if (!(cs_norm > 0)) return;
+  ca /= cs_norm;
+  sa /= cs_norm;
+
+  // B(phi) = B.a + B.b cos(phi) + B.c sin(phi), columns as in the file comment.
+  TrigMat B;
+  B.a << sa * n, Eigen::Vector3d::Zero(), ca * n;
+  B.b << -ca * u, u.cross(n), sa * u;
+  B.c << -ca * v, v.cross(n), sa * v;
+
+  SwingSet(TrigVec{B.a.col(2), B.b.col(2), B.c.col(2)}, lim.base_swing, lo, hi,
+           &sets->base_swing);
+  // v2 = atan2(f x g) - atan2(f): turn (den, num) of B's twist by -atan2(fy, fx).
+  const double fn = std::sqrt(fx * fx + fy * fy);
+  if (!(fn > 0)) return;
+  const double cf = fx / fn, sf = fy / fn;
+  const Trig num2 = Combine(B.Entry(1, 0), 1.0, B.Entry(0, 1), -1.0);
+  const Trig den2 = Combine(B.Entry(0, 0), 1.0, B.Entry(1, 1), 1.0);
+  TwistSet(Combine(num2, cf, den2, -sf), Combine(den2, cf, num2, sf), lim.base_twist, lo, hi,
+           &sets->base_twist);
+
+  if (!goal.has_orientation) {
+    // v4 = v5 = v6 = 0 at every swivel.
+    const bool twist_ok = lim.mid_twist.min <= kPad && lim.mid_twist.max >= -kPad;
+    if (!twist_ok) sets->mid_twist.count = 0;
+  } else {
+    const Eigen::Matrix3d ry_t =
+        Eigen::AngleAxisd(v3, Eigen::Vector3d::UnitY()).toRotationMatrix().transpose();
+    const Eigen::Matrix3d qe = goal.orientation.normalized().toRotationMatrix();
+    TrigMat M;
+    M.a = ry_t * B.a.transpose() * qe;
+    M.b = ry_t * B.b.transpose() * qe;
+    M.c = ry_t * B.c.transpose() * qe;
+    TwistSet(Combine(M.Entry(1, 0), 1.0, M.Entry(0, 1), -1.0),
+             Combine(M.Entry(0, 0), 1.0, M.Entry(1, 1), 1.0), lim.mid_twist, lo, hi,
+             &sets->mid_twist);
+    const Eigen::RowVector3d sgn(-1.0, -1.0, 1.0);
+    SwingSet(TrigVec{M.a.row(2).cwiseProduct(sgn).transpose(),
+                     M.b.row(2).cwiseProduct(sgn).transpose(),
+                     M.c.row(2).cwiseProduct(sgn).transpose()},
+             lim.end_swing, lo, hi, &sets->end_swing);
+  }
+  Pad(lo, hi, &sets->base_swing);
+  Pad(lo, hi, &sets->base_twist);
+  Pad(lo, hi, &sets->mid_twist);
+  Pad(lo, hi, &sets->end_swing);
+}
+
+// ---------------------------------------------------------------------------
+// The search's record of why candidates failed.
+
+constexpr int kStatusCount = 7;
+constexpr int kJointCount = 6;
+
+struct Tally {
+  std::array<int, kStatusCount> by_status{};
+  std::array<int, kJointCount> by_joint{};
+  std::array<double, kStatusCount> first_by_status{};
+  std::array<double, kJointCount> first_by_joint{};
+
+  void Add(LimbStatus status, LimbJoint joint, double phi) {
+    const auto s = static_cast<size_t>(status);
+    if (by_status[s]++ == 0) first_by_status[s] = phi;
+    if (status == LimbStatus::kJointLimit) {
+      const auto j = static_cast<size_t>(joint);
+      if (by_joint[j]++ == 0) first_by_joint[j] = phi;
+    }
+  }
+};
+
+// Index of the largest count; ties go to the lowest index.
+template <size_t N>
+size_t ArgMax(const std::array<int, N>& counts) {
+  size_t best = 0;
+  for (size_t i = 1; i < N; ++i) {
+    if (counts[i] > counts[best]) best = i;
+  }
+  return best;
+}
+
+// How far `config` violates `joint` alone (LimitCheck::margin).
+double JointMargin(const LimbLimits& limits, const LimbConfig& config, LimbJoint joint) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  LimbLimits only{{kInf, kInf}, {-kInf, kInf}, {-kInf, kInf}, {-kInf, kInf}, {kInf, kInf}};
+  switch (joint) {
+    case LimbJoint::kBaseSwing: only.base_swing = limits.base_swing; break;
+    case LimbJoint::kBaseTwist: only.base_twist = limits.base_twist; break;
+    case LimbJoint::kMidFlexion: only.mid_flexion = limits.mid_flexion; break;
+    case LimbJoint::kMidTwist: only.mid_twist = limits.mid_twist; break;
+    case LimbJoint::kEndSwing: only.end_swing = limits.end_swing; break;
+    case LimbJoint::kNone: return 0;
+  }
+  return CheckLimits(only, config).margin;
+}
+
+}  // namespace
+
+bool SwivelIntervalSet::Contains(double phi) const {
+  for (int i = 0; i < count; ++i) {
+    if (phi < items[static_cast<size_t>(i)].lo) return false;  // sorted
+    if (phi <= items[static_cast<size_t>(i)].hi) return true;
+  }
+  return false;
+}
+
+SwivelSearch DefaultSearch(LimbKind kind) {
+  SwivelSearch s;  // the paper's arm values: 30 deg within -15..130 deg
+  if (kind == LimbKind::kRightLeg || kind == LimbKind::kLeftLeg) {
+    // Legs: phi = 90 deg puts the knee forward on both sides (the leg frames'
+    // v = -x = forward; the left leg is mirrored so the same phi is its
+    // mirror image). The hip's +-40 deg of rotation plus abduction let the
+    // knee turn about 60 deg out or in, as when squatting with knees apart.
+    s.initial = Deg(90);
+    s.min = Deg(30);
+    s.max = Deg(150);
+  }
+  return s;
+}
+
+LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const SwivelSearch& search,
+                             SwivelPredicate predicate) {
+  LimbSolution result;
+  if (!ValidSearch(search)) {
+    result.status = LimbStatus::kInvalidInput;
+    result.tests = 0;
+    return result;
+  }
+  SwivelLattice lattice(search);
+  Tally tally;
+  LimitSets sets;
+  bool have_sets = false;
+  int candidates = 0;  // lattice points considered, tested or skipped
+  int tests = 0;       // of which solved and checked
+  double phi = 0;
+  while (candidates < search.max_tests && lattice.Next(&phi)) {
+    ++candidates;
+    if (have_sets) {
+      const LimbJoint joint = sets.Classify(phi);
+      if (joint != LimbJoint::kNone) {  // proved out of limits: no test needed
+        tally.Add(LimbStatus::kJointLimit, joint, phi);
+        continue;
+      }
+    }
+    LimbSolution sol = Solve(limb, goal, phi);
+    if (candidates == 1 && sol.status != LimbStatus::kReached &&
+        sol.status != LimbStatus::kJointLimit) {
+      sol.tests = 0;  // unreachable, degenerate or invalid: no pose to test
+      return sol;
+    }
+    ++tests;
+    if (sol.status == LimbStatus::kReached) {
+      if (!predicate || predicate(sol)) {
+        sol.tests = tests;
+        return sol;
+      }
+      tally.Add(LimbStatus::kCollision, LimbJoint::kNone, phi);
+    } else {
+      tally.Add(sol.status, sol.joint, phi);
+    }
+    if (candidates == 1 && search.use_limit_intervals && search.min < search.max) {
+      // Lazily: a goal valid at `initial` never pays for the intervals.
+      ComputeLimitSets(limb, goal, sol.config[3], search.min, search.max, &sets);
+      have_sets = true;
+    }
+  }
+
+  // Nothing valid: the reason that blocked most candidates, reported with the
+  // pose of the first (closest to initial) candidate it blocked.
+  const auto status = static_cast<LimbStatus>(ArgMax(tally.by_status));
+  LimbJoint joint = LimbJoint::kNone;
+  double report_phi = tally.first_by_status[static_cast<size_t>(status)];
+  if (status == LimbStatus::kJointLimit) {
+    joint = static_cast<LimbJoint>(ArgMax(tally.by_joint));
+    report_phi = tally.first_by_joint[static_cast<size_t>(joint)];
+  }
+  result = Solve(limb, goal, report_phi);
+  result.status = status;
+  result.joint = joint;
+  result.margin = status == LimbStatus::kJointLimit
+                      ? JointMargin(limb.limits, result.config, joint)
+                      : (status == LimbStatus::kCollision ? 0.0 : result.margin);
+  result.tests = tests;
+  return result;
+}
+
+LimbStatus ComputeSwivelIntervals(const Limb& limb, const LimbGoal& goal,
+                                  const SwivelSearch& search, SwivelIntervalSet* out) {
+  REACH_ASSERT(out != nullptr, "ComputeSwivelIntervals needs an output set");
+  out->count = 0;
+  if (!ValidSearch(search)) return LimbStatus::kInvalidInput;
+  const LimbSolution sol = Solve(limb, goal, search.initial);
+  if (sol.status != LimbStatus::kReached && sol.status != LimbStatus::kJointLimit) {
+    return sol.status;
+  }
+  LimitSets sets;
+  ComputeLimitSets(limb, goal, sol.config[3], search.min, search.max, &sets);
+  sets.Intersection(out);
+  return LimbStatus::kReached;
+}
+
+}  // namespace reach
