@@ -90,7 +90,8 @@ class BodyBehavior {
  public:
   // `valid_range`: the shoulder's swing ellipse (eq. 7). The frame is the
   // rectangle (+-half_x, +-half_y) with half = semi-axis + frame_margin, kept
-  // at most kMaxFrameHalf so that no vertex comes near the swing singularity.
+  // at most kMaxFrameHalf so that no vertex comes near the swing singularity
+  // (an ellipse wider than that is cut by the frame: swings beyond are clamped).
   // `neutral`: gives the layout of every key posture, the frame keys'
   // initial posture and the result of invalid queries; must have a layout and
   // finite values. `default_search`: the search of keys without swivel params.
