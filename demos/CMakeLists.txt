@@ -1,3 +1,8 @@
+# reach::render: headless EGL/OpenGL renderer (demos/render owns its CMake).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+
 # The `reach` command-line program: `reach ik`, and later `reach run`, ...
 file(GLOB REACH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reach/*.cc)
 add_executable(reach ${REACH_CLI_SOURCES})

@@ -11,6 +11,9 @@ packages=(
   liborocos-kdl-dev      # the KDL peer in tests/bench
   libtinyxml2-dev libassimp-dev  # reach::scene
   assimp-testmodels      # the default character (X/BCN_Epileptic.X) and CMU BVH
+  libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri  # reach::render, headless EGL on llvmpipe
+  libpng-dev             # PNG frames
+  ffmpeg                 # MP4 and GIF output of the demos
 )
 
 missing=()

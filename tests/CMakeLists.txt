@@ -28,6 +28,9 @@ if(REACH_BUILD_TESTS)
   if(TARGET reach)
     add_subdirectory(demos)
   endif()
+  if(TARGET reach_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+    add_subdirectory(render)
+  endif()
 
   # An outside project finds the installed package and links reach::ik.
   if(NOT REACH_SANITIZE)
