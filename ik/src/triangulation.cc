@@ -71,7 +71,13 @@ bool SwingTriangulation::StrictlyInsideFrame(const Eigen::Vector2d& p) const {
 
 // ---------------------------------------------------------------- location
 
-int SwingTriangulation::Walk(const Eigen::Vector2d& p, int start, int* steps) const {
+double SwingTriangulation::EdgeOrient(const Tri& tri, int i, const Eigen::Vector2d& p) const {
+  return Orient2d(positions_[static_cast<size_t>(tri.v[static_cast<size_t>(Next(i))])],
+                  positions_[static_cast<size_t>(tri.v[static_cast<size_t>(Prev(i))])], p);
+}
+
+int SwingTriangulation::Walk(const Eigen::Vector2d& p, int start, int* steps,
+                             std::array<double, 3>* orient) const {
   // Visibility walk: step across an edge that has p strictly on its far side,
   // never back across the edge just crossed. It terminates on a Delaunay
   // triangulation; the step bound is a guard (the caller then scans).
@@ -86,14 +92,17 @@ int SwingTriangulation::Walk(const Eigen::Vector2d& p, int start, int* steps) co
     for (int k = 0; k < 3; ++k) {
       const int i = (first + k) % 3;
       if (i == entry) continue;
-      const Eigen::Vector2d& a = positions_[static_cast<size_t>(tri.v[static_cast<size_t>(Next(i))])];
-      const Eigen::Vector2d& b = positions_[static_cast<size_t>(tri.v[static_cast<size_t>(Prev(i))])];
-      if (Orient2d(a, b, p) < 0) {
+      double& o = (*orient)[static_cast<size_t>(i)];
+      o = EdgeOrient(tri, i, p);
+      if (o < 0) {
         exit = i;
         break;
       }
     }
-    if (exit < 0) return t;
+    if (exit < 0) {
+      if (entry >= 0) (*orient)[static_cast<size_t>(entry)] = EdgeOrient(tri, entry, p);
+      return t;
+    }
     const int u = tri.n[static_cast<size_t>(exit)];
     if (u < 0) return -1;  // p beyond the frame: cannot happen after the frame test
     const Tri& next = triangles_[static_cast<size_t>(u)];
@@ -103,13 +112,11 @@ int SwingTriangulation::Walk(const Eigen::Vector2d& p, int start, int* steps) co
   return -1;
 }
 
-int SwingTriangulation::ScanAll(const Eigen::Vector2d& p) const {
+int SwingTriangulation::ScanAll(const Eigen::Vector2d& p, std::array<double, 3>* orient) const {
   for (int t = 0; t < TriangleCount(); ++t) {
     const Tri& tri = triangles_[static_cast<size_t>(t)];
-    const Eigen::Vector2d& a = positions_[static_cast<size_t>(tri.v[0])];
-    const Eigen::Vector2d& b = positions_[static_cast<size_t>(tri.v[1])];
-    const Eigen::Vector2d& c = positions_[static_cast<size_t>(tri.v[2])];
-    if (Orient2d(b, c, p) >= 0 && Orient2d(c, a, p) >= 0 && Orient2d(a, b, p) >= 0) return t;
+    for (int i = 0; i < 3; ++i) (*orient)[static_cast<size_t>(i)] = EdgeOrient(tri, i, p);
+    if ((*orient)[0] >= 0 && (*orient)[1] >= 0 && (*orient)[2] >= 0) return t;
   }
   return -1;
 }
@@ -127,9 +134,10 @@ LocateResult SwingTriangulation::Locate(const Eigen::Vector2d& p, int* hint) con
   int start = hint != nullptr ? *hint : 0;
   if (start < 0 || start >= TriangleCount()) start = 0;
   int steps = 0;
-  int t = Walk(p, start, &steps);
+  std::array<double, 3> orient{};  // EdgeOrient of p for each edge of the found triangle
+  int t = Walk(p, start, &steps, &orient);
   if (t < 0) {
-    t = ScanAll(p);
+    t = ScanAll(p, &orient);
     steps += TriangleCount();
   }
   REACH_ASSERT(t >= 0, "SwingTriangulation::Locate: the triangles do not cover the frame");
@@ -139,14 +147,15 @@ LocateResult SwingTriangulation::Locate(const Eigen::Vector2d& p, int* hint) con
   const Eigen::Vector2d& si = positions_[static_cast<size_t>(tri.v[0])];
   const Eigen::Vector2d& sj = positions_[static_cast<size_t>(tri.v[1])];
   const Eigen::Vector2d& sk = positions_[static_cast<size_t>(tri.v[2])];
-  // The paper's determinants |s sj sk; 1 1 1| = Orient2d(s, sj, sk), etc.
-  // Orient2d gives the plain double determinant unless it is too close to 0
-  // to trust, and then a value of exact sign, so exact zeros (p on an edge)
-  // are recognized and the clamping below only absorbs rounding.
+  // The paper's determinants: |s sj sk; 1 1 1| = Orient2d(sj, sk, s), and
+  // likewise for beta and gamma, are the walk's edge tests. Orient2d gives
+  // the plain double determinant unless it is too close to 0 to trust, and
+  // then a value of exact sign, so exact zeros (p on an edge) are recognized
+  // and the clamping below only absorbs rounding.
   const double area = Orient2d(si, sj, sk);
-  const double d_alpha = Orient2d(p, sj, sk);
-  const double d_beta = Orient2d(si, p, sk);
-  const double d_gamma = Orient2d(si, sj, p);
+  const double d_alpha = orient[0];
+  const double d_beta = orient[1];
+  const double d_gamma = orient[2];
   double alpha = d_alpha == 0 ? 0.0 : std::clamp(d_alpha / area, 0.0, 1.0);
   double beta = d_beta == 0 ? 0.0 : std::clamp(d_beta / area, 0.0, 1.0 - alpha);
   double gamma = 0;
@@ -260,9 +269,7 @@ void SwingTriangulation::InsertAt(const LocateResult& where, VertexId id) {
   const Tri old = triangles_[static_cast<size_t>(t)];
   int on_edge = -1;  // p lies on the edge opposite old.v[on_edge]
   for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector2d& a = positions_[static_cast<size_t>(old.v[static_cast<size_t>(Next(i))])];
-    const Eigen::Vector2d& b = positions_[static_cast<size_t>(old.v[static_cast<size_t>(Prev(i))])];
-    if (Orient2d(a, b, p) == 0) {
+    if (EdgeOrient(old, i, p) == 0) {
       REACH_ASSERT(on_edge < 0, "InsertAt: the point is a vertex");
       on_edge = i;
     }

@@ -131,8 +131,11 @@ class SwingTriangulation {
   void ReplaceNeighbor(int t, int old_neighbor, int new_neighbor);
   int NewTriangle();
   void FreeTriangle(int t);  // moves the last triangle into slot t
-  int Walk(const Eigen::Vector2d& p, int start, int* steps) const;
-  int ScanAll(const Eigen::Vector2d& p) const;
+  // Orient2d(edge i's endpoints, p): >= 0 when p is on the triangle's side.
+  double EdgeOrient(const Tri& tri, int i, const Eigen::Vector2d& p) const;
+  // Both return the triangle containing p (or -1) and its three EdgeOrients.
+  int Walk(const Eigen::Vector2d& p, int start, int* steps, std::array<double, 3>* orient) const;
+  int ScanAll(const Eigen::Vector2d& p, std::array<double, 3>* orient) const;
 
   double half_x_;
   double half_y_;
