@@ -1,0 +1,241 @@
+// A scene as plain data: the XML file's content, typed and checked, with
+// paths and angles as written (variables unexpanded, angles in the scene's
+// unit) so that a scene loaded and saved again is the same data.
+// LoadScene (scene.h) imports the assets, checks joint names against the
+// skeletons and builds the engine objects. docs/scene_format.md describes
+// the format; resources/scenes/example.xml is a commented example.
+//
+// World frame: y up, metres. Character model space: whatever the asset has
+// after the import's scale and up-axis conversion (y up then).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "reach/ik/limb.h"
+#include "reach/scene/behavior_desc.h"
+#include "reach/scene/load_error.h"
+
+namespace reach {
+
+// The up axis of an asset file; kZ assets are turned (-90 deg about x) so
+// that their z becomes the world's y and their -y the world's z.
+enum class UpAxis : uint8_t { kY, kZ };
+const char* ToString(UpAxis axis);  // "y", "z"
+
+struct RotationDesc {
+  enum class Kind : uint8_t {
+    kIdentity,
+    kEuler,       // (rx, ry, rz) in the scene's unit: R = Rz * Ry * Rx (x applied first)
+    kQuaternion,  // (w, x, y, z), unit
+  };
+  Kind kind = Kind::kIdentity;
+  Eigen::Vector3d euler = Eigen::Vector3d::Zero();
+  Eigen::Vector4d quaternion = Eigen::Vector4d(1, 0, 0, 0);  // w x y z
+  friend bool operator==(const RotationDesc&, const RotationDesc&) = default;
+};
+
+struct TransformDesc {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m
+  RotationDesc rotation;
+  friend bool operator==(const TransformDesc&, const TransformDesc&) = default;
+};
+
+// Limits of a limb in the scene's unit; each one given replaces the
+// DefaultLimits(kind) entry.
+struct LimbLimitsDesc {
+  std::optional<Eigen::Vector2d> base_swing;   // ellipse rx, ry
+  std::optional<Eigen::Vector2d> base_twist;   // min, max
+  std::optional<Eigen::Vector2d> mid_flexion;  // min, max
+  std::optional<Eigen::Vector2d> mid_twist;    // min, max
+  std::optional<Eigen::Vector2d> end_swing;    // ellipse rx, ry
+  friend bool operator==(const LimbLimitsDesc&, const LimbLimitsDesc&) = default;
+};
+
+struct LimbMapDesc {
+  LimbKind kind = LimbKind::kRightArm;
+  std::string base, mid, end;                 // joint names
+  std::optional<Eigen::Vector3d> end_offset;  // end joint frame, m; none: 0
+  LimbLimitsDesc limits;
+  SourceLocation where;
+  friend bool operator==(const LimbMapDesc&, const LimbMapDesc&) = default;
+};
+
+// Gives a role (limb_guess.h) a skeleton joint, overriding the guess.
+struct JointAliasDesc {
+  std::string role;
+  std::string joint;
+  SourceLocation where;
+  friend bool operator==(const JointAliasDesc&, const JointAliasDesc&) = default;
+};
+
+enum class PartFit : uint8_t {
+  kDefault,   // the built-in character's hand-fitted capsules; kSkeleton for assets
+  kSkeleton,  // FitCapsulesFromSkeleton
+  kMesh,      // FitPartsFromMesh (skinned assets)
+  kNone,      // only the parts listed
+};
+const char* ToString(PartFit fit);  // "default", "skeleton", "mesh", "none"
+
+struct PartDesc {
+  enum class Shape : uint8_t { kCapsule, kHull };
+  Shape shape = Shape::kCapsule;
+  std::string name;
+  std::string bone;  // joint name
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();  // bone frame, m
+  double radius = 0;                                                          // m, > 0
+  std::vector<Eigen::Vector3d> points;  // hull, bone frame, m
+  SourceLocation where;
+  friend bool operator==(const PartDesc&, const PartDesc&) = default;
+};
+
+struct BodyPartsDesc {
+  PartFit fit = PartFit::kDefault;
+  bool hulls = false;     // kMesh: convex hulls instead of capsules
+  int adjacent_hops = 1;  // SelfCollisionFilter
+  double rest_clearance = 0;
+  std::vector<PartDesc> parts;  // added to the fitted ones
+  SourceLocation where;
+  friend bool operator==(const BodyPartsDesc&, const BodyPartsDesc&) = default;
+};
+
+// One limb's configuration v0..v6 (limb.h), scene's unit.
+struct LimbConfigDesc {
+  LimbKind kind = LimbKind::kRightArm;
+  Eigen::Matrix<double, 7, 1> values = Eigen::Matrix<double, 7, 1>::Zero();
+  SourceLocation where;
+  friend bool operator==(const LimbConfigDesc&, const LimbConfigDesc&) = default;
+};
+
+// A joint of the initial posture with a type (posture.h), as in behaviors:
+// the values of PostureBinding.
+struct PostureJointDesc {
+  std::string joint;  // skeleton joint or role, ".translation" for root_translation
+  JointType type = JointType::kBall;
+  std::vector<double> values;
+  SourceLocation where;
+  friend bool operator==(const PostureJointDesc&, const PostureJointDesc&) = default;
+};
+
+struct InitialPostureDesc {
+  enum class From : uint8_t {
+    kDefault,  // arms down at the sides (the engine's default initial pose)
+    kRest,     // the asset's rest (bind) pose
+    kFrame,    // a frame of the asset's animation (BVH motion)
+  };
+  From from = From::kDefault;
+  int frame = 0;  // kFrame: 0-based
+  std::vector<LimbConfigDesc> limbs;      // applied next, in order
+  std::vector<PostureJointDesc> joints;   // applied last, in order
+  SourceLocation where;
+  friend bool operator==(const InitialPostureDesc&, const InitialPostureDesc&) = default;
+};
+
+struct BehaviorRefDesc {
+  LimbKind arm = LimbKind::kRightArm;  // the arm it drives
+  std::string file;                    // as written (variables unexpanded); empty when inline
+  std::optional<BehaviorDesc> inline_behavior;
+  bool mirror = false;  // use the mirror image (behavior_desc.h) of the behavior
+  SourceLocation where;
+  friend bool operator==(const BehaviorRefDesc&, const BehaviorRefDesc&) = default;
+};
+
+inline constexpr const char* kBuiltinDefaultCharacter = "builtin:default";
+
+struct CharacterDesc {
+  std::string name;   // unique in the scene
+  std::string asset;  // file as written, or kBuiltinDefaultCharacter
+  double scale = 1;   // asset units to m, > 0
+  UpAxis up = UpAxis::kY;
+  Eigen::Vector3d forward = Eigen::Vector3d::UnitZ();  // model space after the up conversion
+  bool ground = false;  // move the model so that its lowest point is at y = 0
+  TransformDesc placement;  // model -> world
+  bool guess_limbs = true;  // limbs not listed are guessed from joint names
+  std::vector<LimbMapDesc> limbs;
+  std::vector<JointAliasDesc> aliases;
+  BodyPartsDesc body_parts;
+  InitialPostureDesc initial;
+  std::vector<BehaviorRefDesc> behaviors;  // at most one per arm
+  double right_weight = 0.5;  // two-arm merge handedness (two_arm.h), [0, 1]
+  SourceLocation where;
+  friend bool operator==(const CharacterDesc&, const CharacterDesc&) = default;
+};
+
+struct ObstacleDesc {
+  enum class Kind : uint8_t { kBox, kSphere, kCapsule, kMesh };
+  Kind kind = Kind::kBox;
+  std::string name;
+  TransformDesc pose;  // world
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // box, m
+  double radius = 0;                                       // sphere, capsule, m
+  double half_length = 0;                                  // capsule, along its z, m
+  std::string file;                                        // mesh, as written
+  double scale = 1;                                        // mesh units to m
+  UpAxis up = UpAxis::kY;                                  // mesh file's up axis
+  bool closed = false;                                     // mesh bounds solids
+  SourceLocation where;
+  friend bool operator==(const ObstacleDesc&, const ObstacleDesc&) = default;
+};
+
+// One reach of one hand: from wherever the hand is at `start`, to the target
+// along the bell-shaped straight path (ik/reach_motion.h) in `duration`
+// seconds (none: Fitts' law), then held for `hold` seconds (none: until the
+// hand's next task; then it stays).
+struct TaskDesc {
+  std::string character;
+  LimbKind hand = LimbKind::kRightArm;  // kRightArm or kLeftArm
+  enum class Space : uint8_t { kWorld, kCharacter };  // kCharacter: the placement's frame
+  Space space = Space::kWorld;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m
+  std::optional<RotationDesc> orientation;             // hand orientation; none: position only
+  double start = 0;                                    // s, >= 0
+  std::optional<double> duration;                      // s, > 0
+  std::optional<double> hold;                          // s, >= 0
+  SourceLocation where;
+  friend bool operator==(const TaskDesc&, const TaskDesc&) = default;
+};
+
+struct CameraDesc {
+  Eigen::Vector3d eye = Eigen::Vector3d(0, 1.5, 3.5);
+  Eigen::Vector3d target = Eigen::Vector3d(0, 1.0, 0);
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  double fov = 45;  // vertical, scene's unit
+  SourceLocation where;
+  friend bool operator==(const CameraDesc&, const CameraDesc&) = default;
+};
+
+// What the demos write; paths as written, relative to the working directory.
+struct OutputDesc {
+  int width = 960, height = 540;  // pixels, > 0
+  double fps = 30;                // frames per second, > 0
+  std::optional<double> duration;  // s; none: until the last task ends
+  std::string bvh, csv, gltf, frames;  // empty: not written; frames: printf pattern
+  SourceLocation where;
+  friend bool operator==(const OutputDesc&, const OutputDesc&) = default;
+};
+
+struct VariableDesc {
+  std::string name, value;  // value may use earlier variables
+  SourceLocation where;
+  friend bool operator==(const VariableDesc&, const VariableDesc&) = default;
+};
+
+struct SceneDesc {
+  int version = 1;
+  std::string name;
+  AngleUnit angles = AngleUnit::kDegrees;
+  std::vector<VariableDesc> variables;
+  std::vector<CharacterDesc> characters;
+  std::vector<ObstacleDesc> obstacles;
+  std::vector<TaskDesc> tasks;
+  std::optional<CameraDesc> camera;
+  OutputDesc output;
+  SourceLocation where;
+  friend bool operator==(const SceneDesc&, const SceneDesc&) = default;
+};
+
+}  // namespace reach

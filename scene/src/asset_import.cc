@@ -1,0 +1,408 @@
+#include "reach/scene/asset_import.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+
+#include "reach/scene/load_error.h"
+
+namespace reach {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Matrix4d;
+using Eigen::Vector3d;
+
+Matrix4d ToEigen(const aiMatrix4x4& m) {
+  Matrix4d out;
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
+  return out;
+}
+
+Vector3d ToEigen(const aiVector3D& v) { return {v.x, v.y, v.z}; }
+
+// The rigid part of an affine matrix: its translation and the rotation
+// nearest its linear part (scale and shear go). False for a singular or
+// mirroring matrix, or non-finite values.
+bool RigidPart(const Matrix4d& m, Transform* out) {
+  if (!m.allFinite()) return false;
+  const Matrix3d a = m.topLeftCorner<3, 3>();
+  // Gram-Schmidt: exact for rotation times (uniform or per-axis) scale, the
+  // transforms files hold; shear is dropped.
+  const double scale = a.colwise().norm().maxCoeff();
+  if (!(scale > 0) || a.determinant() <= 1e-12 * scale * scale * scale) return false;
+  const Vector3d x = a.col(0).normalized();
+  const Vector3d y = (a.col(1) - x * x.dot(a.col(1))).normalized();
+  Matrix3d r;
+  r.col(0) = x;
+  r.col(1) = y;
+  r.col(2) = x.cross(y);
+  out->rotation = Eigen::Quaterniond(r).normalized();
+  out->translation = m.topRightCorner<3, 1>();
+  return true;
+}
+
+Matrix4d Conversion(const ImportOptions& o, double lift) {
+  Matrix4d c = Matrix4d::Identity();
+  c.topLeftCorner<3, 3>() = o.scale * UpAxisRotation(o.up);
+  c(1, 3) = lift;
+  return c;
+}
+
+[[noreturn]] void Fail(const std::string& path, const std::string& message) {
+  throw LoadError(path, 0, message);
+}
+
+const aiScene* Read(Assimp::Importer* importer, const std::string& path, unsigned flags) {
+  // No stick-figure mesh for bare skeletons (BVH), no FBX pivot helper nodes.
+  importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+  importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+  importer->SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
+  const aiScene* scene = importer->ReadFile(path, flags);
+  if (scene == nullptr) Fail(path, std::string("assimp cannot read the file: ") + importer->GetErrorString());
+  if (scene->mRootNode == nullptr) Fail(path, "the file has no node hierarchy");
+  return scene;
+}
+
+void CollectNodes(const aiNode* node, std::vector<const aiNode*>* out) {
+  out->push_back(node);
+  for (unsigned i = 0; i < node->mNumChildren; ++i) CollectNodes(node->mChildren[i], out);
+}
+
+bool IsAncestorNode(const aiNode* ancestor, const aiNode* node) {
+  for (const aiNode* n = node; n != nullptr; n = n->mParent)
+    if (n == ancestor) return true;
+  return false;
+}
+
+// One animation channel's value at time t (ticks): keys interpolated, held
+// before the first and after the last.
+template <typename Key, typename Value, typename Mix>
+Value Sample(const Key* keys, unsigned count, double t, const Value& fallback, Mix mix) {
+  if (count == 0) return fallback;
+  if (count == 1 || t <= keys[0].mTime) return keys[0].mValue;
+  if (t >= keys[count - 1].mTime) return keys[count - 1].mValue;
+  unsigned hi = 1;
+  while (hi < count && keys[hi].mTime < t) ++hi;
+  const Key& a = keys[hi - 1];
+  const Key& b = keys[hi];
+  if (t == b.mTime || b.mTime <= a.mTime) return b.mValue;
+  return mix(a.mValue, b.mValue, static_cast<float>((t - a.mTime) / (b.mTime - a.mTime)));
+}
+
+}  // namespace
+
+Matrix3d UpAxisRotation(UpAxis up) {
+  if (up == UpAxis::kY) return Matrix3d::Identity();
+  Matrix3d r;
+  r << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // -90 deg about x: z -> y, y -> -z
+  return r;
+}
+
+ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& options) {
+  if (!(options.scale > 0) || !std::isfinite(options.scale)) Fail(path, "the scale must be > 0");
+  Assimp::Importer importer;
+  const aiScene* scene =
+      Read(&importer, path,
+           aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_LimitBoneWeights |
+               aiProcess_GenSmoothNormals | aiProcess_SortByPType);
+
+  // Every node, parents first, with its parent's position and its matrix.
+  std::vector<const aiNode*> nodes;
+  CollectNodes(scene->mRootNode, &nodes);
+  std::map<const aiNode*, int> node_index;
+  for (size_t i = 0; i < nodes.size(); ++i) node_index[nodes[i]] = static_cast<int>(i);
+  std::vector<int> node_parent(nodes.size(), -1);
+  std::vector<Matrix4d> node_local(nodes.size());
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    if (nodes[i]->mParent != nullptr) node_parent[i] = node_index.at(nodes[i]->mParent);
+    node_local[i] = ToEigen(nodes[i]->mTransformation);
+  }
+  // Global node matrices (file units, file axes) for a set of local ones.
+  auto globals = [&](const std::vector<Matrix4d>& local) {
+    std::vector<Matrix4d> g(local.size());
+    for (size_t i = 0; i < local.size(); ++i)
+      g[i] = node_parent[i] < 0 ? local[i] : g[static_cast<size_t>(node_parent[i])] * local[i];
+    return g;
+  };
+  std::vector<Matrix4d> node_global = globals(node_local);
+  auto global = [&](const aiNode* n) { return node_global[static_cast<size_t>(node_index.at(n))]; };
+  std::map<std::string, const aiNode*> by_name;
+  for (const aiNode* n : nodes) by_name.emplace(n->mName.C_Str(), n);
+
+  // Bones: referenced by skinned meshes, or else the animated nodes.
+  std::set<const aiNode*> bones;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones; ++b) {
+      const auto it = by_name.find(scene->mMeshes[m]->mBones[b]->mName.C_Str());
+      if (it != by_name.end()) bones.insert(it->second);
+    }
+  const aiAnimation* anim = scene->mNumAnimations > 0 ? scene->mAnimations[0] : nullptr;
+  if (bones.empty() && anim != nullptr)
+    for (unsigned c = 0; c < anim->mNumChannels; ++c) {
+      const auto it = by_name.find(anim->mChannels[c]->mNodeName.C_Str());
+      if (it != by_name.end()) bones.insert(it->second);
+    }
+  if (bones.empty()) Fail(path, "no skeleton: the file has neither skinned meshes nor animated nodes");
+
+  // The skeleton's root: the bones' lowest common ancestor.
+  const aiNode* root = *bones.begin();
+  for (const aiNode* b : bones)
+    while (!IsAncestorNode(root, b)) root = root->mParent;
+
+  // Joints: the root's subtree, minus mesh-carrying nodes with no bone at or
+  // below them (the meshes' own nodes). Pre-order keeps parents first.
+  std::vector<const aiNode*> subtree;
+  CollectNodes(root, &subtree);
+  std::set<const aiNode*> keep;
+  for (const aiNode* n : subtree) {
+    bool has_bone = false;
+    for (const aiNode* b : bones) has_bone = has_bone || IsAncestorNode(n, b);
+    bool under_bone = false;
+    for (const aiNode* p = n; p != nullptr && !under_bone; p = p->mParent) {
+      under_bone = bones.count(p) != 0;
+      if (p == root) break;
+    }
+    const bool parent_kept = n == root || keep.count(n->mParent) != 0;
+    if (parent_kept && (has_bone || (under_bone && n->mNumMeshes == 0))) keep.insert(n);
+  }
+  std::vector<const aiNode*> joints;
+  std::map<const aiNode*, int> index;
+  for (const aiNode* n : subtree)
+    if (keep.count(n) != 0) {
+      index[n] = static_cast<int>(joints.size());
+      joints.push_back(n);
+    }
+
+  // Ground: the lowest skinned vertex, or joint, after scale and up-axis.
+  double lift = 0;
+  if (options.ground) {
+    const Matrix4d c = Conversion(options, 0);
+    double lowest = std::numeric_limits<double>::infinity();
+    bool any_vertex = false;
+    for (const aiNode* n : nodes)
+      for (unsigned i = 0; i < n->mNumMeshes; ++i) {
+        const aiMesh* mesh = scene->mMeshes[n->mMeshes[i]];
+        if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+        const Matrix4d g = mesh->mNumBones > 0 ? c : Matrix4d(c * global(n));
+        for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+          const Vector3d p = (g * ToEigen(mesh->mVertices[v]).homogeneous()).head<3>();
+          lowest = std::min(lowest, p.y());
+          any_vertex = true;
+        }
+      }
+    if (!any_vertex)
+      for (const aiNode* j : joints) lowest = std::min(lowest, (c * global(j))(1, 3));
+    lift = -lowest;
+  }
+  const Matrix4d conversion = Conversion(options, lift);
+
+  // Unique, non-empty joint names.
+  std::vector<std::string> names;
+  {
+    std::map<std::string, int> count;
+    for (size_t j = 0; j < joints.size(); ++j) {
+      std::string name = joints[j]->mName.C_Str();
+      if (name.empty()) name = "joint_" + std::to_string(j);
+      const int k = ++count[name];
+      if (k > 1) name += "#" + std::to_string(k);
+      names.push_back(name);
+    }
+  }
+
+  auto model_transforms = [&](std::vector<Transform>* model) {
+    model->resize(joints.size());
+    for (size_t j = 0; j < joints.size(); ++j)
+      if (!RigidPart(conversion * global(joints[j]), &(*model)[j]))
+        Fail(path, "joint '" + names[j] + "' has a singular or mirroring transform");
+  };
+  auto locals_from_model = [&](const std::vector<Transform>& model) {
+    std::vector<Transform> local(joints.size());
+    for (size_t j = 0; j < joints.size(); ++j) {
+      const int p = j == 0 ? -1 : index.at(joints[j]->mParent);
+      local[j] = p < 0 ? model[j] : model[static_cast<size_t>(p)].Inverse() * model[j];
+      local[j].rotation.normalize();
+    }
+    return local;
+  };
+
+  std::vector<Transform> rest_model;
+  model_transforms(&rest_model);
+  const std::vector<Transform> rest_local = locals_from_model(rest_model);
+  std::vector<JointDef> defs(joints.size());
+  for (size_t j = 0; j < joints.size(); ++j) {
+    defs[j].name = names[j];
+    defs[j].parent = j == 0 ? -1 : index.at(joints[j]->mParent);
+    defs[j].rest = rest_local[j];
+  }
+  ImportedCharacter out;
+  out.file = path;
+  try {
+    out.skeleton = std::make_shared<const Skeleton>(std::move(defs));
+  } catch (const std::invalid_argument& e) {
+    Fail(path, std::string("not a valid skeleton: ") + e.what());
+  }
+
+  // Skinned meshes: bones bound at conversion * offset^-1.
+  for (const aiNode* n : nodes) {
+    for (unsigned i = 0; i < n->mNumMeshes; ++i) {
+      const aiMesh* mesh = scene->mMeshes[n->mMeshes[i]];
+      if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+      // A mesh without bones follows its node's nearest joint (or the root).
+      int rigid = 0;
+      for (const aiNode* p = n; p != nullptr; p = p->mParent)
+        if (index.count(p) != 0) {
+          rigid = index.at(p);
+          break;
+        }
+      // Skinned vertices are in the space the bones' offset matrices start
+      // from, the scene's (assimp viewers and glTF ignore a skinned mesh's
+      // node transform); rigid meshes go through their node.
+      const Matrix4d g = mesh->mNumBones > 0 ? conversion : Matrix4d(conversion * global(n));
+      const Matrix3d normal_matrix = g.topLeftCorner<3, 3>().inverse().transpose();
+      SkinnedMesh sm;
+      sm.name = mesh->mName.C_Str();
+      sm.bind_model.assign(rest_model.begin(), rest_model.end());
+      sm.vertices.reserve(mesh->mNumVertices);
+      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        sm.vertices.push_back((g * ToEigen(mesh->mVertices[v]).homogeneous()).head<3>());
+        Vector3d normal = Vector3d::UnitY();
+        if (mesh->mNormals != nullptr) normal = normal_matrix * ToEigen(mesh->mNormals[v]);
+        sm.normals.push_back(normal.norm() > 0 ? normal.normalized() : Vector3d::UnitY());
+      }
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        const aiFace& face = mesh->mFaces[f];
+        if (face.mNumIndices != 3) continue;
+        for (int k = 0; k < 3; ++k) sm.indices.push_back(static_cast<int>(face.mIndices[k]));
+      }
+      std::vector<std::vector<std::pair<double, int>>> weights(mesh->mNumVertices);
+      for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+        const aiBone* bone = mesh->mBones[b];
+        const auto node_it = by_name.find(bone->mName.C_Str());
+        if (node_it == by_name.end() || index.count(node_it->second) == 0)
+          Fail(path, "mesh '" + sm.name + "' has a bone '" + bone->mName.C_Str() +
+                         "' that is not a joint of the skeleton");
+        const int joint = index.at(node_it->second);
+        Transform bind;
+        if (!RigidPart(g * ToEigen(bone->mOffsetMatrix).inverse(), &bind))
+          Fail(path, "bone '" + names[static_cast<size_t>(joint)] + "' has a singular offset matrix");
+        sm.bind_model[static_cast<size_t>(joint)] = bind;
+        for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+          const aiVertexWeight& vw = bone->mWeights[w];
+          if (vw.mVertexId < mesh->mNumVertices && vw.mWeight > 0)
+            weights[vw.mVertexId].emplace_back(vw.mWeight, joint);
+        }
+      }
+      sm.influences.resize(mesh->mNumVertices);
+      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        std::vector<std::pair<double, int>>& w = weights[v];
+        std::sort(w.begin(), w.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        if (w.size() > 4) w.resize(4);
+        double total = 0;
+        for (const auto& x : w) total += x.first;
+        VertexInfluences& inf = sm.influences[v];
+        if (w.empty() || !(total > 0)) {
+          inf.bones[0] = rigid;
+          inf.weights[0] = 1;
+          continue;
+        }
+        for (size_t k = 0; k < w.size(); ++k) {
+          inf.bones[k] = w[k].second;
+          inf.weights[k] = w[k].first / total;
+        }
+      }
+      out.meshes.push_back(std::move(sm));
+    }
+  }
+
+  // Animation 0, sampled at the key times of its busiest channel.
+  if (anim != nullptr && anim->mNumChannels > 0) {
+    const aiNodeAnim* busiest = anim->mChannels[0];
+    for (unsigned c = 1; c < anim->mNumChannels; ++c)
+      if (anim->mChannels[c]->mNumRotationKeys > busiest->mNumRotationKeys)
+        busiest = anim->mChannels[c];
+    std::vector<double> times;
+    for (unsigned k = 0; k < busiest->mNumRotationKeys; ++k)
+      times.push_back(busiest->mRotationKeys[k].mTime);
+    if (times.empty())
+      for (unsigned k = 0; k < busiest->mNumPositionKeys; ++k)
+        times.push_back(busiest->mPositionKeys[k].mTime);
+    const double tps = anim->mTicksPerSecond > 0 ? anim->mTicksPerSecond : 25.0;
+    out.frame_time = times.size() > 1 ? (times.back() - times.front()) /
+                                            static_cast<double>(times.size() - 1) / tps
+                                      : 0;
+    std::vector<std::pair<const aiNode*, const aiNodeAnim*>> channels;
+    for (unsigned c = 0; c < anim->mNumChannels; ++c) {
+      const auto it = by_name.find(anim->mChannels[c]->mNodeName.C_Str());
+      if (it != by_name.end()) channels.emplace_back(it->second, anim->mChannels[c]);
+    }
+    std::vector<Transform> model;
+    std::vector<Matrix4d> local;
+    for (const double t : times) {
+      local = node_local;
+      for (const auto& [node, ch] : channels) {
+        aiVector3D rest_scale, rest_pos;
+        aiQuaternion rest_rot;
+        node->mTransformation.Decompose(rest_scale, rest_rot, rest_pos);
+        const aiVector3D pos = Sample(ch->mPositionKeys, ch->mNumPositionKeys, t, rest_pos,
+                                      [](const aiVector3D& a, const aiVector3D& b, float u) {
+                                        return a + (b - a) * u;
+                                      });
+        const aiQuaternion rot = Sample(ch->mRotationKeys, ch->mNumRotationKeys, t, rest_rot,
+                                        [](const aiQuaternion& a, const aiQuaternion& b, float u) {
+                                          aiQuaternion q;
+                                          aiQuaternion::Interpolate(q, a, b, u);
+                                          return q;
+                                        });
+        const aiVector3D scl = Sample(ch->mScalingKeys, ch->mNumScalingKeys, t, rest_scale,
+                                      [](const aiVector3D& a, const aiVector3D& b, float u) {
+                                        return a + (b - a) * u;
+                                      });
+        local[static_cast<size_t>(node_index.at(node))] = ToEigen(aiMatrix4x4(scl, rot, pos));
+      }
+      node_global = globals(local);
+      model_transforms(&model);
+      out.frames.push_back(locals_from_model(model));
+    }
+  }
+  return out;
+}
+
+StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
+  if (!(options.scale > 0) || !std::isfinite(options.scale)) Fail(path, "the scale must be > 0");
+  Assimp::Importer importer;
+  const aiScene* scene =
+      Read(&importer, path,
+           aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+               aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  const Matrix3d c = options.scale * UpAxisRotation(options.up);
+  StaticMesh out;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+    const int base = static_cast<int>(out.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) out.vertices.push_back(c * ToEigen(mesh->mVertices[v]));
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) out.indices.push_back(base + static_cast<int>(face.mIndices[k]));
+    }
+  }
+  if (out.indices.empty()) Fail(path, "the file has no triangles");
+  if (options.ground) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Vector3d& v : out.vertices) lowest = std::min(lowest, v.y());
+    for (Vector3d& v : out.vertices) v.y() -= lowest;
+  }
+  return out;
+}
+
+}  // namespace reach

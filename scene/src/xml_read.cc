@@ -1,0 +1,687 @@
+// Scene and behavior XML to plain data, with every check that needs no asset.
+#include <cmath>
+#include <set>
+
+#include "reach/ik/math.h"
+#include "reach/scene/scene_xml.h"
+#include "xml_util.h"
+
+namespace reach {
+namespace {
+
+using xml::Bound;
+using xml::Element;
+using xml::EnumName;
+using xml::FileContext;
+using xml::FormatNumber;
+
+const EnumName<AngleUnit> kAngleUnits[] = {{AngleUnit::kDegrees, "degrees"},
+                                           {AngleUnit::kRadians, "radians"}};
+const EnumName<LimbKind> kArms[] = {{LimbKind::kRightArm, "right"}, {LimbKind::kLeftArm, "left"}};
+const EnumName<LimbKind> kLimbKinds[] = {{LimbKind::kRightArm, "right-arm"},
+                                         {LimbKind::kLeftArm, "left-arm"},
+                                         {LimbKind::kRightLeg, "right-leg"},
+                                         {LimbKind::kLeftLeg, "left-leg"}};
+const EnumName<JointType> kJointTypes[] = {{JointType::kRootTranslation, "root_translation"},
+                                           {JointType::kBall, "ball"},
+                                           {JointType::kEuler2, "euler2"},
+                                           {JointType::kHinge, "hinge"}};
+const EnumName<WeightKind> kWeightKinds[] = {{WeightKind::kQuadratic, "quadratic"},
+                                             {WeightKind::kSmoothstep, "smoothstep"},
+                                             {WeightKind::kConstant, "constant"}};
+const EnumName<UpAxis> kUpAxes[] = {{UpAxis::kY, "y"}, {UpAxis::kZ, "z"}};
+const EnumName<PartFit> kPartFits[] = {{PartFit::kDefault, "default"},
+                                       {PartFit::kSkeleton, "skeleton"},
+                                       {PartFit::kMesh, "mesh"},
+                                       {PartFit::kNone, "none"}};
+const EnumName<InitialPostureDesc::From> kInitialFrom[] = {
+    {InitialPostureDesc::From::kDefault, "default"},
+    {InitialPostureDesc::From::kRest, "rest"},
+    {InitialPostureDesc::From::kFrame, "frame"}};
+const EnumName<TaskDesc::Space> kSpaces[] = {{TaskDesc::Space::kWorld, "world"},
+                                             {TaskDesc::Space::kCharacter, "character"}};
+
+// An angle bound given in degrees, in `unit`.
+Bound AngleBound(double lo_deg, double hi_deg, bool lo_open, bool hi_open, AngleUnit unit) {
+  const double f = unit == AngleUnit::kDegrees ? 1.0 : Deg(1.0);
+  return {lo_deg * f, hi_deg * f, lo_open, hi_open};
+}
+
+// Rejects a second element of a kind that may appear once.
+class Once {
+ public:
+  void Check(const Element& e) {
+    const auto [it, inserted] = seen_.emplace(e.tag(), e.line());
+    if (!inserted)
+      e.Fail("only one " + e.Tag() + " is allowed here; the first is at line " +
+             std::to_string(it->second));
+  }
+
+ private:
+  std::map<std::string, int> seen_;
+};
+
+// --- Behaviors --------------------------------------------------------------
+
+std::vector<double> ReadJointValues(Element& e, const std::map<std::string, JointType>& types,
+                                    const std::string& joint) {
+  const auto it = types.find(joint);
+  if (it == types.end()) {
+    std::string known;
+    for (const auto& [name, type] : types) known += (known.empty() ? "" : ", ") + name;
+    e.FailAt("name", "joint '" + joint + "' is not in the behavior's <layout>; expected one of: " +
+                         known);
+  }
+  const int count = ValueCount(it->second);
+  if (!e.Has("values")) e.Fail(e.Tag() + " needs 'values'");
+  std::optional<std::vector<double>> v = xml::ParseNumbers(*e.String("values"));
+  if (!v || static_cast<int>(v->size()) != count)
+    e.FailAt("values", "joint '" + joint + "' is " + ToString(it->second) + ": 'values' expected " +
+                           std::to_string(count) + (count == 1 ? " number" : " numbers") +
+                           ", got '" + *e.String("values") + "'");
+  return *v;
+}
+
+// <joint name values/> children of a posture (neutral, key, frame key).
+void ReadPostureJoints(Element& e, const std::map<std::string, JointType>& types,
+                       std::vector<Element>& children, std::vector<JointValuesDesc>* out,
+                       std::optional<SwivelDesc>* swivel, AngleUnit unit) {
+  std::map<std::string, int> seen;
+  Once once;
+  for (Element& c : children) {
+    if (std::string_view(c.tag()) == "swivel") {
+      once.Check(c);
+      SwivelDesc s;
+      s.initial = c.RequireNumber("initial");
+      s.min = c.RequireNumber("min");
+      s.max = c.RequireNumber("max");
+      s.where = c.where();
+      c.CheckAttributes();
+      c.CheckEmpty();
+      if (!(s.min <= s.initial && s.initial <= s.max))
+        c.Fail("<swivel> needs min <= initial <= max, got min " + FormatNumber(s.min) +
+               ", initial " + FormatNumber(s.initial) + ", max " + FormatNumber(s.max));
+      (void)unit;
+      *swivel = s;
+      continue;
+    }
+    JointValuesDesc v;
+    v.joint = c.RequireName("name");
+    v.values = ReadJointValues(c, types, v.joint);
+    v.where = c.where();
+    c.CheckAttributes();
+    c.CheckEmpty();
+    const auto [it, inserted] = seen.emplace(v.joint, c.line());
+    if (!inserted)
+      c.FailAt("name", "joint '" + v.joint + "' is already set in this " + e.Tag() + " at line " +
+                           std::to_string(it->second));
+    out->push_back(std::move(v));
+  }
+}
+
+void ReadBehaviorBody(Element& e, AngleUnit inherited, BehaviorDesc* b) {
+  b->where = e.where();
+  b->name = e.Name("name").value_or("");
+  b->arm = e.Enum("arm", kArms).value_or(LimbKind::kRightArm);
+  b->angles = e.Enum("angles", kAngleUnits).value_or(inherited);
+  const AngleUnit u = b->angles;
+  e.CheckAttributes();
+
+  std::vector<Element> children =
+      e.Children({"range", "weight", "search", "layout", "neutral", "frame-key", "key"});
+  Once once;
+  std::map<std::string, JointType> types;
+  // The layout first: every posture refers to it.
+  bool have_layout = false;
+  for (Element& c : children) {
+    if (std::string_view(c.tag()) != "layout") continue;
+    once.Check(c);
+    have_layout = true;
+    c.CheckAttributes();
+    for (Element& j : c.Children({"joint"})) {
+      LayoutJointDesc d;
+      d.name = j.RequireName("name");
+      if (!j.Has("type")) j.Fail("<joint> needs 'type'");
+      d.type = *j.Enum("type", kJointTypes);
+      d.where = j.where();
+      j.CheckAttributes();
+      j.CheckEmpty();
+      if (!types.emplace(d.name, d.type).second)
+        j.FailAt("name", "joint '" + d.name + "' is already in the <layout>");
+      b->layout.push_back(std::move(d));
+    }
+    if (b->layout.empty()) c.Fail("<layout> needs at least one <joint>");
+  }
+  if (!have_layout) e.Fail(e.Tag() + " needs a <layout> of the joints it controls");
+
+  std::map<std::pair<double, double>, int> swings;
+  std::set<int> corners;
+  for (Element& c : children) {
+    const std::string_view tag = c.tag();
+    if (tag == "layout") continue;
+    if (tag == "range") {
+      once.Check(c);
+      b->range = c.Vector<2>("base-swing", AngleBound(0, 180, true, true, u));
+      b->frame_margin = c.Number("frame-margin", AngleBound(0, 180, true, true, u));
+      c.CheckAttributes();
+      c.CheckEmpty();
+      if (!b->range && !b->frame_margin) c.Fail("<range> needs 'base-swing' or 'frame-margin'");
+    } else if (tag == "weight") {
+      once.Check(c);
+      WeightDesc& w = b->weight;
+      w.where = c.where();
+      w.kind = c.Enum("kind", kWeightKinds).value_or(WeightKind::kQuadratic);
+      w.arm_length = c.Number("arm-length", Bound::Positive());
+      const std::optional<double> k = c.Number("k", Bound::OpenClosed(0, 1));
+      const std::optional<double> constant = c.Number("constant", Bound::Closed(0, 1));
+      c.CheckAttributes();
+      c.CheckEmpty();
+      if (k && w.kind != WeightKind::kQuadratic)
+        c.FailAt("k", "<weight> 'k' is for kind 'quadratic' only");
+      if (constant && w.kind != WeightKind::kConstant)
+        c.FailAt("constant", "<weight> 'constant' is for kind 'constant' only");
+      if (w.arm_length && w.kind == WeightKind::kConstant)
+        c.FailAt("arm-length", "<weight> 'arm-length' is not used by kind 'constant'");
+      if (k) w.k = *k;
+      if (constant) w.constant = *constant;
+    } else if (tag == "search") {
+      once.Check(c);
+      SearchDesc& s = b->search;
+      s.where = c.where();
+      s.initial = c.Number("initial");
+      s.min = c.Number("min");
+      s.max = c.Number("max");
+      s.step = c.Number("step", Bound::Positive());
+      s.growth = c.Number("growth", Bound::NonNegative());
+      s.max_tests = c.Integer("max-tests", 1, 100000);
+      s.use_limit_intervals = c.Bool("limit-intervals");
+      c.CheckAttributes();
+      c.CheckEmpty();
+      if (s.min && s.max && *s.min > *s.max)
+        c.Fail("<search> needs min <= max, got min " + FormatNumber(*s.min) + ", max " +
+               FormatNumber(*s.max));
+      if (s.initial && ((s.min && *s.initial < *s.min) || (s.max && *s.initial > *s.max)))
+        c.FailAt("initial", "<search> 'initial' must lie within [min, max]");
+    } else if (tag == "neutral") {
+      once.Check(c);
+      c.CheckAttributes();
+      std::vector<Element> joints = c.Children({"joint"});
+      std::optional<SwivelDesc> unused;
+      ReadPostureJoints(c, types, joints, &b->neutral, &unused, u);
+    } else if (tag == "frame-key") {
+      FrameKeyDesc k;
+      k.where = c.where();
+      if (!c.Has("corner")) c.Fail("<frame-key> needs 'corner' (0..3)");
+      k.corner = *c.Integer("corner", 0, 3);
+      c.CheckAttributes();
+      if (!corners.insert(k.corner).second)
+        c.FailAt("corner", "frame key " + std::to_string(k.corner) + " is already given");
+      std::vector<Element> joints = c.Children({"joint", "swivel"});
+      ReadPostureJoints(c, types, joints, &k.joints, &k.swivel, u);
+      b->frame_keys.push_back(std::move(k));
+    } else if (tag == "key") {
+      BehaviorKeyDesc k;
+      k.where = c.where();
+      k.swing = c.RequireVector<2>("swing");
+      c.CheckAttributes();
+      const auto [it, inserted] = swings.emplace(std::pair{k.swing.x(), k.swing.y()}, c.line());
+      if (!inserted)
+        c.FailAt("swing", "a key at swing (" + FormatNumber(k.swing.x()) + ", " +
+                              FormatNumber(k.swing.y()) + ") is already at line " +
+                              std::to_string(it->second));
+      std::vector<Element> joints = c.Children({"joint", "swivel"});
+      ReadPostureJoints(c, types, joints, &k.joints, &k.swivel, u);
+      if (k.joints.empty()) c.Fail("<key> needs at least one <joint>");
+      b->keys.push_back(std::move(k));
+    }
+  }
+}
+
+// --- Scenes -----------------------------------------------------------------
+
+RotationDesc ReadRotation(Element& e, const char* euler_name, const char* quaternion_name,
+                          bool* given = nullptr) {
+  RotationDesc r;
+  const std::optional<Eigen::Vector3d> euler = e.Vector<3>(euler_name);
+  const std::optional<Eigen::Vector4d> q = e.Vector<4>(quaternion_name);
+  if (euler && q)
+    e.FailAt(quaternion_name, e.Tag() + " takes '" + euler_name + "' or '" + quaternion_name +
+                                  "', not both");
+  if (euler) {
+    r.kind = RotationDesc::Kind::kEuler;
+    r.euler = *euler;
+  } else if (q) {
+    const double norm = q->norm();
+    if (std::abs(norm - 1.0) > kUnitTolerance)
+      e.FailAt(quaternion_name, e.Tag() + " '" + quaternion_name +
+                                    "' must be a unit quaternion (w x y z), its norm is " +
+                                    FormatNumber(norm));
+    r.kind = RotationDesc::Kind::kQuaternion;
+    r.quaternion = *q;
+  }
+  if (given != nullptr) *given = euler || q;
+  return r;
+}
+
+TransformDesc ReadTransform(Element& e) {
+  TransformDesc t;
+  t.position = e.Vector<3>("position").value_or(Eigen::Vector3d::Zero());
+  t.rotation = ReadRotation(e, "euler", "quaternion");
+  return t;
+}
+
+struct SceneReader {
+  FileContext* ctx;
+  AngleUnit unit = AngleUnit::kDegrees;
+
+  void ReadLimb(Element& e, CharacterDesc* c, std::map<int, int>* seen) {
+    LimbMapDesc l;
+    l.where = e.where();
+    if (!e.Has("kind")) e.Fail("<limb> needs 'kind' (right-arm, left-arm, right-leg, left-leg)");
+    l.kind = *e.Enum("kind", kLimbKinds);
+    l.base = e.RequireName("base");
+    l.mid = e.RequireName("mid");
+    l.end = e.RequireName("end");
+    l.end_offset = e.Vector<3>("end-offset");
+    e.CheckAttributes();
+    const auto [it, inserted] = seen->emplace(static_cast<int>(l.kind), e.line());
+    if (!inserted)
+      e.FailAt("kind", std::string("the ") + ToString(l.kind) + " is already mapped at line " +
+                           std::to_string(it->second));
+    if (l.base == l.mid || l.mid == l.end || l.base == l.end)
+      e.Fail("<limb> needs three different joints for base, mid and end");
+    Once once;
+    for (Element& lim : e.Children({"limits"})) {
+      once.Check(lim);
+      const Bound swing = AngleBound(0, 180, true, false, unit);
+      l.limits.base_swing = lim.Vector<2>("base-swing", swing);
+      l.limits.base_twist = lim.Vector<2>("base-twist", AngleBound(-360, 360, false, false, unit));
+      l.limits.mid_flexion = lim.Vector<2>("mid-flexion", AngleBound(0, 180, false, false, unit));
+      l.limits.mid_twist = lim.Vector<2>("mid-twist", AngleBound(-360, 360, false, false, unit));
+      l.limits.end_swing = lim.Vector<2>("end-swing", swing);
+      lim.CheckAttributes();
+      lim.CheckEmpty();
+      for (const auto& [name, range] :
+           {std::pair{"base-twist", l.limits.base_twist}, std::pair{"mid-flexion", l.limits.mid_flexion},
+            std::pair{"mid-twist", l.limits.mid_twist}})
+        if (range && (*range)[0] > (*range)[1])
+          lim.FailAt(name, std::string("<limits> '") + name + "' needs min <= max, got " +
+                               xml::FormatVector<2>(*range));
+    }
+    c->limbs.push_back(std::move(l));
+  }
+
+  void ReadBodyParts(Element& e, CharacterDesc* c) {
+    BodyPartsDesc& b = c->body_parts;
+    b.where = e.where();
+    b.fit = e.Enum("fit", kPartFits).value_or(PartFit::kDefault);
+    b.hulls = e.Bool("hulls").value_or(false);
+    b.adjacent_hops = e.Integer("adjacent-hops", 0, 64).value_or(1);
+    b.rest_clearance = e.Number("rest-clearance", Bound::NonNegative()).value_or(0.0);
+    e.CheckAttributes();
+    if (b.hulls && b.fit != PartFit::kMesh)
+      e.FailAt("hulls", "<body-parts> 'hulls' needs fit=\"mesh\"");
+    for (Element& p : e.Children({"capsule", "hull"})) {
+      PartDesc d;
+      d.where = p.where();
+      d.name = p.RequireName("name");
+      d.bone = p.RequireName("bone");
+      if (std::string_view(p.tag()) == "capsule") {
+        d.shape = PartDesc::Shape::kCapsule;
+        d.a = p.RequireVector<3>("a");
+        d.b = p.Vector<3>("b").value_or(d.a);
+        d.radius = p.RequireNumber("radius", Bound::Positive());
+      } else {
+        d.shape = PartDesc::Shape::kHull;
+        if (!p.Has("points")) p.Fail("<hull> needs 'points' (x y z for each point)");
+        const std::vector<double> v = *p.NumberList("points", 3);
+        if (v.size() < 12) p.FailAt("points", "<hull> needs at least 4 points, got " +
+                                                  std::to_string(v.size() / 3));
+        for (size_t i = 0; i < v.size(); i += 3) d.points.emplace_back(v[i], v[i + 1], v[i + 2]);
+      }
+      p.CheckAttributes();
+      p.CheckEmpty();
+      b.parts.push_back(std::move(d));
+    }
+  }
+
+  void ReadInitialPosture(Element& e, CharacterDesc* c) {
+    InitialPostureDesc& p = c->initial;
+    p.where = e.where();
+    p.from = e.Enum("from", kInitialFrom).value_or(InitialPostureDesc::From::kDefault);
+    const std::optional<int> frame = e.Integer("frame", 0, 100000000);
+    e.CheckAttributes();
+    if (frame && p.from != InitialPostureDesc::From::kFrame)
+      e.FailAt("frame", "<initial-posture> 'frame' needs from=\"frame\"");
+    if (p.from == InitialPostureDesc::From::kFrame && !frame)
+      e.Fail("<initial-posture from=\"frame\"> needs 'frame' (0-based)");
+    p.frame = frame.value_or(0);
+    if (p.from == InitialPostureDesc::From::kFrame && c->asset == kBuiltinDefaultCharacter)
+      e.FailAt("from", "the built-in character has no animation frames");
+    std::set<int> limbs;
+    for (Element& x : e.Children({"limb", "joint"})) {
+      if (std::string_view(x.tag()) == "limb") {
+        LimbConfigDesc l;
+        l.where = x.where();
+        if (!x.Has("kind")) x.Fail("<limb> needs 'kind' (right-arm, left-arm, right-leg, left-leg)");
+        l.kind = *x.Enum("kind", kLimbKinds);
+        if (!x.Has("config")) x.Fail("<limb> needs 'config' (v0 .. v6)");
+        l.values = *x.Vector<7>("config");
+        x.CheckAttributes();
+        x.CheckEmpty();
+        if (!limbs.insert(static_cast<int>(l.kind)).second)
+          x.FailAt("kind", std::string("the ") + ToString(l.kind) + " is already set");
+        p.limbs.push_back(std::move(l));
+      } else {
+        PostureJointDesc j;
+        j.where = x.where();
+        j.joint = x.RequireName("name");
+        j.type = x.Enum("type", kJointTypes)
+                     .value_or(j.joint.size() > 12 &&
+                                       j.joint.compare(j.joint.size() - 12, 12, ".translation") == 0
+                                   ? JointType::kRootTranslation
+                                   : JointType::kBall);
+        const int count = ValueCount(j.type);
+        if (!x.Has("values")) x.Fail("<joint> needs 'values'");
+        j.values = *x.Numbers("values", count);
+        x.CheckAttributes();
+        x.CheckEmpty();
+        p.joints.push_back(std::move(j));
+      }
+    }
+  }
+
+  void ReadBehaviorRef(Element& e, CharacterDesc* c, std::map<int, int>* seen) {
+    BehaviorRefDesc r;
+    r.where = e.where();
+    if (!e.Has("arm")) e.Fail("<behavior> needs 'arm' (right or left): the arm it drives");
+    r.arm = *e.Enum("arm", kArms);
+    r.mirror = e.Bool("mirror").value_or(false);
+    const auto [it, inserted] = seen->emplace(static_cast<int>(r.arm), e.line());
+    if (!inserted)
+      e.FailAt("arm", std::string("the ") + ToString(r.arm) + " already has a behavior at line " +
+                          std::to_string(it->second));
+    if (e.Has("file")) {
+      r.file = e.Path("file")->first;
+      e.CheckAttributes();
+      if (!e.Children({"range", "weight", "search", "layout", "neutral", "frame-key", "key"}).empty())
+        e.Fail("<behavior> with a 'file' takes no inline content");
+    } else {
+      if (r.mirror) e.FailAt("mirror", "<behavior> 'mirror' is for behaviors read from a 'file'");
+      BehaviorDesc b;
+      ReadBehaviorBody(e, unit, &b);  // checks the attributes, arm included
+      if (b.arm != r.arm) e.FailAt("arm", "inline <behavior> drives the arm it is for");
+      r.inline_behavior = std::move(b);
+    }
+    c->behaviors.push_back(std::move(r));
+  }
+
+  void ReadCharacter(Element& e, SceneDesc* s) {
+    CharacterDesc c;
+    c.where = e.where();
+    c.name = e.RequireName("name");
+    if (!e.Has("asset"))
+      e.Fail(std::string("<character> needs 'asset' (a file, or \"") + kBuiltinDefaultCharacter +
+             "\")");
+    if (*e.String("asset") == kBuiltinDefaultCharacter) {
+      c.asset = kBuiltinDefaultCharacter;
+    } else {
+      c.asset = e.Path("asset")->first;
+    }
+    c.scale = e.Number("scale", Bound::Positive()).value_or(1.0);
+    c.up = e.Enum("up", kUpAxes).value_or(UpAxis::kY);
+    c.forward = e.Vector<3>("forward").value_or(Eigen::Vector3d::UnitZ());
+    c.ground = e.Bool("ground").value_or(false);
+    c.guess_limbs = e.Bool("guess-limbs").value_or(true);
+    c.right_weight = e.Number("right-weight", Bound::Closed(0, 1)).value_or(0.5);
+    e.CheckAttributes();
+    if (c.forward.norm() < 1e-9 || std::abs(c.forward.normalized().y()) > 1e-6)
+      e.FailAt("forward", "<character> 'forward' must be a direction perpendicular to up (0 1 0), got " +
+                              xml::FormatVector<3>(c.forward));
+    const bool builtin = c.asset == kBuiltinDefaultCharacter;
+    if (builtin && (e.Has("scale") || e.Has("up") || e.Has("forward") || e.Has("ground")))
+      e.Fail("the built-in character takes no 'scale', 'up', 'forward' or 'ground'");
+    for (const CharacterDesc& other : s->characters)
+      if (other.name == c.name)
+        e.FailAt("name", "a character named '" + c.name + "' is already at line " +
+                             std::to_string(other.where.line));
+
+    Once once;
+    std::map<int, int> limbs, behaviors;
+    std::map<std::string, int> aliases;
+    std::vector<Element> children =
+        e.Children({"placement", "limb", "alias", "body-parts", "initial-posture", "behavior"});
+    for (Element& x : children) {
+      const std::string_view tag = x.tag();
+      if (tag == "placement") {
+        once.Check(x);
+        c.placement = ReadTransform(x);
+        x.CheckAttributes();
+        x.CheckEmpty();
+      } else if (tag == "limb") {
+        if (builtin) x.Fail("the built-in character's limbs are fixed; <limb> is for assets");
+        ReadLimb(x, &c, &limbs);
+      } else if (tag == "alias") {
+        JointAliasDesc a;
+        a.where = x.where();
+        a.role = x.RequireName("role");
+        a.joint = x.RequireName("joint");
+        x.CheckAttributes();
+        x.CheckEmpty();
+        const auto [it, inserted] = aliases.emplace(a.role, x.line());
+        if (!inserted)
+          x.FailAt("role", "role '" + a.role + "' already has an alias at line " +
+                               std::to_string(it->second));
+        c.aliases.push_back(std::move(a));
+      } else if (tag == "body-parts") {
+        once.Check(x);
+        ReadBodyParts(x, &c);
+        if (!builtin && c.body_parts.fit == PartFit::kDefault && x.Has("fit"))
+          x.FailAt("fit", "fit=\"default\" is the built-in character's; assets take skeleton, mesh or none");
+      } else if (tag == "initial-posture") {
+        once.Check(x);
+        ReadInitialPosture(x, &c);
+      } else if (tag == "behavior") {
+        ReadBehaviorRef(x, &c, &behaviors);
+      }
+    }
+    s->characters.push_back(std::move(c));
+  }
+
+  void ReadObstacle(Element& e, SceneDesc* s) {
+    ObstacleDesc o;
+    o.where = e.where();
+    o.name = e.RequireName("name");
+    const std::string_view tag = e.tag();
+    if (tag == "box") {
+      o.kind = ObstacleDesc::Kind::kBox;
+      o.pose = ReadTransform(e);
+      o.half_extents = e.RequireVector<3>("half-extents", Bound::Positive());
+    } else if (tag == "sphere") {
+      o.kind = ObstacleDesc::Kind::kSphere;
+      o.pose.position = e.Vector<3>("position").value_or(Eigen::Vector3d::Zero());
+      o.radius = e.RequireNumber("radius", Bound::Positive());
+    } else if (tag == "capsule") {
+      o.kind = ObstacleDesc::Kind::kCapsule;
+      o.pose = ReadTransform(e);
+      o.radius = e.RequireNumber("radius", Bound::Positive());
+      o.half_length = e.RequireNumber("half-length", Bound::NonNegative());
+    } else {
+      o.kind = ObstacleDesc::Kind::kMesh;
+      if (!e.Has("file")) e.Fail("<mesh> needs 'file'");
+      o.file = e.Path("file")->first;
+      o.pose = ReadTransform(e);
+      o.scale = e.Number("scale", Bound::Positive()).value_or(1.0);
+      o.up = e.Enum("up", kUpAxes).value_or(UpAxis::kY);
+      o.closed = e.Bool("closed").value_or(false);
+    }
+    e.CheckAttributes();
+    e.CheckEmpty();
+    for (const ObstacleDesc& other : s->obstacles)
+      if (other.name == o.name)
+        e.FailAt("name", "an obstacle named '" + o.name + "' is already at line " +
+                             std::to_string(other.where.line));
+    s->obstacles.push_back(std::move(o));
+  }
+
+  void ReadTask(Element& e, SceneDesc* s) {
+    TaskDesc t;
+    t.where = e.where();
+    t.character = e.Name("character").value_or("");
+    if (!e.Has("hand")) e.Fail("<reach> needs 'hand' (right or left)");
+    t.hand = *e.Enum("hand", kArms);
+    t.space = e.Enum("space", kSpaces).value_or(TaskDesc::Space::kWorld);
+    t.position = e.RequireVector<3>("position");
+    bool oriented = false;
+    const RotationDesc r = ReadRotation(e, "euler", "quaternion", &oriented);
+    if (oriented) t.orientation = r;
+    t.start = e.Number("start", Bound::NonNegative()).value_or(0.0);
+    t.duration = e.Number("duration", Bound::Positive());
+    t.hold = e.Number("hold", Bound::NonNegative());
+    e.CheckAttributes();
+    e.CheckEmpty();
+    if (t.character.empty()) {
+      if (s->characters.size() != 1)
+        e.Fail("<reach> needs 'character' when the scene has " +
+               std::to_string(s->characters.size()) + " characters");
+    } else {
+      bool found = false;
+      std::string known;
+      for (const CharacterDesc& c : s->characters) {
+        found = found || c.name == t.character;
+        known += (known.empty() ? "'" : ", '") + c.name + "'";
+      }
+      if (!found)
+        e.FailAt("character", "<reach> 'character': no character named '" + t.character +
+                                  "'; expected one of: " + known);
+    }
+    // Per hand, tasks come in time order: a later start retargets the hand.
+    for (auto it = s->tasks.rbegin(); it != s->tasks.rend(); ++it) {
+      const bool same_character =
+          it->character == t.character || s->characters.size() == 1;
+      if (!same_character || it->hand != t.hand) continue;
+      if (t.start < it->start)
+        e.FailAt("start", "<reach> 'start' " + FormatNumber(t.start) + " is before the start " +
+                              FormatNumber(it->start) + " of this hand's previous task (line " +
+                              std::to_string(it->where.line) + "); tasks of a hand go in time order");
+      break;
+    }
+    s->tasks.push_back(std::move(t));
+  }
+
+  void ReadScene(Element& root, SceneDesc* s) {
+    s->where = root.where();
+    if (!root.Has("version")) root.Fail("<scene> needs 'version' (1)");
+    s->version = *root.Integer("version", 1, 1);
+    s->name = root.Name("name").value_or("");
+    s->angles = root.Enum("angles", kAngleUnits).value_or(AngleUnit::kDegrees);
+    unit = s->angles;
+    root.CheckAttributes();
+    Once once;
+    for (Element& e :
+         root.Children({"variable", "character", "obstacles", "tasks", "camera", "output"})) {
+      const std::string_view tag = e.tag();
+      if (tag == "variable") {
+        VariableDesc v;
+        v.where = e.where();
+        v.name = e.RequireName("name");
+        v.value = e.RequireString("value");
+        e.CheckAttributes();
+        e.CheckEmpty();
+        for (char ch : v.name)
+          if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
+            e.FailAt("name", "<variable> 'name' may use letters, digits and '_', got '" + v.name + "'");
+        if (ctx->variables.count(v.name) != 0)
+          e.FailAt("name", "variable '" + v.name + "' is already defined");
+        ctx->variables[v.name] = ExpandVariables(v.value, ctx->variables, e.where("value"));
+        s->variables.push_back(std::move(v));
+      } else if (tag == "character") {
+        ReadCharacter(e, s);
+      } else if (tag == "obstacles") {
+        once.Check(e);
+        e.CheckAttributes();
+        for (Element& o : e.Children({"box", "sphere", "capsule", "mesh"})) ReadObstacle(o, s);
+      } else if (tag == "tasks") {
+        once.Check(e);
+        e.CheckAttributes();
+        for (Element& t : e.Children({"reach"})) ReadTask(t, s);
+      } else if (tag == "camera") {
+        once.Check(e);
+        CameraDesc c;
+        c.where = e.where();
+        c.eye = e.Vector<3>("eye").value_or(c.eye);
+        c.target = e.Vector<3>("target").value_or(c.target);
+        c.up = e.Vector<3>("up").value_or(c.up);
+        c.fov = e.Number("fov", AngleBound(0, 180, true, true, unit)).value_or(ToDegreesIn(45));
+        e.CheckAttributes();
+        e.CheckEmpty();
+        if ((c.eye - c.target).norm() < 1e-9) e.Fail("<camera> 'eye' and 'target' must differ");
+        if (c.up.norm() < 1e-9 || c.up.cross(c.target - c.eye).norm() < 1e-9 * c.up.norm())
+          e.FailAt("up", "<camera> 'up' must be non-zero and not along the view direction");
+        s->camera = c;
+      } else if (tag == "output") {
+        once.Check(e);
+        OutputDesc& o = s->output;
+        o.where = e.where();
+        o.width = e.Integer("width", 1, 16384).value_or(o.width);
+        o.height = e.Integer("height", 1, 16384).value_or(o.height);
+        o.fps = e.Number("fps", Bound::OpenClosed(0, 10000)).value_or(o.fps);
+        o.duration = e.Number("duration", Bound::Positive());
+        o.bvh = e.Name("bvh").value_or("");
+        o.csv = e.Name("csv").value_or("");
+        o.gltf = e.Name("gltf").value_or("");
+        o.frames = e.Name("frames").value_or("");
+        e.CheckAttributes();
+        e.CheckEmpty();
+      }
+    }
+  }
+
+  // The camera's default field of view, 45 degrees, in the scene's unit.
+  double ToDegreesIn(double degrees) const {
+    return unit == AngleUnit::kDegrees ? degrees : Deg(degrees);
+  }
+};
+
+FileContext MakeContext(const std::string& file, const XmlReadOptions& options) {
+  FileContext ctx;
+  ctx.file = file;
+  ctx.variables = DefaultVariables(file);
+  for (const auto& [k, v] : options.variables) ctx.variables[k] = v;
+  ctx.check_files = options.check_files;
+  return ctx;
+}
+
+}  // namespace
+
+SceneDesc ReadScene(std::string_view text, const std::string& file, const XmlReadOptions& options) {
+  tinyxml2::XMLDocument doc;
+  const tinyxml2::XMLElement* root = xml::ParseRoot(&doc, text, file, "scene");
+  FileContext ctx = MakeContext(file, options);
+  SceneReader reader{&ctx};
+  Element e(root, &ctx);
+  SceneDesc scene;
+  reader.ReadScene(e, &scene);
+  return scene;
+}
+
+SceneDesc ReadSceneFile(const std::string& path, const XmlReadOptions& options) {
+  return ReadScene(xml::ReadTextFile(path), path, options);
+}
+
+BehaviorDesc ReadBehavior(std::string_view text, const std::string& file,
+                          const XmlReadOptions& options) {
+  tinyxml2::XMLDocument doc;
+  const tinyxml2::XMLElement* root = xml::ParseRoot(&doc, text, file, "behavior");
+  FileContext ctx = MakeContext(file, options);
+  Element e(root, &ctx);
+  BehaviorDesc b;
+  ReadBehaviorBody(e, AngleUnit::kDegrees, &b);
+  return b;
+}
+
+BehaviorDesc ReadBehaviorFile(const std::string& path, const XmlReadOptions& options) {
+  return ReadBehavior(xml::ReadTextFile(path), path, options);
+}
+
+}  // namespace reach

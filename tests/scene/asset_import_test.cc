@@ -1,0 +1,214 @@
+#include "reach/scene/asset_import.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "reach/engine/character.h"
+#include "reach/engine/pose.h"
+#include "reach/scene/limb_guess.h"
+#include "reach/scene/load_error.h"
+
+namespace reach {
+namespace {
+
+const std::string kModels = REACH_ASSIMP_MODELS_DIR;
+const std::string kBcn = kModels + "/X/BCN_Epileptic.X";
+const std::string kCmu = kModels + "/BVH/01_01.bvh";
+
+// CMU's length unit, (1 / 0.45) inch, in metres.
+constexpr double kCmuScale = 0.0254 / 0.45;
+
+std::string LimbNames(const Skeleton& s, const LimbJoints& l) {
+  if (!l.found()) return "(none)";
+  return s.name(l.base) + " " + s.name(l.mid) + " " + s.name(l.end);
+}
+
+TEST(ImportCharacter, ReadsBcnEpilepticSkeletonAndSkinnedMeshes) {
+  const ImportedCharacter c = ImportCharacter(kBcn);
+  const Skeleton& s = *c.skeleton;
+  EXPECT_EQ(s.name(0), "B_Root_Pelvis_L");
+  EXPECT_EQ(s.joint_count(), 54);  // the package's description: 54 bones
+  ASSERT_EQ(c.meshes.size(), 3u);
+  size_t triangles = 0;
+  for (const SkinnedMesh& m : c.meshes) {
+    triangles += m.indices.size() / 3;
+    ASSERT_EQ(m.vertices.size(), m.influences.size());
+    ASSERT_EQ(m.vertices.size(), m.normals.size());
+    ASSERT_EQ(m.bind_model.size(), static_cast<size_t>(s.joint_count()));
+    for (const VertexInfluences& inf : m.influences) {
+      double total = 0;
+      for (int k = 0; k < 4; ++k) {
+        if (inf.bones[k] < 0) continue;
+        ASSERT_LT(inf.bones[k], s.joint_count());
+        total += inf.weights[k];
+      }
+      EXPECT_NEAR(total, 1.0, 1e-9);
+    }
+    for (const int i : m.indices) ASSERT_LT(static_cast<size_t>(i), m.vertices.size());
+  }
+  EXPECT_EQ(triangles, 1966u + 2036u + 1124u);
+  // Skinning in the bind pose gives the bind vertices back: the bind pose is
+  // the rest pose for this file.
+  for (const SkinnedMesh& m : c.meshes)
+    for (int j = 0; j < s.joint_count(); ++j) {
+      SCOPED_TRACE(m.name + " " + s.name(j));
+      EXPECT_LT((m.bind_model[j].translation - s.rest_model(j).translation).norm(), 1e-5);
+      EXPECT_LT(m.bind_model[j].rotation.angularDistance(s.rest_model(j).rotation), 1e-5);
+    }
+  EXPECT_FALSE(c.frames.empty());  // the "Epileptisch" animation
+}
+
+TEST(ImportCharacter, GroundPutsTheLowestVertexOnTheFloor) {
+  ImportOptions options;
+  options.ground = true;
+  const ImportedCharacter c = ImportCharacter(kBcn, options);
+  double lowest = 1e9, highest = -1e9;
+  for (const SkinnedMesh& m : c.meshes)
+    for (const Eigen::Vector3d& v : m.vertices) {
+      lowest = std::min(lowest, v.y());
+      highest = std::max(highest, v.y());
+    }
+  EXPECT_NEAR(lowest, 0.0, 1e-12);
+  EXPECT_GT(highest, 1.6);  // a standing adult
+  EXPECT_LT(highest, 2.0);
+}
+
+TEST(ImportCharacter, ReadsCmuBvhSkeletonAndEveryFrame) {
+  ImportOptions options;
+  options.scale = kCmuScale;
+  const ImportedCharacter c = ImportCharacter(kCmu, options);
+  const Skeleton& s = *c.skeleton;
+  EXPECT_EQ(s.name(0), "Hips");
+  EXPECT_TRUE(c.meshes.empty());  // no stick-figure mesh
+  EXPECT_EQ(c.frames.size(), 2752u);
+  EXPECT_NEAR(c.frame_time, 0.0083333, 1e-6);
+  for (const std::vector<Transform>& f : c.frames) ASSERT_EQ(f.size(), static_cast<size_t>(s.joint_count()));
+  // Frame 0's root position is the file's first three numbers, scaled.
+  EXPECT_NEAR(c.frames[0][0].translation.x(), 9.3722 * kCmuScale, 1e-6);
+  EXPECT_NEAR(c.frames[0][0].translation.y(), 17.8693 * kCmuScale, 1e-6);
+  EXPECT_NEAR(c.frames[0][0].translation.z(), -17.3198 * kCmuScale, 1e-6);
+  // Leg length about 0.85 m once scaled.
+  const int hip = s.Find("LeftUpLeg"), foot = s.Find("LeftFoot");
+  ASSERT_GE(hip, 0);
+  ASSERT_GE(foot, 0);
+  const double leg = (s.rest_model(hip).translation - s.rest_model(foot).translation).norm();
+  EXPECT_GT(leg, 0.75);
+  EXPECT_LT(leg, 0.95);
+}
+
+TEST(ImportCharacter, ZUpTurnsTheModelUpright) {
+  ImportOptions y_up, z_up;
+  z_up.up = UpAxis::kZ;
+  const ImportedCharacter a = ImportCharacter(kCmu, y_up);
+  const ImportedCharacter b = ImportCharacter(kCmu, z_up);
+  const Eigen::Matrix3d r = UpAxisRotation(UpAxis::kZ);
+  for (int j = 0; j < a.skeleton->joint_count(); ++j)
+    EXPECT_LT((r * a.skeleton->rest_model(j).translation - b.skeleton->rest_model(j).translation).norm(),
+              1e-9);
+  EXPECT_LT((r * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+}
+
+TEST(ImportCharacter, MissingOrUnreadableFileIsALoadError) {
+  try {
+    ImportCharacter("/nonexistent/file.fbx");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), "/nonexistent/file.fbx");
+    EXPECT_NE(e.message().find("assimp cannot read the file"), std::string::npos) << e.what();
+  }
+  // A static mesh has no skeleton.
+  try {
+    ImportCharacter(kModels + "/OBJ/box.obj");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("no skeleton"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GuessLimbs, FindsBcnEpilepticLimbs) {
+  const ImportedCharacter c = ImportCharacter(kBcn);
+  const Skeleton& s = *c.skeleton;
+  const std::array<LimbJoints, 4> limbs = GuessLimbs(s);
+  EXPECT_EQ(LimbNames(s, limbs[0]), "B_UpperArm_Right B_ForeArm_Right B_Hand_Right");
+  EXPECT_EQ(LimbNames(s, limbs[1]), "B_UpperArm_Left B_ForeArm_Left B_Hand_Left");
+  EXPECT_EQ(LimbNames(s, limbs[2]), "B_Hip_Right B_Knee_Right B_Ankle_Right");
+  EXPECT_EQ(LimbNames(s, limbs[3]), "B_Hip_Left B_Knee_Left B_Ankle_Left");
+  const std::map<std::string, int> roles = GuessRoles(s, limbs);
+  auto role = [&](const char* r) {
+    const auto it = roles.find(r);
+    return it == roles.end() ? std::string("(none)") : s.name(it->second);
+  };
+  EXPECT_EQ(role("pelvis"), "B_Root_Pelvis_L");
+  EXPECT_EQ(role("spine_01"), "B_Spine1");
+  EXPECT_EQ(role("spine_02"), "B_Spine2");
+  EXPECT_EQ(role("spine_03"), "B_Spine4");
+  EXPECT_EQ(role("clavicle_r"), "B_Clavicle_Right");
+  EXPECT_EQ(role("clavicle_l"), "B_Clavicle_Left");
+  EXPECT_EQ(role("neck"), "B_Root_Neck_T");
+  EXPECT_EQ(role("head"), "B_Neck");
+}
+
+TEST(GuessLimbs, FindsCmuBvhLimbs) {
+  const ImportedCharacter c = ImportCharacter(kCmu);
+  const Skeleton& s = *c.skeleton;
+  const std::array<LimbJoints, 4> limbs = GuessLimbs(s);
+  EXPECT_EQ(LimbNames(s, limbs[0]), "RightArm RightForeArm RightHand");
+  EXPECT_EQ(LimbNames(s, limbs[1]), "LeftArm LeftForeArm LeftHand");
+  EXPECT_EQ(LimbNames(s, limbs[2]), "RightUpLeg RightLeg RightFoot");
+  EXPECT_EQ(LimbNames(s, limbs[3]), "LeftUpLeg LeftLeg LeftFoot");
+  const std::map<std::string, int> roles = GuessRoles(s, limbs);
+  auto role = [&](const char* r) {
+    const auto it = roles.find(r);
+    return it == roles.end() ? std::string("(none)") : s.name(it->second);
+  };
+  EXPECT_EQ(role("pelvis"), "Hips");
+  EXPECT_EQ(role("spine_01"), "LowerBack");
+  EXPECT_EQ(role("spine_02"), "Spine");
+  EXPECT_EQ(role("spine_03"), "Spine1");
+  EXPECT_EQ(role("clavicle_r"), "RightShoulder");
+  EXPECT_EQ(role("neck"), "Neck");
+  EXPECT_EQ(role("head"), "Head");
+}
+
+TEST(ImportCharacter, ImportedRigsMakeEngineCharacters) {
+  for (const std::string& file : {kBcn, kCmu}) {
+    SCOPED_TRACE(file);
+    const ImportedCharacter c = ImportCharacter(file);
+    const std::array<LimbJoints, 4> limbs = GuessLimbs(*c.skeleton);
+    CharacterDef def;
+    for (int k = 0; k < 4; ++k) {
+      ASSERT_TRUE(limbs[k].found());
+      def.limbs[k].base = c.skeleton->name(limbs[k].base);
+      def.limbs[k].mid = c.skeleton->name(limbs[k].mid);
+      def.limbs[k].end = c.skeleton->name(limbs[k].end);
+    }
+    EXPECT_NO_THROW(Character(c.skeleton, def));
+  }
+}
+
+TEST(ImportStaticMesh, ReadsObjStlPlyAndGltf) {
+  for (const char* file : {"/OBJ/box.obj", "/STL/Spider_binary.stl", "/PLY/cube.ply",
+                           "/glTF2/BoxTextured-glTF/BoxTextured.gltf"}) {
+    SCOPED_TRACE(file);
+    const StaticMesh m = ImportStaticMesh(kModels + file);
+    EXPECT_GT(m.triangle_count(), 0);
+    for (const int i : m.indices) ASSERT_LT(static_cast<size_t>(i), m.vertices.size());
+  }
+}
+
+TEST(ImportStaticMesh, ScaleAndUpAxisApply) {
+  const std::string file = kModels + "/OBJ/box.obj";
+  ImportOptions o;
+  const StaticMesh a = ImportStaticMesh(file, o);
+  o.scale = 2.5;
+  o.up = UpAxis::kZ;
+  const StaticMesh b = ImportStaticMesh(file, o);
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  const Eigen::Matrix3d r = UpAxisRotation(UpAxis::kZ);
+  for (size_t i = 0; i < a.vertices.size(); ++i)
+    EXPECT_LT((2.5 * (r * a.vertices[i]) - b.vertices[i]).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace reach
