@@ -1,6 +1,7 @@
 #include "ik_command.h"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <istream>
 #include <optional>
@@ -8,6 +9,8 @@
 #include <system_error>
 
 #include "command.h"
+#include "reach/ik/assert.h"
+#include "reach/ik/math.h"
 
 namespace reach::cli {
 namespace {
@@ -44,13 +47,12 @@ its line; the rows after it are still solved.
 
 Options:
   --limb KIND       right-arm (default), left-arm, right-leg, left-leg
-  --upper L         upper segment length, metres (arm 0.30, leg 0.44)
-  --lower L         lower segment length, metres (arm 0.26, leg 0.42)
+  --upper L         upper segment length, metres (default below)
+  --lower L         lower segment length, metres (default below)
   --no-limits       ignore joint limits
   --closest         for unreachable goals, also give the closest pose (the
                     limb pointing at the goal); the status stays unreachable_*
-Swivel search (rows with an empty swivel); defaults per limb (arm: initial
-30deg, range -15deg..130deg, step 2deg):
+Swivel search (rows with an empty swivel), defaults below:
   --initial A       preferred swivel angle
   --min A           lower end of the search range
   --max A           upper end of the search range
@@ -62,6 +64,9 @@ Swivel search (rows with an empty swivel); defaults per limb (arm: initial
 Angles A are radians, or degrees with a 'deg' suffix: --initial 30deg.
 Options take their value as the next argument or after '=' (--limb=left-arm).
   -h, --help        show this help
+
+Defaults:
+{defaults}
 
 Exit status: 0 when every row was answered (unreachable goals and malformed
 rows included); 2 for a bad option or a malformed header; 1 when the output
@@ -96,9 +101,43 @@ bool ParseInt(std::string_view text, int* value) {
 
 bool IsLeg(LimbKind kind) { return kind == LimbKind::kRightLeg || kind == LimbKind::kLeftLeg; }
 
+std::string Degrees(double radians) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6gdeg", ToDeg(radians));
+  return text;
+}
+
+// The defaults of one limb, as the options that would set them.
+std::string DefaultsLine(LimbKind kind) {
+  IkConfig config;
+  std::string error;
+  const std::string_view limb = ToString(kind);
+  const std::string_view args[] = {"--limb", limb};
+  const bool ok = ParseIkArgs(args, &config, &error);
+  REACH_ASSERT(ok, "the defaults must parse");
+  const SwivelSearch& s = config.search;
+  char head[96];
+  std::snprintf(head, sizeof head, "  %-10s --upper %g --lower %g", std::string(limb).c_str(),
+                config.limb.upper, config.limb.lower);
+  return head + std::string(" --initial ") + Degrees(s.initial) + " --min " + Degrees(s.min) +
+         " --max " + Degrees(s.max) + "\n             --step " + Degrees(s.step) +
+         " --growth " + Degrees(s.growth) + " --max-tests " + std::to_string(s.max_tests) +
+         (s.use_limit_intervals ? "" : " --no-intervals") + "\n";
+}
+
 }  // namespace
 
-std::string_view IkUsage() { return kUsage; }
+std::string IkUsage() {
+  std::string defaults;
+  for (LimbKind kind : {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg,
+                        LimbKind::kLeftLeg}) {
+    defaults += DefaultsLine(kind);
+  }
+  std::string usage(kUsage);
+  constexpr std::string_view kSlot = "{defaults}\n";
+  usage.replace(usage.find(kSlot), kSlot.size(), defaults);
+  return usage;
+}
 
 bool ParseIkArgs(std::span<const std::string_view> args, IkConfig* config, std::string* error) {
   RawArgs raw;
@@ -268,7 +307,7 @@ int RunIk(std::span<const std::string_view> args, std::istream& in, std::ostream
     return kExitUsage;
   }
   if (config.help) {
-    out << kUsage;
+    out << IkUsage();
     return out.flush() ? kExitOk : kExitFailure;
   }
 

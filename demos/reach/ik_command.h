@@ -49,8 +49,8 @@ bool ParseIkArgs(std::span<const std::string_view> args, IkConfig* config, std::
 // swivel, or at search.initial).
 LimbSolution SolveIkRow(const IkConfig& config, const IkRow& row);
 
-// The text of `reach ik --help`.
-std::string_view IkUsage();
+// The text of `reach ik --help`, with each limb's defaults.
+std::string IkUsage();
 
 // The command: see the file comment.
 int RunIk(std::span<const std::string_view> args, std::istream& in, std::ostream& out,
