@@ -48,3 +48,10 @@ endif()
 if(REACH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# libFuzzer targets (clang only): configure a separate build with
+# -DCMAKE_CXX_COMPILER=clang++ -DREACH_BUILD_FUZZERS=ON (scripts/fuzz.sh does).
+option(REACH_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(REACH_BUILD_FUZZERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
