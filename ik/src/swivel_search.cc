@@ -20,8 +20,10 @@
 //   G = py^2 / rx^2 + px^2 / ry^2 - K(pz) <= 0,   K(z) = (sin b / b)^2,
 // with p the base frame's z column (the mid direction) for the base swing and
 // (-M20, -M21, M22) for the end swing (M^T z = swing^T z). G is smooth but
-// not polynomial; its roots are bracketed on cells certified by bounds on
-// G' and G'' and refined by regula falsi (see ScanBand).
+// not polynomial; its roots are bracketed on cells certified by a bound on
+// G'' and refined by bracketed Newton steps (see ScanBand). v3 is the same at
+// every swivel (it is taken from Solve itself); for a position-only effector
+// goal eq. 4's f has a y part, which shifts v2 by -atan2(fy, fx).
 #include "reach/ik/swivel_search.h"
 
 #include <algorithm>

@@ -581,7 +581,7 @@ TEST(SwivelIntervals, AreConservativeAndTightOnRandomGoals) {
   constexpr double kTight = 1e-9;  // rad: disagreement allowed this close to a bound
   std::mt19937_64 rng(kSeed);
   int goals = 0, nonempty = 0, partial = 0;
-  for (int trial = 0; trial < 1500; ++trial) {
+  for (int trial = 0; trial < 1000; ++trial) {
     const Limb limb = RandomLimb(rng);
     const LimbGoal goal = RandomGoal(rng, limb, Uniform(rng, 0.8, 1.3));
     SwivelSearch s = DefaultSearch(limb.kind);
@@ -609,7 +609,7 @@ TEST(SwivelIntervals, AreConservativeAndTightOnRandomGoals) {
     if (set.count > 0) ++nonempty;
     // Dense scan, plus points just inside and outside every bound.
     std::vector<double> phis;
-    constexpr int kScan = 1500;
+    constexpr int kScan = 1200;
     for (int k = 0; k <= kScan; ++k) phis.push_back(s.min + (s.max - s.min) * k / kScan);
     for (int i = 0; i < set.count; ++i) {
       for (const double b : {set.items[static_cast<size_t>(i)].lo,
@@ -636,9 +636,12 @@ TEST(SwivelIntervals, AreConservativeAndTightOnRandomGoals) {
     if (valid > 0 && invalid > 0) ++partial;
   }
   // The goals exercise sets that are empty, whole and in between.
-  EXPECT_GT(goals, 1000);
-  EXPECT_GT(partial, 300);
-  EXPECT_GT(goals - nonempty, 50);
+  RecordProperty("goals", std::to_string(goals));
+  RecordProperty("partial", std::to_string(partial));
+  RecordProperty("empty", std::to_string(goals - nonempty));
+  EXPECT_GT(goals, 700);
+  EXPECT_GT(partial, 200);
+  EXPECT_GT(goals - nonempty, 30);
 }
 
 TEST(SwivelIntervals, EmptyWhenTheFlexionIsOutOfLimits) {

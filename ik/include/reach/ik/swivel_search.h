@@ -14,32 +14,55 @@
 namespace reach {
 
 struct SwivelSearch {
-  double initial = Deg(30);  // preferred swivel angle, rad
-  double min = Deg(-15);     // search range, rad
+  // Preferred swivel angle, rad. Any value within [min, max], e.g. the
+  // previous frame's swivel for continuity; outside is kInvalidInput (not
+  // clamped).
+  double initial = Deg(30);
+  double min = Deg(-15);     // search range, rad, min <= max
   double max = Deg(130);
   double step = Deg(2);      // first increment, rad, > 0
   double growth = 0;         // added to the step after each pair of tries, rad, >= 0
-  int max_tests = 80;        // hard bound on validity tests, >= 1
+  int max_tests = 80;        // hard bound on candidates considered (and so on tests), >= 1
   // Skip swivel ranges where the joint limits cannot hold, computed from the
-  // limits directly (see SwivelIntervals). Gives the same answer as without.
+  // limits directly (ComputeSwivelIntervals). Gives the same answer as without.
   bool use_limit_intervals = true;
 };
 
-// The paper's arm defaults (30 deg within -15..130 deg) and our leg defaults.
+// The paper's arm defaults (30 deg within -15..130 deg) and our leg defaults
+// (90 deg, the knee forward on both legs, within 30..150 deg).
 SwivelSearch DefaultSearch(LimbKind kind);
 
 // Extra validity test (collision-free, ...) for a pose that reaches the goal
 // within limits. Returns true when valid. Called at most max_tests times.
 using SwivelPredicate = FunctionRef<bool(const LimbSolution&)>;
 
-// Solves at search.initial, then at initial +/- step, +/- 2 step, ... (the
-// step growing by `growth` after each pair), within [min, max], until a pose
-// that reaches the goal within limits passes `predicate`. Returns that pose
-// (kReached) with the number of validity tests spent; it is the valid swivel
-// closest to `initial` among those tried. When none is valid, the status is
-// the reason that blocked most tries (kJointLimit with the joint and margin of
-// the most frequent limit, or kCollision); goals that are unreachable,
-// degenerate or invalid return that status at once.
+// Solves at search.initial, then at initial + d_k and initial - d_k (in that
+// order) for k = 1, 2, ... with d_k = k step + growth k (k - 1) / 2, within
+// [min, max]: a side that passes its bound (or comes within 1e-9 rad of it)
+// tries the bound itself once and stops; the search ends when both sides
+// stopped or after max_tests candidates. A candidate is valid when Solve
+// reaches the goal within the limits and `predicate` (if any) accepts it.
+// Returns the first valid candidate (kReached): the valid swivel closest to
+// `initial` among those tried.
+//
+// `tests` counts candidates that were solved and checked (limits, then the
+// predicate if within limits); the predicate is called at most that often.
+// Without use_limit_intervals that is every candidate up to the answer. With
+// it, once the initial candidate fails, ComputeSwivelIntervals' sets are
+// computed and candidates they prove out of limits are skipped: not solved,
+// not tested, not shown to the predicate, but still counted against
+// max_tests, so the answer is identical to the plain search.
+//
+// When no candidate is valid: the status that blocked most candidates
+// (skipped ones count as kJointLimit; ties go to kJointLimit over
+// kCollision), and for kJointLimit the joint that was most often the first
+// violated (ties to the earlier joint in v0..v6). The pose, swivel and margin
+// are those of the first candidate (closest to initial) blocked by that
+// reason. Goals that are unreachable, degenerate or invalid at the initial
+// swivel (such a status does not depend on the swivel) return Solve's result
+// at once with tests = 0, as do invalid search parameters (kInvalidInput:
+// non-finite values, min > max, step <= 0, growth < 0, max_tests < 1,
+// initial outside [min, max]). Allocates nothing.
 LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const SwivelSearch& search,
                              SwivelPredicate predicate = {});
 
@@ -59,10 +82,15 @@ struct SwivelIntervalSet {
 
 // The sub-intervals of [search.min, search.max] where the solution of `goal`
 // at that swivel satisfies limb.limits, sorted and disjoint. Each joint value
-// is a closed-form function of phi; the interval bounds are its crossings of
-// the limits, refined to about 1e-12 rad. Returns the status of the goal
-// itself (kReached when the intervals could be computed; otherwise *out is
-// empty and the status says why: unreachable, degenerate, invalid).
+// is a closed form in phi; the interval bounds are its crossings of the
+// limits, refined to about 1e-12 rad and widened by 1e-10 rad. Conservative:
+// every swivel whose plain solve is within limits is contained; a contained
+// swivel is within limits except within ~1e-9 rad of a bound (or where more
+// than kMaxSwivelIntervals pieces were merged, or past a swing of 3 rad,
+// which is not analysed and kept). Costs a few Solves. Returns the status of
+// the goal itself (kReached when the intervals could be computed, even if
+// empty; otherwise *out is empty and the status says why: unreachable,
+// degenerate, invalid goal or search parameters as in SolveWithSearch).
 LimbStatus ComputeSwivelIntervals(const Limb& limb, const LimbGoal& goal,
                                   const SwivelSearch& search, SwivelIntervalSet* out);
 
