@@ -36,6 +36,12 @@ bool SwivelBasis(const Eigen::Vector3d& n, bool mirrored, Eigen::Vector3d* u, Ei
   return true;
 }
 
+// Norms beyond this are recomputed without squaring.
+constexpr double kHuge = 1e150;
+// Limbs (upper + lower) outside this range are refused as invalid input.
+constexpr double kMinUnit = 1e-300;
+constexpr double kMaxUnit = 1e300;
+
 bool ValidRange(const Range& r) {
   return IsFinite(r.min) && IsFinite(r.max) && r.min <= r.max;
 }
@@ -230,10 +236,9 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
                    const SolveOptions& options) {
   // Invalid input first. The orientation is only read (and so only checked)
   // when the goal has one.
-  const double d1 = limb.upper;
-  const double d2 = limb.lower;
-  if (!IsFinite(goal.position) || !IsFinite(swivel) || !ValidLength(d1) || !ValidLength(d2) ||
-      !IsFinite(limb.end_offset) || (goal.has_orientation && !IsUnit(goal.orientation)) ||
+  if (!IsFinite(goal.position) || !IsFinite(swivel) || !ValidLength(limb.upper) ||
+      !ValidLength(limb.lower) || !IsFinite(limb.end_offset) ||
+      (goal.has_orientation && !IsUnit(goal.orientation)) ||
       (options.check_limits && !ValidLimits(limb.limits))) {
     return Fail(LimbStatus::kInvalidInput);
   }
@@ -241,15 +246,27 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   // The point the triangle reaches: the end joint, or for a position-only
   // effector goal the effector point itself (with its own lower side).
   Eigen::Vector3d e = goal.position;
+  if (goal.for_effector && goal.has_orientation) e -= goal.orientation * limb.end_offset;
   const bool effector_point =
       goal.for_effector && !goal.has_orientation && !limb.end_offset.isZero(0.0);
-  if (goal.for_effector && goal.has_orientation) e -= goal.orientation * limb.end_offset;
+
+  // Work in units of upper + lower: the triangle's squares then neither
+  // overflow nor underflow at any scale, and a scaled problem gives the same
+  // joint values.
+  const double unit = limb.upper + limb.lower;
+  const double to_unit = 1.0 / unit;
+  e *= to_unit;
+  if (!(unit >= kMinUnit && unit <= kMaxUnit) || !IsFinite(e)) {
+    return Fail(LimbStatus::kInvalidInput);  // beyond what the solve can represent
+  }
+  const double d1 = limb.upper * to_unit;
+  const double d2 = limb.lower * to_unit;
   EffectorLink link{};
   double side = d2;
   double reach_max = d1 + d2;
   double reach_min = std::abs(d1 - d2);
   if (effector_point) {
-    link = MakeEffectorLink(d1, d2, limb.end_offset);
+    link = MakeEffectorLink(d1, d2, limb.end_offset * to_unit);
     side = link.length;
     reach_max = link.reach_max;
     reach_min = link.reach_min;
@@ -257,13 +274,14 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
 
   // Degenerate: no direction n, or no u (e on the y axis; paper "Swivel Angle").
   const double scale = d1 + side;
-  const double len = e.norm();
+  double len = e.norm();
+  if (!(len < kHuge)) len = e.stableNorm();  // the square overflowed
   if (!(len > kDegenerateTolerance * scale)) return Fail(LimbStatus::kDegenerate);
   const Eigen::Vector3d n = e / len;
   Eigen::Vector3d u, v;
   if (!SwivelBasis(n, IsMirrored(limb.kind), &u, &v)) return Fail(LimbStatus::kDegenerate);
 
-  // Reach, and the closest pose when asked for.
+  // Reach, and the closest pose when asked for. Margins are in metres.
   LimbSolution sol;
   sol.tests = 1;
   sol.swivel = swivel;
@@ -272,11 +290,11 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   bool folded = false;
   if (len > reach_max + kReachSlack * scale) {
     sol.status = LimbStatus::kUnreachableFar;
-    sol.margin = len - reach_max;
+    sol.margin = (len - reach_max) * unit;
     len_used = reach_max;
   } else if (len < reach_min - kReachSlack * scale) {
     sol.status = LimbStatus::kUnreachableNear;
-    sol.margin = reach_min - len;
+    sol.margin = (reach_min - len) * unit;
     folded = true;
   }
   if (sol.status != LimbStatus::kReached && !options.closest_if_unreachable) {
@@ -312,8 +330,8 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   }
 
   if (!IsFinite(sol.config) || !IsFinite(sol.margin)) {
-    // Only reachable with lengths or coordinates near the double range
-    // (squares overflow): refuse rather than return NaN.
+    // Only for an end_offset some 1e150 limb lengths long (its squares
+    // overflow): refuse rather than return NaN.
     return Fail(LimbStatus::kInvalidInput);
   }
   if (sol.status == LimbStatus::kReached && options.check_limits) {

@@ -31,11 +31,27 @@ double SwingFactor(double s, double c) {
 
 // Unit copy of q; false when q has no direction (zero or not finite).
 bool Normalized(const Eigen::Quaterniond& q, Eigen::Quaterniond* out) {
+  const double n2 = q.coeffs().squaredNorm();
+  // Fast path; fails for NaN, Inf, zero, and squares that under- or overflow.
+  if (n2 > 1e-280 && n2 < 1e280) {
+    out->coeffs() = q.coeffs() * (1.0 / std::sqrt(n2));
+    return true;
+  }
   if (!IsFinite(q)) return false;
-  const double n = q.norm();
-  if (!(n > 0) || !std::isfinite(n)) return false;
-  out->coeffs() = q.coeffs() / n;
+  const double big = q.coeffs().cwiseAbs().maxCoeff();
+  if (!(big > 0)) return false;
+  const Eigen::Vector4d scaled = q.coeffs() / big;
+  out->coeffs() = scaled / scaled.norm();
   return true;
+}
+
+// 2 tau for a half angle tau in [-pi, pi], wrapped to (-pi, pi] (cheaper
+// than WrapAngle's remainder on the solver's path).
+double WrapDouble(double tau) {
+  double a = 2.0 * tau;
+  if (a > kPi) a -= 2.0 * kPi;
+  if (a <= -kPi) a += 2.0 * kPi;
+  return a;
 }
 
 // The swing angle 2 atan2(|qxy|, |qzw|) is within kSwingSingularityMargin of
@@ -91,7 +107,7 @@ SwingTwistResult DecomposeSwingTwist(const Eigen::Quaterniond& q_in) {
   const double st = czw > 0 ? q.z() / czw : 0.0;
   const double k = SwingFactor(sxy, czw);
   result.value.swing = k * Eigen::Vector2d(ct * q.x() - st * q.y(), st * q.x() + ct * q.y());
-  result.value.twist = WrapAngle(2.0 * tau);
+  result.value.twist = WrapDouble(tau);
   result.near_singularity = czw < kSingularCzw;
   return result;
 }
@@ -114,7 +130,7 @@ SwingTwistResult DecomposeTwistSwing(const Eigen::Quaterniond& q_in) {
   const double st = czw > 0 ? q.z() / czw : 0.0;
   const double k = SwingFactor(sxy, czw);  // 2 beta / sin(beta), eq. 6
   result.value.swing = k * Eigen::Vector2d(ct * q.x() + st * q.y(), -st * q.x() + ct * q.y());
-  result.value.twist = WrapAngle(2.0 * tau);
+  result.value.twist = WrapDouble(tau);
   result.near_singularity = czw < kSingularCzw;
   return result;
 }

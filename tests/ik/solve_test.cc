@@ -487,7 +487,7 @@ TEST(LimbSolve, SolvesTheExactReachBounds) {
     goal.position = n * (limb.upper - limb.lower);
     const LimbSolution folded = Solve(limb, goal, 0.3, no_limits);
     ASSERT_EQ(folded.status, LimbStatus::kReached) << ToString(k);
-    EXPECT_NEAR(folded.config[3], kPi, 1e-12);
+    EXPECT_NEAR(folded.config[3], kPi, 1e-7);  // square root of rounding again
     EXPECT_LE((ForwardKinematics(limb, folded.config).end - goal.position).norm(), 1e-14);
     EXPECT_EQ(Solve(limb, goal, 0.3).status, LimbStatus::kJointLimit);
   }
@@ -629,6 +629,51 @@ TEST(LimbSolve, NeverOutputsNaN) {
     const LimbSolution s = Solve(limb, goal, swivel, options);
     ExpectAllFinite(s, "seed " + std::to_string(seed) + " case " + std::to_string(i));
   }
+}
+
+// The solve works in units of the limb length: scaling the whole problem
+// scales the margins and leaves the joint values alone, far beyond the range
+// where the squares of metres would overflow or underflow.
+TEST(LimbSolve, IsScaleInvariant) {
+  Limb limb = TestLimb(LimbKind::kLeftArm);
+  limb.end_offset = Eigen::Vector3d(0.01, 0.02, 0.07);
+  LimbConfig c;
+  c << 0.3, -0.4, 0.2, 1.1, -0.3, 0.2, 0.1;
+  const LimbPose p = ForwardKinematics(limb, c);
+  for (bool effector : {false, true}) {
+    for (bool orientation : {true, false}) {
+      LimbGoal goal = GoalOf(p, effector);
+      goal.has_orientation = orientation;
+      const LimbSolution ref = Solve(limb, goal, 0.4, {.check_limits = false});
+      ASSERT_EQ(ref.status, LimbStatus::kReached);
+      LimbGoal far = goal;
+      far.position *= 3;
+      const LimbSolution ref_far = Solve(limb, far, 0.4);
+      ASSERT_EQ(ref_far.status, LimbStatus::kUnreachableFar);
+      for (double k : {1e-200, 1e-100, 1e-3, 1e3, 1e100, 1e200}) {
+        Limb scaled = limb;
+        scaled.upper *= k;
+        scaled.lower *= k;
+        scaled.end_offset *= k;
+        LimbGoal g = goal;
+        g.position *= k;
+        const LimbSolution s = Solve(scaled, g, 0.4, {.check_limits = false});
+        SCOPED_TRACE(k);
+        ASSERT_EQ(s.status, LimbStatus::kReached);
+        EXPECT_LE(JointDistance(s.config, ref.config), 1e-12);
+        far.position = goal.position * 3 * k;
+        const LimbSolution sf = Solve(scaled, far, 0.4);
+        EXPECT_EQ(sf.status, LimbStatus::kUnreachableFar);
+        EXPECT_NEAR(sf.margin / k, ref_far.margin, 1e-12);
+      }
+    }
+  }
+  // Out of the representable range: a status, not a wrong pose.
+  Limb huge = limb;
+  huge.upper = huge.lower = 1e305;
+  LimbGoal g;
+  g.position = Eigen::Vector3d(1e305, 1e305, 0);
+  EXPECT_EQ(Solve(huge, g, 0.0).status, LimbStatus::kInvalidInput);
 }
 
 // Build a pose that breaks exactly one joint, solve for it at its own swivel,

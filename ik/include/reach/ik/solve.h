@@ -19,6 +19,7 @@ enum class LimbStatus : uint8_t {
   kJointLimit,       // config reaches the goal but violates `joint` by `margin`
   kCollision,        // config reaches the goal but the validity predicate refused it
   kInvalidInput,     // NaN/Inf, non-unit quaternion, non-positive length, bad range
+                     // (or upper + lower outside [1e-300, 1e300] m, which overflows)
 };
 // Lower-case names as used by `reach ik`: "reached", "unreachable_far",
 // "unreachable_near", "degenerate", "joint_limit", "collision", "invalid_input".
@@ -32,6 +33,12 @@ struct LimbGoal {
   // (v5 = v6 = 0) and the mid twist v4 = 0.
   bool has_orientation = true;
   // Position is that of the effector (Limb::end_offset) rather than the end joint.
+  // With an orientation the end joint goal is position - orientation * end_offset.
+  // Position-only, the effector is a point fixed in the mid frame after flexion
+  // (v4 = v5 = v6 = 0): the triangle, the orbit circle and the swivel are then
+  // those of the base-effector axis, and unreachable margins are measured
+  // against the effector's own reach (|(0,0,upper) + R_y(v3) w| over v3, with
+  // w = (0,0,lower) + end_offset) instead of upper + lower.
   bool for_effector = false;
 };
 
@@ -58,7 +65,10 @@ struct LimbSolution {
   bool ok() const { return status == LimbStatus::kReached; }
 };
 
-// Solves for the goal at swivel angle `swivel` (rad).
+// Solves for the goal at swivel angle `swivel` (rad). Checks in this order:
+// invalid input (goal.orientation only when has_orientation; limb.limits only
+// when check_limits), degenerate, unreachable, joint limits. Goals within
+// 1e-12 (upper + lower) of a reach bound are solved at the bound.
 LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
                    const SolveOptions& options = {});
 
