@@ -179,6 +179,32 @@ std::array<LimbJoints, 4> GuessLimbs(const Skeleton& skeleton) {
   return out;
 }
 
+Eigen::Vector3d GuessPalmOffset(const Skeleton& skeleton, int hand) {
+  const int n = skeleton.joint_count();
+  auto subtree = [&](int j) {
+    int size = 0;
+    for (int k = j; k < n; ++k) size += skeleton.IsAncestor(j, k) ? 1 : 0;
+    return size;
+  };
+  int child = -1, best = 0;
+  for (int k = hand + 1; k < n; ++k)
+    if (skeleton.parent(k) == hand && subtree(k) > best) {
+      child = k;
+      best = subtree(k);
+    }
+  const Eigen::Vector3d at = skeleton.rest_model(hand).translation;
+  // Down the chain past zero-length joints (CMU's FingerBase).
+  while (child >= 0 && (skeleton.rest_model(child).translation - at).norm() < 1e-3) {
+    int next = -1;
+    for (int k = child + 1; k < n && next < 0; ++k)
+      if (skeleton.parent(k) == child) next = k;
+    child = next;
+  }
+  if (child < 0) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d offset_ms = 0.5 * (skeleton.rest_model(child).translation - at);
+  return skeleton.rest_model(hand).rotation.conjugate() * offset_ms;
+}
+
 std::array<const char*, 3> LimbRoleNames(LimbKind kind) {
   switch (kind) {
     case LimbKind::kRightArm: return {"upperarm_r", "lowerarm_r", "hand_r"};

@@ -423,8 +423,19 @@ struct SceneReader {
     if (!e.Has("asset"))
       e.Fail(std::string("<character> needs 'asset' (a file, or \"") + kBuiltinDefaultCharacter +
              "\")");
+    c.fallback = e.Name("fallback").value_or("");
+    if (!c.fallback.empty() && c.fallback != kBuiltinDefaultCharacter)
+      e.FailAt("fallback", std::string("<character> 'fallback' can only be \"") +
+                               kBuiltinDefaultCharacter + "\", got '" + c.fallback + "'");
     if (*e.String("asset") == kBuiltinDefaultCharacter) {
       c.asset = kBuiltinDefaultCharacter;
+      if (!c.fallback.empty()) e.FailAt("fallback", "the built-in character needs no 'fallback'");
+    } else if (!c.fallback.empty()) {
+      // A missing file is allowed: the fallback replaces it.
+      const bool check = ctx->check_files;
+      ctx->check_files = false;
+      c.asset = e.Path("asset")->first;
+      ctx->check_files = check;
     } else {
       c.asset = e.Path("asset")->first;
     }

@@ -147,6 +147,7 @@ void WriteCharacter(Writer& w, const SceneDesc& scene, const CharacterDesc& c) {
   w.Open("character");
   w.Attr("name", c.name);
   w.Attr("asset", c.asset);
+  if (!c.fallback.empty()) w.Attr("fallback", c.fallback);
   if (!builtin) {
     if (c.scale != 1) w.Num("scale", c.scale);
     if (c.up != UpAxis::kY) w.Attr("up", ToString(c.up));

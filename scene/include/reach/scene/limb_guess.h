@@ -27,6 +27,8 @@
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "reach/engine/skeleton.h"
 #include "reach/ik/limb.h"
 
@@ -57,6 +59,11 @@ std::array<LimbJoints, 4> GuessLimbs(const Skeleton& skeleton);
 // Limbs that are not found give no roles, nor do roles that depend on them.
 std::map<std::string, int> GuessRoles(const Skeleton& skeleton,
                                       const std::array<LimbJoints, 4>& limbs);
+
+// A palm centre for a hand joint, in its rest frame (LimbDef::end_offset):
+// half way to the first joint, at least 1 mm away, of its largest child
+// subtree (the fingers); zero when the hand has no children.
+Eigen::Vector3d GuessPalmOffset(const Skeleton& skeleton, int hand);
 
 // The role names of the limb joints of `kind`: {"upperarm_r", "lowerarm_r", "hand_r"}, ...
 std::array<const char*, 3> LimbRoleNames(LimbKind kind);

@@ -149,6 +149,9 @@ inline constexpr const char* kBuiltinDefaultCharacter = "builtin:default";
 struct CharacterDesc {
   std::string name;   // unique in the scene
   std::string asset;  // file as written, or kBuiltinDefaultCharacter
+  // kBuiltinDefaultCharacter: used instead when the asset file does not
+  // exist (a machine without the assimp test models); empty: none.
+  std::string fallback;
   double scale = 1;   // asset units to m, > 0
   UpAxis up = UpAxis::kY;
   Eigen::Vector3d forward = Eigen::Vector3d::UnitZ();  // model space after the up conversion

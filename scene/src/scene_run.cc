@@ -1,0 +1,81 @@
+// A Scene in a live engine world, with its task timeline.
+#include <algorithm>
+#include <stdexcept>
+
+#include "reach/scene/scene.h"
+
+namespace reach {
+
+SceneRun::SceneRun(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)) {
+  for (const SceneObstacle& o : scene_->obstacles) {
+    AddObstacleResult r;
+    switch (o.kind) {
+      case ObstacleDesc::Kind::kBox: r = collision_.AddBox(o.name, o.pose_ws, o.half_extents); break;
+      case ObstacleDesc::Kind::kSphere:
+        r = collision_.AddSphere(o.name, o.pose_ws.translation(), o.radius);
+        break;
+      case ObstacleDesc::Kind::kCapsule:
+        r = collision_.AddCapsule(o.name, o.pose_ws, o.radius, o.half_length);
+        break;
+      case ObstacleDesc::Kind::kMesh: {
+        MeshOptions mo;
+        mo.closed = o.closed;
+        r = collision_.AddMesh(o.name, o.pose_ws, o.mesh->vertices, o.mesh->indices, mo);
+        break;
+      }
+    }
+    // LoadScene checked sizes and meshes: a failure here is a bug, not input.
+    if (!r.ok())
+      throw std::runtime_error(scene_->file + ": obstacle '" + o.name + "': " + ToString(r.status));
+  }
+  for (const SceneCharacter& c : scene_->characters)
+    entities_.push_back(AddCharacter(world_, c.setup, &collision_));
+  holds_.resize(entities_.size() * 2, Held{0, Hand::kRight, -1});
+  // Tasks in start order (stable: the file's order among equal starts).
+  for (size_t i = 0; i < scene_->tasks.size(); ++i) order_.push_back(i);
+  std::stable_sort(order_.begin(), order_.end(), [&](size_t a, size_t b) {
+    return scene_->tasks[a].start < scene_->tasks[b].start;
+  });
+  for (size_t i = 0; i < entities_.size(); ++i) {
+    holds_[2 * i] = {static_cast<int>(i), Hand::kRight, -1};
+    holds_[2 * i + 1] = {static_cast<int>(i), Hand::kLeft, -1};
+  }
+}
+
+void SceneRun::IssueTasks() {
+  const std::vector<SceneTask>& tasks = scene_->tasks;
+  while (next_task_ < order_.size() && tasks[order_[next_task_]].start <= time_) {
+    const SceneTask& t = tasks[order_[next_task_++]];
+    const Entity e = entities_[static_cast<size_t>(t.character)];
+    Held& held = holds_[static_cast<size_t>(2 * t.character + (t.hand == Hand::kLeft ? 1 : 0))];
+    held.release = -1;
+    if (t.hold) {
+      double duration = t.target.duration;
+      if (duration <= 0) {
+        const std::optional<LimbEnd> hand = GetHandWorld(world_, e, t.hand);
+        const double distance = hand ? (hand->effector - t.target.position_ws).norm() : 0.0;
+        const CharacterSetup& setup = scene_->characters[static_cast<size_t>(t.character)].setup;
+        FittsDuration(setup.settings.fitts, distance, &duration);
+      }
+      held.release = t.start + duration + *t.hold;
+    }
+    SetReachTarget(world_, e, t.hand, t.target);
+  }
+}
+
+void SceneRun::Step(double dt, ThreadPool* pool) {
+  IssueTasks();
+  for (Held& h : holds_) {
+    if (h.release < 0 || time_ < h.release) continue;
+    ClearReachTarget(world_, entities_[static_cast<size_t>(h.character)], h.hand);
+    h.release = -1;
+  }
+  TickOptions options;
+  options.dt = dt;
+  options.collision = &collision_;
+  options.pool = pool;
+  Tick(world_, options);
+  time_ += dt;
+}
+
+}  // namespace reach

@@ -1,0 +1,3 @@
+<!-- expect: 2: <scene> needs 'version' (1) -->
+<scene name="x">
+</scene>

@@ -1,0 +1,7 @@
+<!-- expect: 5: <reach> 'start' must be >= 0, got '-1' -->
+<scene version="1">
+  <character name="a" asset="builtin:default"/>
+  <tasks>
+    <reach hand="left" position="0 1 0.4" start="-1"/>
+  </tasks>
+</scene>

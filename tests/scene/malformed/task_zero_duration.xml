@@ -1,0 +1,7 @@
+<!-- expect: 5: <reach> 'duration' must be > 0, got '0' -->
+<scene version="1">
+  <character name="a" asset="builtin:default"/>
+  <tasks>
+    <reach hand="left" position="0 1 0.4" duration="0"/>
+  </tasks>
+</scene>

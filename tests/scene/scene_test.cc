@@ -1,0 +1,147 @@
+#include "reach/scene/scene.h"
+
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "reach/engine/default_character.h"
+#include "reach/ik/math.h"
+
+namespace reach {
+namespace {
+
+const std::string kScenes = REACH_SOURCE_DIR "/resources/scenes";
+
+TEST(LoadScene, EveryResourceSceneLoads) {
+  for (const char* name : {"example", "default", "figure10", "figure11"}) {
+    SCOPED_TRACE(name);
+    const Scene s = LoadScene(kScenes + "/" + name + ".xml");
+    EXPECT_FALSE(s.characters.empty());
+    EXPECT_FALSE(s.tasks.empty());
+    EXPECT_GT(s.end_time, 0);
+    for (const SceneCharacter& c : s.characters) {
+      ASSERT_TRUE(c.setup.character != nullptr);
+      ASSERT_TRUE(c.setup.initial_pose.has_value());
+      EXPECT_FALSE(c.setup.parts.empty());
+      EXPECT_LE(static_cast<int>(c.setup.parts.size()), kMaxBodyParts);
+      ASSERT_TRUE(c.setup.behaviors[0] != nullptr) << c.name;
+    }
+  }
+}
+
+TEST(LoadScene, DefaultSceneUsesBcnEpilepticInTheTwelveThousandTriangleRoom) {
+  const Scene s = LoadScene(kScenes + "/default.xml");
+  ASSERT_EQ(s.characters.size(), 1u);
+  const SceneCharacter& c = s.characters[0];
+  EXPECT_EQ(c.asset, REACH_ASSIMP_MODELS_DIR "/X/BCN_Epileptic.X");
+  EXPECT_EQ(c.meshes.size(), 3u);
+  const Character& ch = *c.setup.character;
+  EXPECT_EQ(ch.skeleton().name(ch.limb(LimbKind::kRightArm).end), "B_Hand_Right");
+  EXPECT_EQ(ch.skeleton().name(ch.limb(LimbKind::kLeftLeg).base), "B_Hip_Left");
+  // The palm: half way to the finger root, along the hand.
+  EXPECT_NEAR(ch.limb(LimbKind::kRightArm).limb.end_offset.norm(), 0.0445, 1e-3);
+  // Both behaviors on one layout: the left is the mirrored normal behavior.
+  ASSERT_TRUE(c.setup.behaviors[1] != nullptr);
+  EXPECT_EQ(c.setup.behaviors[0]->layout(), c.setup.behaviors[1]->layout());
+  EXPECT_GE(s.triangle_count, 12000);
+  // Standing on the floor: the lowest skinned vertex at y = 0.
+  double lowest = 1e9;
+  for (const SkinnedMesh& m : c.meshes)
+    for (const Eigen::Vector3d& v : m.vertices) lowest = std::min(lowest, v.y());
+  EXPECT_NEAR(lowest, 0.0, 1e-9);
+}
+
+TEST(LoadScene, FallbackReplacesAMissingAssetWithTheBuiltInCharacter) {
+  SceneDesc d = ReadSceneFile(kScenes + "/default.xml");
+  d.characters[0].asset = "${scene_dir}/not_installed.X";
+  const Scene s = BuildScene(d, kScenes + "/default.xml");
+  EXPECT_EQ(s.characters[0].asset, kBuiltinDefaultCharacter);
+  EXPECT_EQ(s.characters[0].setup.character->skeleton().joint_count(),
+            MakeDefaultSkeleton()->joint_count());
+}
+
+// A live behavior (the engine's default) described, written, read and built
+// again evaluates as the original, in either angle unit.
+TEST(DescribeBehavior, EngineDefaultBehaviorSurvivesTheXmlRoundTrip) {
+  const std::shared_ptr<const Character> character = MakeDefaultCharacter();
+  const std::array<std::shared_ptr<const BodyBehavior>, 2> engine = MakeDefaultBehaviors();
+  for (const AngleUnit unit : {AngleUnit::kDegrees, AngleUnit::kRadians}) {
+    for (int hand = 0; hand < 2; ++hand) {
+      SCOPED_TRACE(std::string(ToString(unit)) + " hand " + std::to_string(hand));
+      const BodyBehavior& reference = *engine[static_cast<size_t>(hand)];
+      const LimbKind arm = hand == 0 ? LimbKind::kRightArm : LimbKind::kLeftArm;
+      const BehaviorDesc desc = DescribeBehavior(reference, arm, unit);
+      const std::string text = WriteBehavior(desc);
+      const BehaviorDesc back = ReadBehavior(text, "described.xml");
+      EXPECT_TRUE(back == desc) << text;
+      const std::shared_ptr<const BodyBehavior> rebuilt =
+          BuildBehavior(back, *character, {}, reference.layout());
+      ASSERT_EQ(rebuilt->KeyCount(), reference.KeyCount());
+      BehaviorSample sa = rebuilt->MakeSample(), sb = reference.MakeSample();
+      const uint64_t seed = 7;
+      std::mt19937_64 rng(seed);
+      std::uniform_real_distribution<double> sx(-Deg(100), Deg(100)), sy(-Deg(110), Deg(110));
+      for (int trial = 0; trial < 300; ++trial) {
+        SCOPED_TRACE("seed 7 trial " + std::to_string(trial));
+        const Eigen::Vector2d swing(sx(rng), sy(rng));
+        rebuilt->Evaluate(swing, nullptr, &sa);
+        reference.Evaluate(swing, nullptr, &sb);
+        ASSERT_EQ(sa.posture.mask(), sb.posture.mask());
+        EXPECT_LT((sa.posture.values() - sb.posture.values()).lpNorm<Eigen::Infinity>(), 1e-12);
+        EXPECT_NEAR(sa.search.initial, sb.search.initial, 1e-12);
+      }
+    }
+  }
+}
+
+// resources/behaviors/normal.xml was written from the engine's default: its
+// keys sit at the same swings.
+TEST(BuildBehavior, NormalBehaviorFileHasTheEngineDefaultKeySwings) {
+  const Scene s = LoadScene(kScenes + "/figure11.xml");
+  const BodyBehavior& fromfile = *s.characters[0].setup.behaviors[0];
+  const std::array<std::shared_ptr<const BodyBehavior>, 2> engine = MakeDefaultBehaviors();
+  const BodyBehavior& reference = *engine[0];
+  ASSERT_EQ(fromfile.KeyCount(), reference.KeyCount());
+  const std::vector<KeyId> a = fromfile.Keys(), b = reference.Keys();
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_LT((fromfile.Swing(a[i]) - reference.Swing(b[i])).norm(), 1e-12);
+}
+
+TEST(BuildBehavior, RolesMapTheDefaultBehaviorOntoBcnEpileptic) {
+  const Scene s = LoadScene(kScenes + "/default.xml");
+  const SceneCharacter& c = s.characters[0];
+  const PostureLayout& layout = *c.setup.behaviors[0]->layout();
+  std::vector<std::string> names;
+  for (int j = 0; j < layout.joint_count(); ++j) names.push_back(layout.name(j));
+  const std::vector<std::string> expected = {
+      "B_Root_Pelvis_L.translation", "B_Root_Pelvis_L", "B_Spine1", "B_Spine2", "B_Spine4",
+      "B_Root_Neck_T", "B_Neck", "B_Clavicle_Right", "B_Clavicle_Left"};
+  EXPECT_EQ(names, expected);
+}
+
+TEST(LoadScene, TasksResolveToWorldTargets) {
+  const Scene s = LoadScene(kScenes + "/figure10.xml");
+  ASSERT_EQ(s.tasks.size(), 9u);
+  // "space=character": the third character stands at x = 1.2.
+  const SceneTask& t = s.tasks[6];
+  EXPECT_EQ(t.character, 2);
+  EXPECT_TRUE(t.target.position_ws.isApprox(Eigen::Vector3d(1.2 - 0.28, 0.88, 0.35)));
+  EXPECT_FALSE(t.target.has_orientation);
+  EXPECT_TRUE(s.tasks[1].target.has_orientation);
+  EXPECT_DOUBLE_EQ(s.end_time, 7.0);
+}
+
+TEST(LoadScene, LegsApartInitialPostureKeepsTheFeetOnTheFloor) {
+  const Scene s = LoadScene(kScenes + "/figure10.xml");
+  const SceneCharacter& c = s.characters[2];
+  const Character& ch = *c.setup.character;
+  const Pose& pose = *c.setup.initial_pose;
+  const LimbEnd right = ReadLimbEnd(ch.limb(LimbKind::kRightLeg), pose);
+  const LimbEnd left = ReadLimbEnd(ch.limb(LimbKind::kLeftLeg), pose);
+  EXPECT_NEAR(right.effector.y(), 0.0, 2e-3);
+  EXPECT_NEAR(left.effector.y(), 0.0, 2e-3);
+  EXPECT_GT(left.effector.x() - right.effector.x(), 0.40);  // about 0.42 m apart
+}
+
+}  // namespace
+}  // namespace reach

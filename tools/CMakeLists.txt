@@ -1,0 +1,15 @@
+# Generators for committed resources. Add with add_subdirectory(tools).
+#   make_environment: resources/meshes/environment.obj (the collision scene)
+add_executable(make_environment make_environment.cc)
+target_link_libraries(make_environment PRIVATE reach_warnings)
+
+# The committed file is exactly what the generator writes.
+if(REACH_BUILD_TESTS)
+  add_test(NAME MakeEnvironment.MatchesCommittedFile
+           COMMAND ${CMAKE_COMMAND}
+             -DGENERATOR=$<TARGET_FILE:make_environment>
+             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/environment.obj
+             -DEXPECTED=${PROJECT_SOURCE_DIR}/resources/meshes/environment.obj
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
+  set_tests_properties(MakeEnvironment.MatchesCommittedFile PROPERTIES LABELS tools)
+endif()
