@@ -41,6 +41,7 @@ if(REACH_BUILD_TESTS OR REACH_BUILD_BENCH)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(tools)
 
 # Package export: find_package(ReachIK) gives reach::ik to outside projects.
 include(CMakePackageConfigHelpers)
