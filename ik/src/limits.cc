@@ -17,11 +17,13 @@ double RangeExcess(const Range& r, double v) {
   return kInf;
 }
 
-// Radial excess |s| (1 - 1/sqrt(E)) of eq. 7, or 0 inside.
+// Radial excess |s| (1 - 1/sqrt(E)) of eq. 7, or 0 inside. Only a NaN E (a
+// NaN swing) is infinitely far outside: an E that overflows (a semi-axis
+// tiny against s) has 1/sqrt(E) = 0 and the excess is |s|, still finite.
 double EllipseExcess(const SwingEllipse& e, const Eigen::Vector2d& s) {
   const double value = EllipseValue(e, s);
   if (value <= 1.0) return 0;
-  if (!std::isfinite(value)) return kInf;
+  if (std::isnan(value)) return kInf;
   return s.norm() * (1.0 - 1.0 / std::sqrt(value));
 }
 
@@ -47,19 +49,13 @@ double EllipseValue(const SwingEllipse& e, const Eigen::Vector2d& swing) {
 
 LimitCheck CheckLimits(const LimbLimits& limits, const LimbConfig& config) {
   // A value that is not a number fails every test below (its excess is inf).
-  const double excess[5] = {
-      EllipseExcess(limits.base_swing, Eigen::Vector2d(config[0], config[1])),
-      RangeExcess(limits.base_twist, config[2]),
-      RangeExcess(limits.mid_flexion, config[3]),
-      RangeExcess(limits.mid_twist, config[4]),
-      EllipseExcess(limits.end_swing, Eigen::Vector2d(config[5], config[6])),
-  };
-  constexpr LimbJoint kOrder[5] = {LimbJoint::kBaseSwing, LimbJoint::kBaseTwist,
-                                   LimbJoint::kMidFlexion, LimbJoint::kMidTwist,
-                                   LimbJoint::kEndSwing};
-  for (int i = 0; i < 5; ++i) {
-    if (excess[i] > 0) return LimitCheck{kOrder[i], excess[i]};
-  }
+  double x = EllipseExcess(limits.base_swing, Eigen::Vector2d(config[0], config[1]));
+  if (x > 0) return LimitCheck{LimbJoint::kBaseSwing, x};
+  if ((x = RangeExcess(limits.base_twist, config[2])) > 0) return {LimbJoint::kBaseTwist, x};
+  if ((x = RangeExcess(limits.mid_flexion, config[3])) > 0) return {LimbJoint::kMidFlexion, x};
+  if ((x = RangeExcess(limits.mid_twist, config[4])) > 0) return {LimbJoint::kMidTwist, x};
+  x = EllipseExcess(limits.end_swing, Eigen::Vector2d(config[5], config[6]));
+  if (x > 0) return LimitCheck{LimbJoint::kEndSwing, x};
   return LimitCheck{};
 }
 

@@ -30,9 +30,10 @@ bool SwivelBasis(const Eigen::Vector3d& n, bool mirrored, Eigen::Vector3d* u, Ei
   const double h = std::sqrt(n.x() * n.x() + n.z() * n.z());
   if (!(h > kDegenerateTolerance)) return false;
   const double sign = mirrored ? -1.0 : 1.0;
-  const double k = sign * n.y() / h;
+  const double inv_h = 1.0 / h;
+  const double k = sign * n.y() * inv_h;
   *u = Eigen::Vector3d(k * n.x(), -sign * h, k * n.z());
-  *v = Eigen::Vector3d(-n.z() / h, 0.0, n.x() / h);
+  *v = Eigen::Vector3d(-n.z() * inv_h, 0.0, n.x() * inv_h);
   return true;
 }
 
@@ -85,8 +86,8 @@ Flexion PlainFlexion(const Triangle& t) {
   Flexion f;
   const double s = std::sqrt(t.a * t.d);
   const double c = std::sqrt(t.b * t.c);
-  const double norm = std::sqrt(s * s + c * c);
-  f.q = Eigen::Quaterniond(c / norm, 0.0, s / norm, 0.0);
+  const double inv_norm = 1.0 / std::sqrt(s * s + c * c);
+  f.q = Eigen::Quaterniond(c * inv_norm, 0.0, s * inv_norm, 0.0);
   f.v3 = 2.0 * std::atan2(s, c);
   return f;
 }
@@ -146,9 +147,9 @@ void SolveFromTriangle(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
   // d1 cos(alpha) ~ d1^2 + L^2 - d2^2, d1 sin(alpha) ~ sqrt(A B C D).
   double ca = len * len + (d1 - d2) * (d1 + d2);
   double sa = std::sqrt(t.a * t.b * t.c * t.d);
-  const double cs_norm = std::sqrt(ca * ca + sa * sa);
-  ca /= cs_norm;
-  sa /= cs_norm;
+  const double cs_scale = 1.0 / std::sqrt(ca * ca + sa * sa);
+  ca *= cs_scale;
+  sa *= cs_scale;
   const double cphi = std::cos(swivel);
   const double sphi = std::sin(swivel);
   const Eigen::Vector3d w = cphi * u + sphi * v;  // unit, normal to n
@@ -159,9 +160,9 @@ void SolveFromTriangle(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
   const double hxy = std::sqrt(m.x() * m.x() + m.y() * m.y());
   Eigen::Quaterniond q_swing;
   if (hxy > 0) {
-    const double angle = std::atan2(hxy, m.z());
-    (*config)[0] = -m.y() * (angle / hxy);
-    (*config)[1] = m.x() * (angle / hxy);
+    const double per_h = std::atan2(hxy, m.z()) / hxy;
+    (*config)[0] = -m.y() * per_h;
+    (*config)[1] = m.x() * per_h;
     q_swing = Eigen::Quaterniond(1.0 + m.z(), -m.y(), m.x(), 0.0);
     q_swing.normalize();
   } else if (m.z() > 0) {
@@ -277,7 +278,7 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   double len = e.norm();
   if (!(len < kHuge)) len = e.stableNorm();  // the square overflowed
   if (!(len > kDegenerateTolerance * scale)) return Fail(LimbStatus::kDegenerate);
-  const Eigen::Vector3d n = e / len;
+  const Eigen::Vector3d n = e * (1.0 / len);
   Eigen::Vector3d u, v;
   if (!SwivelBasis(n, IsMirrored(limb.kind), &u, &v)) return Fail(LimbStatus::kDegenerate);
 
