@@ -33,6 +33,7 @@
 
 #include "reach/ik/assert.h"
 #include "reach/ik/math.h"
+#include "reach/ik/swing_twist.h"
 
 namespace reach {
 namespace {
@@ -459,54 +460,59 @@ struct LimitSets {
   }
 };
 
-// The sets for a goal that Solve reaches (with or without limits) at some
-// swivel, its flexion being v3 (Solve's config[3], the same at every swivel).
-// Mirrors Solve's stages (solve.cc) in closed form. Anything not analysed
-// keeps the whole range, which is always safe.
-void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, double v3, double lo, double hi,
-                      LimitSets* sets) {
+// The frame of eq. 1 is ill-conditioned near the base y axis (u turns by
+// ~1 ulp / h per ulp of n, h the distance of n from the axis); closer than
+// this the sets are not computed (kept whole).
+constexpr double kMinAxisDistance = 1e-4;
+
+// The sets for a goal that Solve reached (within limits or not) in `at`, its
+// solution at swivel at.swivel. Mirrors Solve's stages in closed form. The
+// flexion (the same at every swivel) and the orbit circle's cos/sin of the
+// angle at the base are read from `at` itself rather than recomputed: near
+// full extension the triangle's sine comes from a square root, where one
+// rounding of |e| moves it by ~1e-8, and the sets must describe Solve's own
+// poses. Anything not analysed keeps the whole range, which is always safe.
+void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution& at, double lo,
+                      double hi, LimitSets* sets) {
   Whole(lo, hi, &sets->base_swing);
   sets->base_twist = sets->mid_twist = sets->end_swing = sets->base_swing;
   const LimbLimits& lim = limb.limits;
+  const double v3 = at.config[3];
   sets->mid_flexion_ok = v3 >= lim.mid_flexion.min - kPad && v3 <= lim.mid_flexion.max + kPad;
   if (!(hi - lo <= kMaxAnalysedRange)) return;
 
-  // The triangle's far point and sides, as in Solve.
-  const double d1 = limb.upper;
-  double side = limb.lower;
+  // The point the triangle reaches, as in Solve.
   Eigen::Vector3d e = goal.position;
+  if (goal.for_effector && goal.has_orientation) e -= goal.orientation * limb.end_offset;
   const bool effector_point =
       goal.for_effector && !goal.has_orientation && !limb.end_offset.isZero(0.0);
-  if (goal.for_effector && goal.has_orientation) e -= goal.orientation * limb.end_offset;
   // Eq. 4's f, up to a positive factor: (1, 0) for the plain limb; for a
   // position-only effector the mid-to-effector link w turned by v3.
-  double fx = 1, fy = 0, reach_min = std::abs(d1 - side), reach_max = d1 + side;
+  double fx = 1, fy = 0;
   if (effector_point) {
     const Eigen::Vector3d w = Eigen::Vector3d(0, 0, limb.lower) + limb.end_offset;
-    side = w.norm();
     fx = w.x() * std::cos(v3) + w.z() * std::sin(v3);
     fy = w.y();
-    const double rho = std::sqrt(w.x() * w.x() + w.z() * w.z());
-    reach_max = std::sqrt((d1 + rho) * (d1 + rho) + w.y() * w.y());
-    reach_min = std::sqrt((d1 - rho) * (d1 - rho) + w.y() * w.y());
   }
   const double len = e.norm();
   if (!(len > 0)) return;
   const Eigen::Vector3d n = e / len;
   const double h = std::sqrt(n.x() * n.x() + n.z() * n.z());
-  if (!(h > 0)) return;
-  // Eq. 1's frame (solve.cc SwivelBasis) and the angle at the base.
+  if (!(h > kMinAxisDistance)) return;
+  // Eq. 1's frame (solve.cc SwivelBasis).
   const double sign = IsMirrored(limb.kind) ? -1.0 : 1.0;
   const double ky = sign * n.y() / h;
   const Eigen::Vector3d u(ky * n.x(), -sign * h, ky * n.z());
   const Eigen::Vector3d v(-n.z() / h, 0.0, n.x() / h);
-  const double l = std::clamp(len, reach_min, reach_max);
-  const double ta = std::max(0.0, d1 + side - l), tb = std::max(0.0, l - d1 + side);
-  const double tc = std::max(0.0, l + d1 - side), td = d1 + side + l;
-  double ca = l * l + (d1 - side) * (d1 + side);
-  double sa = std::sqrt(ta * tb * tc * td);
+  // The mid direction of `at` is cos(a) n + sin(a) w(at.swivel) (eq. 1).
+  const Eigen::Vector3d mid =
+      SwingQuat(Eigen::Vector2d(at.config[0], at.config[1])) * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d w0 = std::cos(at.swivel) * u + std::sin(at.swivel) * v;
+  double ca = mid.dot(n);
+  double sa = mid.dot(w0);
+  if (!(sa > -1e-9) || !((mid - ca * n - sa * w0).norm() < 1e-9)) return;  // not eq. 1's form
+  sa = std::max(sa, 0.0);
   const double cs_norm = std::sqrt(ca * ca + sa * sa);
-  if (!(cs_norm > 0)) return;
   ca /= cs_norm;
   sa /= cs_norm;
 
@@ -667,7 +673,7 @@ LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const Swive
     }
     if (candidates == 1 && search.use_limit_intervals && search.min < search.max) {
       // Lazily: a goal valid at `initial` never pays for the intervals.
-      ComputeLimitSets(limb, goal, sol.config[3], search.min, search.max, &sets);
+      ComputeLimitSets(limb, goal, sol, search.min, search.max, &sets);
       have_sets = true;
     }
   }
@@ -701,7 +707,7 @@ LimbStatus ComputeSwivelIntervals(const Limb& limb, const LimbGoal& goal,
     return sol.status;
   }
   LimitSets sets;
-  ComputeLimitSets(limb, goal, sol.config[3], search.min, search.max, &sets);
+  ComputeLimitSets(limb, goal, sol, search.min, search.max, &sets);
   sets.Intersection(out);
   return LimbStatus::kReached;
 }

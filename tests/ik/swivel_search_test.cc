@@ -53,9 +53,12 @@ LimbConfig RandomConfig(std::mt19937_64& rng, const LimbLimits& l, double scale)
     return Eigen::Vector2d(e.rx * r * std::cos(a), e.ry * r * std::sin(a));
   };
   const Eigen::Vector2d base = in_ellipse(l.base_swing), end = in_ellipse(l.end_swing);
+  // Some limbs fully extended: the orbit circle shrinks to a point, yet the
+  // base twist (and so the whole pose) still turns with the swivel.
+  const double flexion =
+      Uniform(rng, 0, 1) < 0.05 ? 0.0 : std::clamp(in_range(l.mid_flexion), 0.05, kPi - 0.05);
   LimbConfig v;
-  v << base.x(), base.y(), in_range(l.base_twist),
-      std::clamp(in_range(l.mid_flexion), 0.05, kPi - 0.05), in_range(l.mid_twist), end.x(),
+  v << base.x(), base.y(), in_range(l.base_twist), flexion, in_range(l.mid_twist), end.x(),
       end.y();
   return v;
 }
