@@ -182,6 +182,26 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
       joints.push_back(n);
     }
 
+  // Offset matrices map mesh space to bone space at bind time, and mesh
+  // space is the mesh node's (glTF, FBX, Collada) or, for some loaders
+  // (.X), the scene's. Take the reading whose bind pose is nearer the rest
+  // pose; a rigid mesh goes through its node. Returns mesh -> model space
+  // for the conversion c.
+  auto mesh_space = [&](const aiMesh* mesh, const aiNode* n, const Matrix4d& c) {
+    const Matrix4d node = c * global(n);
+    if (mesh->mNumBones == 0) return node;
+    double node_error = 0, scene_error = 0;
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+      const auto it = by_name.find(mesh->mBones[b]->mName.C_Str());
+      if (it == by_name.end()) continue;
+      const Matrix4d bone = c * global(it->second);
+      const Matrix4d inverse_offset = ToEigen(mesh->mBones[b]->mOffsetMatrix).inverse();
+      node_error += (node * inverse_offset - bone).norm();
+      scene_error += (c * inverse_offset - bone).norm();
+    }
+    return scene_error < node_error ? c : node;
+  };
+
   // Ground: the lowest skinned vertex, or joint, after scale and up-axis.
   double lift = 0;
   if (options.ground) {
@@ -192,7 +212,7 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
       for (unsigned i = 0; i < n->mNumMeshes; ++i) {
         const aiMesh* mesh = scene->mMeshes[n->mMeshes[i]];
         if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
-        const Matrix4d g = mesh->mNumBones > 0 ? c : Matrix4d(c * global(n));
+        const Matrix4d g = mesh_space(mesh, n, c);
         for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
           const Vector3d p = (g * ToEigen(mesh->mVertices[v]).homogeneous()).head<3>();
           lowest = std::min(lowest, p.y());
@@ -263,10 +283,7 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
           rigid = index.at(p);
           break;
         }
-      // Skinned vertices are in the space the bones' offset matrices start
-      // from, the scene's (assimp viewers and glTF ignore a skinned mesh's
-      // node transform); rigid meshes go through their node.
-      const Matrix4d g = mesh->mNumBones > 0 ? conversion : Matrix4d(conversion * global(n));
+      const Matrix4d g = mesh_space(mesh, n, conversion);
       const Matrix3d normal_matrix = g.topLeftCorner<3, 3>().inverse().transpose();
       SkinnedMesh sm;
       sm.name = mesh->mName.C_Str();

@@ -126,6 +126,48 @@ TEST(ImportCharacter, MissingOrUnreadableFileIsALoadError) {
   }
 }
 
+// Skinning at the rest pose: each vertex by its joints' rest transforms.
+double RestSkinningError(const ImportedCharacter& c) {
+  double worst = 0;
+  for (const SkinnedMesh& m : c.meshes)
+    for (size_t v = 0; v < m.vertices.size(); ++v) {
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 4; ++k) {
+        const int b = m.influences[v].bones[k];
+        if (b < 0) continue;
+        p += m.influences[v].weights[k] *
+             (c.skeleton->rest_model(b) * (m.bind_model[static_cast<size_t>(b)].Inverse() * m.vertices[v]));
+      }
+      worst = std::max(worst, (p - m.vertices[v]).norm());
+    }
+  return worst;
+}
+
+TEST(ImportCharacter, ReadsSkinnedGltfFbxAndCollada) {
+  for (const char* file : {"/glTF2/simple_skin/simple_skin.gltf", "/FBX/animation_with_skeleton.fbx",
+                           "/FBX/huesitos.fbx", "/Collada/box_nested_animation.dae"}) {
+    SCOPED_TRACE(file);
+    const ImportedCharacter c = ImportCharacter(kModels + file);
+    ASSERT_FALSE(c.meshes.empty());
+    EXPECT_GE(c.skeleton->joint_count(), 1);
+    EXPECT_FALSE(c.frames.empty());
+    for (const SkinnedMesh& m : c.meshes) {
+      EXPECT_FALSE(m.indices.empty());
+      for (const VertexInfluences& inf : m.influences) ASSERT_GE(inf.bones[0], 0);
+    }
+  }
+}
+
+// Where a file binds its mesh in the rest pose, skinning with the rest pose
+// gives the mesh back: the bind transforms and the vertices are in the same
+// space, whichever convention the loader follows (.X: scene space; FBX: the
+// mesh node's, here with a 100x scale and a turn).
+TEST(ImportCharacter, RestPoseSkinningReproducesTheBindMesh) {
+  EXPECT_LT(RestSkinningError(ImportCharacter(kBcn)), 1e-5);
+  const ImportedCharacter h = ImportCharacter(kModels + "/FBX/huesitos.fbx");
+  EXPECT_LT(RestSkinningError(h), 1e-3);  // float data, coordinates of a few hundred units
+}
+
 TEST(GuessLimbs, FindsBcnEpilepticLimbs) {
   const ImportedCharacter c = ImportCharacter(kBcn);
   const Skeleton& s = *c.skeleton;
