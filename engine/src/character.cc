@@ -190,24 +190,54 @@ Transform LimbBaseFrame(const LimbAdapter& limb, const Pose& pose) {
   return pose.model[limb.frame_parent] * limb.parent_from_frame;
 }
 
+namespace {
+
+// Local rotation of chain joint j for `config` (intermediate joints: rest).
+Transform ChainLocal(const Character& character, const LimbAdapter& limb, const Quaterniond& q_base,
+                     const Quaterniond& q_mid, const Quaterniond& q_end, int j) {
+  const Skeleton& sk = character.skeleton();
+  Transform local = sk.rest_local(j);
+  const JointFrame& f = character.frame(j);
+  if (j == limb.base) {
+    local.rotation = f.pre * q_base * f.post;
+  } else if (j == limb.mid) {
+    local.rotation = f.pre * q_mid * f.post;
+  } else if (j == limb.end) {
+    local.rotation = f.pre * q_end * f.post;
+  }
+  return local;
+}
+
+struct ConfigQuats {
+  Quaterniond base, mid, end;
+  explicit ConfigQuats(const LimbConfig& c)
+      : base(SwingQuat(Vector2d(c[0], c[1])) * TwistQuat(c[2])),
+        mid(FlexionQuat(c[3]) * TwistQuat(c[4])),
+        end(SwingQuat(Vector2d(c[5], c[6]))) {}
+};
+
+}  // namespace
+
 void ApplyLimbConfig(const Character& character, const LimbAdapter& limb,
                      const LimbConfig& config, Pose* pose) {
   const Skeleton& sk = character.skeleton();
-  const Quaterniond q_base = SwingQuat(Vector2d(config[0], config[1])) * TwistQuat(config[2]);
-  const Quaterniond q_mid = FlexionQuat(config[3]) * TwistQuat(config[4]);
-  const Quaterniond q_end = SwingQuat(Vector2d(config[5], config[6]));
+  const ConfigQuats q(config);
   for (int j : limb.chain) {
-    const JointFrame& f = character.frame(j);
-    if (j == limb.base) {
-      pose->local[j].rotation = f.pre * q_base * f.post;
-    } else if (j == limb.mid) {
-      pose->local[j].rotation = f.pre * q_mid * f.post;
-    } else if (j == limb.end) {
-      pose->local[j].rotation = f.pre * q_end * f.post;
-    } else {
-      pose->local[j] = sk.rest_local(j);
-    }
+    pose->local[j] = ChainLocal(character, limb, q.base, q.mid, q.end, j);
     pose->model[j] = pose->model[sk.parent(j)] * pose->local[j];
+  }
+}
+
+void LimbChainModel(const Character& character, const LimbAdapter& limb, const LimbConfig& config,
+                    const Pose& pose, std::span<Transform> out) {
+  REACH_ASSERT(out.size() == limb.chain.size(), "LimbChainModel: one transform per chain joint");
+  const ConfigQuats q(config);
+  Transform parent = pose.model[limb.frame_parent];
+  for (size_t k = 0; k < limb.chain.size(); ++k) {
+    const int j = limb.chain[k];
+    // Chain joints are parents of each other, base first.
+    out[k] = parent * ChainLocal(character, limb, q.base, q.mid, q.end, j);
+    parent = out[k];
   }
 }
 

@@ -176,34 +176,45 @@ struct RightKey {
   Vector3d spine;               // each of the three spine joints
   Vector3d head;                // neck and head each
   Vector3d clavicle;            // right clavicle
+  // >= 0: not a new key but the posture of this frame key (SwingTriangulation
+  // order: 0 (-x,-y) high behind, 1 (+x,-y) low behind, 2 (+x,+y) low in
+  // front, 3 (-x,+y) high in front), so that swings beyond the keys keep
+  // bending the same way instead of blending back to neutral.
+  int frame = -1;
 };
 
 const RightKey kRightKeys[] = {
     // Side, horizontal: the arm alone.
     {{0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}},
     // Forward: lean in a little, turn the right shoulder forward.
-    {{0, Deg(90)}, {0, -0.01, -0.02}, {0, 0.04, 0.04}, {0, 0.05, 0.07}, {0, -0.03, 0.0}, {0, 0.15, 0}},
+    {{0, Deg(90)}, {0, -0.02, -0.03}, {0, 0.05, 0.04}, {0, 0.07, 0.07}, {0, -0.04, 0.0}, {0, 0.15, 0}},
     // Across the body (forward-left).
-    {{0, Deg(140)}, {0, -0.01, -0.02}, {0, 0.04, 0.08}, {0, 0.05, 0.14}, {0, -0.03, 0.05}, {0, 0.22, 0}},
+    {{0, Deg(125)}, {0, -0.02, -0.03}, {0, 0.05, 0.08}, {0, 0.07, 0.14}, {0, -0.04, 0.05}, {0, 0.22, 0}},
     // Behind: turn the right shoulder back.
     {{0, Deg(-75)}, {0, 0, 0}, {0, 0, -0.06}, {0, 0, -0.12}, {0, 0, -0.05}, {0, -0.10, 0}},
-    // Low at the side: bend to the right, drop the pelvis.
-    {{Deg(75), 0}, {-0.03, -0.08, -0.02}, {0.03, 0.03, 0}, {0.06, 0.04, 0}, {-0.04, 0, 0}, {0.05, 0, 0}},
+    // Low at the side: bend to the right, drop the pelvis (the knees bend).
+    {{Deg(75), 0}, {-0.04, -0.12, -0.03}, {0.05, 0.04, 0}, {0.10, 0.05, 0}, {-0.05, 0, 0}, {0.05, 0, 0}},
     // Low in front: hips back and down, lean forward.
-    {{Deg(55), Deg(60)}, {0, -0.10, -0.06}, {0, 0.10, 0.04}, {0.02, 0.12, 0.05}, {0, -0.08, 0}, {0, 0.12, 0}},
+    {{Deg(55), Deg(60)}, {0, -0.14, -0.08}, {0, 0.14, 0.04}, {0.02, 0.16, 0.05}, {0, -0.10, 0}, {0, 0.15, 0}},
     // High at the side: raise the clavicle, bend a little to the left.
     {{Deg(-75), 0}, {0, 0, 0}, {0, 0, 0}, {-0.03, 0, 0}, {0, 0, 0}, {-0.30, 0, 0}},
     // High in front: raise and draw the clavicle forward, lean back a little.
     {{Deg(-55), Deg(60)}, {0, 0, 0.01}, {0, 0, 0.02}, {0, -0.02, 0.05}, {0, 0.03, 0}, {-0.25, 0.12, 0}},
+    // The frame keys.
+    {{0, 0}, {0, 0, 0}, {0, 0, -0.06}, {-0.03, 0, -0.12}, {0, 0, -0.05}, {-0.25, -0.10, 0}, 0},
+    {{0, 0}, {-0.04, -0.14, -0.02}, {0.05, 0.04, -0.04}, {0.10, 0.05, -0.08}, {-0.05, 0, 0}, {0.05, -0.05, 0}, 1},
+    {{0, 0}, {0, -0.16, -0.09}, {0, 0.16, 0.06}, {0.03, 0.18, 0.08}, {0, -0.10, 0}, {0, 0.18, 0}, 2},
+    {{0, 0}, {0, 0, 0.01}, {0, 0, 0.04}, {-0.02, -0.02, 0.08}, {0, 0.03, 0}, {-0.25, 0.18, 0}, 3},
 };
 
 }  // namespace
 
-std::shared_ptr<const BodyBehavior> MakeDefaultBehavior(LimbKind arm,
-                                                        const BehaviorJointNames& names) {
+std::shared_ptr<const BodyBehavior> MakeDefaultBehavior(
+    LimbKind arm, const std::shared_ptr<const PostureLayout>& layout,
+    const BehaviorJointNames& names) {
   REACH_ASSERT(arm == LimbKind::kRightArm || arm == LimbKind::kLeftArm, "behavior of an arm");
+  REACH_ASSERT(layout != nullptr, "behavior layout");
   const bool left = arm == LimbKind::kLeftArm;
-  const std::shared_ptr<const PostureLayout> layout = DefaultBehaviorLayout(names);
   Posture neutral(layout);
   for (int j = 0; j < layout->joint_count(); ++j) {
     if (layout->type(j) == JointType::kRootTranslation)
@@ -231,10 +242,25 @@ std::shared_ptr<const BodyBehavior> MakeDefaultBehavior(LimbKind arm,
     ball(&p, names.head, key.head);
     ball(&p, left ? names.clavicle_l : names.clavicle_r, key.clavicle);
     ball(&p, left ? names.clavicle_r : names.clavicle_l, Vector3d::Zero());
+    if (key.frame >= 0) {
+      // The mirror swaps the frame's left and right columns.
+      constexpr KeyId kMirroredFrame[4] = {1, 0, 3, 2};
+      const KeyId frame = left ? kMirroredFrame[key.frame] : key.frame;
+      const BehaviorEditStatus set = behavior->SetPosture(frame, p);
+      REACH_ASSERT(set == BehaviorEditStatus::kOk, "default behavior frame key");
+      continue;
+    }
     const AddKeyResult added = behavior->AddKey(Vector2d(m * key.swing.x(), key.swing.y()), p);
     REACH_ASSERT(added.status == BehaviorEditStatus::kOk, "default behavior key");
   }
   return behavior;
+}
+
+std::array<std::shared_ptr<const BodyBehavior>, 2> MakeDefaultBehaviors(
+    const BehaviorJointNames& names) {
+  const std::shared_ptr<const PostureLayout> layout = DefaultBehaviorLayout(names);
+  return {MakeDefaultBehavior(LimbKind::kRightArm, layout, names),
+          MakeDefaultBehavior(LimbKind::kLeftArm, layout, names)};
 }
 
 }  // namespace reach

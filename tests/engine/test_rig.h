@@ -28,6 +28,7 @@ struct TestRig {
   CharacterDef def;
   std::shared_ptr<const Character> character;
   BehaviorJointNames behavior_names;
+  std::vector<BodyPartDesc> parts;  // capsules fitted from the skeleton, radii by bone
 };
 
 inline TestRig MakeTestRig() {
@@ -83,7 +84,7 @@ inline TestRig MakeTestRig() {
     rows.push_back({s + "UpLeg", "Hips", p(hip_r), r ? 0.6 : -1.9, true});
     rows.push_back({s + "Leg", s + "UpLeg", p(knee_r), r ? -2.8 : 1.3, true});
     rows.push_back({s + "Foot", s + "Leg", p(ankle_r), r ? 0.9 : 2.4, true});
-    rows.push_back({s + "ToeBase", s + "Foot", p(ankle_r + body(0, -0.06, 0.13)), 0.0, true});
+    rows.push_back({s + "ToeBase", s + "Foot", p(ankle_r + body(0, -0.025, 0.13)), 0.0, true});
   }
 
   // Rest model rotations: the local bone axis onto the direction to the
@@ -161,6 +162,38 @@ inline TestRig MakeTestRig() {
   rig.behavior_names.head = "Head";
   rig.behavior_names.clavicle_r = "RightShoulder";
   rig.behavior_names.clavicle_l = "LeftShoulder";
+
+  // Collision capsules: fitted bone to child, radii chosen per bone.
+  const Skeleton& sk = *rig.skeleton;
+  std::vector<double> radii(sk.joint_count(), 0.0);
+  auto radius = [&](const std::string& suffix, double r) {
+    for (int j = 0; j < sk.joint_count(); ++j)
+      if (sk.name(j).size() >= suffix.size() &&
+          sk.name(j).compare(sk.name(j).size() - suffix.size(), suffix.size(), suffix) == 0)
+        radii[j] = r;
+  };
+  radius("Hips", 0.11);
+  radius("Spine", 0.10);
+  radius("Spine1", 0.11);
+  radius("Spine2", 0.11);
+  radius("Neck", 0.045);
+  radius("Head", 0.09);
+  radius("Shoulder", 0.03);
+  radius("Arm", 0.04);
+  radius("ArmTwist", 0.04);
+  radius("ForeArm", 0.034);
+  radius("Hand", 0.028);
+  radius("HandIndex1", 0.012);
+  radius("UpLeg", 0.065);
+  radius("Leg", 0.048);
+  radius("Foot", 0.03);
+  radius("ToeBase", 0.02);
+  std::vector<Eigen::Isometry3d> rest_ms(sk.joint_count());
+  for (int j = 0; j < sk.joint_count(); ++j) rest_ms[j] = sk.rest_model(j).ToIsometry();
+  SkeletonCapsuleFit fit;
+  fit.radii = radii;
+  fit.max_radius = 0.2;
+  rig.parts = FitCapsulesFromSkeleton(sk.parents(), rest_ms, sk.names(), fit);
   return rig;
 }
 

@@ -29,6 +29,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,13 @@ Transform LimbBaseFrame(const LimbAdapter& limb, const Pose& pose);
 // be current.
 void ApplyLimbConfig(const Character& character, const LimbAdapter& limb,
                      const LimbConfig& config, Pose* pose);
+
+// The model-space transforms `config` gives the limb's chain joints (one per
+// entry of limb.chain, same order), without touching the pose: for testing a
+// candidate configuration. pose.model of frame_parent must be current.
+// REACH_ASSERT: out has limb.chain.size() entries.
+void LimbChainModel(const Character& character, const LimbAdapter& limb, const LimbConfig& config,
+                    const Pose& pose, std::span<Transform> out);
 
 // The limb's configuration in `pose` (the inverse of ApplyLimbConfig, up to
 // the canonical model: a mid rotation that is not a pure flexion and twist is

@@ -9,6 +9,7 @@
 // ankle. Later issues load other characters from assets (scene/).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,12 +52,18 @@ struct BehaviorJointNames {
 // kBall but the translation).
 std::shared_ptr<const PostureLayout> DefaultBehaviorLayout(const BehaviorJointNames& names = {});
 
-// A body behavior for reaching with `arm` (kRightArm or kLeftArm) on
-// DefaultBehaviorLayout(names): the torso leans and turns toward far
+// A body behavior for reaching with `arm` (kRightArm or kLeftArm) on a
+// DefaultBehaviorLayout(names) layout: the torso leans and turns toward far
 // targets, the pelvis drops and moves back (knees bend) for low ones, the
 // clavicle rises for high ones. The left arm's is the mirror image of the
-// right arm's. REACH_ASSERT: `arm` is an arm.
-std::shared_ptr<const BodyBehavior> MakeDefaultBehavior(LimbKind arm,
-                                                        const BehaviorJointNames& names = {});
+// right arm's. REACH_ASSERT: `arm` is an arm and the layout has those joints.
+std::shared_ptr<const BodyBehavior> MakeDefaultBehavior(
+    LimbKind arm, const std::shared_ptr<const PostureLayout>& layout,
+    const BehaviorJointNames& names = {});
+
+// Both, by Hand (right, left), on one shared layout (two-arm control merges
+// postures of one layout).
+std::array<std::shared_ptr<const BodyBehavior>, 2> MakeDefaultBehaviors(
+    const BehaviorJointNames& names = {});
 
 }  // namespace reach

@@ -30,6 +30,7 @@ class Skeleton {
   int parent(int joint) const { return parents_[joint]; }
   std::span<const int> parents() const { return parents_; }
   const std::string& name(int joint) const { return names_[joint]; }
+  std::span<const std::string> names() const { return names_; }
   const Transform& rest_local(int joint) const { return rest_local_[joint]; }
   const Transform& rest_model(int joint) const { return rest_model_[joint]; }
   std::span<const Transform> rest_local() const { return rest_local_; }

@@ -1,0 +1,250 @@
+// Whole-body reaching in the world (paper "Overall Method"; DESIGN.md "One
+// tick of one character"). A character entity has a CharacterComponent (which
+// Character, where, its current pose) and a ReachComponent (behaviors,
+// targets, state, outcome). Each tick, for each character:
+//   1. the reach motion gives each hand's goal (straight path, bell-shaped
+//      speed; a retarget replans smoothly from the current hand);
+//   2. the goal's shoulder swing s and distance d, in the shoulder frame of
+//      the initial posture, select the behavior posture p_B (two hands:
+//      both behaviors, merged with the handedness weight) and u = f_weight(d)
+//      (two hands: the larger u);
+//   3. p_bh = interp(p_init, p_B, u) is applied and both legs are solved so
+//      the feet stay where p_init had them (position and orientation); while
+//      the body (all but the reaching arms) collides with the environment or
+//      a leg cannot hold its foot, u is lowered toward 0;
+//   4. each reaching arm is solved by the analytical IK with the swivel
+//      search, joint limits and the collision world as validity predicate.
+//      When the previous frame's swivel is still valid the arm keeps it and
+//      drifts back toward the behavior's preferred swivel at a bounded rate
+//      (the continuity the paper notes it lacks); otherwise the search
+//      starts there. A failed arm keeps its previous configuration;
+//   5. the outcome is recorded: status, which stage, joint or collision
+//      pair, and the wall time.
+// With no collision world (TickOptions::collision null) step 3 only checks
+// the legs and step 4 only the joint limits.
+//
+// The tick allocates nothing and throws nothing; bad targets are a status.
+// Ticks are deterministic, and a parallel tick (TickOptions::pool) gives
+// bit-identical poses to a serial one: characters share only immutable data.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "reach/engine/character.h"
+#include "reach/engine/collision_world.h"
+#include "reach/engine/pose.h"
+#include "reach/engine/thread_pool.h"
+#include "reach/engine/transform.h"
+#include "reach/engine/world.h"
+#include "reach/ik/behavior.h"
+#include "reach/ik/posture.h"
+#include "reach/ik/reach_motion.h"
+#include "reach/ik/solve.h"
+#include "reach/ik/swivel_search.h"
+#include "reach/ik/two_arm.h"
+#include "reach/ik/weight.h"
+
+namespace reach {
+
+enum class Hand : uint8_t { kRight, kLeft };
+const char* ToString(Hand hand);  // "right", "left"
+inline LimbKind ArmOf(Hand hand) {
+  return hand == Hand::kRight ? LimbKind::kRightArm : LimbKind::kLeftArm;
+}
+
+struct HandTarget {
+  Eigen::Vector3d position_ws = Eigen::Vector3d::Zero();  // effector (palm centre) goal, world, m
+  // The hand's canonical end frame in the world (LimbEnd::orientation: in the
+  // zero posture z runs along the hand, y up for the right hand and down for
+  // the left, x forward). Must be unit.
+  Eigen::Quaterniond orientation_ws = Eigen::Quaterniond::Identity();
+  bool has_orientation = true;  // false: position only (neutral wrist)
+  bool animate = true;          // reach there along a motion; false: go there this tick
+  double duration = 0;          // the motion's time, s; <= 0: from ReachSettings::fitts
+};
+
+struct ReachSettings {
+  double right_weight = kAmbidextrous;  // two-arm merge: how much the right arm's posture counts
+  FittsLaw fitts;                       // motion durations from the distance
+  // u is lowered from f_weight(d) to 0 in this many equal steps while the
+  // body collides or a leg fails (paper "Overall Method"), >= 1.
+  int correction_steps = 4;
+  // How fast a valid elbow (or knee) drifts back toward the preferred swivel, rad/s.
+  double swivel_rate = Deg(180);
+  double clearance = 0;  // m: nearer than this counts as contact
+  bool self_collision = true;  // the arm search also tests the body's own parts
+};
+
+// Which part of the tick an outcome is about.
+enum class ReachStage : uint8_t { kNone, kBody, kRightArm, kLeftArm, kRightLeg, kLeftLeg };
+const char* ToString(ReachStage stage);  // "none", "body", "right-arm", ...
+
+struct LimbOutcome {
+  bool active = false;  // arms: the hand has a target; legs: always
+  LimbStatus status = LimbStatus::kInvalidInput;
+  LimbJoint joint = LimbJoint::kNone;  // kJointLimit: the joint
+  double margin = 0;                   // LimbSolution::margin
+  double swivel = 0;                   // rad, the swivel used (kReached)
+  int tests = 0;                       // validity tests spent
+  // kCollision: the last pair found in contact (a part of this limb, and an
+  // obstacle or another part). Views of names the collision world owns.
+  std::string_view part, other;
+  bool arrived = false;  // arms: reached, with the motion at its end
+  bool ok() const { return status == LimbStatus::kReached; }
+};
+
+struct ReachOutcome {
+  // kReached when every active arm reached its goal and both feet held;
+  // otherwise the first failure in stage order (body, right arm, left arm,
+  // right leg, left leg).
+  LimbStatus status = LimbStatus::kInvalidInput;
+  ReachStage stage = ReachStage::kNone;  // where that failure is
+  std::array<LimbOutcome, 2> arms;       // by Hand
+  std::array<LimbOutcome, 2> legs;       // right, left
+  double weight = 0;       // u = f_weight(d) of the goals
+  double weight_used = 0;  // u after the collision correction
+  int corrections = 0;     // times u was lowered
+  // The body collides with the environment even at u = 0: the pair.
+  bool body_collides = false;
+  std::string_view body_part, body_other;
+  int collision_queries = 0;
+  double seconds = 0;  // wall time of this character's tick; not deterministic
+};
+
+// --- Components ---
+
+struct CharacterComponent {
+  std::shared_ptr<const Character> character;
+  Transform model_to_world;  // where the character stands
+  Pose pose;                 // the current pose (model space), written by the tick
+};
+
+// Per-hand state of a ReachComponent.
+struct ReachHand {
+  bool active = false;
+  HandTarget target;
+  ReachMotion motion;
+  bool moving = false;  // following `motion` (otherwise the goal is the target)
+  // Goal of this tick (model space), from the motion or the target.
+  Eigen::Vector3d goal_ms = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond goal_orientation_ms = Eigen::Quaterniond::Identity();
+  bool goal_valid = false;
+  BehaviorCursor cursor;
+  BehaviorSample sample;  // sized at setup
+  double weight = 0;      // f_weight(d) this tick
+  bool has_prev = false;  // the arm reached last time: prev_config/prev_swivel hold
+  LimbConfig prev_config = LimbConfig::Zero();
+  double prev_swivel = 0;
+};
+
+struct ReachComponent {
+  // Setup (AddCharacter).
+  std::shared_ptr<const PostureBinding> binding;        // null: no body behavior
+  std::array<std::shared_ptr<const BodyBehavior>, 2> behaviors;  // by Hand; may be null
+  ReachSettings settings;
+  WeightFunction weight;
+  CharacterBodyId body;                 // in the collision world (invalid: none)
+  Pose init_pose;                       // p_init as a pose
+  Posture init_posture;                 // p_init on the behaviors' layout
+  std::array<Transform, 2> init_shoulder_ms;  // arms' base frames in p_init (swing, distance)
+  std::array<LimbEnd, 2> feet_ms;       // legs' ends in p_init: what the leg IK holds
+  std::array<double, 2> leg_swivel{};   // preferred knee swivels
+  std::array<double, 2> leg_prev_swivel{};
+  std::array<bool, 2> leg_has_prev{};
+  std::array<SwivelSearch, 2> arm_search;  // by Hand: the search without a behavior sample
+  std::array<std::vector<uint8_t>, 2> arm_joints;  // by Hand: joint is in the arm (base and below)
+  std::vector<int> part_bones;          // collision part -> bone
+
+  // Runtime.
+  double time = 0;  // s, advanced by the motion system
+  std::array<ReachHand, 2> hands;
+  ReachOutcome outcome;
+
+  // Scratch, sized at setup.
+  Posture merged;  // p_B
+  Posture blended; // p_bh
+  std::vector<Eigen::Isometry3d> bones_ms;
+  std::vector<Contact> contacts;
+  std::vector<Transform> chain_ms;
+  std::vector<BonePlacement> placements;
+};
+
+// --- Setup (allocates; throws std::invalid_argument on bad setup) ---
+
+struct CharacterSetup {
+  std::shared_ptr<const Character> character;  // required
+  Transform model_to_world;
+  // p_init (its model transforms need not be current); the rest pose when absent.
+  std::optional<Pose> initial_pose;
+  // Behaviors by Hand, sharing one posture layout; null: that hand moves
+  // only its arm.
+  std::array<std::shared_ptr<const BodyBehavior>, 2> behaviors;
+  ReachSettings settings;
+  // f_weight; when absent, the paper's quadratic (k = 0.8) with a = the
+  // right arm's full extension to the palm (upper + lower + |end offset|).
+  std::optional<WeightFunction> weight;
+  // The collision body (used when AddCharacter gets a collision world):
+  // parts in bone frames; fitted from the skeleton when empty.
+  std::vector<BodyPartDesc> parts;
+  SelfCollisionFilter filter;
+};
+
+// Creates the entity with its CharacterComponent (pose = p_init) and
+// ReachComponent, and its body in `collision` when given.
+Entity AddCharacter(World& world, const CharacterSetup& setup, CollisionWorld* collision = nullptr);
+// Destroys the entity and removes its body from `collision`. False for a stale id.
+bool RemoveCharacter(World& world, Entity entity, CollisionWorld* collision = nullptr);
+
+// --- Targets (allocate nothing) ---
+
+enum class TargetStatus : uint8_t {
+  kOk,
+  kStaleEntity,    // not a live character with a ReachComponent
+  kInvalidTarget,  // NaN/Inf, non-unit orientation; the previous target stays
+};
+const char* ToString(TargetStatus status);  // "ok", "stale_entity", "invalid_target"
+
+// Sets (or replaces) a hand's target. With `animate`, a hand at rest starts a
+// motion from where it is now; a moving hand replans from its current state
+// (position, velocity and acceleration stay continuous).
+TargetStatus SetReachTarget(World& world, Entity entity, Hand hand, const HandTarget& target);
+// The hand stops reaching: its arm goes back to the body posture.
+TargetStatus ClearReachTarget(World& world, Entity entity, Hand hand);
+
+// --- Reading results ---
+
+const Pose* GetPose(const World& world, Entity entity);             // null when stale
+const ReachOutcome* GetOutcome(const World& world, Entity entity);  // null when stale
+// The hand's effector and canonical orientation in the world, current pose.
+std::optional<LimbEnd> GetHandWorld(const World& world, Entity entity, Hand hand);
+
+// --- Systems, run by Tick in this order ---
+
+struct TickOptions {
+  double dt = 1.0 / 60.0;              // s, >= 0
+  CollisionWorld* collision = nullptr;  // null: no collision tests
+  ThreadPool* pool = nullptr;           // null: serial
+  int grain = 4;                        // characters per parallel chunk
+};
+
+// Advances each character's clock by dt and evaluates its hands' goals.
+void ReachMotionSystem(World& world, const TickOptions& options);
+// Steps 2-5 of the file comment for every character.
+void ReachSolveSystem(World& world, const TickOptions& options);
+// ReachMotionSystem, then ReachSolveSystem.
+void Tick(World& world, const TickOptions& options);
+
+// A hash of every character's pose (model transforms, bit for bit) in the
+// world's dense order: equal hashes mean identical poses. Timing is not in it.
+uint64_t HashPoses(const World& world);
+
+}  // namespace reach

@@ -1,0 +1,54 @@
+// Replaces the global operator new/delete with counting versions that
+// forward to malloc/free, so every pairing stays consistent (also under
+// AddressSanitizer). Kept alone in this file so no caller inlines them.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "allocation_counter.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+
+void* Allocate(std::size_t size) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (void* p = Allocate(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  if (void* p = Allocate(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return Allocate(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return Allocate(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace reach::test {
+
+long AllocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+
+namespace {
+
+// The counter sees allocations, so a zero count elsewhere means something.
+TEST(AllocationCounter, CountsOperatorNew) {
+  const long before = AllocationCount();
+  std::vector<int> v;
+  for (int i = 0; i < 100; ++i) v.push_back(i);
+  auto* p = new double(1.0);
+  delete p;
+  EXPECT_GE(AllocationCount() - before, 2);
+}
+
+}  // namespace
+}  // namespace reach::test

@@ -1,0 +1,576 @@
+#include "reach/engine/reach.h"
+
+#include <cstdio>
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <optional>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "reach/engine/default_character.h"
+#include "support/office_environment.h"
+#include "allocation_counter.h"
+#include "test_rig.h"
+
+namespace reach {
+namespace {
+
+using Eigen::Quaterniond;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+double Angle(const Quaterniond& a, const Quaterniond& b) {
+  return Eigen::AngleAxisd(a.conjugate() * b).angle();
+}
+
+struct RigSetup {
+  const char* name;
+  CharacterSetup setup;
+};
+
+RigSetup DefaultRig() {
+  RigSetup r{"default", {}};
+  r.setup.character = MakeDefaultCharacter();
+  r.setup.initial_pose = MakeDefaultInitialPose(*r.setup.character);
+  r.setup.behaviors = MakeDefaultBehaviors();
+  r.setup.parts = DefaultBodyParts(r.setup.character->skeleton());
+  return r;
+}
+
+RigSetup TestRigSetup() {
+  const test::TestRig rig = test::MakeTestRig();
+  RigSetup r{"test-rig", {}};
+  r.setup.character = rig.character;
+  r.setup.behaviors = MakeDefaultBehaviors(rig.behavior_names);
+  r.setup.parts = rig.parts;
+  // Stand it up in the y-up world: its up (+z) to +y, its forward (+y) to +z.
+  Eigen::Matrix3d m;
+  m << -1, 0, 0, 0, 0, 1, 0, 1, 0;
+  r.setup.model_to_world.rotation = Quaterniond(m);
+  return r;
+}
+
+// A configuration well inside the limits with the elbow bent, for goals.
+LimbConfig RandomConfig(const LimbLimits& l, std::mt19937_64& rng, double min_flexion) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto swing = [&](const SwingEllipse& e, double scale) {
+    Vector2d s;
+    do s = Vector2d(u(rng), u(rng));
+    while (s.squaredNorm() > 1);
+    return Vector2d(scale * e.rx * s.x(), scale * e.ry * s.y());
+  };
+  auto range = [&](const Range& r, double scale) {
+    return 0.5 * (r.min + r.max) + 0.5 * scale * (r.max - r.min) * u(rng);
+  };
+  const Vector2d bs = swing(l.base_swing, 0.7), es = swing(l.end_swing, 0.5);
+  LimbConfig c;
+  c << bs.x(), bs.y(), range(l.base_twist, 0.5), std::uniform_real_distribution<double>(min_flexion, Deg(110))(rng),
+      range(l.mid_twist, 0.5), es.x(), es.y();
+  return c;
+}
+
+struct Goal {
+  Vector3d position_ws;
+  Quaterniond orientation_ws;
+};
+
+// The goal a random arm configuration gives from the initial shoulder.
+Goal RandomGoal(const World& world, Entity e, Hand hand, std::mt19937_64& rng,
+                double min_flexion = Deg(30)) {
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const ReachComponent* rc = world.Get<ReachComponent>(e);
+  const LimbAdapter& arm = cc->character->limb(ArmOf(hand));
+  const LimbPose fk = ForwardKinematics(arm.limb, RandomConfig(arm.limb.limits, rng, min_flexion));
+  const Transform shoulder_ws = cc->model_to_world * rc->init_shoulder_ms[static_cast<int>(hand)];
+  return {shoulder_ws * fk.effector, (shoulder_ws.rotation * fk.end_rotation).normalized()};
+}
+
+
+HandTarget Target(const Goal& g, bool animate = false) {
+  HandTarget t;
+  t.position_ws = g.position_ws;
+  t.orientation_ws = g.orientation_ws;
+  t.animate = animate;
+  return t;
+}
+
+// Every property of a whole-body reach that holds: the hand on its goal,
+// both feet where p_init had them, every limb within its limits.
+void ExpectWholeBodyReach(const World& world, Entity e, Hand hand, const Goal& goal) {
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const ReachComponent* rc = world.Get<ReachComponent>(e);
+  ASSERT_NE(cc, nullptr);
+  const std::optional<LimbEnd> h = GetHandWorld(world, e, hand);
+  ASSERT_TRUE(h.has_value());
+  EXPECT_LE((h->effector - goal.position_ws).norm(), 1e-6) << ToString(hand);
+  EXPECT_LE(Angle(h->orientation, goal.orientation_ws), 1e-6) << ToString(hand);
+  const Character& ch = *cc->character;
+  for (int i = 0; i < 2; ++i) {
+    const LimbAdapter& leg = ch.limb(i == 0 ? LimbKind::kRightLeg : LimbKind::kLeftLeg);
+    const LimbEnd foot = ReadLimbEnd(leg, cc->pose);
+    EXPECT_LE((foot.end - rc->feet_ms[i].end).norm(), 1e-6) << ToString(leg.kind);
+    EXPECT_LE((foot.effector - rc->feet_ms[i].effector).norm(), 1e-6) << ToString(leg.kind);
+    EXPECT_LE(Angle(foot.orientation, rc->feet_ms[i].orientation), 1e-6) << ToString(leg.kind);
+  }
+  for (LimbKind kind : {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg, LimbKind::kLeftLeg}) {
+    const LimbAdapter& limb = ch.limb(kind);
+    const LimitCheck check = CheckLimits(limb.limb.limits, ReadLimbConfig(ch, limb, cc->pose));
+    // Reading the pose back may land a hair outside a bound the search hit exactly.
+    EXPECT_TRUE(check.ok() || check.margin <= 1e-9)
+        << ToString(kind) << " " << ToString(check.joint) << " by " << check.margin;
+  }
+}
+
+// No contact between body parts (the filter's allowed pairs aside) and none
+// with the environment, by the collision world's own full-body query.
+void ExpectNoContacts(const CollisionWorld& collision, const World& world, Entity e) {
+  const ReachComponent* rc = world.Get<ReachComponent>(e);
+  std::vector<Contact> contacts(8);
+  const CollisionReport r = collision.QueryBody(rc->body, contacts);
+  ASSERT_EQ(r.status, CollisionStatus::kOk);
+  EXPECT_FALSE(r.collides) << (r.contact_count > 0 ? std::string(contacts[0].part) + " - " +
+                                                          std::string(contacts[0].other)
+                                                    : std::string());
+}
+
+CollisionWorld MakeOffice() {
+  CollisionWorld collision;
+  testing::OfficeOptions options;
+  options.floor = true;
+  testing::AddOfficeEnvironment(collision, testing::MakeOfficeEnvironment(options));
+  return collision;
+}
+
+TEST(ReachTick, ReachesRandomTargetsWithFeetPlantedOnBothRigs) {
+  for (const RigSetup& rig : {DefaultRig(), TestRigSetup()}) {
+    World world;
+    const Entity e = AddCharacter(world, rig.setup);
+    const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+    const int pelvis = cc->character->limb(LimbKind::kRightLeg).frame_parent;
+    const Vector3d pelvis_init = cc->pose.model[pelvis].translation;
+    double max_pelvis_move = 0, max_weight = 0;
+    for (Hand hand : {Hand::kRight, Hand::kLeft}) {
+      const uint64_t seed = hand == Hand::kRight ? 1 : 2;
+      std::mt19937_64 rng(seed);
+      for (int i = 0; i < 150; ++i) {
+        SCOPED_TRACE(std::string(rig.name) + " " + ToString(hand) + " seed " + std::to_string(seed) +
+                     " target " + std::to_string(i));
+        const Goal goal = RandomGoal(world, e, hand, rng);
+        ASSERT_EQ(SetReachTarget(world, e, hand, Target(goal)), TargetStatus::kOk);
+        Tick(world, TickOptions{});
+        const ReachOutcome* o = GetOutcome(world, e);
+        ASSERT_EQ(o->status, LimbStatus::kReached)
+            << ToString(o->stage) << " " << ToString(o->arms[static_cast<int>(hand)].joint);
+        EXPECT_TRUE(o->arms[static_cast<int>(hand)].arrived);
+        EXPECT_EQ(o->collision_queries, 0);
+        ExpectWholeBodyReach(world, e, hand, goal);
+        max_pelvis_move = std::max(max_pelvis_move, (cc->pose.model[pelvis].translation - pelvis_init).norm());
+        max_weight = std::max(max_weight, o->weight_used);
+      }
+      ClearReachTarget(world, e, hand);
+    }
+    // The behavior moved the body (so the leg IK had work to do).
+    EXPECT_GT(max_pelvis_move, 0.03) << rig.name;
+    EXPECT_GT(max_weight, 0.5) << rig.name;
+  }
+}
+
+TEST(ReachTickCollision, ReachesOfficeTargetsFreeOfContactsOnBothRigs) {
+  CollisionWorld collision = MakeOffice();
+  for (const RigSetup& rig : {DefaultRig(), TestRigSetup()}) {
+    World world;
+    const Entity e = AddCharacter(world, rig.setup, &collision);
+    ExpectNoContacts(collision, world, e);  // p_init is free
+    std::mt19937_64 rng(3);
+    TickOptions options;
+    options.collision = &collision;
+    for (int i = 0; i < 150; ++i) {
+      SCOPED_TRACE(std::string(rig.name) + " seed 3 target " + std::to_string(i));
+      const Hand hand = i % 3 == 2 ? Hand::kLeft : Hand::kRight;
+      const Goal goal = RandomGoal(world, e, hand, rng);
+      ASSERT_EQ(SetReachTarget(world, e, hand, Target(goal)), TargetStatus::kOk);
+      Tick(world, options);
+      const ReachOutcome* o = GetOutcome(world, e);
+      ASSERT_EQ(o->status, LimbStatus::kReached) << ToString(o->stage);
+      EXPECT_GT(o->collision_queries, 0);
+      ExpectWholeBodyReach(world, e, hand, goal);
+      ExpectNoContacts(collision, world, e);
+      ClearReachTarget(world, e, hand);
+    }
+    RemoveCharacter(world, e, &collision);
+  }
+}
+
+TEST(ReachOutcome, UnreachableTargetSaysHowFarAndHoldsTheArm) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup);
+  std::mt19937_64 rng(4);
+  const Goal near = RandomGoal(world, e, Hand::kRight, rng);
+  SetReachTarget(world, e, Hand::kRight, Target(near));
+  Tick(world, TickOptions{});
+  ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
+  const LimbConfig before = world.Get<ReachComponent>(e)->hands[0].prev_config;
+
+  HandTarget far = Target({Vector3d(-2.5, 1.4, 0.5), Quaterniond::Identity()});
+  SetReachTarget(world, e, Hand::kRight, far);
+  Tick(world, TickOptions{});
+  const ReachOutcome* o = GetOutcome(world, e);
+  EXPECT_EQ(o->status, LimbStatus::kUnreachableFar);
+  EXPECT_EQ(o->stage, ReachStage::kRightArm);
+  EXPECT_GT(o->arms[0].margin, 1.0);  // m out of reach
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const LimbAdapter& arm = cc->character->limb(LimbKind::kRightArm);
+  EXPECT_LT((ReadLimbConfig(*cc->character, arm, cc->pose) - before).cwiseAbs().maxCoeff(), 1e-9);
+  // The feet hold whatever the arm does.
+  EXPECT_EQ(o->legs[0].status, LimbStatus::kReached);
+  EXPECT_EQ(o->legs[1].status, LimbStatus::kReached);
+}
+
+TEST(ReachOutcome, TargetInsideAnObstacleIsBlockedAndNamesThePair) {
+  CollisionWorld collision;
+  collision.AddBox("crate", Eigen::Isometry3d(Eigen::Translation3d(-0.30, 1.20, 0.40)),
+                   Vector3d(0.12, 0.12, 0.08));
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup, &collision);
+  HandTarget t;
+  t.position_ws = Vector3d(-0.30, 1.20, 0.40);  // the crate's centre, within reach
+  t.has_orientation = false;
+  t.animate = false;
+  SetReachTarget(world, e, Hand::kRight, t);
+  TickOptions options;
+  options.collision = &collision;
+  Tick(world, options);
+  const ReachOutcome* o = GetOutcome(world, e);
+  EXPECT_EQ(o->status, LimbStatus::kCollision);
+  EXPECT_EQ(o->stage, ReachStage::kRightArm);
+  EXPECT_EQ(o->arms[0].other, "crate");
+  const std::string part(o->arms[0].part);
+  EXPECT_TRUE(part == "hand_r" || part == "lowerarm_r" || part == "upperarm_r") << part;
+  EXPECT_GT(o->arms[0].tests, 1);  // the search tried other swivels first
+  // Without the collision world the same goal is reached.
+  Tick(world, TickOptions{});
+  EXPECT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
+}
+
+TEST(ReachOutcome, WristBentBackIsAJointLimitOfTheEndSwing) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup);
+  const Transform shoulder = world.Get<ReachComponent>(e)->init_shoulder_ms[0];
+  // In front (shoulder frame x forward, z right), the hand pointing back at the shoulder.
+  HandTarget t;
+  t.position_ws = shoulder * Vector3d(0.4, 0, 0.2);
+  t.orientation_ws = shoulder.rotation * Quaterniond(Eigen::AngleAxisd(kPi, Vector3d::UnitY()));
+  t.animate = false;
+  SetReachTarget(world, e, Hand::kRight, t);
+  Tick(world, TickOptions{});
+  const ReachOutcome* o = GetOutcome(world, e);
+  EXPECT_EQ(o->status, LimbStatus::kJointLimit);
+  EXPECT_EQ(o->stage, ReachStage::kRightArm);
+  EXPECT_EQ(o->arms[0].joint, LimbJoint::kEndSwing);
+  EXPECT_GT(o->arms[0].margin, 0.5);
+}
+
+TEST(ReachOutcome, InvalidTargetsAreRejectedAndTheOldTargetStays) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup);
+  std::mt19937_64 rng(5);
+  const Goal goal = RandomGoal(world, e, Hand::kLeft, rng);
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kLeft, Target(goal)), TargetStatus::kOk);
+  HandTarget bad = Target(goal);
+  bad.position_ws.x() = std::nan("");
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kLeft, bad), TargetStatus::kInvalidTarget);
+  bad = Target(goal);
+  bad.orientation_ws = Quaterniond(1, 1, 0, 0);  // not unit
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kLeft, bad), TargetStatus::kInvalidTarget);
+  bad = Target(goal, true);
+  bad.duration = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kLeft, bad), TargetStatus::kInvalidTarget);
+  bad.has_orientation = false;  // an unused orientation is not checked
+  bad.orientation_ws = Quaterniond(0, 0, 0, 0);
+  bad.duration = 0.4;
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kLeft, bad), TargetStatus::kOk);
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kLeft, Target(goal)), TargetStatus::kOk);
+  Tick(world, TickOptions{});
+  EXPECT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
+  ExpectWholeBodyReach(world, e, Hand::kLeft, goal);
+  // NaN dt is no time at all, not a NaN pose.
+  TickOptions nan_dt;
+  nan_dt.dt = std::nan("");
+  Tick(world, nan_dt);
+  for (const Transform& t : GetPose(world, e)->model) {
+    EXPECT_TRUE(t.translation.allFinite());
+    EXPECT_TRUE(t.rotation.coeffs().allFinite());
+  }
+}
+
+TEST(ReachWorld, StaleCharacterIdsAreRejected) {
+  CollisionWorld collision = MakeOffice();
+  World world;
+  const RigSetup rig = DefaultRig();
+  const Entity first = AddCharacter(world, rig.setup, &collision);
+  const CharacterBodyId body = world.Get<ReachComponent>(first)->body;
+  ASSERT_TRUE(RemoveCharacter(world, first, &collision));
+  EXPECT_EQ(collision.PartCount(body), 0);  // its collision body went with it
+  EXPECT_FALSE(RemoveCharacter(world, first, &collision));
+  const Entity second = AddCharacter(world, rig.setup, &collision);
+  EXPECT_EQ(second.index, first.index);
+  HandTarget t;
+  t.position_ws = Vector3d(-0.3, 1.2, 0.3);
+  t.has_orientation = false;
+  EXPECT_EQ(SetReachTarget(world, first, Hand::kRight, t), TargetStatus::kStaleEntity);
+  EXPECT_EQ(ClearReachTarget(world, first, Hand::kRight), TargetStatus::kStaleEntity);
+  EXPECT_EQ(GetPose(world, first), nullptr);
+  EXPECT_EQ(GetOutcome(world, first), nullptr);
+  EXPECT_FALSE(GetHandWorld(world, first, Hand::kRight).has_value());
+  EXPECT_EQ(SetReachTarget(world, second, Hand::kRight, t), TargetStatus::kOk);
+  EXPECT_NE(GetPose(world, second), nullptr);
+}
+
+TEST(ReachMotion, HandFollowsAStraightPathAndArrives) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup);
+  const Vector3d start = GetHandWorld(world, e, Hand::kRight)->effector;
+  HandTarget t;
+  t.position_ws = Vector3d(-0.35, 1.25, 0.35);
+  t.has_orientation = false;
+  t.duration = 0.5;
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
+  const Vector3d dir = (t.position_ws - start).normalized();
+  bool arrived = false;
+  int ticks = 0;
+  for (; ticks < 60 && !arrived; ++ticks) {
+    Tick(world, TickOptions{});
+    const ReachOutcome* o = GetOutcome(world, e);
+    ASSERT_EQ(o->status, LimbStatus::kReached) << "tick " << ticks;
+    const Vector3d p = GetHandWorld(world, e, Hand::kRight)->effector - start;
+    EXPECT_LT((p - p.dot(dir) * dir).norm(), 1e-6) << "tick " << ticks;  // on the line
+    arrived = o->arms[0].arrived;
+  }
+  EXPECT_TRUE(arrived);
+  EXPECT_NEAR(ticks, 30, 1);  // 0.5 s at 60 Hz (the clock sums dt)
+  EXPECT_LT((GetHandWorld(world, e, Hand::kRight)->effector - t.position_ws).norm(), 1e-6);
+}
+
+TEST(ReachMotion, RetargetMidMotionReplansWithoutAJump) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup);
+  HandTarget t;
+  t.position_ws = Vector3d(-0.35, 1.25, 0.35);
+  t.has_orientation = false;
+  t.duration = 0.6;
+  SetReachTarget(world, e, Hand::kRight, t);
+  std::vector<Vector3d> path = {GetHandWorld(world, e, Hand::kRight)->effector};
+  for (int k = 0; k < 60; ++k) {
+    if (k == 15) {
+      t.position_ws = Vector3d(-0.15, 0.95, 0.40);  // somewhere else, mid-motion
+      ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
+    }
+    Tick(world, TickOptions{});
+    ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached) << k;
+    path.push_back(GetHandWorld(world, e, Hand::kRight)->effector);
+  }
+  // Velocity is continuous: consecutive per-tick steps differ by little
+  // compared with the steps themselves (a restart from rest would drop the
+  // step to zero, a jump would make it large).
+  double max_step = 0, max_change = 0;
+  for (size_t k = 2; k < path.size(); ++k) {
+    const Vector3d a = path[k - 1] - path[k - 2], b = path[k] - path[k - 1];
+    max_step = std::max(max_step, b.norm());
+    max_change = std::max(max_change, (b - a).norm());
+  }
+  EXPECT_GT(max_step, 0.01);
+  EXPECT_LT(max_change, 0.25 * max_step);
+  EXPECT_LT((path.back() - t.position_ws).norm(), 1e-6);
+}
+
+// Two behaviors move the body for two goals at once; goals away from full
+// extension stay within reach of the merged posture's shoulders.
+constexpr double kTwoArmFlexion = Deg(45);
+
+TEST(ReachTwoArms, BothHandsReachTheirGoals) {
+  for (const RigSetup& rig : {DefaultRig(), TestRigSetup()}) {
+    World world;
+    const Entity e = AddCharacter(world, rig.setup);
+    std::mt19937_64 rng(6);
+    for (int i = 0; i < 100; ++i) {
+      SCOPED_TRACE(std::string(rig.name) + " seed 6 pair " + std::to_string(i));
+      const Goal right = RandomGoal(world, e, Hand::kRight, rng, kTwoArmFlexion);
+      const Goal left = RandomGoal(world, e, Hand::kLeft, rng, kTwoArmFlexion);
+      SetReachTarget(world, e, Hand::kRight, Target(right));
+      SetReachTarget(world, e, Hand::kLeft, Target(left));
+      Tick(world, TickOptions{});
+      const ReachOutcome* o = GetOutcome(world, e);
+      ASSERT_EQ(o->status, LimbStatus::kReached) << ToString(o->stage);
+      EXPECT_TRUE(o->arms[0].active && o->arms[1].active);
+      ExpectWholeBodyReach(world, e, Hand::kRight, right);
+      ExpectWholeBodyReach(world, e, Hand::kLeft, left);
+    }
+  }
+}
+
+TEST(ReachTick, ElbowMovesContinuouslyAlongASmoothPath) {
+  World world;
+  RigSetup rig = DefaultRig();
+  const Entity e = AddCharacter(world, rig.setup);
+  const double max_drift = rig.setup.settings.swivel_rate / 60.0;
+  double prev = 0;
+  for (int k = 0; k <= 240; ++k) {
+    // A slow circle in front of the right shoulder.
+    const double a = 2 * kPi * k / 240.0;
+    HandTarget t;
+    t.position_ws = Vector3d(-0.25 + 0.12 * std::cos(a), 1.25 + 0.12 * std::sin(a), 0.38);
+    t.has_orientation = false;
+    t.animate = false;
+    SetReachTarget(world, e, Hand::kRight, t);
+    Tick(world, TickOptions{});
+    const ReachOutcome* o = GetOutcome(world, e);
+    ASSERT_EQ(o->status, LimbStatus::kReached) << k;
+    if (k > 0) {
+      EXPECT_LE(std::abs(o->arms[0].swivel - prev), max_drift + 1e-12) << k;
+    }
+    prev = o->arms[0].swivel;
+  }
+}
+
+TEST(ReachTickCollision, BodyCollisionLowersTheBehaviorWeight) {
+  CollisionWorld collision;
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup, &collision);
+  // Reaching low in front leans the whole body in (pelvis back and down).
+  HandTarget t;
+  t.position_ws = Vector3d(-0.25, 0.70, 0.40);
+  t.has_orientation = false;
+  t.animate = false;
+  SetReachTarget(world, e, Hand::kRight, t);
+  TickOptions options;
+  options.collision = &collision;
+  Tick(world, options);
+  const ReachOutcome* o = GetOutcome(world, e);
+  ASSERT_EQ(o->status, LimbStatus::kReached);
+  ASSERT_EQ(o->weight_used, o->weight);
+  ASSERT_GT(o->weight, 0.9);
+  // A small block where that lean puts the head, far from the upright head.
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const int head = cc->character->skeleton().Find("head");
+  const Vector3d leaned = cc->pose.model[head] * Vector3d(0, 0.08, 0.01);
+  const Vector3d upright = world.Get<ReachComponent>(e)->init_pose.model[head] * Vector3d(0, 0.08, 0.01);
+  ASSERT_GT((leaned - upright).norm(), 0.2);
+  collision.AddBox("block", Eigen::Isometry3d(Eigen::Translation3d(leaned)), Vector3d(0.03, 0.03, 0.03));
+  Tick(world, options);
+  EXPECT_GT(o->corrections, 0);
+  EXPECT_LT(o->weight_used, o->weight);
+  EXPECT_FALSE(o->body_collides);
+  // Leaning less, the hand no longer gets that low: the arm says so.
+  EXPECT_EQ(o->status, LimbStatus::kUnreachableFar);
+  EXPECT_EQ(o->stage, ReachStage::kRightArm);
+  // A little higher the reduced lean is enough, and nothing touches.
+  t.position_ws.y() = 0.95;
+  SetReachTarget(world, e, Hand::kRight, t);
+  Tick(world, options);
+  EXPECT_GT(o->corrections, 0);
+  EXPECT_LT(o->weight_used, o->weight);
+  EXPECT_EQ(o->status, LimbStatus::kReached) << ToString(o->stage);
+  ExpectNoContacts(collision, world, e);
+}
+
+TEST(ReachTickCollision, BodyBlockedEvenUprightNamesThePair) {
+  CollisionWorld collision;
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup, &collision);
+  // A post through the chest: no u is free of it.
+  collision.AddCapsule("post", Eigen::Isometry3d(Eigen::AngleAxisd(kPi / 2, Vector3d::UnitX())), 0.05, 2.0);
+  HandTarget t;
+  t.position_ws = Vector3d(-0.35, 1.2, 0.35);
+  t.has_orientation = false;
+  t.animate = false;
+  SetReachTarget(world, e, Hand::kRight, t);
+  TickOptions options;
+  options.collision = &collision;
+  Tick(world, options);
+  const ReachOutcome* o = GetOutcome(world, e);
+  EXPECT_EQ(o->status, LimbStatus::kCollision);
+  EXPECT_EQ(o->stage, ReachStage::kBody);
+  EXPECT_TRUE(o->body_collides);
+  EXPECT_EQ(o->weight_used, 0.0);
+  EXPECT_EQ(o->body_other, "post");
+  EXPECT_FALSE(o->body_part.empty());
+}
+
+TEST(ReachTick, AllocatesNothing) {
+  CollisionWorld collision = MakeOffice();
+  World world;
+  std::vector<Entity> characters;
+  for (const RigSetup& rig : {DefaultRig(), TestRigSetup()}) characters.push_back(AddCharacter(world, rig.setup, &collision));
+  ThreadPool pool(1);
+  TickOptions options;
+  options.collision = &collision;
+  std::mt19937_64 rng(8);
+  // Goals made before counting (the test's own vectors allocate).
+  std::vector<Goal> goals;
+  for (int i = 0; i < 64; ++i) goals.push_back(RandomGoal(world, characters[i % 2], i % 4 == 3 ? Hand::kLeft : Hand::kRight, rng));
+  Tick(world, options);  // warm up
+  const long before = test::AllocationCount();
+  for (int k = 0; k < 200; ++k) {
+    if (k % 10 == 0) {
+      const Goal& g = goals[(k / 10) % goals.size()];
+      for (Entity e : characters) {
+        SetReachTarget(world, e, (k / 10) % 4 == 3 ? Hand::kLeft : Hand::kRight, Target(g, true));
+        if (k % 30 == 0) SetReachTarget(world, e, Hand::kLeft, Target(goals[(k / 10 + 1) % goals.size()], true));
+        if (k % 70 == 0) ClearReachTarget(world, e, Hand::kLeft);
+      }
+    }
+    options.pool = k % 2 == 0 ? &pool : nullptr;
+    Tick(world, options);
+  }
+  EXPECT_EQ(test::AllocationCount() - before, 0);
+}
+
+// A 10-character scene: the same poses after 1,000 ticks every time, and
+// the same with a parallel tick.
+uint64_t RunTenCharacterScene(int workers, uint64_t seed) {
+  CollisionWorld collision = MakeOffice();
+  World world;
+  const RigSetup def = DefaultRig(), other = TestRigSetup();
+  std::vector<Entity> characters;
+  for (int i = 0; i < 10; ++i) {
+    CharacterSetup s = i % 3 == 2 ? other.setup : def.setup;
+    s.model_to_world.translation += Vector3d(0.04 * (i % 5) - 0.08, 0, 0.03 * (i / 5));
+    characters.push_back(AddCharacter(world, s, &collision));
+  }
+  ThreadPool pool(workers);
+  TickOptions options;
+  options.collision = &collision;
+  options.pool = workers > 0 ? &pool : nullptr;
+  options.grain = 1;
+  std::mt19937_64 rng(seed);
+  for (int tick = 0; tick < 1000; ++tick) {
+    if (tick % 40 == 0) {
+      for (size_t i = 0; i < characters.size(); ++i) {
+        const Hand hand = (tick / 40 + i) % 4 == 3 ? Hand::kLeft : Hand::kRight;
+        HandTarget t = Target(RandomGoal(world, characters[i], hand, rng), true);
+        t.duration = 0.3 + 0.02 * double(i);
+        SetReachTarget(world, characters[i], hand, t);
+        if ((tick / 40 + i) % 5 == 0) ClearReachTarget(world, characters[i], hand == Hand::kLeft ? Hand::kRight : Hand::kLeft);
+      }
+    }
+    Tick(world, options);
+  }
+  return HashPoses(world);
+}
+
+TEST(ReachDeterminism, TenCharacterSceneHashesAlikeSerialAndParallel) {
+  const uint64_t serial = RunTenCharacterScene(0, 9);
+  const uint64_t again = RunTenCharacterScene(0, 9);
+  const uint64_t parallel = RunTenCharacterScene(1, 9);
+  EXPECT_EQ(serial, again);
+  EXPECT_EQ(serial, parallel);
+  // The hash does see the poses: another scene gives another hash.
+  EXPECT_NE(serial, RunTenCharacterScene(0, 10));
+  std::printf("pose hash after 1000 ticks: %016llx\n", static_cast<unsigned long long>(serial));
+}
+
+}  // namespace
+}  // namespace reach
