@@ -77,7 +77,13 @@ ReachMotionStatus FittsDuration(const FittsLaw& law, double distance, double* du
   if (!ValidLaw(law) || !std::isfinite(distance) || distance < 0) {
     return ReachMotionStatus::kInvalidInput;
   }
-  *duration = std::max(law.min_duration, law.a + law.b * std::log2(1.0 + distance / law.width));
+  // log2(1 + D / W), also when D / W overflows (a width near the double range's end).
+  const double ratio = distance / law.width;
+  const double bits = std::isfinite(ratio) ? std::log2(1.0 + ratio)
+                                           : std::log2(distance) - std::log2(law.width);
+  const double t = std::max(law.min_duration, law.a + law.b * bits);
+  if (!std::isfinite(t)) return ReachMotionStatus::kInvalidInput;  // a + b bits overflows
+  *duration = t;
   return ReachMotionStatus::kOk;
 }
 
