@@ -59,6 +59,15 @@ double WrapDouble(double tau) {
 // margin / 2 to double precision.
 constexpr double kSingularCzw = 0.5 * kSwingSingularityMargin;
 
+// |(qz, qw)| of a unit q. Within ~1e-150 of the swing singularity the squares
+// underflow (to 0, or to subnormals with few bits) while atan2(qz, qw) still
+// gives a twist: ct and st must come from the same qz, qw, or swing and twist
+// no longer compose back to q.
+double CosHalfSwing(const Eigen::Quaterniond& q) {
+  const double c = std::sqrt(q.z() * q.z() + q.w() * q.w());
+  return c < 1e-150 ? std::hypot(q.z(), q.w()) : c;
+}
+
 }  // namespace
 
 Eigen::Quaterniond ExpMap(const Eigen::Vector3d& axis_angle) {
@@ -98,7 +107,7 @@ SwingTwistResult DecomposeSwingTwist(const Eigen::Quaterniond& q_in) {
   SwingTwistResult result;
   Eigen::Quaterniond q;
   if (!Normalized(q_in, &q)) return result;
-  const double czw = std::sqrt(q.z() * q.z() + q.w() * q.w());
+  const double czw = CosHalfSwing(q);
   const double sxy = std::sqrt(q.x() * q.x() + q.y() * q.y());
   // At czw = 0 (z mapped onto -z) the half twist is atan2(0, 0) = 0: twist 0,
   // swing pi about (qx, qy), as documented.
@@ -123,7 +132,7 @@ SwingTwistResult DecomposeTwistSwing(const Eigen::Quaterniond& q_in) {
   SwingTwistResult result;
   Eigen::Quaterniond q;
   if (!Normalized(q_in, &q)) return result;
-  const double czw = std::sqrt(q.z() * q.z() + q.w() * q.w());
+  const double czw = CosHalfSwing(q);
   const double sxy = std::sqrt(q.x() * q.x() + q.y() * q.y());
   const double tau = std::atan2(q.z(), q.w());  // eq. 5 (halved)
   const double ct = czw > 0 ? q.w() / czw : 1.0;
