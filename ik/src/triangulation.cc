@@ -144,18 +144,18 @@ LocateResult SwingTriangulation::Locate(const Eigen::Vector2d& p, int* hint) con
   if (hint != nullptr) *hint = t;
 
   const Tri& tri = triangles_[static_cast<size_t>(t)];
-  const Eigen::Vector2d& si = positions_[static_cast<size_t>(tri.v[0])];
-  const Eigen::Vector2d& sj = positions_[static_cast<size_t>(tri.v[1])];
-  const Eigen::Vector2d& sk = positions_[static_cast<size_t>(tri.v[2])];
   // The paper's determinants: |s sj sk; 1 1 1| = Orient2d(sj, sk, s), and
   // likewise for beta and gamma, are the walk's edge tests. Orient2d gives
   // the plain double determinant unless it is too close to 0 to trust, and
   // then a value of exact sign, so exact zeros (p on an edge) are recognized
-  // and the clamping below only absorbs rounding.
-  const double area = Orient2d(si, sj, sk);
+  // and the clamping below only absorbs rounding. The denominator is their
+  // sum (the same determinant, |si sj sk; 1 1 1|): each is taken relative to
+  // p, so on a sliver triangle it stays accurate where Orient2d(si, sj, sk),
+  // relative to a far vertex, cancels (1% off for keys 2^-52 apart).
   const double d_alpha = orient[0];
   const double d_beta = orient[1];
   const double d_gamma = orient[2];
+  const double area = d_alpha + d_beta + d_gamma;
   double alpha = d_alpha == 0 ? 0.0 : std::clamp(d_alpha / area, 0.0, 1.0);
   double beta = d_beta == 0 ? 0.0 : std::clamp(d_beta / area, 0.0, 1.0 - alpha);
   double gamma = 0;
