@@ -59,13 +59,24 @@ double WrapDouble(double tau) {
 // margin / 2 to double precision.
 constexpr double kSingularCzw = 0.5 * kSwingSingularityMargin;
 
-// |(qz, qw)| of a unit q. Within ~1e-150 of the swing singularity the squares
-// underflow (to 0, or to subnormals with few bits) while atan2(qz, qw) still
-// gives a twist: ct and st must come from the same qz, qw, or swing and twist
-// no longer compose back to q.
-double CosHalfSwing(const Eigen::Quaterniond& q) {
-  const double c = std::sqrt(q.z() * q.z() + q.w() * q.w());
-  return c < 1e-150 ? std::hypot(q.z(), q.w()) : c;
+// |(qz, qw)| and the unit direction (ct, st) = (qw, qz) / |(qz, qw)|, the
+// cosine and sine of the half twist atan2(qz, qw). Near the swing singularity
+// the squares underflow (to zero, or to subnormals with a few bits left)
+// while atan2 still gives a twist: scaling by a power of two, which is exact,
+// keeps (ct, st) consistent with it so swing and twist compose back to q.
+struct HalfTwist {
+  double czw, ct, st;
+};
+HalfTwist HalfTwistOf(const Eigen::Quaterniond& q) {
+  double z = q.z(), w = q.w(), unscale = 1.0;
+  if (std::abs(z) < 1e-150 && std::abs(w) < 1e-150) {
+    z *= 0x1p600;
+    w *= 0x1p600;
+    unscale = 0x1p-600;
+  }
+  const double c = std::sqrt(z * z + w * w);
+  if (!(c > 0)) return {0.0, 1.0, 0.0};
+  return {c * unscale, w / c, z / c};
 }
 
 }  // namespace
@@ -107,13 +118,11 @@ SwingTwistResult DecomposeSwingTwist(const Eigen::Quaterniond& q_in) {
   SwingTwistResult result;
   Eigen::Quaterniond q;
   if (!Normalized(q_in, &q)) return result;
-  const double czw = CosHalfSwing(q);
+  const auto [czw, ct, st] = HalfTwistOf(q);
   const double sxy = std::sqrt(q.x() * q.x() + q.y() * q.y());
   // At czw = 0 (z mapped onto -z) the half twist is atan2(0, 0) = 0: twist 0,
   // swing pi about (qx, qy), as documented.
   const double tau = std::atan2(q.z(), q.w());
-  const double ct = czw > 0 ? q.w() / czw : 1.0;
-  const double st = czw > 0 ? q.z() / czw : 0.0;
   const double k = SwingFactor(sxy, czw);
   result.value.swing = k * Eigen::Vector2d(ct * q.x() - st * q.y(), st * q.x() + ct * q.y());
   result.value.twist = WrapDouble(tau);
@@ -132,11 +141,9 @@ SwingTwistResult DecomposeTwistSwing(const Eigen::Quaterniond& q_in) {
   SwingTwistResult result;
   Eigen::Quaterniond q;
   if (!Normalized(q_in, &q)) return result;
-  const double czw = CosHalfSwing(q);
+  const auto [czw, ct, st] = HalfTwistOf(q);
   const double sxy = std::sqrt(q.x() * q.x() + q.y() * q.y());
   const double tau = std::atan2(q.z(), q.w());  // eq. 5 (halved)
-  const double ct = czw > 0 ? q.w() / czw : 1.0;
-  const double st = czw > 0 ? q.z() / czw : 0.0;
   const double k = SwingFactor(sxy, czw);  // 2 beta / sin(beta), eq. 6
   result.value.swing = k * Eigen::Vector2d(ct * q.x() + st * q.y(), -st * q.x() + ct * q.y());
   result.value.twist = WrapDouble(tau);

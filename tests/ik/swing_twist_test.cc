@@ -260,6 +260,21 @@ TEST(DecomposeSwingTwist, ReportsTheSingularityWithZeroTwist) {
             1e-9);
 }
 
+// Within ~1e-150 of the singularity |(qz, qw)| underflows when squared while
+// atan2(qz, qw) still gives a twist: the two must stay consistent.
+TEST(DecomposeSwingTwist, RecomposesRotationsWhoseSquaresUnderflow) {
+  for (double tiny : {1e-160, 1e-200, 1e-300, 4e-320}) {
+    const Eigen::Quaterniond q(tiny, 0.6, 0.8, tiny);
+    SCOPED_TRACE(tiny);
+    const SwingTwistResult st = DecomposeSwingTwist(q);
+    EXPECT_TRUE(st.near_singularity);
+    EXPECT_LE(RotationDistance(ComposeSwingTwist(st.value), q), 1e-15);
+    const SwingTwistResult ts = DecomposeTwistSwing(q);
+    EXPECT_TRUE(ts.near_singularity);
+    EXPECT_LE(RotationDistance(TwistQuat(ts.value.twist) * SwingQuat(ts.value.swing), q), 1e-15);
+  }
+}
+
 TEST(DecomposeSwingTwist, NeverReturnsNaN) {
   std::mt19937_64 rng(20);
   std::uniform_real_distribution<double> wild(-1e3, 1e3);
