@@ -125,6 +125,9 @@ Character::Character(std::shared_ptr<const Skeleton> skeleton, const CharacterDe
     a.chain.clear();
     for (int j = a.end; j != a.base; j = sk.parent(j)) a.chain.insert(a.chain.begin(), j);
     a.chain.insert(a.chain.begin(), a.base);
+    a.subtree.clear();
+    for (int j = a.base; j < sk.joint_count(); ++j)
+      if (sk.IsAncestor(a.base, j)) a.subtree.push_back(j);
 
     // The canonical base frame: body-aligned axes, at the base joint, fixed to its parent.
     const Transform& parent_rest = sk.rest_model(a.frame_parent);
@@ -222,10 +225,8 @@ void ApplyLimbConfig(const Character& character, const LimbAdapter& limb,
                      const LimbConfig& config, Pose* pose) {
   const Skeleton& sk = character.skeleton();
   const ConfigQuats q(config);
-  for (int j : limb.chain) {
-    pose->local[j] = ChainLocal(character, limb, q.base, q.mid, q.end, j);
-    pose->model[j] = pose->model[sk.parent(j)] * pose->local[j];
-  }
+  for (int j : limb.chain) pose->local[j] = ChainLocal(character, limb, q.base, q.mid, q.end, j);
+  for (int j : limb.subtree) pose->model[j] = pose->model[sk.parent(j)] * pose->local[j];
 }
 
 void LimbChainModel(const Character& character, const LimbAdapter& limb, const LimbConfig& config,

@@ -200,8 +200,7 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
       rc.binding->Apply(rc.blended, &pose);
     }
     UpdateModel(sk, &pose);
-    legs = SolveLegs(ch, rc, max_drift, &pose, &out);
-    UpdateModel(sk, &pose);  // what hangs below the feet
+    legs = SolveLegs(ch, rc, max_drift, &pose, &out);  // keeps the legs' subtrees current
     body_free = true;
     out.body_part = out.body_other = {};
     if (use_collision) {
@@ -274,7 +273,6 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
     }
     if (use_collision && h == 0 && reaching[1]) SyncBones(cc, rc, *collision);
   }
-  UpdateModel(sk, &pose);
   if (use_collision) SyncBones(cc, rc, *collision);
 
   // Step 5: the outcome, first failure in stage order.

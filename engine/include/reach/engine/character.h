@@ -74,6 +74,8 @@ struct LimbAdapter {
   // The joints from base to end, parents first. Joints strictly between base
   // and mid or mid and end are held at their rest local transforms.
   std::vector<int> chain;
+  // The base and every joint below it (chain, fingers, toes), parents first.
+  std::vector<int> subtree;
   // Canonical joint frame -> rig joint frame: R_rig = R_canonical * x_to_rig
   // (model-space rotations).
   Eigen::Quaterniond base_to_rig = Eigen::Quaterniond::Identity();
@@ -116,10 +118,9 @@ class Character {
 Transform LimbBaseFrame(const LimbAdapter& limb, const Pose& pose);
 
 // Writes `config` into the local rotations of the limb's base, mid and end
-// (the joints between them back to rest), then refreshes pose.model along the
-// chain (base to end). Joints hanging off the chain (fingers, toes) keep
-// stale model transforms until UpdateModel. pose.model of frame_parent must
-// be current.
+// (the joints between them back to rest), then refreshes pose.model of the
+// base's whole subtree (chain, fingers, toes). pose.model of frame_parent
+// must be current.
 void ApplyLimbConfig(const Character& character, const LimbAdapter& limb,
                      const LimbConfig& config, Pose* pose);
 

@@ -1,0 +1,207 @@
+// Whole-body reach ticks of reach::engine (DESIGN.md "One tick of one
+// character"): motion, behavior posture, weight, collision correction, arm IK
+// with the swivel search, leg IK, outcome.
+//
+//   BM_ReachTick               one default character, no collision world
+//   BM_ReachTickCollision12k   the same in the office of tests/support (about
+//                              15,000 triangles, no floor), environment and
+//                              self-collision tested by Bullet
+//   BM_ReachTick1000/threads   1,000 characters, no collision; threads = 1
+//                              serial, 2 on a ThreadPool with one worker
+//
+// Every iteration gives each character a new right-hand goal (position and
+// orientation, no motion: the hand goes there this tick) and ticks once, so
+// each tick starts its swivel search away from the previous answer: the
+// harder case for the search. Goals: kGoalCount random arm configurations
+// inside the limits (elbow bent >= 30 deg) placed by forward kinematics from
+// the initial shoulder, generated once from kSeed and cycled.
+//
+// Counters: p50_us / p99_us (per tick of one character, from a clock around
+// each Tick; for BM_ReachTick1000 per whole tick), reached_rate, queries
+// (collision queries per tick), per_character_us (BM_ReachTick1000).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "../support/office_environment.h"
+#include "reach/engine/collision_world.h"
+#include "reach/engine/default_character.h"
+#include "reach/engine/reach.h"
+#include "reach/engine/thread_pool.h"
+#include "reach/engine/world.h"
+
+namespace reach {
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kGoalCount = 1024;  // power of two: indices wrap with a mask
+constexpr uint64_t kSeed = 0x7265616368746b31ULL;
+constexpr size_t kSamples = 1 << 16;  // per-tick clock samples kept (a ring)
+
+CharacterSetup DefaultSetup() {
+  CharacterSetup s;
+  s.character = MakeDefaultCharacter();
+  s.initial_pose = MakeDefaultInitialPose(*s.character);
+  s.behaviors = MakeDefaultBehaviors();
+  s.parts = DefaultBodyParts(s.character->skeleton());
+  return s;
+}
+
+LimbConfig RandomConfig(const LimbLimits& l, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto swing = [&](const SwingEllipse& e, double scale) {
+    Vector2d s;
+    do s = Vector2d(u(rng), u(rng));
+    while (s.squaredNorm() > 1);
+    return Vector2d(scale * e.rx * s.x(), scale * e.ry * s.y());
+  };
+  auto range = [&](const Range& r, double scale) {
+    return 0.5 * (r.min + r.max) + 0.5 * scale * (r.max - r.min) * u(rng);
+  };
+  const Vector2d bs = swing(l.base_swing, 0.7), es = swing(l.end_swing, 0.5);
+  LimbConfig c;
+  c << bs.x(), bs.y(), range(l.base_twist, 0.5),
+      std::uniform_real_distribution<double>(Deg(30), Deg(110))(rng), range(l.mid_twist, 0.5),
+      es.x(), es.y();
+  return c;
+}
+
+// Right-hand goals relative to a character's initial shoulder, in its model space.
+std::vector<HandTarget> MakeGoals(const World& world, Entity e) {
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const ReachComponent* rc = world.Get<ReachComponent>(e);
+  const LimbAdapter& arm = cc->character->limb(LimbKind::kRightArm);
+  std::mt19937_64 rng(kSeed);
+  std::vector<HandTarget> goals(kGoalCount);
+  for (HandTarget& t : goals) {
+    const LimbPose fk = ForwardKinematics(arm.limb, RandomConfig(arm.limb.limits, rng));
+    t.position_ws = rc->init_shoulder_ms[0] * fk.effector;
+    t.orientation_ws = (rc->init_shoulder_ms[0].rotation * fk.end_rotation).normalized();
+    t.animate = false;
+  }
+  return goals;
+}
+
+HandTarget Placed(const HandTarget& model_goal, const Transform& model_to_world) {
+  HandTarget t = model_goal;
+  t.position_ws = model_to_world * model_goal.position_ws;
+  t.orientation_ws = (model_to_world.rotation * model_goal.orientation_ws).normalized();
+  return t;
+}
+
+__attribute__((noinline)) void TickOnce(World& world, const TickOptions& options) {
+  Tick(world, options);
+}
+
+struct Percentiles {
+  std::vector<double> samples = std::vector<double>(kSamples);
+  size_t count = 0;
+  void Add(double seconds) { samples[count++ % kSamples] = seconds; }
+  void Report(benchmark::State& state, const char* p50, const char* p99) {
+    const size_t n = std::min(count, kSamples);
+    if (n == 0) return;
+    std::vector<double> sorted(samples.begin(), samples.begin() + static_cast<long>(n));
+    std::sort(sorted.begin(), sorted.end());
+    auto at = [&](double q) { return sorted[std::min(n - 1, static_cast<size_t>(q * double(n)))] * 1e6; };
+    state.counters[p50] = at(0.5);
+    state.counters[p99] = at(0.99);
+  }
+};
+
+// One character; `collision` may be null.
+void RunOneCharacter(benchmark::State& state, CollisionWorld* collision) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultSetup(), collision);
+  const std::vector<HandTarget> goals = MakeGoals(world, e);
+  if (collision != nullptr) {
+    std::vector<Contact> contacts(4);
+    if (!collision->QueryBody(world.Get<ReachComponent>(e)->body, contacts).free()) {
+      state.SkipWithError("the initial pose collides");
+      return;
+    }
+  }
+  TickOptions options;
+  options.collision = collision;
+  Percentiles clock;
+  size_t i = 0, reached = 0, ticks = 0, queries = 0;
+  const ReachOutcome* outcome = GetOutcome(world, e);
+  for (auto _ : state) {
+    SetReachTarget(world, e, Hand::kRight, goals[i++ & (kGoalCount - 1)]);
+    const Clock::time_point start = Clock::now();
+    TickOnce(world, options);
+    clock.Add(std::chrono::duration<double>(Clock::now() - start).count());
+    benchmark::DoNotOptimize(outcome->status);
+    reached += outcome->status == LimbStatus::kReached;
+    queries += static_cast<size_t>(outcome->collision_queries);
+    ++ticks;
+  }
+  // Without obstacles every goal is reachable by construction.
+  if (collision == nullptr && reached != ticks) state.SkipWithError("a free-space goal was not reached");
+  clock.Report(state, "p50_us", "p99_us");
+  state.counters["reached_rate"] = ticks ? double(reached) / double(ticks) : 0;
+  state.counters["queries"] = ticks ? double(queries) / double(ticks) : 0;
+}
+
+void BM_ReachTick(benchmark::State& state) { RunOneCharacter(state, nullptr); }
+BENCHMARK(BM_ReachTick);
+
+void BM_ReachTickCollision12k(benchmark::State& state) {
+  static const testing::OfficeEnvironment env = testing::MakeOfficeEnvironment();
+  CollisionWorld collision;
+  testing::AddOfficeEnvironment(collision, env);
+  if (collision.TriangleCount() < 12000) {
+    state.SkipWithError("the office has fewer than 12k triangles");
+    return;
+  }
+  state.counters["triangles"] = collision.TriangleCount();
+  RunOneCharacter(state, &collision);
+}
+BENCHMARK(BM_ReachTickCollision12k);
+
+void BM_ReachTick1000(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  World world;
+  const CharacterSetup base = DefaultSetup();
+  std::vector<Entity> characters;
+  std::vector<Transform> placements;
+  for (int k = 0; k < 1000; ++k) {
+    CharacterSetup s = base;
+    s.model_to_world.translation = Vector3d(1.5 * (k % 40), 0, 1.5 * (k / 40));
+    characters.push_back(AddCharacter(world, s));
+    placements.push_back(s.model_to_world);
+  }
+  const std::vector<HandTarget> goals = MakeGoals(world, characters[0]);
+  ThreadPool pool(threads - 1);
+  TickOptions options;
+  options.pool = threads > 1 ? &pool : nullptr;
+  options.grain = 16;
+  Percentiles clock;
+  size_t i = 0, reached = 0, total = 0;
+  for (auto _ : state) {
+    for (size_t k = 0; k < characters.size(); ++k)
+      SetReachTarget(world, characters[k], Hand::kRight,
+                     Placed(goals[(i + 7 * k) & (kGoalCount - 1)], placements[k]));
+    ++i;
+    const Clock::time_point start = Clock::now();
+    TickOnce(world, options);
+    clock.Add(std::chrono::duration<double>(Clock::now() - start).count());
+    for (Entity e : characters) reached += GetOutcome(world, e)->status == LimbStatus::kReached;
+    total += characters.size();
+  }
+  if (reached != total) state.SkipWithError("a free-space goal was not reached");
+  clock.Report(state, "p50_us", "p99_us");
+  state.counters["per_character_us"] = state.counters["p50_us"] / double(characters.size());
+  state.counters["reached_rate"] = total ? double(reached) / double(total) : 0;
+}
+BENCHMARK(BM_ReachTick1000)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace reach
