@@ -129,6 +129,19 @@ TEST(CheckLimits, ReportsTheFirstViolatedJointInOrder) {
   EXPECT_GT(r.margin, 0);
 }
 
+// With a tiny semi-axis E overflows; the excess is then its limit |s|.
+TEST(CheckLimits, GivesAFiniteMarginWhenEquation7Overflows) {
+  LimbLimits l = TestLimits();
+  l.base_swing = {1e-300, 1.0};
+  LimbConfig c = Inside();
+  c[0] = 2.0;
+  c[1] = 0.0;
+  EXPECT_TRUE(std::isinf(EllipseValue(l.base_swing, {c[0], c[1]})));
+  const LimitCheck r = CheckLimits(l, c);
+  EXPECT_EQ(r.joint, LimbJoint::kBaseSwing);
+  EXPECT_EQ(r.margin, 2.0);
+}
+
 TEST(CheckLimits, RejectsNonFiniteValues) {
   const LimbLimits l = TestLimits();
   for (int i = 0; i < 7; ++i) {
