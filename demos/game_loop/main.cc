@@ -1,0 +1,123 @@
+// game_loop: how a game embeds reach::engine. Create a world (and, for
+// collision avoidance, a collision world), add a character from a skeleton,
+// give its hands targets, tick every frame, then read poses and outcomes.
+//
+//   game_loop [frames]     (default 150 frames at 60 Hz)
+//
+// Prints one line per event and per half second: each hand's status, where
+// it is, how far from its target, and the tick's time. Exits 0 when the
+// last frame has every target reached.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "reach/engine/collision_world.h"
+#include "reach/engine/default_character.h"
+#include "reach/engine/reach.h"
+#include "reach/engine/thread_pool.h"
+#include "reach/engine/world.h"
+
+namespace {
+
+using reach::Entity;
+using reach::Hand;
+using reach::HandTarget;
+using reach::LimbStatus;
+using reach::ReachOutcome;
+
+void PrintFrame(const reach::World& world, Entity hero, int frame, const HandTarget targets[2]) {
+  const ReachOutcome* o = reach::GetOutcome(world, hero);
+  std::printf("frame %3d  %-15s", frame, reach::ToString(o->status));
+  for (Hand hand : {Hand::kRight, Hand::kLeft}) {
+    const reach::LimbOutcome& arm = o->arms[static_cast<int>(hand)];
+    if (!arm.active) continue;
+    const Eigen::Vector3d p = reach::GetHandWorld(world, hero, hand)->effector;
+    const double to_go = (targets[static_cast<int>(hand)].position_ws - p).norm();
+    std::printf("  %s hand (%+.3f %+.3f %+.3f) %s, %.3f m to go%s", reach::ToString(hand), p.x(),
+                p.y(), p.z(), reach::ToString(arm.status), to_go, arm.arrived ? ", arrived" : "");
+    if (arm.status == LimbStatus::kCollision)
+      std::printf(" [%.*s hits %.*s]", static_cast<int>(arm.part.size()), arm.part.data(),
+                  static_cast<int>(arm.other.size()), arm.other.data());
+  }
+  std::printf("  u %.2f  %.1f us\n", o->weight_used, o->seconds * 1e6);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 150;
+  if (frames <= 0) {
+    std::fprintf(stderr, "usage: game_loop [frames > 0]\n");
+    return 2;
+  }
+
+  // 1. The worlds: entities and components, and the static environment.
+  reach::World world;
+  reach::CollisionWorld collision;
+  collision.AddBox("table", Eigen::Isometry3d(Eigen::Translation3d(0, 0.36, 0.75)),
+                   Eigen::Vector3d(0.6, 0.36, 0.3));
+  collision.AddBox("floor", Eigen::Isometry3d(Eigen::Translation3d(0, -0.05, 0)),
+                   Eigen::Vector3d(3, 0.05, 3));
+
+  // 2. A character from a skeleton: which joints form the limbs (the default
+  //    character's definition), its relaxed pose, behaviors and body parts.
+  reach::CharacterSetup setup;
+  setup.character = reach::MakeDefaultCharacter();
+  setup.initial_pose = reach::MakeDefaultInitialPose(*setup.character);
+  setup.behaviors = reach::MakeDefaultBehaviors();
+  setup.parts = reach::DefaultBodyParts(setup.character->skeleton());
+  const Entity hero = reach::AddCharacter(world, setup, &collision);
+
+  // 3. Targets: the right hand to a point above the table, palm down.
+  HandTarget targets[2];
+  targets[0].position_ws = Eigen::Vector3d(-0.25, 0.95, 0.38);
+  targets[0].orientation_ws = Eigen::Quaterniond(Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitY()));
+  targets[0].duration = 0.8;
+  reach::SetReachTarget(world, hero, Hand::kRight, targets[0]);
+  std::printf("right hand -> (%.2f %.2f %.2f)\n", targets[0].position_ws.x(),
+              targets[0].position_ws.y(), targets[0].position_ws.z());
+
+  reach::ThreadPool pool(1);  // characters tick on two threads, results as serial
+  reach::TickOptions options;
+  options.dt = 1.0 / 60.0;
+  options.collision = &collision;
+  options.pool = &pool;
+
+  for (int frame = 1; frame <= frames; ++frame) {
+    if (frame == 30) {
+      // Mid-motion the target moves: the hand replans from where it is.
+      targets[0].position_ws = Eigen::Vector3d(-0.35, 1.10, 0.30);
+      targets[0].has_orientation = false;
+      reach::SetReachTarget(world, hero, Hand::kRight, targets[0]);
+      std::printf("right hand retargeted -> (%.2f %.2f %.2f)\n", targets[0].position_ws.x(),
+                  targets[0].position_ws.y(), targets[0].position_ws.z());
+    }
+    if (frame == 60) {
+      // Both hands: two-arm control merges the two behaviors' postures.
+      targets[1].position_ws = Eigen::Vector3d(0.30, 0.95, 0.35);
+      targets[1].has_orientation = false;
+      targets[1].duration = 0.7;
+      reach::SetReachTarget(world, hero, Hand::kLeft, targets[1]);
+      std::printf("left hand -> (%.2f %.2f %.2f)\n", targets[1].position_ws.x(),
+                  targets[1].position_ws.y(), targets[1].position_ws.z());
+    }
+
+    // 4. One game frame.
+    reach::Tick(world, options);
+
+    // 5. Read the results: the pose (model space) and the outcome.
+    const reach::Pose* pose = reach::GetPose(world, hero);
+    (void)pose;  // a renderer would skin with pose->model here
+    if (frame % 30 == 0 || frame == 1 || frame == frames) PrintFrame(world, hero, frame, targets);
+  }
+
+  const ReachOutcome* last = reach::GetOutcome(world, hero);
+  bool arrived = last->status == LimbStatus::kReached;
+  for (int h = 0; h < 2; ++h)
+    if (last->arms[h].active) arrived = arrived && last->arms[h].arrived;
+  std::printf("%s\n", arrived ? "all targets reached" : "not every target reached");
+  return arrived ? 0 : 1;
+}
