@@ -85,12 +85,15 @@ struct SwivelIntervalSet {
 // is a closed form in phi; the interval bounds are its crossings of the
 // limits, refined to about 1e-12 rad and widened by 1e-10 rad. Conservative:
 // every swivel whose plain solve is within limits is contained; a contained
-// swivel is within limits except within ~1e-9 rad of a bound (or where more
-// than kMaxSwivelIntervals pieces were merged, or past a swing of 3 rad,
-// which is not analysed and kept). Costs a few Solves. Returns the status of
-// the goal itself (kReached when the intervals could be computed, even if
-// empty; otherwise *out is empty and the status says why: unreachable,
-// degenerate, invalid goal or search parameters as in SolveWithSearch).
+// swivel is within limits except within ~1e-9 rad of a bound, and except
+// where the analysis keeps more than it proves: more than
+// kMaxSwivelIntervals pieces (merged), swings past 3 rad, goals within 1e-4
+// rad of the base y axis and ranges wider than 4 pi (kept whole). Costs
+// several Solves (SolveWithSearch computes it only once the initial swivel
+// has failed). Returns the status of the goal itself (kReached when the
+// intervals could be computed, even if empty; otherwise *out is empty and the
+// status says why: unreachable, degenerate, invalid goal or search
+// parameters as in SolveWithSearch).
 LimbStatus ComputeSwivelIntervals(const Limb& limb, const LimbGoal& goal,
                                   const SwivelSearch& search, SwivelIntervalSet* out);
 
