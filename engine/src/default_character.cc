@@ -95,12 +95,34 @@ std::shared_ptr<const Character> MakeDefaultCharacter() {
   return std::make_shared<const Character>(MakeDefaultSkeleton(), DefaultCharacterDef());
 }
 
+namespace {
+
+// The relaxed right arm of MakeDefaultInitialPose: 70 deg down from the
+// T-pose, 10 deg forward, the elbow bent 15 deg.
+LimbConfig RelaxedRightArm() {
+  LimbConfig c;
+  c << Deg(70), Deg(10), 0, Deg(15), 0, 0, 0;
+  return c;
+}
+
+// Where the relaxed hand (palm centre) is in the right shoulder's swing
+// plane, for the default character's arm.
+Vector2d RelaxedHandSwing() {
+  Limb arm = MakeLimb(LimbKind::kRightArm, 0.29, 0.26);
+  arm.end_offset = Vector3d(0, 0, 0.085);
+  Vector2d swing = Vector2d::Zero();
+  double distance = 0;
+  const bool ok = TargetSwing(ForwardKinematics(arm, RelaxedRightArm()).effector, &swing, &distance);
+  REACH_ASSERT(ok, "relaxed hand swing");
+  return swing;
+}
+
+}  // namespace
+
 Pose MakeDefaultInitialPose(const Character& character) {
   Pose pose = MakeRestPose(character.skeleton());
-  // Arms 70 deg down from the T-pose, 10 deg forward, elbows bent 15 deg; the
-  // left arm is the mirror image ((v0..v6) -> (-v0, v1, -v2, v3, -v4, -v5, v6)).
-  LimbConfig right;
-  right << Deg(70), Deg(10), 0, Deg(15), 0, 0, 0;
+  // The left arm is the mirror image ((v0..v6) -> (-v0, v1, -v2, v3, -v4, -v5, v6)).
+  const LimbConfig right = RelaxedRightArm();
   LimbConfig left = right;
   left[0] = -left[0];
   ApplyLimbConfig(character, character.limb(LimbKind::kRightArm), right, &pose);
@@ -169,6 +191,8 @@ namespace {
 // z up for the spine, so sy > 0 leans forward, sx > 0 bends to the right,
 // twist > 0 turns the chest to the left (right shoulder forward). The right
 // clavicle: sx < 0 raises it, sy > 0 draws it forward.
+constexpr int kRelaxedKey = -2;
+
 struct RightKey {
   Vector2d swing;
   Vector3d pelvis_translation;  // body frame (x left, y up, z forward), m
@@ -176,7 +200,8 @@ struct RightKey {
   Vector3d spine;               // each of the three spine joints
   Vector3d head;                // neck and head each
   Vector3d clavicle;            // right clavicle
-  // >= 0: not a new key but the posture of this frame key (SwingTriangulation
+  // kRelaxedKey: a key at the relaxed hand's swing. >= 0: not a new key but
+  // the posture of this frame key (SwingTriangulation
   // order: 0 (-x,-y) high behind, 1 (+x,-y) low behind, 2 (+x,+y) low in
   // front, 3 (-x,+y) high in front), so that swings beyond the keys keep
   // bending the same way instead of blending back to neutral.
@@ -192,8 +217,12 @@ const RightKey kRightKeys[] = {
     {{0, Deg(125)}, {0, -0.02, -0.03}, {0, 0.05, 0.08}, {0, 0.07, 0.14}, {0, -0.04, 0.05}, {0, 0.22, 0}},
     // Behind: turn the right shoulder back.
     {{0, Deg(-75)}, {0, 0, 0}, {0, 0, -0.06}, {0, 0, -0.12}, {0, 0, -0.05}, {0, -0.10, 0}},
-    // Low at the side: bend to the right, drop the pelvis (the knees bend).
-    {{Deg(75), 0}, {-0.04, -0.12, -0.03}, {0.05, 0.04, 0}, {0.10, 0.05, 0}, {-0.05, 0, 0}, {0.05, 0, 0}},
+    // The relaxed hand of MakeDefaultInitialPose (swing set below): the body
+    // at rest, so a reach that starts from the relaxed arm starts from p_init.
+    {{0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, kRelaxedKey},
+    // Low at the side, beyond the hanging arm: bend to the right, drop the
+    // pelvis (the knees bend).
+    {{Deg(98), 0}, {-0.04, -0.12, -0.03}, {0.05, 0.04, 0}, {0.10, 0.05, 0}, {-0.05, 0, 0}, {0.05, 0, 0}},
     // Low in front: hips back and down, lean forward.
     {{Deg(55), Deg(60)}, {0, -0.14, -0.08}, {0, 0.14, 0.04}, {0.02, 0.16, 0.05}, {0, -0.10, 0}, {0, 0.15, 0}},
     // High at the side: raise the clavicle, bend a little to the left.
@@ -250,7 +279,8 @@ std::shared_ptr<const BodyBehavior> MakeDefaultBehavior(
       REACH_ASSERT(set == BehaviorEditStatus::kOk, "default behavior frame key");
       continue;
     }
-    const AddKeyResult added = behavior->AddKey(Vector2d(m * key.swing.x(), key.swing.y()), p);
+    const Vector2d swing = key.frame == kRelaxedKey ? RelaxedHandSwing() : key.swing;
+    const AddKeyResult added = behavior->AddKey(Vector2d(m * swing.x(), swing.y()), p);
     REACH_ASSERT(added.status == BehaviorEditStatus::kOk, "default behavior key");
   }
   return behavior;

@@ -354,6 +354,31 @@ TEST(ReachMotion, HandFollowsAStraightPathAndArrives) {
   EXPECT_LT((GetHandWorld(world, e, Hand::kRight)->effector - t.position_ws).norm(), 1e-6);
 }
 
+TEST(ReachMotion, BodyFollowsTheHandWithoutAJolt) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const int pelvis = cc->character->skeleton().Find("pelvis");
+  const int head = cc->character->skeleton().Find("head");
+  HandTarget t;
+  t.position_ws = Vector3d(-0.30, 0.75, 0.45);  // low in front: the body bends a lot
+  t.has_orientation = false;
+  t.duration = 0.8;
+  SetReachTarget(world, e, Hand::kRight, t);
+  Vector3d prev_pelvis = cc->pose.model[pelvis].translation, prev_head = cc->pose.model[head].translation;
+  const Vector3d start_head = prev_head;
+  for (int k = 0; k < 60; ++k) {
+    Tick(world, TickOptions{});
+    ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached) << k;
+    // From the relaxed arm on, the body moves a little each frame: no jolt.
+    EXPECT_LT((cc->pose.model[pelvis].translation - prev_pelvis).norm(), 0.01) << k;
+    EXPECT_LT((cc->pose.model[head].translation - prev_head).norm(), 0.02) << k;
+    prev_pelvis = cc->pose.model[pelvis].translation;
+    prev_head = cc->pose.model[head].translation;
+  }
+  EXPECT_GT((prev_head - start_head).norm(), 0.1);  // and it did bend
+}
+
 TEST(ReachMotion, RetargetMidMotionReplansWithoutAJump) {
   World world;
   const Entity e = AddCharacter(world, DefaultRig().setup);

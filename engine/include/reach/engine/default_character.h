@@ -55,7 +55,8 @@ std::shared_ptr<const PostureLayout> DefaultBehaviorLayout(const BehaviorJointNa
 // A body behavior for reaching with `arm` (kRightArm or kLeftArm) on a
 // DefaultBehaviorLayout(names) layout: the torso leans and turns toward far
 // targets, the pelvis drops and moves back (knees bend) for low ones, the
-// clavicle rises for high ones. The left arm's is the mirror image of the
+// clavicle rises for high ones; at the swing of the relaxed hanging arm
+// (MakeDefaultInitialPose) the body stays at rest. The left arm's is the mirror image of the
 // right arm's. REACH_ASSERT: `arm` is an arm and the layout has those joints.
 std::shared_ptr<const BodyBehavior> MakeDefaultBehavior(
     LimbKind arm, const std::shared_ptr<const PostureLayout>& layout,
