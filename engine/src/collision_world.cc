@@ -123,6 +123,22 @@ bool Gjk(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
   return true;
 }
 
+// GJK/EPA within `threshold`. A pair Bullet cannot resolve (degenerate
+// simplices, which happen in penetration) counts as touching: the validity
+// predicate must not miss a collision.
+bool GjkContact(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
+                const btTransform& tb, double threshold, Hit* hit) {
+  if (!Gjk(a, ta, b, tb, hit)) {
+    // Where and which way is unknown: the part's own frame (every caller
+    // passes the part first), any normal.
+    hit->distance = 0;
+    hit->point = ToEigen(ta.getOrigin());
+    hit->normal = Eigen::Vector3d::UnitY();
+    return true;
+  }
+  return hit->distance <= threshold;
+}
+
 enum class ObstacleKind : uint8_t { kBox, kSphere, kCapsule, kMesh };
 
 struct Obstacle {
@@ -157,11 +173,13 @@ struct Part {
   std::vector<int> ancestry;  // its bone, that bone's parent, ..., the root
 };
 
-// A part placed in the world.
+// A part placed in the world. Left uninitialised by default: queries keep
+// an array of kMaxBodyParts of them on the stack and fill only what moves.
 struct PartPose {
-  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
-  btTransform tf = btTransform::getIdentity();
-  Aabb box;
+  Eigen::Vector3d a, b;  // capsule segment (hulls: a hull vertex in both)
+  btTransform tf;        // the shape's frame
+  Eigen::Vector3d box_min, box_max;
+  Aabb Box() const { return {box_min, box_max}; }
 };
 
 PartPose PoseOf(const Part& part, const Eigen::Isometry3d& bone_ws) {
@@ -170,12 +188,15 @@ PartPose PoseOf(const Part& part, const Eigen::Isometry3d& bone_ws) {
   if (part.shape == PartShape::kCapsule) {
     pose.a = bone_ws * part.a;
     pose.b = bone_ws * part.b;
-    pose.box = collision_detail::SegmentAabb(pose.a, pose.b, part.radius);
+    const Aabb box = collision_detail::SegmentAabb(pose.a, pose.b, part.radius);
+    pose.box_min = box.min;
+    pose.box_max = box.max;
   } else {
     pose.a = pose.b = bone_ws * part.hull_point;
     btVector3 lo, hi;
     part.convex->getAabb(pose.tf, lo, hi);
-    pose.box = {ToEigen(lo), ToEigen(hi)};
+    pose.box_min = ToEigen(lo);
+    pose.box_max = ToEigen(hi);
   }
   return pose;
 }
@@ -259,8 +280,10 @@ class ConvexTriangles final : public btTriangleCallback {
     btTriangleShape triangle(t[0], t[1], t[2]);
     triangle.setMargin(0);
     Hit hit;
-    if (!Gjk(shape_, tf_, triangle, btTransform::getIdentity(), &hit)) return;
-    if (hit.distance > threshold_ || hit.distance >= best_.distance) return;
+    if (!GjkContact(shape_, tf_, triangle, btTransform::getIdentity(), threshold_, &hit) ||
+        hit.distance >= best_.distance) {
+      return;
+    }
     best_ = hit;
     found_ = true;
     done_ = first_only_;
@@ -332,7 +355,7 @@ bool TestPartObstacle(const Part& part, const PartPose& pose, const Obstacle& ob
                       double threshold, bool first_only, Hit* hit) {
   switch (ob.kind) {
     case ObstacleKind::kMesh: {
-      const Aabb query = pose.box.Grown(threshold);
+      const Aabb query = pose.Box().Grown(threshold);
       if (part.shape == PartShape::kCapsule) {
         CapsuleTriangles cb(pose.a, pose.b, part.radius, threshold, query, first_only);
         ob.bvh->processAllTriangles(&cb, ToBt(query.min), ToBt(query.max));
@@ -367,7 +390,7 @@ bool TestPartObstacle(const Part& part, const PartPose& pose, const Obstacle& ob
     case ObstacleKind::kBox:
       break;
   }
-  return Gjk(*part.convex, pose.tf, *ob.convex, ob.tf, hit) && hit->distance <= threshold;
+  return GjkContact(*part.convex, pose.tf, *ob.convex, ob.tf, threshold, hit);
 }
 
 bool TestPartPart(const Part& p, const PartPose& pp, const Part& q, const PartPose& qp,
@@ -376,7 +399,7 @@ bool TestPartPart(const Part& p, const PartPose& pp, const Part& q, const PartPo
     *hit = CapsuleCapsule(pp.a, pp.b, p.radius, qp.a, qp.b, q.radius);
     return hit->distance <= threshold;
   }
-  return Gjk(*p.convex, pp.tf, *q.convex, qp.tf, hit) && hit->distance <= threshold;
+  return GjkContact(*p.convex, pp.tf, *q.convex, qp.tf, threshold, hit);
 }
 
 // Writes contacts to the caller's span and says when the query may stop.
@@ -462,7 +485,7 @@ struct CollisionWorld::Impl {
   bool Environment(const Body& body, int i, const PartPose& pose, double threshold,
                    Collector& out) const {
     const Part& part = body.parts[static_cast<size_t>(i)];
-    const Aabb box = pose.box.Grown(threshold);
+    const Aabb box = pose.Box().Grown(threshold);
     for (const Obstacle* ob : live) {
       if (!box.Overlaps(ob->box)) continue;
       Hit hit;
@@ -477,7 +500,7 @@ struct CollisionWorld::Impl {
   // Parts i and j at the given poses, if their pair is tested. True to stop.
   static bool SelfPair(const Body& body, int i, const PartPose& pi, int j, const PartPose& pj,
                        double threshold, Collector& out) {
-    if (!pi.box.Grown(threshold).Overlaps(pj.box)) return false;
+    if (!pi.Box().Grown(threshold).Overlaps(pj.Box())) return false;
     Hit hit;
     return TestPartPart(body.parts[static_cast<size_t>(i)], pi, body.parts[static_cast<size_t>(j)],
                         pj, threshold, &hit) &&

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/allocation_counter.h"
 #include "support/office_environment.h"
 // White-box oracle for the BVH culling test below (Eigen only, no Bullet).
 #include "../../engine/src/collision_geometry.h"
@@ -664,6 +665,45 @@ TEST(OfficeEnvironment, ArmIntoTheTableAndAcrossTheChestAreReported) {
     chest = chest || k.other == "spine_03";
   }
   EXPECT_TRUE(chest);
+}
+
+// The tick path: bone updates and both queries, free and colliding, capsule
+// and hull parts, allocate nothing.
+TEST(OfficeEnvironment, QueriesAndBoneUpdatesAllocateNothing) {
+  Office o;
+  const StandingHuman& h = o.human;
+  std::vector<BodyPartDesc> hulls =
+      FitCapsulesFromSkeleton(h.parents, h.rest_ms, h.names, SkeletonCapsuleFit{});
+  for (BodyPartDesc& p : hulls) {
+    p.shape = PartShape::kHull;
+    p.hull_points = CubePoints(0.03);
+    for (Vector3d& q : p.hull_points) q += 0.5 * (p.a + p.b);
+  }
+  const CharacterBodyId hull_body = o.world.AddBody(h.parents, h.rest_ms, hulls).id;
+  ASSERT_TRUE(hull_body.valid());
+  const std::vector<Isometry3d> lean = HumanPose(h, {{"pelvis", Rot(kPi / 4, Vector3d::UnitX())}});
+  const Vector3d shoulder = lean[static_cast<size_t>(h.Find("upperarm_r"))].translation();
+  const Vector3d down(0, -1, 0.35);
+  const std::vector<BonePlacement> into_table = RightArm(h, shoulder, down, down);
+  const std::vector<BonePlacement> free_arm =
+      RightArm(h, shoulder, Vector3d(0, 0, 1), Vector3d(0, 0.2, 1));
+  std::array<Contact, 8> out;
+  QueryOptions first;
+  first.first_contact_only = true;
+  int collisions = 0;
+  const long before = test::AllocationCount();
+  for (const CharacterBodyId body : {o.body, hull_body}) {
+    EXPECT_EQ(o.world.SetBoneTransforms(body, lean), CollisionStatus::kOk);
+    EXPECT_EQ(o.world.SetBoneTransforms(body, Isometry3d::Identity(), lean), CollisionStatus::kOk);
+    for (const QueryOptions& options : {QueryOptions{}, first}) {
+      collisions += o.world.QueryParts(body, into_table, out, options).collides ? 1 : 0;
+      collisions += o.world.QueryParts(body, free_arm, out, options).collides ? 1 : 0;
+      collisions += o.world.QueryBody(body, out, options).collides ? 1 : 0;
+    }
+  }
+  const long after = test::AllocationCount();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_EQ(collisions, 4);  // into the table, twice for each body
 }
 
 // Whatever the BVH culls, a brute force over every triangle agrees with.

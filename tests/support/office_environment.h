@@ -55,9 +55,13 @@ struct OfficeCapsule {
 };
 
 struct OfficeOptions {
-  // Longest edge of the grid cells every flat face is split into, m. The
-  // default gives about 15,000 triangles; smaller cells give more.
-  double cell = 0.035;
+  // Longest edge of the grid cells flat faces are split into, m: `cell` for
+  // the table and what stands on it (where hands go), `coarse_cell` for the
+  // shelf, books and chair, `wall_cell` for the walls and floor. The
+  // defaults give about 16,000 triangles.
+  double cell = 0.04;
+  double coarse_cell = 0.08;
+  double wall_cell = 0.3;
   int cylinder_segments = 32;
   bool floor = false;  // a floor slab under y = 0 (the feet stand on it)
 };
@@ -194,17 +198,17 @@ inline OfficeEnvironment MakeOfficeEnvironment(const OfficeOptions& options = {}
   using office_detail::MeshBuilder;
   using office_detail::V;
   OfficeEnvironment env;
-  const double cell = options.cell;
-  auto mesh = [&](const char* name) -> MeshBuilder {
+  auto mesh = [&env](const char* name, double cell) -> MeshBuilder {
     env.meshes.push_back(OfficeMesh{name, {}, {}, true});
     return MeshBuilder(&env.meshes.back(), cell);
   };
+  const double fine = options.cell, coarse = options.coarse_cell, wall = options.wall_cell;
 
   // Table: top 1.6 x 0.7 m at 0.72..0.75 m, its front edge 0.45 m ahead;
   // four legs, a modesty panel at the back.
   env.table_top = {V(-0.80, 0.72, 0.45), V(0.80, 0.75, 1.15)};
   {
-    MeshBuilder b = mesh("table");
+    MeshBuilder b = mesh("table", fine);
     b.Box(env.table_top.min, env.table_top.max);
     for (const double x : {-0.74, 0.69}) {
       for (const double z : {0.50, 1.05}) b.Box(V(x, 0.0, z), V(x + 0.05, 0.72, z + 0.05));
@@ -212,19 +216,19 @@ inline OfficeEnvironment MakeOfficeEnvironment(const OfficeOptions& options = {}
     b.Box(V(-0.69, 0.30, 1.08), V(0.69, 0.72, 1.10));
   }
   // Drawer pedestal under the table's right side.
-  mesh("drawer_pedestal").Box(V(-0.68, 0.0, 0.56), V(-0.30, 0.65, 1.04));
+  mesh("drawer_pedestal", fine).Box(V(-0.68, 0.0, 0.56), V(-0.30, 0.65, 1.04));
   // Monitor: base plate, neck and screen.
   {
-    MeshBuilder b = mesh("monitor");
+    MeshBuilder b = mesh("monitor", fine);
     b.Box(V(-0.11, 0.75, 0.88), V(0.11, 0.765, 1.02));
     b.Box(V(-0.025, 0.765, 0.97), V(0.025, 0.95, 1.00));
     b.Box(V(-0.30, 0.95, 0.95), V(0.30, 1.30, 0.985));
   }
   env.boxes.push_back({"keyboard", Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.765, 0.62)),
                        V(0.22, 0.015, 0.07)});
-  mesh("mug").Cylinder(V(0.45, 0.75, 0.66), 0.04, 0.10, options.cylinder_segments);
+  mesh("mug", fine).Cylinder(V(0.45, 0.75, 0.66), 0.04, 0.10, options.cylinder_segments);
   {
-    MeshBuilder b = mesh("lamp_base");
+    MeshBuilder b = mesh("lamp_base", fine);
     b.Cylinder(V(-0.58, 0.75, 0.95), 0.08, 0.02, options.cylinder_segments);
   }
   {
@@ -238,7 +242,7 @@ inline OfficeEnvironment MakeOfficeEnvironment(const OfficeOptions& options = {}
 
   // Bookshelf on the left: sides, bottom, top, four boards, back panel.
   {
-    MeshBuilder b = mesh("shelf");
+    MeshBuilder b = mesh("shelf", coarse);
     const double x0 = 0.95, x1 = 1.30, z0 = -0.40, z1 = 0.50, t = 0.02;
     b.Box(V(x0, 0.0, z0), V(x1, 1.90, z0 + t));                 // right side
     b.Box(V(x0, 0.0, z1 - t), V(x1, 1.90, z1));                 // left side
@@ -249,7 +253,7 @@ inline OfficeEnvironment MakeOfficeEnvironment(const OfficeOptions& options = {}
     }
   }
   {
-    MeshBuilder b = mesh("books");
+    MeshBuilder b = mesh("books", coarse);
     double z = -0.37;
     for (int i = 0; i < 8; ++i) {
       const double width = 0.03 + 0.01 * (i % 3), height = 0.22 + 0.03 * (i % 4);
@@ -259,7 +263,7 @@ inline OfficeEnvironment MakeOfficeEnvironment(const OfficeOptions& options = {}
   }
   // Office chair to the right, slightly behind.
   {
-    MeshBuilder b = mesh("chair");
+    MeshBuilder b = mesh("chair", coarse);
     b.Box(V(-0.98, 0.44, -0.48), V(-0.52, 0.50, -0.02));   // seat
     b.Box(V(-0.98, 0.55, -0.54), V(-0.52, 1.05, -0.50));   // back
     b.Box(V(-0.77, 0.50, -0.50), V(-0.73, 0.55, -0.46));   // back support
@@ -270,9 +274,9 @@ inline OfficeEnvironment MakeOfficeEnvironment(const OfficeOptions& options = {}
       b.Box(V(cx - 0.025, 0.03, cz - 0.025), V(cx + 0.025, 0.08, cz + 0.025));
     }
   }
-  mesh("wall_back").Box(V(-1.80, 0.0, 1.40), V(1.60, 2.60, 1.50));
-  mesh("wall_right").Box(V(-1.80, 0.0, -1.50), V(-1.70, 2.60, 1.40));
-  if (options.floor) mesh("floor").Box(V(-1.70, -0.05, -1.50), V(1.60, 0.0, 1.40));
+  mesh("wall_back", wall).Box(V(-1.80, 0.0, 1.40), V(1.60, 2.60, 1.50));
+  mesh("wall_right", wall).Box(V(-1.80, 0.0, -1.50), V(-1.70, 2.60, 1.40));
+  if (options.floor) mesh("floor", wall).Box(V(-1.70, -0.05, -1.50), V(1.60, 0.0, 1.40));
 
   env.free_space = {V(-0.60, 0.05, 0.15), V(0.60, 2.20, 0.44)};
   return env;

@@ -14,9 +14,11 @@
 // contact reports the deepest penetration of its pair (>= 0, 0 when touching
 // or merely within the clearance): between solids (parts, primitives) the
 // depth that separates them (closed form for capsules, Bullet's EPA
-// otherwise); against a mesh, a surface, the depth below its nearest
-// triangle (capsule radius minus the axis' distance to it; radius plus the
-// shortest way out through the triangle's plane when the axis crosses it).
+// otherwise; a pair EPA cannot resolve counts as touching, so the predicate
+// never misses a collision); against a mesh, a surface, the depth below its
+// nearest triangle (capsule radius minus the axis' distance to it; radius
+// plus the shortest way out through the triangle's plane when the axis
+// crosses it).
 //
 // Threads: queries are const and keep their scratch on the stack. Any number
 // of queries may run at once, together with SetBoneTransforms on bodies that
@@ -241,6 +243,8 @@ struct MeshOptions {
   bool closed = false;
 };
 
+// Owns its Bullet shapes and BVHs. Movable; a moved-from world may only be
+// destroyed or assigned to.
 class CollisionWorld {
  public:
   CollisionWorld();
