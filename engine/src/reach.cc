@@ -147,6 +147,13 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
   Pose& pose = cc.pose;
   ReachOutcome& out = rc.outcome;
   out = ReachOutcome{};
+  if (!IsRigid(cc.model_to_world)) {
+    // A placement the game broke: say so and leave the pose as it was.
+    out.status = LimbStatus::kInvalidInput;
+    out.stage = ReachStage::kBody;
+    out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return;
+  }
   const bool use_collision = collision != nullptr && rc.body.valid();
   const double max_drift = rc.settings.swivel_rate * dt;
 

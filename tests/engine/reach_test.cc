@@ -296,6 +296,14 @@ TEST(ReachOutcome, InvalidTargetsAreRejectedAndTheOldTargetStays) {
   Tick(world, TickOptions{});
   EXPECT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
   ExpectWholeBodyReach(world, e, Hand::kLeft, goal);
+  // A broken placement is a status, and the pose stays as it was.
+  const Pose kept = *GetPose(world, e);
+  world.Get<CharacterComponent>(e)->model_to_world.rotation = Quaterniond(0, 0, 0, 0);
+  Tick(world, TickOptions{});
+  EXPECT_EQ(GetOutcome(world, e)->status, LimbStatus::kInvalidInput);
+  for (size_t j = 0; j < kept.model.size(); ++j)
+    EXPECT_TRUE(GetPose(world, e)->model[j].translation == kept.model[j].translation);
+  world.Get<CharacterComponent>(e)->model_to_world = Transform();
   // NaN dt is no time at all, not a NaN pose.
   TickOptions nan_dt;
   nan_dt.dt = std::nan("");
