@@ -14,6 +14,7 @@ packages=(
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri  # reach::render, headless EGL on llvmpipe
   libpng-dev             # PNG frames
   ffmpeg                 # MP4 and GIF output of the demos
+  clang libclang-rt-14-dev  # the libFuzzer targets in tests/fuzz (scripts/fuzz.sh)
 )
 
 missing=()

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs what it needs, builds, and passes the whole test suite twice: once
 # in build/ (RelWithDebInfo), once in build-asan/ under AddressSanitizer +
-# UndefinedBehaviorSanitizer.
+# UndefinedBehaviorSanitizer; then builds the libFuzzer targets with clang in
+# build-fuzz/, replays their corpora and fuzzes each for FUZZ_SECONDS
+# (default 30: CI's budget; scripts/fuzz.sh). Any failure, a fuzzer crash
+# included, fails the command.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,3 +22,6 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DREACH_SANITIZE=ON \
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs"
+
+echo "== build-fuzz/ (libFuzzer targets, clang)"
+scripts/fuzz.sh

@@ -1,0 +1,440 @@
+#!/usr/bin/env python3
+"""Writes the seed corpora of the libFuzzer targets in tests/fuzz/corpus/.
+
+The binary targets (ik_solve, ik_behavior, ik_motion, ik_swing_twist) read
+their input with FuzzReader (fuzz_input.h); these seeds spell out meaningful
+cases in that encoding, in the order each fuzzer reads. The text targets get
+small hand-written inputs. Deterministic: rerun after changing a reader and
+commit what it writes (seed-* files only; crash-* regression inputs are kept).
+
+  python3 tests/fuzz/make_seeds.py
+"""
+import math
+import os
+import struct
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CORPUS = os.path.join(HERE, "corpus")
+
+
+def B(v):
+    """One byte."""
+    return bytes([v & 0xFF])
+
+
+def D(x):
+    """A double, bit for bit (the tag byte 0 selects the raw encoding)."""
+    return b"\x00" + struct.pack("<d", x)
+
+
+def U32(v):
+    return struct.pack("<I", v)
+
+
+def write(target, name, data):
+    folder = os.path.join(CORPUS, target)
+    os.makedirs(folder, exist_ok=True)
+    if isinstance(data, str):
+        data = data.encode()
+    with open(os.path.join(folder, "seed-" + name), "wb") as f:
+        f.write(data)
+
+
+def clear_seeds(target):
+    folder = os.path.join(CORPUS, target)
+    if not os.path.isdir(folder):
+        return
+    for f in os.listdir(folder):
+        if f.startswith("seed-"):
+            os.remove(os.path.join(folder, f))
+
+
+# --------------------------------------------------------------- ik_solve
+
+RIGHT_ARM, LEFT_ARM, RIGHT_LEG, LEFT_LEG = 0, 1, 2, 3
+
+
+def limb(kind, lengths=None, offset=None, limits=None):
+    out = B(kind)
+    out += B(1) + D(lengths[0]) + D(lengths[1]) if lengths else B(0)
+    out += B(1) + b"".join(D(x) for x in offset) if offset else B(0)
+    if limits:  # all ten numbers: base rx ry, twist min max, flex min max, mid min max, end rx ry
+        mask = 0xFF  # bit i % 8 set for every i
+        out += B(1) + B(mask) + b"".join(D(x) for x in limits)
+    else:
+        out += B(0)
+    return out
+
+
+def goal_fk(config, effector=False, orientation=True):
+    flags = 0 if orientation else 1
+    return B(1) + b"".join(D(x) for x in config) + B(1 if effector else 0) + B(flags)
+
+
+def goal_at(mode, values, quat=None, has_orientation=True, for_effector=False):
+    out = B(mode) + b"".join(D(x) for x in values)
+    if quat is None:
+        out += B(0)  # identity
+    elif quat == "any":
+        out += B(2) + D(1.0) + D(0.5) + D(0.0) + D(0.0)  # not unit
+    else:
+        out += B(1) + b"".join(D(x) for x in quat)
+    flags = (0 if has_orientation else 1) | (2 if for_effector else 0)
+    return out + B(flags)
+
+
+def solve_tail(swivel, check_limits=True, closest=False, search=None, band=(2.0, 0.1), predicate=True,
+               probes=(0.25, 0.5, 0.75, 0.9), config=(0.1, 0.2, 0.3, 1.0, 0.1, 0.1, 0.1)):
+    out = D(swivel) + B((0 if check_limits else 1) | (2 if closest else 0))
+    if search is None:
+        out += B(0)
+    else:
+        mask, fields = search
+        out += B(mask) + b"".join(D(x) if isinstance(x, float) else x for x in fields)
+    out += D(band[0]) + D(band[1]) + B(1 if predicate else 0)
+    out += b"".join(D(p) for p in probes)
+    out += b"".join(D(x) for x in config)
+    return out
+
+
+def solve_seeds():
+    t = "ik_solve"
+    clear_seeds(t)
+    # A reachable right-arm pose with orientation, searched with a predicate.
+    write(t, "arm-fk-orientation",
+          limb(RIGHT_ARM) + goal_fk([0.3, 0.5, 0.2, 1.2, 0.3, 0.1, -0.2]) + solve_tail(0.6))
+    # Position only, the paper's default search.
+    write(t, "arm-position-only",
+          limb(RIGHT_ARM) + goal_at(0, [0.55, -0.35, 0.5], has_orientation=False) + solve_tail(0.5))
+    # A leg goal for the effector (sole), from forward kinematics.
+    write(t, "leg-effector-fk",
+          limb(RIGHT_LEG, offset=[0.05, 0.0, 0.08]) +
+          goal_fk([0.2, 0.1, 0.0, 0.8, 0.0, 0.1, 0.0], effector=True) + solve_tail(1.5))
+    write(t, "left-leg-position",
+          limb(LEFT_LEG) + goal_at(0, [0.1, 0.05, 0.9], has_orientation=False) + solve_tail(1.6))
+    # Fully extended, a few ulps out, with the closest pose.
+    write(t, "arm-full-extension",
+          limb(RIGHT_ARM) + goal_at(3, [0.3, -0.4, 0.8, 1e-12], quat=[0.9, 0.1, 0.3, 0.2]) +
+          solve_tail(0.4, closest=True))
+    # Folded (|upper - lower|), and near.
+    write(t, "arm-fold",
+          limb(RIGHT_ARM) + goal_at(4, [0.2, 0.3, 0.9, -1e-12], has_orientation=False) +
+          solve_tail(0.2, closest=True))
+    # On the swivel singularity (the base y axis) and at the base.
+    write(t, "arm-on-y-axis",
+          limb(RIGHT_ARM) + goal_at(2, [0.0, -0.8, 0.0], has_orientation=False) + solve_tail(0.5))
+    write(t, "arm-near-y-axis",
+          limb(RIGHT_ARM) + goal_at(2, [1e-9, 0.7, -1e-9], has_orientation=False) + solve_tail(0.5))
+    write(t, "arm-at-base", limb(RIGHT_ARM) + goal_at(5, [0.0, 0.0, 0.0]) + solve_tail(0.5))
+    # Far out of reach; near the reach bound from inside.
+    write(t, "arm-unreachable-far",
+          limb(RIGHT_ARM) + goal_at(0, [0.0, 0.0, 2.0], has_orientation=False) +
+          solve_tail(0.5, closest=True))
+    # Unusual lengths and narrow limits: the search runs out of candidates.
+    write(t, "custom-limb-narrow-limits",
+          limb(LEFT_ARM, lengths=[0.001, 0.5],
+               limits=[0.3, 0.2, -0.1, 0.1, 0.0, 0.5, -0.2, 0.2, 0.1, 0.1]) +
+          goal_fk([0.1, 0.1, 0.0, 0.3, 0.0, 0.0, 0.0]) +
+          solve_tail(0.1, search=(0x3F, [0.1, -0.5, 0.5, 0.01, 0.001, U32(42)])))  # max_tests 40
+    # A non-unit quaternion: invalid input.
+    write(t, "non-unit-quaternion", limb(RIGHT_ARM) + goal_at(0, [0.5, 0.0, 0.5], quat="any") +
+          solve_tail(0.5))
+    # Limits off, a swivel far outside the range.
+    write(t, "no-limits-big-swivel",
+          limb(RIGHT_ARM) + goal_fk([1.0, -0.5, 0.7, 2.0, 1.0, 0.5, 0.5]) +
+          solve_tail(40.0, check_limits=False))
+
+
+# ------------------------------------------------------------ ik_behavior
+
+def posture(values, mask=0x0F):
+    """values: per joint (translation 3, ball 3, euler2 2, hinge 1) when set."""
+    sizes = [3, 3, 2, 1]
+    out = B(mask)
+    k = 0
+    for j in range(4):
+        if mask >> j & 1:
+            out += b"".join(D(x) for x in values[k:k + sizes[j]])
+            k += sizes[j]
+    return out
+
+
+def add(sx, sy, values, mask=0x0F, swivel=None):
+    out = B(0) + D(sx) + D(sy) + posture(values, mask)
+    out += B(1 if swivel else 0)
+    sw = swivel or (0.5, -0.2, 2.0)
+    return out + b"".join(D(x) for x in sw)
+
+
+def remove(index):
+    return B(2) + B(0) + B(index)
+
+
+def move(index, sx, sy):
+    return B(3) + B(0) + B(index) + D(sx) + D(sy)
+
+
+def set_swivel(index, sw):
+    return B(5) + B(0) + B(index) + B(0) + b"".join(D(x) for x in sw)
+
+
+def evaluate(sx, sy, edge=None):
+    out = B(6) + B(0) + D(sx) + D(sy)
+    if edge:
+        a, b, f = edge
+        out += B(1) + B(a) + B(b) + D(f)
+    else:
+        out += B(0)
+    return out
+
+
+def behavior_head(rx=1.7, ry=1.9, margin=0.35):
+    neutral = [0.0] * 9
+    return D(rx) + D(ry) + b"".join(D(x) for x in neutral) + B(0) + D(margin) + B(0)
+
+
+def helpers():
+    # weight kind quadratic, defaults; d; u; right weight; blend weights; a posture.
+    return (B(0) + B(0) + B(0) + B(0) + D(0.4) + B(0) + D(0.7) + D(0.2) + D(0.5) + D(0.3) +
+            posture([0.1] * 9))
+
+
+def behavior_seeds():
+    t = "ik_behavior"
+    clear_seeds(t)
+    lean = [0.0, -0.02, -0.03, 0.0, 0.1, 0.05, 0.3, 0.0, 0.2]
+    side = [0.0, 0.0, 0.0, 0.05, 0.0, 0.0, 0.1, 0.0, -0.1]
+    # The paper's kind of behavior: keys around the swing plane, edits, queries.
+    paper = (behavior_head() + add(0, 0, [0.0] * 9) + add(0, 1.57, lean) +
+             add(1.3, 0, side) + add(-1.3, 0, side, mask=0x06) + add(0.9, 1.0, lean, swivel=(0.8, 0.0, 1.5)) +
+             evaluate(0.2, 0.4) + evaluate(0.0, 1.57) + evaluate(0.65, 0.5, edge=(4, 5, 0.5)) +
+             evaluate(5.0, -5.0) + move(6, 1.2, 0.1) + evaluate(1.0, 0.2) + remove(5) +
+             evaluate(0.1, 0.8) + set_swivel(4, (0.2, -0.1, 0.4)) + evaluate(-0.1, -0.1) +
+             D(0.3) + D(0.3) + helpers())
+    write(t, "paper-keys-edits", paper)
+    # Collinear keys along y, then a query on the edges between them.
+    line = behavior_head(1.0, 1.0, 0.2)
+    for i in range(5):
+        line += add(0.0, -0.8 + 0.4 * i, [0.1 * i] * 9)
+    line += evaluate(0.0, 0.1) + evaluate(0.0, -0.2, edge=(4, 5, 0.25)) + remove(6) + evaluate(0.0, 0.0)
+    write(t, "collinear-keys", line + D(0.0) + D(0.0) + helpers())
+    # A grid: many co-circular quadruples (Delaunay ties), then removals.
+    grid = behavior_head(1.2, 1.2, 0.3)
+    for i in range(3):
+        for j in range(3):
+            grid += add(-0.6 + 0.6 * i, -0.6 + 0.6 * j, [0.05 * (i + j)] * 9)
+    grid += evaluate(0.3, 0.3) + remove(8) + remove(6) + evaluate(0.0, 0.0) + move(9, 0.0, 0.0)
+    grid += evaluate(0.31, -0.29)
+    write(t, "grid-cocircular", grid + D(0.5) + D(-0.5) + helpers())
+    # Bad inputs: NaN swing and posture, a key outside the frame, frame-key edits.
+    bad = (behavior_head() + add(float("nan"), 0.0, [0.0] * 9) + add(0.1, 0.1, [float("inf")] + [0.0] * 8) +
+           add(9.0, 0.0, [0.0] * 9) + B(2) + B(0) + B(0) + move(1, 0.1, 0.1) +
+           evaluate(float("nan"), 0.0) + D(float("inf")) + D(0.0) + helpers())
+    write(t, "bad-inputs", bad)
+
+
+# -------------------------------------------------------------- ik_motion
+
+def position(p):
+    return b"".join(D(x) for x in p)
+
+
+def orientation(q=None):
+    if q is None:
+        return B(0)
+    return B(2) + b"".join(D(x) for x in q)
+
+
+def law(fields=None):
+    if fields is None:
+        return B(0)
+    return B(0x0F) + b"".join(D(x) for x in fields)
+
+
+def start(t0, p0, p1, duration=None, fitts=None, q0=None, q1=None, samples=(0.25, 0.5, 0.9)):
+    out = B(0) + D(t0) + position(p0) + position(p1) + orientation(q0) + orientation(q1)
+    out += B(1 if fitts else 0) + law(fitts if fitts else None) + D(duration if duration else 0.5)
+    return out + b"".join(D(s) for s in samples)
+
+
+def retarget(frac, p1, duration=None, fitts=None, q1=None, samples=(0.1, 0.6, 1.1)):
+    out = B(2) + D(frac) + position(p1) + orientation(q1)
+    out += B(1 if fitts else 0) + law(fitts if fitts else None) + D(duration if duration else 0.5)
+    return out + b"".join(D(s) for s in samples)
+
+
+def evaluate_motion(t, fitts=(0.25, 0.15, 0.02, 0.15), d=0.4):
+    return B(4) + D(t) + law(fitts) + D(d)
+
+
+def motion_seeds():
+    t = "ik_motion"
+    clear_seeds(t)
+    q = [math.cos(0.4), 0.0, math.sin(0.4), 0.0]
+    write(t, "reach-and-retarget",
+          start(0.0, [0.2, 1.0, 0.3], [-0.3, 1.3, 0.5], duration=1.0, q1=q) +
+          retarget(0.4, [0.1, 0.9, 0.6], duration=0.8) + evaluate_motion(0.5) +
+          retarget(0.95, [0.0, 1.0, 0.4], fitts=(0.25, 0.15, 0.02, 0.15)) + evaluate_motion(3.0))
+    write(t, "fitts-start",
+          start(2.0, [0.0, 0.0, 0.0], [0.5, 0.0, 0.0], fitts=(0.1, 0.2, 0.01, 0.2)) +
+          evaluate_motion(1.0, fitts=(0.0, 0.0, 1e-3, 1e-3), d=1e3))
+    # Many retargets in quick succession (continuity is checked at each).
+    rapid = start(0.0, [0.0, 1.0, 0.0], [0.4, 1.0, 0.2], duration=0.5)
+    for i in range(6):
+        rapid += retarget(0.1 + 0.1 * i, [0.3 * math.cos(i), 1.0, 0.3 * math.sin(i)], duration=0.4,
+                          q1=[math.cos(0.2 * i), math.sin(0.2 * i), 0.0, 0.0])
+    write(t, "rapid-retargets", rapid)
+    # Bad: NaN time, a negative duration, a non-unit start orientation. A
+    # refused Start reads no sample times.
+    write(t, "bad-inputs",
+          start(float("nan"), [0, 0, 0], [1, 0, 0], duration=1.0, samples=()) +
+          start(0.0, [0, 0, 0], [1, 0, 0], duration=-1.0, samples=()) +
+          B(0) + D(0.0) + position([0, 0, 0]) + position([1, 0, 0]) + B(1) + D(2.0) + D(0.0) +
+          D(0.0) + D(0.0) + B(0) + B(0) + B(0) + D(1.0) + evaluate_motion(float("inf")))
+
+
+# --------------------------------------------------------- ik_swing_twist
+
+def swing_twist_seed(r, mode, extra, kind=0, mask=0, limit_fields=(), config=(0.3,) * 7,
+                     target=(0.3, -0.2, 0.9), points=None, near_collinear=None):
+    out = b"".join(D(x) for x in r) + B(mode) + extra
+    out += B(kind) + B(mask & 0xFF) + B(mask >> 8) + b"".join(D(x) for x in limit_fields)
+    out += b"".join(D(x) for x in config) + b"".join(D(x) for x in target)
+    pts = points or [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (0.6, 0.6)]
+    out += b"".join(D(x) + D(y) for x, y in pts)
+    if near_collinear:
+        f1, f2 = near_collinear
+        out += B(1) + D(f1) + (B(1) + D(f2) if f2 is not None else B(0))
+    else:
+        out += B(0)
+    return out
+
+
+def swing_twist_seeds():
+    t = "ik_swing_twist"
+    clear_seeds(t)
+    write(t, "expmap", swing_twist_seed((0.3, -0.4, 1.2), 0, b""))
+    # A swing within 1e-7 of pi, the singularity.
+    write(t, "near-pi", swing_twist_seed((0.7, 0.0, 0.0), 1, D(1e-7) + D(0.5)))
+    write(t, "exactly-pi", swing_twist_seed((0.0, 0.0, 0.0), 1, D(0.0) + D(-2.0)))
+    # A quaternion given by its components, a limit set with a tiny ellipse.
+    write(t, "components-tiny-ellipse",
+          swing_twist_seed((0.0, 0.0, 0.0), 2, D(0.0) + D(1.0) + D(0.0) + D(1e-9), kind=1,
+                           mask=0x003, limit_fields=(1e-300, 0.5), config=(-3.0, 5e-4, 0, 0, 0, 0, 0)))
+    write(t, "predicates-collinear",
+          swing_twist_seed((1.0, 1.0, 1.0), 0, b"", target=(0.0, 0.0, -1.0),
+                           points=[(0.1, 0.2), (0.7, -0.3), (0.0, 0.0), (0.2, 0.1)],
+                           near_collinear=(0.3, 1.7)))
+
+
+# ----------------------------------------------------------------- ik_csv
+
+CSV_HEADER = "x,y,z,qw,qx,qy,qz,swivel\n"
+
+
+def csv_seeds():
+    t = "ik_csv"
+    clear_seeds(t)
+    example = open(os.path.join(HERE, "..", "..", "resources", "goals", "example.csv")).read()
+    write(t, "example-defaults", "\n" + example)
+    write(t, "left-arm-closest", "--limb left-arm --closest\n" + example)
+    write(t, "right-leg-no-limits",
+          "--limb=right-leg --no-limits\n" + CSV_HEADER + "0.1,0.05,0.8,,,,,\n0,0,0.86,1,0,0,0,1.5\n")
+    write(t, "search-options",
+          "--max-tests 3 --no-intervals --initial 10deg --min -5deg --max 20deg --step 0.01 --growth 1deg\n" +
+          CSV_HEADER + "0.3,-0.3,0.3,,,,,\n0.3,-0.3,0.3,0.7071,0,0.7071,0,\n")
+    write(t, "lengths", "--upper 1e-3 --lower 2.5\n" + CSV_HEADER + "0,0,2.501,,,,,0\n0,1,0,,,,,\n")
+    write(t, "crlf-bom-blank",
+          b"\n\r\n\xef\xbb\xbf x , y,z,qw,qx,qy,qz,swivel\r\n\r\n 0.3 ,\t0.1,0.2,,,,,\r\n   \r\n")
+    write(t, "malformed-rows",
+          "\n" + CSV_HEADER + "0.3,0.1\nnan,0,0,,,,,\n1e999,0,0,,,,,\n+-1,0,0,,,,,\n0,0,0,1,0,0,,\n"
+          "0.2,0.2,0.2,2,0,0,0,\n0.2,0.2,0.2,,,,,1,extra\n,,,,,,,\n")
+    write(t, "bad-header", "\nx,y,z\n0,0,0\n")
+    write(t, "bad-option", "--limb octopus\n" + CSV_HEADER)
+
+
+# ------------------------------------------------------------ XML targets
+
+BUILTIN_SCENE = """<?xml version="1.0"?>
+<scene version="1" name="fuzz-seed">
+  <character name="hero" asset="builtin:default">
+    <behavior arm="right" file="${resources}/behaviors/normal.xml"/>
+  </character>
+  <obstacles>
+    <box name="table" position="0 0.7 0.6" half-extents="0.5 0.05 0.3"/>
+    <sphere name="ball" position="-0.4 1.2 0.4" radius="0.08"/>
+    <capsule name="pole" position="0.5 1.0 0.3" radius="0.04" half-length="0.5"/>
+  </obstacles>
+  <tasks>
+    <reach character="hero" hand="right" position="-0.2 1.0 0.5" start="0.1" duration="0.5"/>
+    <reach character="hero" hand="left" position="0.3 1.1 0.4" start="0.3" duration="0.4" hold="0.2"/>
+    <reach character="hero" hand="right" position="-0.4 1.25 0.4" start="0.8"/>
+    <reach character="hero" hand="right" position="-3 1 0" start="1.2" duration="0.3"/>
+  </tasks>
+</scene>
+"""
+
+INLINE_BEHAVIOR_SCENE = """<scene version="1" name="inline" angles="degrees">
+  <character name="a" asset="builtin:default">
+    <behavior arm="right" name="tiny" angles="degrees">
+      <layout>
+        <joint name="spine_01" type="ball"/>
+        <joint name="clavicle_r" type="ball"/>
+      </layout>
+      <key swing="0 0"><joint name="spine_01" values="0 0 0"/></key>
+      <key swing="0 90"><joint name="spine_01" values="0 10 5"/><joint name="clavicle_r" values="0 8 0"/></key>
+      <key swing="60 30" ><joint name="spine_01" values="5 5 0"/></key>
+    </behavior>
+  </character>
+  <tasks>
+    <reach character="a" hand="right" position="-0.1 1.2 0.6" start="0" duration="0.4"/>
+    <reach character="a" hand="right" position="-0.5 0.6 0.2" start="0.5" duration="0.4"/>
+  </tasks>
+</scene>
+"""
+
+TINY_BEHAVIOR = """<behavior name="tiny" arm="left" angles="radians">
+  <weight kind="smoothstep"/>
+  <search initial="0.5" min="-0.2" max="2.0" step="0.05" max-tests="40"/>
+  <layout>
+    <joint name="pelvis.translation" type="root_translation"/>
+    <joint name="spine_02" type="ball"/>
+  </layout>
+  <key swing="0 0"><joint name="spine_02" values="0 0 0"/></key>
+  <key swing="0 1.5"><joint name="pelvis.translation" values="0 -0.05 0"/><joint name="spine_02" values="0 0.1 0.2"/>
+    <swivel initial="0.8" min="0.1" max="1.2"/>
+  </key>
+  <key swing="-1.0 0.2"><joint name="spine_02" values="-0.1 0 0"/></key>
+</behavior>
+"""
+
+
+def xml_seeds():
+    root = os.path.join(HERE, "..", "..")
+    t = "scene_xml"
+    clear_seeds(t)
+    for name in ("default.xml", "figure10.xml", "figure11.xml", "example.xml"):
+        write(t, "resources-" + name, open(os.path.join(root, "resources", "scenes", name)).read())
+    write(t, "builtin-obstacles-tasks.xml", BUILTIN_SCENE)
+    write(t, "inline-behavior.xml", INLINE_BEHAVIOR_SCENE)
+    malformed = os.path.join(root, "tests", "scene", "malformed")
+    for name in ("syntax_error.xml", "quaternion_not_unit.xml", "task_out_of_order.xml",
+                 "behavior_key_outside_frame.xml", "limits_swing_out_of_range.xml",
+                 "initial_limb_config_count.xml", "variable_redefined.xml"):
+        path = os.path.join(malformed, name)
+        if os.path.exists(path):
+            write(t, "malformed-" + name, open(path).read())
+    t = "behavior_xml"
+    clear_seeds(t)
+    for name in sorted(os.listdir(os.path.join(root, "resources", "behaviors"))):
+        write(t, "resources-" + name, open(os.path.join(root, "resources", "behaviors", name)).read())
+    write(t, "tiny-left-radians.xml", TINY_BEHAVIOR)
+
+
+if __name__ == "__main__":
+    solve_seeds()
+    behavior_seeds()
+    motion_seeds()
+    swing_twist_seeds()
+    csv_seeds()
+    xml_seeds()
