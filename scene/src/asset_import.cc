@@ -1,7 +1,13 @@
 #include "reach/scene/asset_import.h"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string_view>
+#include <system_error>
 #include <map>
 #include <set>
 
@@ -50,11 +56,53 @@ bool RigidPart(const Matrix4d& m, Transform* out) {
   return true;
 }
 
-Matrix4d Conversion(const ImportOptions& o, double lift) {
+Matrix4d Conversion(const ImportOptions& o) {
   Matrix4d c = Matrix4d::Identity();
   c.topLeftCorner<3, 3>() = o.scale * UpAxisRotation(o.up);
-  c(1, 3) = lift;
   return c;
+}
+
+// Moves everything up by dy: the roots' rest and animated translations, the
+// skinned vertices and the bind transforms (all in model space).
+void Lift(ImportedCharacter* c, double dy) {
+  const Skeleton& s = *c->skeleton;
+  std::vector<JointDef> defs(static_cast<size_t>(s.joint_count()));
+  for (int j = 0; j < s.joint_count(); ++j) {
+    JointDef& d = defs[static_cast<size_t>(j)];
+    d.name = s.name(j);
+    d.parent = s.parent(j);
+    d.rest = s.rest_local(j);
+    if (d.parent < 0) d.rest.translation.y() += dy;
+  }
+  for (std::vector<Transform>& f : c->frames)
+    for (int j = 0; j < s.joint_count(); ++j)
+      if (s.parent(j) < 0) f[static_cast<size_t>(j)].translation.y() += dy;
+  for (SkinnedMesh& m : c->meshes) {
+    for (Vector3d& v : m.vertices) v.y() += dy;
+    for (Transform& t : m.bind_model) t.translation.y() += dy;
+  }
+  c->skeleton = std::make_shared<const Skeleton>(std::move(defs));
+}
+
+// The lowest point of the model: the joints of frame `frame` when there is
+// such a frame, else the skinned vertices, else the rest pose's joints.
+double Lowest(const ImportedCharacter& c, int frame) {
+  const Skeleton& s = *c.skeleton;
+  double lowest = std::numeric_limits<double>::infinity();
+  if (frame >= 0 && frame < static_cast<int>(c.frames.size())) {
+    std::vector<Transform> model(static_cast<size_t>(s.joint_count()));
+    for (int j = 0; j < s.joint_count(); ++j) {
+      const Transform& local = c.frames[static_cast<size_t>(frame)][static_cast<size_t>(j)];
+      model[static_cast<size_t>(j)] = s.parent(j) < 0 ? local : model[static_cast<size_t>(s.parent(j))] * local;
+      lowest = std::min(lowest, model[static_cast<size_t>(j)].translation.y());
+    }
+    return lowest;
+  }
+  for (const SkinnedMesh& m : c.meshes)
+    for (const Vector3d& v : m.vertices) lowest = std::min(lowest, v.y());
+  if (std::isfinite(lowest)) return lowest;
+  for (int j = 0; j < s.joint_count(); ++j) lowest = std::min(lowest, s.rest_model(j).translation.y());
+  return lowest;
 }
 
 [[noreturn]] void Fail(const std::string& path, const std::string& message) {
@@ -202,28 +250,7 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
     return scene_error < node_error ? c : node;
   };
 
-  // Ground: the lowest skinned vertex, or joint, after scale and up-axis.
-  double lift = 0;
-  if (options.ground) {
-    const Matrix4d c = Conversion(options, 0);
-    double lowest = std::numeric_limits<double>::infinity();
-    bool any_vertex = false;
-    for (const aiNode* n : nodes)
-      for (unsigned i = 0; i < n->mNumMeshes; ++i) {
-        const aiMesh* mesh = scene->mMeshes[n->mMeshes[i]];
-        if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
-        const Matrix4d g = mesh_space(mesh, n, c);
-        for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-          const Vector3d p = (g * ToEigen(mesh->mVertices[v]).homogeneous()).head<3>();
-          lowest = std::min(lowest, p.y());
-          any_vertex = true;
-        }
-      }
-    if (!any_vertex)
-      for (const aiNode* j : joints) lowest = std::min(lowest, (c * global(j))(1, 3));
-    lift = -lowest;
-  }
-  const Matrix4d conversion = Conversion(options, lift);
+  const Matrix4d conversion = Conversion(options);
 
   // Unique, non-empty joint names.
   std::vector<std::string> names;
@@ -390,23 +417,96 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
       out.frames.push_back(locals_from_model(model));
     }
   }
+  if (options.ground) Lift(&out, -Lowest(out, options.ground_frame));
   return out;
 }
 
-StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
-  if (!(options.scale > 0) || !std::isfinite(options.scale)) Fail(path, "the scale must be > 0");
+namespace {
+
+bool HasExtension(const std::string& path, const char* ext) {
+  const size_t dot = path.rfind('.');
+  if (dot == std::string::npos) return false;
+  std::string e = path.substr(dot + 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == ext;
+}
+
+// Wavefront OBJ, the part a collision mesh needs: "v x y z" and "f" with any
+// of i, i/t, i//n, i/t/n (1-based, negative counts from the end), polygons
+// fanned into triangles. Everything else (normals, texture coordinates,
+// groups, materials) is skipped. Our own reader, not assimp's: assimp's
+// fills a 16 MB line cache on each read, which the first load of a scene
+// pays in page faults (most of its time on a VM).
+StaticMesh ReadObj(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) Fail(path, "cannot open the file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  StaticMesh out;
+  std::vector<int> face;
+  int line = 0;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    ++line;
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view l(text.data() + pos, end - pos);
+    pos = end + 1;
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    auto next_word = [&l]() {
+      size_t i = 0;
+      while (i < l.size() && (l[i] == ' ' || l[i] == '\t')) ++i;
+      size_t j = i;
+      while (j < l.size() && l[j] != ' ' && l[j] != '\t') ++j;
+      const std::string_view w = l.substr(i, j - i);
+      l.remove_prefix(j);
+      return w;
+    };
+    const std::string_view key = next_word();
+    if (key == "v") {
+      Vector3d v;
+      for (int k = 0; k < 3; ++k) {
+        const std::string_view w = next_word();
+        double x = 0;
+        const auto r = std::from_chars(w.data(), w.data() + w.size(), x);
+        if (w.empty() || r.ec != std::errc() || r.ptr != w.data() + w.size() || !std::isfinite(x))
+          throw LoadError(path, line, "'v' needs three numbers, got '" + std::string(w) + "'");
+        v[k] = x;
+      }
+      out.vertices.push_back(v);
+    } else if (key == "f") {
+      face.clear();
+      for (std::string_view w = next_word(); !w.empty(); w = next_word()) {
+        const std::string_view index = w.substr(0, w.find('/'));
+        long i = 0;
+        const auto r = std::from_chars(index.data(), index.data() + index.size(), i);
+        const long n = static_cast<long>(out.vertices.size());
+        if (index.empty() || r.ec != std::errc() || r.ptr != index.data() + index.size() || i == 0 ||
+            i > n || i < -n)
+          throw LoadError(path, line, "'f' vertex '" + std::string(w) + "' is not one of the " +
+                                          std::to_string(n) + " vertices so far");
+        face.push_back(static_cast<int>(i > 0 ? i - 1 : n + i));
+      }
+      if (face.size() < 3) throw LoadError(path, line, "'f' needs at least three vertices");
+      for (size_t k = 1; k + 1 < face.size(); ++k) out.indices.insert(out.indices.end(), {face[0], face[k], face[k + 1]});
+    }
+  }
+  if (out.indices.empty()) Fail(path, "the file has no triangles");
+  return out;
+}
+
+StaticMesh ReadWithAssimp(const std::string& path) {
   Assimp::Importer importer;
-  const aiScene* scene =
-      Read(&importer, path,
-           aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-               aiProcess_SortByPType | aiProcess_ValidateDataStructure);
-  const Matrix3d c = options.scale * UpAxisRotation(options.up);
+  // No vertex welding: the collision world takes duplicated vertices
+  // (closed meshes included), and welding is most of the load time.
+  const aiScene* scene = Read(&importer, path,
+                              aiProcess_Triangulate | aiProcess_PreTransformVertices |
+                                  aiProcess_SortByPType | aiProcess_ValidateDataStructure);
   StaticMesh out;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
     if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
     const int base = static_cast<int>(out.vertices.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) out.vertices.push_back(c * ToEigen(mesh->mVertices[v]));
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) out.vertices.push_back(ToEigen(mesh->mVertices[v]));
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;
@@ -414,6 +514,16 @@ StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& option
     }
   }
   if (out.indices.empty()) Fail(path, "the file has no triangles");
+  return out;
+}
+
+}  // namespace
+
+StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
+  if (!(options.scale > 0) || !std::isfinite(options.scale)) Fail(path, "the scale must be > 0");
+  StaticMesh out = HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(path);
+  const Matrix3d c = options.scale * UpAxisRotation(options.up);
+  for (Vector3d& v : out.vertices) v = c * v;
   if (options.ground) {
     double lowest = std::numeric_limits<double>::infinity();
     for (const Vector3d& v : out.vertices) lowest = std::min(lowest, v.y());

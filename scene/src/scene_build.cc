@@ -70,6 +70,27 @@ std::vector<double> ToPostureValues(JointType type, const std::vector<double>& v
   return out;
 }
 
+// Makes frame `frame` the rest of the skeleton's roots, standing at the
+// model origin (the frame's horizontal root offset taken out of every
+// frame): root translations of postures and behaviors are then relative to
+// that frame, not to the file's rest pose (a BVH's T-pose at the origin).
+void RerootAtFrame(ImportedCharacter* c, int frame) {
+  const Skeleton& s = *c->skeleton;
+  std::vector<JointDef> defs(static_cast<size_t>(s.joint_count()));
+  for (int j = 0; j < s.joint_count(); ++j) {
+    JointDef& d = defs[static_cast<size_t>(j)];
+    d.name = s.name(j);
+    d.parent = s.parent(j);
+    d.rest = s.rest_local(j);
+    if (d.parent >= 0) continue;
+    d.rest = c->frames[static_cast<size_t>(frame)][static_cast<size_t>(j)];
+    const Vector3d horizontal(d.rest.translation.x(), 0, d.rest.translation.z());
+    d.rest.translation -= horizontal;
+    for (std::vector<Transform>& f : c->frames) f[static_cast<size_t>(j)].translation -= horizontal;
+  }
+  c->skeleton = std::make_shared<const Skeleton>(std::move(defs));
+}
+
 class Builder {
  public:
   Builder(const SceneDesc& desc, const std::string& file, const XmlReadOptions& options)
@@ -129,8 +150,12 @@ class Builder {
       io.scale = c.scale;
       io.up = c.up;
       io.ground = c.ground;
+      const bool from_frame = c.initial.from == InitialPostureDesc::From::kFrame;
+      if (from_frame) io.ground_frame = c.initial.frame;
       try {
         ImportedCharacter imported = ImportCharacter(out.asset, io);
+        if (from_frame && c.initial.frame < static_cast<int>(imported.frames.size()))
+          RerootAtFrame(&imported, c.initial.frame);
         skeleton = imported.skeleton;
         out.meshes = std::move(imported.meshes);
         out.frames = std::move(imported.frames);

@@ -1,5 +1,7 @@
 #include "reach/scene/asset_import.h"
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -230,13 +232,63 @@ TEST(ImportCharacter, ImportedRigsMakeEngineCharacters) {
 }
 
 TEST(ImportStaticMesh, ReadsObjStlPlyAndGltf) {
-  for (const char* file : {"/OBJ/box.obj", "/STL/Spider_binary.stl", "/PLY/cube.ply",
+  for (const char* file : {"/OBJ/box.obj", "/OBJ/WusonOBJ.obj", "/STL/Spider_binary.stl", "/PLY/cube.ply",
                            "/glTF2/BoxTextured-glTF/BoxTextured.gltf"}) {
     SCOPED_TRACE(file);
     const StaticMesh m = ImportStaticMesh(kModels + file);
     EXPECT_GT(m.triangle_count(), 0);
     for (const int i : m.indices) ASSERT_LT(static_cast<size_t>(i), m.vertices.size());
   }
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(ImportStaticMesh, ReadsObjFacesOfAnyFormAndPolygons) {
+  const std::string path = WriteTemp("reach_forms.obj",
+                                     "# a square and a triangle\n"
+                                     "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                     "vt 0 0\nvn 0 0 1\ng quad\nusemtl x\n"
+                                     "f 1/1/1 2/1/1 3//1 4\n"
+                                     "v 0 0 2\n"
+                                     "f -1 -4 -3\r\n");
+  const StaticMesh m = ImportStaticMesh(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(m.vertices.size(), 5u);
+  EXPECT_EQ(m.indices, (std::vector<int>{0, 1, 2, 0, 2, 3, 4, 1, 2}));
+}
+
+TEST(ImportStaticMesh, MalformedObjIsALoadErrorAtItsLine) {
+  const struct {
+    const char* text;
+    int line;
+    const char* message;
+  } cases[] = {
+      {"v 0 0 0\nv 1 x 0\n", 2, "'v' needs three numbers, got 'x'"},
+      {"v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 4\n", 4, "'f' vertex '4' is not one of the 3 vertices so far"},
+      {"v 0 0 0\nv 1 0 0\n\nf 1 2\n", 4, "'f' needs at least three vertices"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.text);
+    const std::string path = WriteTemp("reach_bad.obj", c.text);
+    try {
+      ImportStaticMesh(path);
+      ADD_FAILURE() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(ImportStaticMesh, EnvironmentHasTheGeneratorsTriangles) {
+  const StaticMesh m = ImportStaticMesh(REACH_SOURCE_DIR "/resources/meshes/environment.obj");
+  EXPECT_EQ(m.vertices.size(), 9278u);
+  EXPECT_EQ(m.triangle_count(), 13584);
 }
 
 TEST(ImportStaticMesh, ScaleAndUpAxisApply) {

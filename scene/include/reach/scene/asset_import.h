@@ -24,6 +24,10 @@ struct ImportOptions {
   // Move the model up or down so that its lowest point (skinned vertex, or
   // joint when there is no mesh) is at y = 0.
   bool ground = false;
+  // With ground: measure the lowest joint in this frame of the animation
+  // instead (a BVH's rest pose stands at the origin, its motion on the
+  // capture floor); -1 or no such frame: the rest pose.
+  int ground_frame = -1;
 };
 
 // One skinned mesh in the bind pose. Skinning (linear blend):
