@@ -1,0 +1,97 @@
+// Export of what a scene produces: the motion as BVH (Blender, MotionBuilder
+// and assimp read it) and a per-frame report as CSV. RunScene plays a whole
+// scene and records both.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "reach/engine/reach.h"
+#include "reach/engine/skeleton.h"
+#include "reach/engine/thread_pool.h"
+#include "reach/engine/transform.h"
+#include "reach/scene/scene.h"
+
+namespace reach {
+
+// A motion: every joint's local transform (as Pose::local) per frame.
+struct Motion {
+  std::shared_ptr<const Skeleton> skeleton;
+  double frame_time = 1.0 / 30;  // s, > 0
+  std::vector<std::vector<Transform>> frames;
+};
+
+// BVH text of the motion. Each joint is a JOINT with OFFSET = its rest
+// translation and channels "Zrotation Xrotation Yrotation" (degrees,
+// R = Rz Rx Ry) holding its whole local rotation; the root, and any joint
+// whose translation moves during the motion, also gets "Xposition Yposition
+// Zposition" first, holding its whole local translation. Lengths are
+// multiplied by `scale` (1: metres). A leaf joint named "EndSite_<parent>"
+// (assimp's name for a BVH end site) is written as its parent's End Site;
+// other leaves get an End Site along their bone. Spaces in joint names
+// become '_' (BVH names are single words). Throws std::invalid_argument for
+// a motion without frames or with frames of the wrong size.
+std::string WriteBvh(const Motion& motion, double scale = 1.0);
+void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);  // + std::runtime_error
+
+// One hand in one frame of a run.
+struct HandReport {
+  bool active = false;  // the hand had a target
+  Eigen::Vector3d goal_ws = Eigen::Vector3d::Zero();      // this tick's goal (on the motion)
+  Eigen::Vector3d achieved_ws = Eigen::Vector3d::Zero();  // the effector reached
+  double error = 0;  // |goal - achieved|, m
+  LimbStatus status = LimbStatus::kInvalidInput;
+  double swivel = 0;  // rad
+  int tests = 0;      // validity tests spent
+  bool arrived = false;
+};
+
+// One character in one frame of a run.
+struct FrameReport {
+  double time = 0;  // s, after the tick
+  int character = 0;
+  std::array<HandReport, 2> hands;  // by Hand
+  double feet_error = 0;  // m: the larger distance of a foot from where p_init had it
+  LimbStatus status = LimbStatus::kInvalidInput;
+  ReachStage stage = ReachStage::kNone;
+  double weight = 0, weight_used = 0;  // u = f_weight(d), and after the collision correction
+  int corrections = 0;
+  bool body_collides = false;
+  double seconds = 0;  // the character's tick, wall time (not deterministic)
+};
+
+// The report of the character's last tick.
+FrameReport ReportFrame(const World& world, Entity entity, int character, double time);
+
+// CSV, one row per frame and character; header:
+//   time,character,status,stage,
+//   right_active,right_goal_x,right_goal_y,right_goal_z,right_achieved_x,..,
+//   right_error,right_status,right_swivel_deg,right_tests,right_arrived,
+//   left_... (the same),
+//   feet_error,weight,weight_used,corrections,body_collides,solve_us
+// `names` gives the character column (index when empty).
+std::string WriteReportCsv(const std::vector<FrameReport>& report,
+                           const std::vector<std::string>& names = {});
+void SaveReportCsv(const std::vector<FrameReport>& report, const std::string& path,
+                   const std::vector<std::string>& names = {});
+
+struct SceneRecording {
+  std::vector<Motion> motions;      // by character: frame 0 is p_init, then one per tick
+  std::vector<FrameReport> report;  // by tick, then character
+  std::vector<std::string> names;   // the characters'
+};
+
+// Runs the scene from 0 to end_time in steps of 1 / output.fps and records
+// each character's pose after every step. The roots' frames carry the
+// placement (world space), so several characters' motions line up.
+SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool = nullptr);
+
+// `path` for character `name` of a scene with `count` characters: the path
+// itself for one, "<stem>_<name><ext>" for several.
+std::string CharacterPath(const std::string& path, const std::string& name, int count);
+
+}  // namespace reach

@@ -1,0 +1,253 @@
+// BVH and CSV export, and recording a whole scene run.
+#include "reach/scene/export.h"
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "reach/ik/math.h"
+#include "xml_util.h"
+
+namespace reach {
+namespace {
+
+using xml::FormatNumber;
+
+bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+std::string BvhName(std::string name) {
+  for (char& c : name)
+    if (c == ' ' || c == '\t' || c == '{' || c == '}') c = '_';
+  return name;
+}
+
+// (z, x, y) in degrees with R = Rz(z) Rx(x) Ry(y).
+Eigen::Vector3d EulerZxy(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d a = q.normalized().toRotationMatrix().eulerAngles(2, 0, 1);
+  return {ToDeg(a[0]), ToDeg(a[1]), ToDeg(a[2])};
+}
+
+struct BvhLayout {
+  std::vector<std::vector<int>> children;
+  std::vector<bool> end_site;    // written as its parent's End Site
+  std::vector<bool> positions;   // has position channels
+  std::vector<int> order;        // joints with channels, in file order
+};
+
+BvhLayout Plan(const Motion& m) {
+  const Skeleton& s = *m.skeleton;
+  const int n = s.joint_count();
+  BvhLayout l;
+  l.children.resize(static_cast<size_t>(n));
+  l.end_site.assign(static_cast<size_t>(n), false);
+  l.positions.assign(static_cast<size_t>(n), false);
+  int roots = 0;
+  for (int j = 0; j < n; ++j) {
+    if (s.parent(j) < 0) ++roots;
+    else l.children[static_cast<size_t>(s.parent(j))].push_back(j);
+  }
+  if (roots != 1) throw std::invalid_argument("BVH export: the skeleton needs exactly one root");
+  for (int j = 0; j < n; ++j) {
+    const size_t u = static_cast<size_t>(j);
+    // Translations within 0.5 um of the rest offset are the offset (imported
+    // motions carry float noise); rotations within 1e-6 rad of identity are
+    // an end site's.
+    bool moves = s.parent(j) < 0, turns = false;
+    for (const std::vector<Transform>& f : m.frames) {
+      moves = moves || (f[u].translation - s.rest_local(j).translation).norm() > 5e-7;
+      turns = turns || f[u].rotation.angularDistance(Eigen::Quaterniond::Identity()) > 1e-6;
+    }
+    l.positions[u] = moves;
+    const int p = s.parent(j);
+    l.end_site[u] = p >= 0 && l.children[u].empty() && !moves && !turns &&
+                    StartsWith(s.name(j), "EndSite_") && l.children[static_cast<size_t>(p)].size() == 1;
+  }
+  return l;
+}
+
+void WriteJoint(const Motion& m, const BvhLayout& l, int j, int depth, double scale, std::string* out) {
+  const Skeleton& s = *m.skeleton;
+  const std::string indent(static_cast<size_t>(depth), '\t');
+  const size_t u = static_cast<size_t>(j);
+  auto offset = [&](const Eigen::Vector3d& t) {
+    return "OFFSET " + FormatNumber(scale * t.x()) + " " + FormatNumber(scale * t.y()) + " " +
+           FormatNumber(scale * t.z()) + "\n";
+  };
+  *out += indent + (s.parent(j) < 0 ? "ROOT " : "JOINT ") + BvhName(s.name(j)) + "\n" + indent + "{\n";
+  *out += indent + "\t" + offset(s.rest_local(j).translation);
+  *out += indent + "\t" +
+          (l.positions[u] ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                          : "CHANNELS 3 Zrotation Xrotation Yrotation\n");
+  bool wrote_child = false;
+  for (const int c : l.children[u]) {
+    if (l.end_site[static_cast<size_t>(c)]) {
+      *out += indent + "\tEnd Site\n" + indent + "\t{\n" + indent + "\t\t" +
+              offset(s.rest_local(c).translation) + indent + "\t}\n";
+    } else {
+      WriteJoint(m, l, c, depth + 1, scale, out);
+    }
+    wrote_child = true;
+  }
+  if (!wrote_child) {
+    // A leaf: an End Site half a bone further along its own bone.
+    const Transform& rest = s.rest_local(j);
+    Eigen::Vector3d along = rest.rotation.conjugate() * rest.translation;
+    along = along.norm() > 1e-9 ? Eigen::Vector3d(0.5 * along) : Eigen::Vector3d(0, 0.05, 0);
+    *out += indent + "\tEnd Site\n" + indent + "\t{\n" + indent + "\t\t" + offset(along) + indent + "\t}\n";
+  }
+  *out += indent + "}\n";
+}
+
+void Order(const BvhLayout& l, int j, std::vector<int>* order) {
+  order->push_back(j);
+  for (const int c : l.children[static_cast<size_t>(j)])
+    if (!l.end_site[static_cast<size_t>(c)]) Order(l, c, order);
+}
+
+}  // namespace
+
+std::string WriteBvh(const Motion& motion, double scale) {
+  if (!motion.skeleton) throw std::invalid_argument("BVH export: no skeleton");
+  if (motion.frames.empty()) throw std::invalid_argument("BVH export: no frames");
+  if (!(motion.frame_time > 0)) throw std::invalid_argument("BVH export: the frame time must be > 0");
+  const Skeleton& s = *motion.skeleton;
+  for (const std::vector<Transform>& f : motion.frames)
+    if (static_cast<int>(f.size()) != s.joint_count())
+      throw std::invalid_argument("BVH export: a frame does not have the skeleton's joint count");
+  const BvhLayout l = Plan(motion);
+  int root = 0;
+  while (s.parent(root) >= 0) ++root;
+  std::string out = "HIERARCHY\n";
+  WriteJoint(motion, l, root, 0, scale, &out);
+  std::vector<int> order;
+  Order(l, root, &order);
+  out += "MOTION\nFrames: " + std::to_string(motion.frames.size()) + "\nFrame Time: " +
+         FormatNumber(motion.frame_time) + "\n";
+  for (const std::vector<Transform>& f : motion.frames) {
+    std::string line;
+    for (const int j : order) {
+      const Transform& t = f[static_cast<size_t>(j)];
+      if (l.positions[static_cast<size_t>(j)])
+        for (int k = 0; k < 3; ++k) line += FormatNumber(scale * t.translation[k]) + " ";
+      const Eigen::Vector3d e = EulerZxy(t.rotation);
+      for (int k = 0; k < 3; ++k) line += FormatNumber(e[k]) + " ";
+    }
+    line.back() = '\n';
+    out += line;
+  }
+  return out;
+}
+
+void SaveBvh(const Motion& motion, const std::string& path, double scale) {
+  xml::WriteTextFile(path, WriteBvh(motion, scale));
+}
+
+FrameReport ReportFrame(const World& world, Entity entity, int character, double time) {
+  FrameReport r;
+  r.time = time;
+  r.character = character;
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(entity);
+  if (rc == nullptr || cc == nullptr) return r;
+  const ReachOutcome& o = rc->outcome;
+  for (int h = 0; h < 2; ++h) {
+    HandReport& hr = r.hands[static_cast<size_t>(h)];
+    const ReachHand& hand = rc->hands[static_cast<size_t>(h)];
+    const LimbOutcome& arm = o.arms[static_cast<size_t>(h)];
+    hr.active = hand.active;
+    hr.goal_ws = cc->model_to_world * hand.goal_ms;
+    const std::optional<LimbEnd> end = GetHandWorld(world, entity, static_cast<Hand>(h));
+    if (end) hr.achieved_ws = end->effector;
+    hr.error = hand.active && hand.goal_valid ? (hr.goal_ws - hr.achieved_ws).norm() : 0.0;
+    hr.status = arm.status;
+    hr.swivel = arm.swivel;
+    hr.tests = arm.tests;
+    hr.arrived = arm.arrived;
+  }
+  for (int leg = 0; leg < 2; ++leg) {
+    const LimbKind kind = leg == 0 ? LimbKind::kRightLeg : LimbKind::kLeftLeg;
+    const LimbEnd now = ReadLimbEnd(cc->character->limb(kind), cc->pose);
+    r.feet_error = std::max(r.feet_error, (now.effector - rc->feet_ms[static_cast<size_t>(leg)].effector).norm());
+  }
+  r.status = o.status;
+  r.stage = o.stage;
+  r.weight = o.weight;
+  r.weight_used = o.weight_used;
+  r.corrections = o.corrections;
+  r.body_collides = o.body_collides;
+  r.seconds = o.seconds;
+  return r;
+}
+
+std::string WriteReportCsv(const std::vector<FrameReport>& report, const std::vector<std::string>& names) {
+  std::string out = "time,character,status,stage";
+  for (const char* side : {"right", "left"})
+    for (const char* field : {"active", "goal_x", "goal_y", "goal_z", "achieved_x", "achieved_y", "achieved_z",
+                              "error", "status", "swivel_deg", "tests", "arrived"})
+      out += std::string(",") + side + "_" + field;
+  out += ",feet_error,weight,weight_used,corrections,body_collides,solve_us\n";
+  for (const FrameReport& r : report) {
+    const std::string name = r.character < static_cast<int>(names.size())
+                                 ? names[static_cast<size_t>(r.character)]
+                                 : std::to_string(r.character);
+    out += FormatNumber(r.time) + "," + name + "," + ToString(r.status) + "," + ToString(r.stage);
+    for (const HandReport& h : r.hands) {
+      out += std::string(",") + (h.active ? "1" : "0");
+      for (int k = 0; k < 3; ++k) out += "," + FormatNumber(h.goal_ws[k]);
+      for (int k = 0; k < 3; ++k) out += "," + FormatNumber(h.achieved_ws[k]);
+      out += "," + FormatNumber(h.error) + "," + ToString(h.status) + "," + FormatNumber(ToDeg(h.swivel)) + "," +
+             std::to_string(h.tests) + "," + (h.arrived ? "1" : "0");
+    }
+    out += "," + FormatNumber(r.feet_error) + "," + FormatNumber(r.weight) + "," + FormatNumber(r.weight_used) +
+           "," + std::to_string(r.corrections) + "," + (r.body_collides ? "1" : "0") + "," +
+           FormatNumber(std::round(r.seconds * 1e7) / 10) + "\n";
+  }
+  return out;
+}
+
+void SaveReportCsv(const std::vector<FrameReport>& report, const std::string& path,
+                   const std::vector<std::string>& names) {
+  xml::WriteTextFile(path, WriteReportCsv(report, names));
+}
+
+SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool) {
+  SceneRecording rec;
+  SceneRun run(scene);
+  const size_t count = scene->characters.size();
+  rec.motions.resize(count);
+  const double dt = 1.0 / scene->output.fps;
+  auto record = [&]() {
+    for (size_t c = 0; c < count; ++c) {
+      const Entity e = run.entity(static_cast<int>(c));
+      const Pose* pose = GetPose(run.world(), e);
+      const CharacterComponent* cc = run.world().Get<CharacterComponent>(e);
+      std::vector<Transform> local = pose->local;
+      const Skeleton& s = cc->character->skeleton();
+      for (int j = 0; j < s.joint_count(); ++j)
+        if (s.parent(j) < 0) local[static_cast<size_t>(j)] = cc->model_to_world * local[static_cast<size_t>(j)];
+      rec.motions[c].frames.push_back(std::move(local));
+    }
+  };
+  for (size_t c = 0; c < count; ++c) {
+    rec.motions[c].skeleton = scene->characters[c].setup.character->shared_skeleton();
+    rec.motions[c].frame_time = dt;
+    rec.names.push_back(scene->characters[c].name);
+  }
+  record();
+  const int steps = static_cast<int>(std::ceil(scene->end_time / dt - 1e-9));
+  for (int i = 0; i < steps; ++i) {
+    run.Step(dt, pool);
+    record();
+    for (size_t c = 0; c < count; ++c)
+      rec.report.push_back(ReportFrame(run.world(), run.entity(static_cast<int>(c)), static_cast<int>(c), run.time()));
+  }
+  return rec;
+}
+
+std::string CharacterPath(const std::string& path, const std::string& name, int count) {
+  if (count <= 1) return path;
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "_" + name + p.extension().string())).string();
+}
+
+}  // namespace reach

@@ -1,0 +1,188 @@
+#include "reach/scene/export.h"
+
+#include <filesystem>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "reach/ik/math.h"
+#include "reach/scene/asset_import.h"
+
+namespace reach {
+namespace {
+
+const std::string kModels = REACH_ASSIMP_MODELS_DIR;
+const std::string kScenes = REACH_SOURCE_DIR "/resources/scenes";
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / name).string();
+}
+
+// Writes the motion as BVH, reads it back through assimp and checks every
+// joint's local transform in every frame: the same joint values, <= 1e-6.
+void ExpectBvhRoundTrip(const Motion& motion, const std::string& name) {
+  const std::string path = TempPath(name);
+  SaveBvh(motion, path);
+  const ImportedCharacter back = ImportCharacter(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(back.frames.size(), motion.frames.size());
+  EXPECT_NEAR(back.frame_time, motion.frame_time, 1e-7);  // assimp keeps times as float
+  const Skeleton& s = *motion.skeleton;
+  int compared = 0;
+  for (int j = 0; j < s.joint_count(); ++j) {
+    std::string bvh_name = s.name(j);
+    for (char& c : bvh_name)
+      if (c == ' ') c = '_';
+    const int k = back.skeleton->Find(bvh_name);
+    if (k < 0) {
+      // Only end sites are not joints of the file.
+      EXPECT_EQ(s.name(j).rfind("EndSite_", 0), 0u) << s.name(j);
+      continue;
+    }
+    ++compared;
+    for (size_t f = 0; f < motion.frames.size(); ++f) {
+      const Transform& a = motion.frames[f][static_cast<size_t>(j)];
+      const Transform& b = back.frames[f][static_cast<size_t>(k)];
+      ASSERT_LE((a.translation - b.translation).norm(), 1e-6) << s.name(j) << " frame " << f;
+      ASSERT_LE(a.rotation.angularDistance(b.rotation), 1e-6) << s.name(j) << " frame " << f;
+    }
+  }
+  EXPECT_GT(compared, 10);
+}
+
+TEST(WriteBvh, CmuMotionReimportsWithTheSameJointValues) {
+  ImportOptions o;
+  o.scale = 0.0254 / 0.45;
+  const ImportedCharacter cmu = ImportCharacter(kModels + "/BVH/01_01.bvh", o);
+  Motion m;
+  m.skeleton = cmu.skeleton;
+  m.frame_time = cmu.frame_time;
+  m.frames.assign(cmu.frames.begin(), cmu.frames.begin() + 240);
+  ExpectBvhRoundTrip(m, "reach_cmu_roundtrip.bvh");
+}
+
+// BCN's joints have non-identity rest rotations; random rotations on every
+// joint, a moving root and a moving inner joint (position channels).
+TEST(WriteBvh, RandomPosesOfBcnEpilepticReimportWithTheSameJointValues) {
+  const ImportedCharacter bcn = ImportCharacter(kModels + "/X/BCN_Epileptic.X");
+  const Skeleton& s = *bcn.skeleton;
+  const uint64_t seed = 99;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Motion m;
+  m.skeleton = bcn.skeleton;
+  m.frame_time = 1.0 / 30;
+  const int spine = s.Find("B_Spine2");
+  for (int f = 0; f < 50; ++f) {
+    std::vector<Transform> frame(s.rest_local().begin(), s.rest_local().end());
+    for (Transform& t : frame) t.rotation = Eigen::Quaterniond::UnitRandom();
+    // Quaternion::UnitRandom uses std::rand; mix in the seeded generator too.
+    frame[0].rotation = (frame[0].rotation * Eigen::Quaterniond(Eigen::AngleAxisd(u(rng), Eigen::Vector3d::UnitY())))
+                            .normalized();
+    frame[0].translation += Eigen::Vector3d(u(rng), u(rng), u(rng));
+    frame[static_cast<size_t>(spine)].translation += 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    m.frames.push_back(frame);
+  }
+  SCOPED_TRACE("seed 99");
+  ExpectBvhRoundTrip(m, "reach_bcn_roundtrip.bvh");
+}
+
+TEST(WriteBvh, HierarchyHasChannelsForEveryJointAndEndSites) {
+  ImportOptions o;
+  o.scale = 0.0254 / 0.45;
+  const ImportedCharacter cmu = ImportCharacter(kModels + "/BVH/01_01.bvh", o);
+  Motion m;
+  m.skeleton = cmu.skeleton;
+  m.frame_time = cmu.frame_time;
+  m.frames.assign(cmu.frames.begin(), cmu.frames.begin() + 2);
+  const std::string text = WriteBvh(m);
+  EXPECT_EQ(text.rfind("HIERARCHY\nROOT Hips\n", 0), 0u);
+  EXPECT_NE(text.find("End Site"), std::string::npos);
+  EXPECT_EQ(text.find("EndSite_"), std::string::npos);  // end sites are not joints
+  EXPECT_NE(text.find("Frames: 2\n"), std::string::npos);
+  EXPECT_THROW(WriteBvh(Motion{}), std::invalid_argument);
+}
+
+TEST(RunScene, RecordsMotionAndReportThatExport) {
+  auto scene = std::make_shared<const Scene>(LoadScene(kScenes + "/figure11.xml"));
+  const SceneRecording rec = RunScene(scene);
+  ASSERT_EQ(rec.motions.size(), 1u);
+  const int steps = static_cast<int>(std::ceil(scene->end_time * scene->output.fps - 1e-9));
+  EXPECT_EQ(rec.motions[0].frames.size(), static_cast<size_t>(steps + 1));
+  EXPECT_EQ(rec.report.size(), static_cast<size_t>(steps));
+  ExpectBvhRoundTrip(rec.motions[0], "reach_figure11.bvh");
+
+  const std::string csv = WriteReportCsv(rec.report, rec.names);
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::string expected = "time,character,status,stage";
+  for (const char* side : {"right", "left"})
+    for (const char* field : {"active", "goal_x", "goal_y", "goal_z", "achieved_x", "achieved_y", "achieved_z", "error",
+                              "status", "swivel_deg", "tests", "arrived"})
+      expected += std::string(",") + side + "_" + field;
+  expected += ",feet_error,weight,weight_used,corrections,body_collides,solve_us";
+  EXPECT_EQ(line, expected);
+  const auto split = [](const std::string& row) {
+    std::vector<std::string> fields;
+    std::istringstream cells(row);
+    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+    return fields;
+  };
+  const size_t columns = split(expected).size();
+  ASSERT_EQ(columns, 34u);
+  // Numbers are written shortest round-trip: they read back exactly.
+  const auto number = [](const std::string& cell) { return std::stod(cell); };
+  size_t rows = 0;
+  int reached = 0;
+  for (; std::getline(in, line); ++rows) {
+    ASSERT_LT(rows, rec.report.size());
+    const FrameReport& r = rec.report[rows];
+    const std::vector<std::string> f = split(line);
+    ASSERT_EQ(f.size(), columns) << line;
+    EXPECT_EQ(number(f[0]), r.time) << line;
+    EXPECT_EQ(f[1], "hero");
+    EXPECT_EQ(f[2], ToString(r.status));
+    EXPECT_EQ(f[3], ToString(r.stage));
+    for (size_t h = 0; h < 2; ++h) {
+      const HandReport& hr = r.hands[h];
+      const size_t b = 4 + 12 * h;
+      EXPECT_EQ(f[b], hr.active ? "1" : "0");
+      const Eigen::Vector3d goal(number(f[b + 1]), number(f[b + 2]), number(f[b + 3]));
+      const Eigen::Vector3d achieved(number(f[b + 4]), number(f[b + 5]), number(f[b + 6]));
+      EXPECT_EQ(goal, hr.goal_ws) << line;
+      EXPECT_EQ(achieved, hr.achieved_ws) << line;
+      EXPECT_EQ(number(f[b + 7]), hr.error);
+      if (hr.active) {
+        EXPECT_NEAR(hr.error, (goal - achieved).norm(), 1e-12) << line;
+      }
+      EXPECT_EQ(f[b + 8], ToString(hr.status));
+      EXPECT_NEAR(number(f[b + 9]), ToDeg(hr.swivel), 1e-9);
+      EXPECT_EQ(f[b + 10], std::to_string(hr.tests));
+      EXPECT_EQ(f[b + 11], hr.arrived ? "1" : "0");
+      if (h == 0 && hr.active && hr.status == LimbStatus::kReached && hr.error < 1e-9) ++reached;
+    }
+    EXPECT_EQ(number(f[28]), r.feet_error);
+    EXPECT_LT(r.feet_error, 1e-6);
+    EXPECT_EQ(number(f[29]), r.weight);
+    EXPECT_EQ(number(f[30]), r.weight_used);
+    EXPECT_EQ(f[31], std::to_string(r.corrections));
+    EXPECT_EQ(f[32], r.body_collides ? "1" : "0");
+    EXPECT_NEAR(number(f[33]), r.seconds * 1e6, 0.051);
+    EXPECT_GE(number(f[33]), 0);
+  }
+  EXPECT_EQ(rows, static_cast<size_t>(steps));
+  EXPECT_GT(reached, steps / 2);  // the right hand is on its goal most of the run
+}
+
+TEST(CharacterPath, SuffixesTheNameOnlyForSeveralCharacters) {
+  EXPECT_EQ(CharacterPath("out/run.bvh", "a", 1), "out/run.bvh");
+  EXPECT_EQ(CharacterPath("out/run.bvh", "tired", 3), "out/run_tired.bvh");
+}
+
+}  // namespace
+}  // namespace reach
