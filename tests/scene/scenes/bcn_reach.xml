@@ -1,0 +1,11 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- BCN_Epileptic.X (assimp-testmodels) reaching with the shipped behaviors:
+     limbs, roles and collision parts from the rig. rig_reach_test.cc adds
+     the tasks, placed from the character's own shoulders. -->
+<scene version="1" name="bcn_reach">
+  <character name="bcn" asset="${assimp_models}/X/BCN_Epileptic.X" ground="true">
+    <body-parts fit="mesh"/>
+    <behavior arm="right" file="${resources}/behaviors/normal.xml"/>
+    <behavior arm="left" file="${resources}/behaviors/normal.xml" mirror="true"/>
+  </character>
+</scene>
