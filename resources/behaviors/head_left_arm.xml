@@ -153,8 +153,26 @@
     <joint name="upperarm_l" values="-70 25 0"/>
     <joint name="lowerarm_l" values="20 0"/>
   </key>
-  <!-- low at the side: bend to the right, drop the pelvis (the knees bend); the head looks, the left arm balances -->
-  <key swing="75 0">
+  <!-- the relaxed hand of the default initial pose (arm 70 deg down, 10 deg
+       forward, elbow bent 15 deg): the body at rest, the head straight and
+       the left arm down as in p_init, so a reach that starts from the
+       relaxed arm starts from p_init -->
+  <key swing="69.048038367183878 20.605752967425417">
+    <joint name="pelvis.translation" values="0 0 0"/>
+    <joint name="pelvis" values="0 0 0"/>
+    <joint name="spine_01" values="0 0 0"/>
+    <joint name="spine_02" values="0 0 0"/>
+    <joint name="spine_03" values="0 0 0"/>
+    <joint name="neck" values="0 0 0"/>
+    <joint name="head" values="0 0 0"/>
+    <joint name="clavicle_r" values="0 0 0"/>
+    <joint name="clavicle_l" values="0 0 0"/>
+    <joint name="upperarm_l" values="-70 10 0"/>
+    <joint name="lowerarm_l" values="15 0"/>
+  </key>
+  <!-- low at the side, beyond the hanging arm: bend to the right, drop the
+       pelvis (the knees bend); the head looks, the left arm balances -->
+  <key swing="98 0">
     <joint name="pelvis.translation" values="-0.04 -0.12 -0.03"/>
     <joint name="pelvis" values="2.86 2.29 0"/>
     <joint name="spine_01" values="5.73 2.86 0"/>

@@ -140,8 +140,25 @@
     <joint name="clavicle_r" values="4.58 -6.88 0"/>
     <joint name="clavicle_l" values="0 0 0"/>
   </key>
-  <!-- low at the side: bend to the right, drop the pelvis (the knees bend) (tired) -->
-  <key swing="75 0">
+  <!-- the relaxed hand of the default initial pose (arm 70 deg down, 10 deg
+       forward, elbow bent 15 deg): the body at rest, as p_init has it, so a
+       reach that starts from the relaxed arm starts from p_init and the
+       slump comes in as the hand leaves it (a slumped key here would drop
+       the pelvis u * 4.5 cm in the first tick) (tired) -->
+  <key swing="69.048038367183878 20.605752967425417">
+    <joint name="pelvis.translation" values="0 0 0"/>
+    <joint name="pelvis" values="0 0 0"/>
+    <joint name="spine_01" values="0 0 0"/>
+    <joint name="spine_02" values="0 0 0"/>
+    <joint name="spine_03" values="0 0 0"/>
+    <joint name="neck" values="0 0 0"/>
+    <joint name="head" values="0 0 0"/>
+    <joint name="clavicle_r" values="0 0 0"/>
+    <joint name="clavicle_l" values="0 0 0"/>
+  </key>
+  <!-- low at the side, beyond the hanging arm: bend to the right, drop the
+       pelvis (the knees bend) (tired) -->
+  <key swing="98 0">
     <joint name="pelvis.translation" values="-0.06 -0.297 -0.062"/>
     <joint name="pelvis" values="2.86 4.01 0"/>
     <joint name="spine_01" values="7.45 10.89 0"/>

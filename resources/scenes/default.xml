@@ -29,9 +29,9 @@
     <!-- Into the shelves on the right, between two boards. -->
     <reach character="bcn" hand="right" position="-0.66 1.38 0.25" start="2.0" duration="1.2"/>
     <!-- The left hand toward the table while the right one is in the shelf. -->
-    <reach character="bcn" hand="left" position="0.26 1.12 0.49" start="2.6" duration="1.0" hold="1.5"/>
+    <reach character="bcn" hand="left" position="0.24 1.12 0.45" start="3.3" duration="1.0" hold="1.5"/>
     <!-- Up and forward, then back down to the body posture. -->
-    <reach character="bcn" hand="right" position="-0.14 1.78 0.50" start="4.0" duration="1.0" hold="1.0"/>
+    <reach character="bcn" hand="right" position="-0.14 1.74 0.42" start="4.0" duration="1.0" hold="1.0"/>
   </tasks>
 
   <camera eye="1.6 1.7 2.4" target="-0.2 1.1 0.3" up="0 1 0" fov="45"/>

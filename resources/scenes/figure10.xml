@@ -12,35 +12,49 @@
 <scene version="1" name="figure10">
   <character name="normal" asset="builtin:default">
     <placement position="-1.2 0 0"/>
+    <!-- Soft knees (10 degrees, feet level, the pelvis lowered to keep them
+         on the floor): a straight leg cannot follow the pelvis forward. -->
+    <initial-posture from="default">
+      <limb kind="right-leg" config="0 -5 0 10 0 0 -5"/>
+      <limb kind="left-leg" config="0 -5 0 10 0 0 -5"/>
+      <joint name="pelvis.translation" values="0 -0.0032 0"/>
+    </initial-posture>
     <behavior arm="right" file="${resources}/behaviors/normal.xml"/>
   </character>
   <character name="tired" asset="builtin:default">
     <placement position="0 0 0"/>
+    <!-- Soft knees (10 degrees, feet level, the pelvis lowered to keep them
+         on the floor): a straight leg cannot follow the pelvis forward. -->
+    <initial-posture from="default">
+      <limb kind="right-leg" config="0 -5 0 10 0 0 -5"/>
+      <limb kind="left-leg" config="0 -5 0 10 0 0 -5"/>
+      <joint name="pelvis.translation" values="0 -0.0032 0"/>
+    </initial-posture>
     <behavior arm="right" file="${resources}/behaviors/tired.xml"/>
   </character>
   <character name="head_left_arm" asset="builtin:default">
     <placement position="1.2 0 0"/>
-    <!-- Legs 8 degrees apart each (feet kept level), the pelvis lowered by
-         the height the feet would rise: 0.85 m (1 - cos 8 deg). -->
+    <!-- Legs 8 degrees apart each, soft knees, feet level, the pelvis lowered
+         by the height the feet would rise. -->
     <initial-posture from="default">
-      <limb kind="right-leg" config="8 0 0 0 0 -8 0"/>
-      <limb kind="left-leg" config="-8 0 0 0 0 8 0"/>
-      <joint name="pelvis.translation" values="0 -0.0083 0"/>
+      <limb kind="right-leg" config="8 -5 0 10 0 -8 -5"/>
+      <limb kind="left-leg" config="-8 -5 0 10 0 8 -5"/>
+      <joint name="pelvis.translation" values="0 -0.0114 0"/>
     </initial-posture>
     <behavior arm="right" file="${resources}/behaviors/head_left_arm.xml"/>
   </character>
 
   <tasks>
     <reach character="normal" space="character" hand="right" position="-0.28 0.88 0.35" start="0.3" duration="1.2"/>
-    <reach character="normal" space="character" hand="right" position="-0.10 1.85 0.35" euler="0 90 0" start="2.3" duration="1.2"/>
+    <reach character="normal" space="character" hand="right" position="-0.10 1.85 0.35" euler="-30 0 0" start="2.3" duration="1.2"/>
     <reach character="normal" space="character" hand="right" position="0.20 1.20 0.40" start="4.3" duration="1.2" hold="1.0"/>
 
     <reach character="tired" space="character" hand="right" position="-0.28 0.88 0.35" start="0.3" duration="1.2"/>
-    <reach character="tired" space="character" hand="right" position="-0.10 1.85 0.35" euler="0 90 0" start="2.3" duration="1.2"/>
+    <reach character="tired" space="character" hand="right" position="-0.10 1.85 0.35" euler="-30 0 0" start="2.3" duration="1.2"/>
     <reach character="tired" space="character" hand="right" position="0.20 1.20 0.40" start="4.3" duration="1.2" hold="1.0"/>
 
     <reach character="head_left_arm" space="character" hand="right" position="-0.28 0.88 0.35" start="0.3" duration="1.2"/>
-    <reach character="head_left_arm" space="character" hand="right" position="-0.10 1.85 0.35" euler="0 90 0" start="2.3" duration="1.2"/>
+    <reach character="head_left_arm" space="character" hand="right" position="-0.10 1.85 0.35" euler="-30 0 0" start="2.3" duration="1.2"/>
     <reach character="head_left_arm" space="character" hand="right" position="0.20 1.20 0.40" start="4.3" duration="1.2" hold="1.0"/>
   </tasks>
 

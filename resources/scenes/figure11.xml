@@ -11,10 +11,10 @@
   </character>
 
   <tasks>
-    <!-- Behind the back, at the height of the lower back. -->
-    <reach hand="right" position="-0.12 1.00 -0.22" start="0.2" duration="1.2"/>
-    <!-- Along the right hip, close to it. -->
-    <reach hand="right" position="-0.30 0.98 0.02" start="1.8" duration="1.0"/>
+    <!-- Behind the back, at the right of the lower back. -->
+    <reach hand="right" position="-0.24 1.02 -0.17" start="0.2" duration="1.2"/>
+    <!-- Along the right hip, a few centimetres from it. -->
+    <reach hand="right" position="-0.27 0.98 0.0" start="1.8" duration="1.0"/>
     <!-- In front of the belly. -->
     <reach hand="right" position="-0.08 1.05 0.30" start="3.0" duration="1.0" hold="1.0"/>
   </tasks>

@@ -30,15 +30,15 @@ SceneRun::SceneRun(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)
   }
   for (const SceneCharacter& c : scene_->characters)
     entities_.push_back(AddCharacter(world_, c.setup, &collision_));
-  holds_.resize(entities_.size() * 2, Held{0, Hand::kRight, -1});
+  holds_.resize(entities_.size() * 2, Held{0, Hand::kRight, -1, false});
   // Tasks in start order (stable: the file's order among equal starts).
   for (size_t i = 0; i < scene_->tasks.size(); ++i) order_.push_back(i);
   std::stable_sort(order_.begin(), order_.end(), [&](size_t a, size_t b) {
     return scene_->tasks[a].start < scene_->tasks[b].start;
   });
   for (size_t i = 0; i < entities_.size(); ++i) {
-    holds_[2 * i] = {static_cast<int>(i), Hand::kRight, -1};
-    holds_[2 * i + 1] = {static_cast<int>(i), Hand::kLeft, -1};
+    holds_[2 * i] = {static_cast<int>(i), Hand::kRight, -1, false};
+    holds_[2 * i + 1] = {static_cast<int>(i), Hand::kLeft, -1, false};
   }
 }
 
@@ -49,6 +49,7 @@ void SceneRun::IssueTasks() {
     const Entity e = entities_[static_cast<size_t>(t.character)];
     Held& held = holds_[static_cast<size_t>(2 * t.character + (t.hand == Hand::kLeft ? 1 : 0))];
     held.release = -1;
+    held.returning = false;
     if (t.hold) {
       double duration = t.target.duration;
       if (duration <= 0) {
@@ -66,9 +67,36 @@ void SceneRun::IssueTasks() {
 void SceneRun::Step(double dt, ThreadPool* pool) {
   IssueTasks();
   for (Held& h : holds_) {
+    const Entity e = entities_[static_cast<size_t>(h.character)];
+    if (h.returning) {
+      // Back at p_init's hand: the arm's posture is p_init's, let it go.
+      const ReachOutcome* o = GetOutcome(world_, e);
+      if (o != nullptr && o->arms[h.hand == Hand::kRight ? 0 : 1].arrived) {
+        ClearReachTarget(world_, e, h.hand);
+        h.returning = false;
+      }
+      continue;
+    }
     if (h.release < 0 || time_ < h.release) continue;
-    ClearReachTarget(world_, entities_[static_cast<size_t>(h.character)], h.hand);
     h.release = -1;
+    // Reach back to where p_init has the hand (Fitts' law time) rather than
+    // clear at once: clearing snaps the body from the reach posture to p_init
+    // in one tick.
+    const CharacterComponent* cc = world_.Get<CharacterComponent>(e);
+    const ReachComponent* rc = world_.Get<ReachComponent>(e);
+    if (cc == nullptr || rc == nullptr) {
+      ClearReachTarget(world_, e, h.hand);
+      continue;
+    }
+    const LimbEnd rest = ReadLimbEnd(cc->character->limb(ArmOf(h.hand)), rc->init_pose);
+    HandTarget back;
+    back.position_ws = cc->model_to_world * rest.effector;
+    back.orientation_ws = (cc->model_to_world.rotation * rest.orientation).normalized();
+    back.duration = 0;
+    if (SetReachTarget(world_, e, h.hand, back) == TargetStatus::kOk)
+      h.returning = true;
+    else
+      ClearReachTarget(world_, e, h.hand);
   }
   TickOptions options;
   options.dt = dt;

@@ -119,9 +119,10 @@ class SceneRun {
  public:
   explicit SceneRun(std::shared_ptr<const Scene> scene);
 
-  // Issues the tasks due by the current time and releases the holds that
-  // ended (ClearReachTarget), ticks the world by dt with the collision world,
-  // then advances the time. Allocates nothing.
+  // Issues the tasks due by the current time; a hold that ended reaches the
+  // hand back to where p_init has it (Fitts' law time) and is released
+  // (ClearReachTarget) once there. Then ticks the world by dt with the
+  // collision world and advances the time. Allocates nothing.
   void Step(double dt, ThreadPool* pool = nullptr);
 
   double time() const { return time_; }
@@ -145,6 +146,7 @@ class SceneRun {
     int character;
     Hand hand;
     double release = 0;  // s; <0: not held
+    bool returning = false;  // reaching back to p_init's hand, then released
   };
   std::vector<Held> holds_;
   double time_ = 0;
