@@ -14,15 +14,30 @@ if(REACH_BUILD_TESTS)
   set_tests_properties(MakeEnvironment.MatchesCommittedFile PROPERTIES LABELS tools)
 endif()
 
-# Hardening tools (issue 7): long-running measurements, not unit tests.
+# Hardening tools (issue 7): long-running measurements, not unit tests. Each
+# gets a smoke test (a few ticks, every check on) so that it keeps building
+# and running; the figures come from full runs (README, docs/limits.md).
 if(TARGET reach_engine AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/soak/main.cc)
   add_executable(reach_soak soak/main.cc)
   target_link_libraries(reach_soak PRIVATE reach::engine reach_warnings)
+  if(REACH_BUILD_TESTS)
+    add_test(NAME ReachSoak.RunsAFewTicksWithEveryCheck
+             COMMAND reach_soak --characters 3 --ticks 400 --retarget-ticks 8
+                     --report-ticks 200 --threads 2)
+    set_tests_properties(ReachSoak.RunsAFewTicksWithEveryCheck PROPERTIES
+                         LABELS tools TIMEOUT 300)
+  endif()
 endif()
 if(TARGET reach_engine AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/continuity/main.cc)
   add_executable(reach_continuity continuity/main.cc)
   target_link_libraries(reach_continuity PRIVATE reach::engine reach_warnings)
   if(TARGET reach_scene)
     target_link_libraries(reach_continuity PRIVATE reach::scene)
+  endif()
+  if(REACH_BUILD_TESTS)
+    add_test(NAME ReachContinuity.RunsEveryCaseForAFewTicks
+             COMMAND reach_continuity --max-ticks 40 --list 1)
+    set_tests_properties(ReachContinuity.RunsEveryCaseForAFewTicks PROPERTIES
+                         LABELS tools TIMEOUT 300)
   endif()
 endif()
