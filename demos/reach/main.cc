@@ -8,11 +8,26 @@
 
 #include "command.h"
 #include "ik_command.h"
+#ifdef REACH_WITH_RENDER
+#include "run_command.h"
+#include "swing_plane_command.h"
+#endif
 
 namespace reach::cli {
 namespace {
 
 constexpr std::array kCommands = {
+#ifdef REACH_WITH_RENDER
+    Command{"run", "play and render a scene: video, report, frames, summary (default scene)",
+            &RunRun},
+    Command{"swing-plane", "a behavior's swing plane beside the posture it gives (Figure 8)",
+            &RunSwingPlane},
+    Command{"figure10", "the paper's Figure 10: three behaviors reaching the same targets",
+            &RunFigure10},
+    Command{"figure11", "the paper's Figure 11: collision-avoiding reach around the body",
+            &RunFigure11},
+    Command{"two-arms", "both hands reaching at once around a table", &RunTwoArms},
+#endif
     Command{"ik", "solve limb IK goals read as CSV on stdin (reach ik --help)", &RunIk},
 };
 
@@ -22,7 +37,7 @@ void PrintUsage(std::ostream& out) {
          "Commands:\n";
   for (const Command& command : kCommands) {
     out << "  " << command.name;
-    for (size_t i = command.name.size(); i < 10; ++i) out << ' ';
+    for (size_t i = command.name.size(); i < 13; ++i) out << ' ';
     out << command.summary << '\n';
   }
 }

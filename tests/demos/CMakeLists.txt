@@ -5,6 +5,9 @@
 # The command sources without main.cc, so the tests call them directly.
 file(GLOB _reach_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/reach/*.cc)
 list(FILTER _reach_cli_sources EXCLUDE REGEX "/main\\.cc$")
+if(NOT (TARGET reach_scene AND TARGET reach_render))
+  list(FILTER _reach_cli_sources INCLUDE REGEX "/(ik_command|ik_csv)\\.cc$")
+endif()
 file(GLOB _reach_demos_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 if(_reach_demos_tests)
   add_executable(reach_demos_tests ${_reach_demos_tests} ${_reach_cli_sources})
@@ -12,6 +15,10 @@ if(_reach_demos_tests)
   target_link_libraries(reach_demos_tests PRIVATE reach::ik GTest::gtest GTest::gtest_main
                         reach_warnings)
   target_compile_definitions(reach_demos_tests PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET reach_scene AND TARGET reach_render)
+    target_link_libraries(reach_demos_tests PRIVATE reach::scene reach::render)
+    target_compile_definitions(reach_demos_tests PRIVATE REACH_WITH_RENDER=1)
+  endif()
   gtest_discover_tests(reach_demos_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
 endif()
 
@@ -20,7 +27,7 @@ set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # reach_cli_test(<name> EXIT <code> [ARGS "<command line>"] [INPUT <file>]
 #                [STATUSES s1,s2,...] [STDOUT <regex>] [STDERR <regex>] [NO_STDERR])
 function(reach_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 T "NO_STDERR" "EXIT;ARGS;INPUT;STATUSES;STDOUT;STDERR" "")
+  cmake_parse_arguments(PARSE_ARGV 1 T "NO_STDERR" "EXIT;ARGS;INPUT;STATUSES;STDOUT;STDERR;CLEAN;FILES;NO_FILES;TIMEOUT" "")
   set(defs -DREACH=$<TARGET_FILE:reach> "-DARGS=${T_ARGS}" -DEXPECT_EXIT=${T_EXIT})
   if(DEFINED T_INPUT)
     list(APPEND defs -DINPUT=${T_INPUT})
@@ -37,9 +44,23 @@ function(reach_cli_test name)
   if(T_NO_STDERR)
     list(APPEND defs -DEXPECT_NO_STDERR=ON)
   endif()
+  foreach(key CLEAN FILES NO_FILES)
+    if(DEFINED T_${key})
+      set(_var ${key})
+      if(key STREQUAL "CLEAN")
+        set(_var CLEAN_DIR)
+      else()
+        set(_var EXPECT_${key})
+      endif()
+      list(APPEND defs "-D${_var}=${T_${key}}")
+    endif()
+  endforeach()
+  if(NOT DEFINED T_TIMEOUT)
+    set(T_TIMEOUT 60)
+  endif()
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_reach.cmake)
-  set_tests_properties(${name} PROPERTIES LABELS demos TIMEOUT 60)
+  set_tests_properties(${name} PROPERTIES LABELS demos TIMEOUT ${T_TIMEOUT})
 endfunction()
 
 # The dispatcher.
@@ -109,3 +130,91 @@ reach_cli_test(ReachIk.BadMaxTestsIsAUsageError ARGS "ik --max-tests 0"
 reach_cli_test(ReachIk.SolvesTheExampleGoals ARGS "ik --limb right-arm"
                INPUT ${PROJECT_SOURCE_DIR}/resources/goals/example.csv EXIT 0 NO_STDERR
                STATUSES reached,reached,reached,reached,reached,reached,reached,unreachable_far)
+
+# The rendering programs (reach::scene and reach::render): each demo runs
+# headless for a few small frames (fast, and under ASan too).
+if(TARGET reach_scene AND TARGET reach_render)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/demo_out)
+  set(_fast "--size 96x64 --max-frames 3 --samples 0 --quiet --no-video")
+  # Long enough for the first reaches to start (they start at 0.2-0.3 s).
+  set(_figure "--size 96x64 --max-frames 16 --samples 0 --quiet --no-video --frames 5 --sheet 4")
+
+  reach_cli_test(ReachCli.HelpListsTheDemos ARGS "--help" EXIT 0
+                 STDOUT "  run .*  swing-plane .*  figure10 .*  figure11 .*  two-arms .*  ik " NO_STDERR)
+
+  # reach run: the default scene, and every output it writes (video when ffmpeg is there).
+  find_program(_ffmpeg ffmpeg)
+  set(_default_files ${_out}/default/default.csv,${_out}/default/default.bvh,${_out}/default/default_sheet.png,${_out}/default/summary.txt,${_out}/default/frames/default_0000.png,${_out}/default/frames/default_0002.png)
+  set(_video_args "--no-video")
+  if(_ffmpeg)
+    set(_video_args "")
+    string(APPEND _default_files ",${_out}/default/default.mp4,${_out}/default/default.gif")
+  endif()
+  reach_cli_test(ReachRun.DefaultSceneWritesVideoReportFramesAndSheet
+                 ARGS "run --size 96x64 --max-frames 3 --samples 0 --quiet --frames all --out ${_out}/default ${_video_args}"
+                 EXIT 0 CLEAN ${_out}/default FILES ${_default_files}
+                 STDOUT "scene default .*targets +reached.*failures by reason: .*IK time per tick: median .* us, p99 .* us.*render: 3 frames at 96x64"
+                 TIMEOUT 300)
+  reach_cli_test(ReachRun.FramesOptionPicksEveryNth
+                 ARGS "run ${PROJECT_SOURCE_DIR}/resources/scenes/figure11.xml ${_fast} --frames 2 --sheet 0 --out ${_out}/every2"
+                 EXIT 0 CLEAN ${_out}/every2
+                 FILES ${_out}/every2/frames/figure11_0000.png,${_out}/every2/frames/figure11_0002.png,${_out}/every2/figure11.csv
+                 NO_FILES ${_out}/every2/frames/figure11_0001.png,${_out}/every2/figure11_sheet.png,${_out}/every2/figure11.mp4)
+  reach_cli_test(ReachRun.EndTimeStopsTheRun
+                 ARGS "run ${PROJECT_SOURCE_DIR}/resources/scenes/figure11.xml --size 64x48 --samples 0 --quiet --no-video --frames none --end-time 0.1 --out ${_out}/end_time"
+                 EXIT 0 CLEAN ${_out}/end_time STDOUT "render: 4 frames at 64x48" FILES ${_out}/end_time/figure11.csv)
+
+  # The figure demos.
+  reach_cli_test(ReachDemos.Figure10Runs ARGS "figure10 ${_figure} --out ${_out}/figure10"
+                 EXIT 0 CLEAN ${_out}/figure10 STDOUT "scene figure10 .*normal +right +3 .*tired +right +3 .*head_left_arm +right +3 "
+                 FILES ${_out}/figure10/figure10_sheet.png,${_out}/figure10/figure10_normal.bvh,${_out}/figure10/figure10_tired.bvh,${_out}/figure10/figure10_head_left_arm.bvh
+                 TIMEOUT 120)
+  reach_cli_test(ReachDemos.Figure11Runs ARGS "figure11 ${_figure} --out ${_out}/figure11"
+                 EXIT 0 CLEAN ${_out}/figure11 STDOUT "scene figure11 .*hero +right +3 "
+                 FILES ${_out}/figure11/figure11_sheet.png,${_out}/figure11/figure11.csv)
+  reach_cli_test(ReachDemos.TwoArmsRuns ARGS "two-arms ${_figure} --out ${_out}/two_arms"
+                 EXIT 0 CLEAN ${_out}/two_arms STDOUT "scene two_arms .*hero +right +3 .*hero +left +3 "
+                 FILES ${_out}/two_arms/two_arms_sheet.png,${_out}/two_arms/two_arms.csv)
+  reach_cli_test(ReachSwingPlane.DefaultBehaviorWritesThePng
+                 ARGS "swing-plane --size 200x100 --out ${_out}/swing/normal.png"
+                 EXIT 0 CLEAN ${_out}/swing STDOUT "swing plane of normal .*triangle of keys .*wrote "
+                 FILES ${_out}/swing/normal.png)
+  reach_cli_test(ReachSwingPlane.SceneFileAndQuery
+                 ARGS "swing-plane ${PROJECT_SOURCE_DIR}/resources/scenes/figure10.xml --character tired --query 40,30 --size 200x100 --out ${_out}/swing_scene/tired.png"
+                 EXIT 0 CLEAN ${_out}/swing_scene STDOUT "swing plane of tired .*query .40.0, 30.0. deg"
+                 FILES ${_out}/swing_scene/tired.png)
+
+  # --help, and usage errors: exit 2, nothing on stdout, and what was wrong.
+  foreach(cmd run figure10 figure11 two-arms)
+    reach_cli_test(ReachRun.${cmd}HelpExitsZero ARGS "${cmd} --help" EXIT 0
+                   STDOUT "usage: reach ${cmd} .scene.xml. .options.*--end-time.*Exit status" NO_STDERR)
+  endforeach()
+  reach_cli_test(ReachSwingPlane.HelpExitsZero ARGS "swing-plane --help" EXIT 0
+                 STDOUT "usage: reach swing-plane.*--query SX,SY" NO_STDERR)
+  reach_cli_test(ReachRun.UnknownOptionIsAUsageError ARGS "run --frobnicate" EXIT 2
+                 STDERR "unknown option --frobnicate")
+  reach_cli_test(ReachRun.BadSizeIsAUsageError ARGS "run --size 640by480" EXIT 2
+                 STDERR "--size: '640by480' is not WIDTHxHEIGHT")
+  reach_cli_test(ReachRun.MissingValueIsAUsageError ARGS "run --out" EXIT 2
+                 STDERR "option --out needs a value")
+  reach_cli_test(ReachRun.BadFramesIsAUsageError ARGS "run --frames sometimes" EXIT 2
+                 STDERR "--frames: 'sometimes' is not 'all', 'none' or an integer")
+  reach_cli_test(ReachRun.TwoScenesIsAUsageError ARGS "run a.xml b.xml" EXIT 2
+                 STDERR "unexpected argument 'b.xml'")
+  reach_cli_test(ReachSwingPlane.BadQueryIsAUsageError ARGS "swing-plane --query 30" EXIT 2
+                 STDERR "--query: '30' is not SX,SY in degrees")
+
+  # Runtime failures: exit 1 with a message saying what to fix.
+  reach_cli_test(ReachRun.MissingSceneFileFails ARGS "run ${_data}/no_such_scene.xml" EXIT 1
+                 STDERR "cannot load the scene: .*no_such_scene.xml")
+  reach_cli_test(ReachRun.BrokenSceneSaysWhereAndWhat ARGS "run ${_data}/broken_scene.xml ${_fast} --out ${_out}/broken"
+                 EXIT 1 STDERR "broken_scene.xml:[0-9]+: .*")
+  reach_cli_test(ReachSwingPlane.FileWithoutBehaviorFails
+                 ARGS "swing-plane ${PROJECT_SOURCE_DIR}/resources/scenes/figure11.xml --arm left --out ${_out}/none.png"
+                 EXIT 1 STDERR "no character has a behavior .on the left arm.")
+  # The broken scene fails (the test passes because the program exits non-zero).
+  add_test(NAME ReachRun.BrokenSceneFails
+           COMMAND reach run ${_data}/broken_scene.xml --size 96x64 --max-frames 2 --quiet --no-video
+                   --out ${_out}/broken_will_fail)
+  set_tests_properties(ReachRun.BrokenSceneFails PROPERTIES WILL_FAIL TRUE LABELS demos TIMEOUT 60)
+endif()

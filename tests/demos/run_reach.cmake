@@ -7,6 +7,9 @@
 #        10 fields of finite numbers
 #   [-DEXPECT_STDOUT=<regex>] [-DEXPECT_STDERR=<regex>]
 #   [-DEXPECT_NO_STDERR=ON]
+#   [-DCLEAN_DIR=<dir>]           removed before the run (a demo's output)
+#   [-DEXPECT_FILES=a,b,...]      files that must exist afterwards, not empty
+#   [-DEXPECT_NO_FILES=a,b,...]   files that must not exist afterwards
 # Exit code 2 (a usage error) must also leave stdout empty.
 cmake_minimum_required(VERSION 3.25)
 
@@ -19,6 +22,9 @@ separate_arguments(args UNIX_COMMAND "${ARGS}")
 set(input_args)
 if(DEFINED INPUT)
   set(input_args INPUT_FILE "${INPUT}")
+endif()
+if(DEFINED CLEAN_DIR)
+  file(REMOVE_RECURSE "${CLEAN_DIR}")
 endif()
 execute_process(COMMAND "${REACH}" ${args} ${input_args}
                 RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -38,6 +44,28 @@ if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
 endif()
 if(EXPECT_NO_STDERR AND NOT err STREQUAL "")
   list(APPEND failures "stderr is not empty")
+endif()
+
+if(DEFINED EXPECT_FILES)
+  string(REPLACE "," ";" files "${EXPECT_FILES}")
+  foreach(f IN LISTS files)
+    if(NOT EXISTS "${f}")
+      list(APPEND failures "${f} was not written")
+    else()
+      file(SIZE "${f}" size)
+      if(size EQUAL 0)
+        list(APPEND failures "${f} is empty")
+      endif()
+    endif()
+  endforeach()
+endif()
+if(DEFINED EXPECT_NO_FILES)
+  string(REPLACE "," ";" files "${EXPECT_NO_FILES}")
+  foreach(f IN LISTS files)
+    if(EXISTS "${f}")
+      list(APPEND failures "${f} was written")
+    endif()
+  endforeach()
 endif()
 
 if(DEFINED EXPECT_STATUSES)

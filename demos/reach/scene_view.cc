@@ -1,0 +1,361 @@
+#include "scene_view.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include "reach/engine/default_character.h"
+#include "reach/render/mesh.h"
+
+namespace reach::cli {
+namespace {
+
+constexpr uint32_t kHandColor[2] = {0xe04a3a, 0x3a7ae0};   // right, left
+constexpr uint32_t kPathColor[2] = {0xf0a0a0, 0xa0c0f0};
+constexpr uint32_t kTrailColor = 0xe8a020;
+constexpr uint32_t kOrbitColor = 0x20b0c0;
+constexpr uint32_t kContactColor = 0xff1818;
+constexpr uint32_t kSkinColor = 0xd8c8b4;
+constexpr uint32_t kObstacleColor = 0xb4aca0;
+constexpr uint32_t kSolidColor = 0x8c7a66;
+
+// The body-part capsules as a skin: the built-in character's look, and the
+// fallback when an imported mesh cannot be drawn.
+SkinnedMeshData PartSkin(const SceneCharacter& c) {
+  const Skeleton& skeleton = c.setup.character->skeleton();
+  std::vector<BodyPartDesc> parts = c.setup.parts;
+  if (parts.empty()) {
+    std::vector<Eigen::Isometry3d> rest;
+    for (const Transform& t : skeleton.rest_model()) rest.push_back(t.ToIsometry());
+    parts = FitCapsulesFromSkeleton(skeleton.parents(), rest, skeleton.names());
+  }
+  return MakeBodyPartSkin(skeleton, parts);
+}
+
+SkinnedMeshData ImportedSkin(const SkinnedMesh& m) {
+  SkinnedMeshData d;
+  d.mesh.positions = m.vertices;
+  if (m.normals.size() == m.vertices.size()) d.mesh.normals = m.normals;
+  d.mesh.indices = m.indices;
+  d.mesh.double_sided = true;  // winding as the file has it
+  d.influences = m.influences;
+  d.bind_model = m.bind_model;
+  return d;
+}
+
+Eigen::Vector3d ToWorld(const Transform& model_to_world, const Eigen::Vector3d& p_ms) {
+  return model_to_world * p_ms;
+}
+
+const char* ShortStatus(LimbStatus status) {
+  switch (status) {
+    case LimbStatus::kReached: return "reached";
+    case LimbStatus::kUnreachableFar: return "too far";
+    case LimbStatus::kUnreachableNear: return "too near";
+    case LimbStatus::kDegenerate: return "degenerate";
+    case LimbStatus::kJointLimit: return "joint limit";
+    case LimbStatus::kCollision: return "collision";
+    case LimbStatus::kInvalidInput: return "invalid";
+  }
+  return "?";
+}
+
+}  // namespace
+
+Camera SceneCamera(const Scene& scene) {
+  Camera camera;
+  camera.eye = scene.camera.eye;
+  camera.target = scene.camera.target;
+  camera.up = scene.camera.up;
+  camera.fov_y = ToRadians(scene.camera.fov, scene.desc.angles);
+  return camera;
+}
+
+void CharacterBounds(const SceneRun& run, int character, Eigen::Vector3d* lo_ws,
+                     Eigen::Vector3d* hi_ws) {
+  const CharacterComponent* cc = run.world().Get<CharacterComponent>(run.entity(character));
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  if (cc == nullptr) {
+    *lo_ws = *hi_ws = Eigen::Vector3d::Zero();
+    return;
+  }
+  const SceneCharacter& sc = run.scene().characters[static_cast<size_t>(character)];
+  bool any_vertex = false;
+  for (const SkinnedMesh& m : sc.meshes) {
+    // Linear blend skinning on the CPU, as the renderer does on the GPU.
+    for (size_t v = 0; v < m.vertices.size(); ++v) {
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      double total = 0;
+      for (int k = 0; k < 4; ++k) {
+        const int bone = m.influences[v].bones[k];
+        const double w = m.influences[v].weights[k];
+        if (bone < 0 || w <= 0) continue;
+        const Transform skin = cc->pose.model[static_cast<size_t>(bone)] *
+                               m.bind_model[static_cast<size_t>(bone)].Inverse();
+        p += w * (skin * m.vertices[v]);
+        total += w;
+      }
+      if (total <= 0) continue;
+      p = ToWorld(cc->model_to_world, p / total);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+      any_vertex = true;
+    }
+  }
+  if (!any_vertex) {
+    // Capsule skins: each body part's segment grown by its radius, hulls by
+    // their points (MakeBodyPartSkin draws a hull as the box around them,
+    // whose corners may stick out further: the box of the box is taken).
+    for (const BodyPartDesc& part : sc.setup.parts) {
+      if (part.bone < 0 || part.bone >= static_cast<int>(cc->pose.model.size())) continue;
+      const Transform bone_ws = cc->model_to_world * cc->pose.model[static_cast<size_t>(part.bone)];
+      if (part.shape == PartShape::kCapsule) {
+        for (const Eigen::Vector3d& p : {part.a, part.b}) {
+          lo = lo.cwiseMin(bone_ws * p - Eigen::Vector3d::Constant(part.radius));
+          hi = hi.cwiseMax(bone_ws * p + Eigen::Vector3d::Constant(part.radius));
+        }
+      } else if (!part.hull_points.empty()) {
+        Eigen::Vector3d plo = part.hull_points.front(), phi = plo;
+        for (const Eigen::Vector3d& p : part.hull_points) {
+          plo = plo.cwiseMin(p);
+          phi = phi.cwiseMax(p);
+        }
+        for (int k = 0; k < 8; ++k) {
+          const Eigen::Vector3d corner((k & 1) ? phi.x() : plo.x(), (k & 2) ? phi.y() : plo.y(),
+                                       (k & 4) ? phi.z() : plo.z());
+          lo = lo.cwiseMin(bone_ws * corner);
+          hi = hi.cwiseMax(bone_ws * corner);
+        }
+      }
+    }
+    for (const Transform& t : cc->pose.model) {
+      const Eigen::Vector3d p = ToWorld(cc->model_to_world, t.translation);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  *lo_ws = lo;
+  *hi_ws = hi;
+}
+
+SceneView::SceneView(Renderer* renderer, const Scene& scene, const SceneViewOptions& options)
+    : renderer_(renderer), options_(options) {
+  const double fps = scene.output.fps > 0 ? scene.output.fps : 30;
+  trail_points_ = static_cast<size_t>(std::max(2.0, std::ceil(options.trail_seconds * fps)));
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const SceneCharacter& c : scene.characters) {
+    CharacterDraw draw;
+    bool imported = false;
+    for (const SkinnedMesh& m : c.meshes) {
+      const SkinnedMeshData data = ImportedSkin(m);
+      const std::string problem = Validate(data);
+      if (!problem.empty()) {
+        std::cerr << "reach: " << c.name << ": mesh '" << m.name
+                  << "' cannot be drawn (" << problem << "); showing its collision parts\n";
+        imported = false;
+        draw.skins.clear();
+        break;
+      }
+      draw.skins.push_back(renderer_->AddSkinnedMesh(data));
+      imported = true;
+    }
+    if (!imported) {
+      draw.skins.push_back(renderer_->AddSkinnedMesh(PartSkin(c)));
+      draw.color = Eigen::Vector3f::Ones();  // the parts carry their colours
+    } else {
+      draw.color = Rgb(kSkinColor);
+    }
+    characters_.push_back(std::move(draw));
+    const Eigen::Vector3d at = c.setup.model_to_world.translation;
+    lo = lo.cwiseMin(at);
+    hi = hi.cwiseMax(at);
+  }
+  double floor_height = 0;
+  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
+    const SceneObstacle& o = scene.obstacles[i];
+    if (o.kind != ObstacleDesc::Kind::kMesh || !o.mesh) continue;
+    MeshData mesh;
+    mesh.positions = o.mesh->vertices;
+    mesh.indices = o.mesh->indices;
+    mesh.double_sided = true;  // imported: winding unknown
+    meshes_.push_back({renderer_->AddMesh(mesh), static_cast<int>(i)});
+    double min_y = 1e300;
+    for (const Eigen::Vector3d& v : o.mesh->vertices) min_y = std::min(min_y, (o.pose_ws * v).y());
+    // A mesh with its own floor at y = 0: keep the checker floor below it.
+    if (std::abs(min_y) < 0.01) floor_height = std::min(floor_height, min_y - 0.003);
+  }
+  if (scene.characters.empty()) lo = hi = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  Lighting lighting;
+  lighting.shadow_centre = Eigen::Vector3d(centre.x(), 0.9, centre.z());
+  lighting.shadow_radius = std::max(2.2, 0.5 * (hi - lo).norm() + 1.4);
+  renderer_->SetLighting(lighting);
+  FloorStyle floor;
+  floor.height = floor_height;
+  floor.centre = Eigen::Vector2d(centre.x(), centre.z());
+  renderer_->SetFloor(floor);
+  contacts_.resize(32);
+}
+
+void SceneView::Observe(const SceneRun& run) {
+  for (size_t c = 0; c < characters_.size(); ++c) {
+    for (int h = 0; h < 2; ++h) {
+      std::vector<Eigen::Vector3d>& trail = characters_[c].trail[static_cast<size_t>(h)];
+      const std::optional<LimbEnd> end =
+          GetHandWorld(run.world(), run.entity(static_cast<int>(c)), static_cast<Hand>(h));
+      if (!end) continue;
+      if (trail.size() >= trail_points_) trail.erase(trail.begin());
+      trail.push_back(end->effector);
+    }
+  }
+}
+
+void SceneView::DrawHands(SceneRun& run, int character) {
+  const Entity e = run.entity(character);
+  const CharacterComponent* cc = run.world().Get<CharacterComponent>(e);
+  const ReachComponent* rc = run.world().Get<ReachComponent>(e);
+  if (cc == nullptr || rc == nullptr) return;
+  Renderer& r = *renderer_;
+  for (int h = 0; h < 2; ++h) {
+    const ReachHand& hand = rc->hands[static_cast<size_t>(h)];
+    const std::vector<Eigen::Vector3d>& trail = characters_[static_cast<size_t>(character)].trail[static_cast<size_t>(h)];
+    if (options_.trails && trail.size() >= 2) {
+      r.DrawPolyline(trail, 0.006, Style(Rgb(kTrailColor)).Shadow(false));
+    }
+    if (!hand.active) continue;
+    if (options_.targets) {
+      const Eigen::Vector3d target = hand.target.position_ws;
+      r.DrawCross(target, 0.09, 0.009, Style(Rgb(kHandColor[h])).Lit(false).XRay().Shadow(false));
+      r.DrawSphere(target, 0.018, Style(Rgb(kHandColor[h])).XRay().Shadow(false));
+      // The planned straight path of the current motion (world space, as
+      // the engine plans it).
+      path_.clear();
+      HandState state;
+      const double t0 = hand.motion.start_time(), t1 = hand.motion.end_time();
+      for (int i = 0; i <= 24; ++i) {
+        if (hand.motion.Evaluate(t0 + (t1 - t0) * i / 24.0, &state) != ReachMotionStatus::kOk) break;
+        path_.push_back(state.position);
+      }
+      if (path_.size() >= 2) r.DrawPolyline(path_, 0.003, Style(Rgb(kPathColor[h])).XRay().Shadow(false));
+      if (hand.goal_valid) {
+        r.DrawSphere(ToWorld(cc->model_to_world, hand.goal_ms), 0.012,
+                     Style(Rgb(kHandColor[h])).Lit(false).Shadow(false));
+      }
+    }
+    if (options_.orbits) {
+      // The elbow's orbit circle (paper Fig. 3): centre on the shoulder-wrist
+      // axis, radius from the triangle of the two segments; the elbow marks
+      // the swivel chosen.
+      const LimbAdapter& arm = cc->character->limb(ArmOf(static_cast<Hand>(h)));
+      const Eigen::Vector3d s = ToWorld(cc->model_to_world, cc->pose.model[static_cast<size_t>(arm.base)].translation);
+      const Eigen::Vector3d m = ToWorld(cc->model_to_world, cc->pose.model[static_cast<size_t>(arm.mid)].translation);
+      const Eigen::Vector3d w = ToWorld(cc->model_to_world, cc->pose.model[static_cast<size_t>(arm.end)].translation);
+      const double d = (w - s).norm(), u = (m - s).norm(), l = (w - m).norm();
+      if (d > 1e-6) {
+        const Eigen::Vector3d n = (w - s) / d;
+        const double a = (u * u - l * l + d * d) / (2 * d);
+        const double radius2 = u * u - a * a;
+        if (radius2 > 1e-8) {
+          const Eigen::Vector3d centre = s + a * n;
+          const Style orbit = Style(Rgb(kOrbitColor)).XRay().Shadow(false).Lit(false);
+          r.DrawCircle(centre, n, std::sqrt(radius2), 0.0035, orbit);
+          r.DrawCylinder(centre, m, 0.003, orbit);
+          r.DrawSphere(m, 0.016, orbit);
+        }
+      }
+    }
+  }
+}
+
+void SceneView::DrawContacts(SceneRun& run, int character) {
+  const Entity e = run.entity(character);
+  const CharacterComponent* cc = run.world().Get<CharacterComponent>(e);
+  const ReachComponent* rc = run.world().Get<ReachComponent>(e);
+  if (cc == nullptr || rc == nullptr || !rc->body.valid()) return;
+  bones_.resize(cc->pose.model.size());
+  for (size_t j = 0; j < bones_.size(); ++j) bones_[j] = cc->pose.model[j].ToIsometry();
+  CollisionWorld& collision = run.collision();
+  if (collision.SetBoneTransforms(rc->body, cc->model_to_world.ToIsometry(), bones_) !=
+      CollisionStatus::kOk) {
+    return;
+  }
+  QueryOptions query;
+  query.clearance = rc->settings.clearance;
+  const auto start = std::chrono::steady_clock::now();
+  const CollisionReport report = collision.QueryBody(rc->body, contacts_, query);
+  last_query_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (report.status != CollisionStatus::kOk) return;
+  for (int i = 0; i < report.contact_count; ++i) {
+    const Contact& c = contacts_[static_cast<size_t>(i)];
+    const Style style = Style(Rgb(kContactColor)).Lit(false).XRay().Shadow(false);
+    renderer_->DrawSphere(c.point_ws, 0.022, style);
+    renderer_->DrawArrow(c.point_ws, c.point_ws + 0.08 * c.normal_ws, 0.005, style);
+  }
+  last_contacts_ += report.contact_count;
+}
+
+void SceneView::DrawHud(const SceneRun& run, Image* image) const {
+  const int scale = std::max(1, image->width / 480);
+  char line[160];
+  std::snprintf(line, sizeof line, "%s  t %.2f s", run.scene().desc.name.c_str(), run.time());
+  DrawText(image, 4 * scale, 4 * scale, line, 0xffffff, scale);
+  int y = 4 * scale + 10 * scale;
+  for (size_t c = 0; c < characters_.size(); ++c) {
+    const ReachOutcome* o = GetOutcome(run.world(), run.entity(static_cast<int>(c)));
+    if (o == nullptr) continue;
+    std::string text = run.scene().characters[c].name + ":";
+    for (int h = 0; h < 2; ++h) {
+      const LimbOutcome& arm = o->arms[static_cast<size_t>(h)];
+      if (!arm.active) continue;
+      text += h == 0 ? " right " : " left ";
+      text += ShortStatus(arm.status);
+    }
+    if (o->body_collides) text += " body collides";
+    const uint32_t color = o->status == LimbStatus::kReached ? 0xc8f0c8 : 0xffb0a0;
+    DrawText(image, 4 * scale, y, text, color, scale);
+    y += 10 * scale;
+  }
+}
+
+FrameStats SceneView::Render(SceneRun& run, const Camera& camera, Image* image) {
+  Renderer& r = *renderer_;
+  last_contacts_ = 0;
+  last_query_seconds_ = 0;
+  r.BeginFrame(camera);
+  const Scene& scene = run.scene();
+  for (size_t c = 0; c < characters_.size() && options_.characters; ++c) {
+    const CharacterComponent* cc = run.world().Get<CharacterComponent>(run.entity(static_cast<int>(c)));
+    if (cc == nullptr) continue;
+    for (SkinnedMeshId skin : characters_[c].skins) {
+      r.DrawSkinnedMesh(skin, cc->model_to_world.ToIsometry(), cc->pose.model, characters_[c].color);
+    }
+  }
+  for (const ObstacleDraw& m : meshes_) {
+    r.DrawMesh(m.mesh, scene.obstacles[static_cast<size_t>(m.index)].pose_ws, Rgb(kObstacleColor));
+  }
+  for (const SceneObstacle& o : scene.obstacles) {
+    switch (o.kind) {
+      case ObstacleDesc::Kind::kBox: r.DrawBox(o.pose_ws, o.half_extents, Rgb(kSolidColor)); break;
+      case ObstacleDesc::Kind::kSphere: r.DrawSphere(o.pose_ws.translation(), o.radius, Rgb(kSolidColor)); break;
+      case ObstacleDesc::Kind::kCapsule: {
+        const Eigen::Vector3d axis = o.pose_ws.linear().col(2) * o.half_length;
+        r.DrawCapsule(o.pose_ws.translation() - axis, o.pose_ws.translation() + axis, o.radius,
+                      Rgb(kSolidColor));
+        break;
+      }
+      case ObstacleDesc::Kind::kMesh: break;  // uploaded: drawn above
+    }
+  }
+  for (size_t c = 0; c < characters_.size(); ++c) {
+    DrawHands(run, static_cast<int>(c));
+    if (options_.contacts) DrawContacts(run, static_cast<int>(c));
+  }
+  const FrameStats stats = r.EndFrame(image);
+  if (options_.hud) DrawHud(run, image);
+  return stats;
+}
+
+}  // namespace reach::cli
