@@ -1,5 +1,7 @@
 #include "run_command.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -58,6 +60,7 @@ Options:
   --max-frames N     render at most N frames (frame 0 is the initial posture)
   --sheet N          thumbnails in the contact sheet (default 12, 0: none)
   --samples N        MSAA samples (default 4, 0: none)
+  --shadow-map N     shadow map size in pixels (default 2048, 0: no shadows)
   --device D         auto (default), software or gpu
   --quiet            no progress bar
   -h, --help         show this help
@@ -202,6 +205,15 @@ std::string Summary(const Scene& scene, const std::vector<FrameReport>& report, 
 
 bool IsFileDefault(const RunConfig& config) { return config.scene.empty(); }
 
+// CPU time of every thread of the process (llvmpipe rasterises on threads
+// of its own), s.
+double ProcessCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 }  // namespace
 
 std::string SourcePath(std::string_view relative) {
@@ -278,6 +290,12 @@ bool ParseRunArgs(std::span<const std::string_view> args, RunConfig* config, std
         r.Fail("option --samples: '" + std::string(v) + "' is not an integer in 0..64");
         break;
       }
+    } else if (name == "--shadow-map") {
+      if (!r.Value(&v)) break;
+      if (!ParseIntIn(v, 0, 16384, &config->shadow_map)) {
+        r.Fail("option --shadow-map: '" + std::string(v) + "' is not an integer in 0..16384");
+        break;
+      }
     } else if (name == "--device") {
       if (!r.Value(&v)) break;
       RenderDevice device = RenderDevice::kAuto;
@@ -340,6 +358,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   ro.width = config.width > 0 ? config.width : scene->output.width;
   ro.height = config.height > 0 ? config.height : scene->output.height;
   ro.samples = config.samples;
+  ro.shadow_map_size = config.shadow_map;
   ParseRenderDevice(config.device, &ro.device);
   std::unique_ptr<Renderer> renderer;
   std::unique_ptr<SceneView> view;
@@ -427,7 +446,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   std::optional<ProgressBar> progress;
   if (config.progress) progress.emplace(frames, stderr, po);
   Image image;
-  double render_seconds = 0, png_seconds = 0, query_seconds = 0;
+  double render_seconds = 0, png_seconds = 0, query_seconds = 0, render_cpu = 0;
   FrameStats stats;
   int pngs = 0;
   const Clock::time_point start = Clock::now();
@@ -442,6 +461,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     }
     view->Observe(run);
     const Clock::time_point r0 = Clock::now();
+    const double cpu0 = ProcessCpuSeconds();
     try {
       stats = view->Render(run, camera, &image);
     } catch (const RenderError& e) {
@@ -449,6 +469,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
       return kExitFailure;
     }
     render_seconds += std::chrono::duration<double>(Clock::now() - r0).count();
+    render_cpu += ProcessCpuSeconds() - cpu0;
     query_seconds += view->last_query_seconds();
     for (std::unique_ptr<VideoWriter>& v : videos) {
       if (v && !v->Write(image)) {
@@ -519,6 +540,8 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     << " fps (" << info.renderer << ", " << info.samples << "x MSAA, shadow map "
     << info.shadow_map_size << ", " << stats.triangles << " triangles; the contact overlay's queries took "
     << Fixed(query_seconds, 2) << " s of it)\n";
+  s << "render CPU: " << Fixed(1e3 * render_cpu / frames, 1)
+    << " ms per frame over all threads (wall time depends on the machine's load)\n";
   s << "whole run: " << Fixed(wall, 2) << " s, " << Fixed(frames / std::max(wall, 1e-9), 1)
     << " fps with IK, video encoding and " << pngs << " PNG (" << Fixed(png_seconds, 2) << " s)\n";
   s << "wrote " << out_dir.string() << "/:";

@@ -27,6 +27,7 @@ struct RunConfig {
   int max_frames = 0;         // 0: no limit
   int sheet = 12;             // contact sheet thumbnails; 0: none
   int samples = 4;            // MSAA
+  int shadow_map = 2048;      // shadow map size, px; 0: no shadows
   std::string device = "auto";
   bool progress = true;
   bool help = false;

@@ -135,9 +135,9 @@ reach_cli_test(ReachIk.SolvesTheExampleGoals ARGS "ik --limb right-arm"
 # headless for a few small frames (fast, and under ASan too).
 if(TARGET reach_scene AND TARGET reach_render)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/demo_out)
-  set(_fast "--size 96x64 --max-frames 3 --samples 0 --quiet --no-video")
+  set(_fast "--size 96x64 --max-frames 3 --samples 0 --shadow-map 256 --quiet --no-video")
   # Long enough for the first reaches to start (they start at 0.2-0.3 s).
-  set(_figure "--size 96x64 --max-frames 16 --samples 0 --quiet --no-video --frames 5 --sheet 4")
+  set(_figure "--size 96x64 --max-frames 16 --samples 0 --shadow-map 256 --quiet --no-video --frames 5 --sheet 4")
 
   reach_cli_test(ReachCli.HelpListsTheDemos ARGS "--help" EXIT 0
                  STDOUT "  run .*  swing-plane .*  figure10 .*  figure11 .*  two-arms .*  ik " NO_STDERR)
@@ -153,7 +153,7 @@ if(TARGET reach_scene AND TARGET reach_render)
   reach_cli_test(ReachRun.DefaultSceneWritesVideoReportFramesAndSheet
                  ARGS "run --size 96x64 --max-frames 3 --samples 0 --quiet --frames all --out ${_out}/default ${_video_args}"
                  EXIT 0 CLEAN ${_out}/default FILES ${_default_files}
-                 STDOUT "scene default .*targets +reached.*failures by reason: .*IK time per tick: median .* us, p99 .* us.*render: 3 frames at 96x64"
+                 STDOUT "scene default .*targets +reached.*failures by reason: .*IK time per tick: median .* us, p99 .* us.*render: 3 frames at 96x64.*render CPU: "
                  TIMEOUT 300)
   reach_cli_test(ReachRun.FramesOptionPicksEveryNth
                  ARGS "run ${PROJECT_SOURCE_DIR}/resources/scenes/figure11.xml ${_fast} --frames 2 --sheet 0 --out ${_out}/every2"
@@ -197,6 +197,8 @@ if(TARGET reach_scene AND TARGET reach_render)
                  STDERR "--size: '640by480' is not WIDTHxHEIGHT")
   reach_cli_test(ReachRun.MissingValueIsAUsageError ARGS "run --out" EXIT 2
                  STDERR "option --out needs a value")
+  reach_cli_test(ReachRun.BadShadowMapIsAUsageError ARGS "run --shadow-map -1" EXIT 2
+                 STDERR "--shadow-map: '-1' is not an integer in 0..16384")
   reach_cli_test(ReachRun.BadFramesIsAUsageError ARGS "run --frames sometimes" EXIT 2
                  STDERR "--frames: 'sometimes' is not 'all', 'none' or an integer")
   reach_cli_test(ReachRun.TwoScenesIsAUsageError ARGS "run a.xml b.xml" EXIT 2
