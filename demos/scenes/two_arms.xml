@@ -39,6 +39,6 @@
     <reach hand="left" position="0.10 1.20 0.40" start="3.5" duration="1.0" hold="0.8"/>
   </tasks>
 
-  <camera eye="2.3 1.75 1.5" target="0 1.05 0.25" up="0 1 0" fov="45"/>
+  <camera eye="1.1 2.3 2.3" target="0 1.0 0.25" up="0 1 0" fov="45"/>
   <output width="960" height="540" fps="30" duration="5.6"/>
 </scene>
