@@ -80,11 +80,14 @@ for t in $targets; do
   fi
 done
 
-# Open findings: replayed, reported, not failed on.
+# Open findings: replayed, reported, not failed on. An input found past the
+# other open findings may fail only with their skips on: both are tried.
 for t in $targets; do
   for f in tests/fuzz/open/"$t"/*; do
     [ -f "$f" ] || continue
-    if "$build/tests/fuzz/${t}_fuzzer" -rss_limit_mb=2048 -timeout=5 -runs=0 "$f" > "$logs/$t.open.log" 2>&1; then
+    if "$build/tests/fuzz/${t}_fuzzer" -rss_limit_mb=2048 -timeout=5 -runs=0 "$f" > "$logs/$t.open.log" 2>&1 &&
+       REACH_FUZZ_SKIP_OPEN=1 "$build/tests/fuzz/${t}_fuzzer" -rss_limit_mb=2048 -timeout=5 -runs=0 "$f" \
+         > "$logs/$t.open.log" 2>&1; then
       echo "fuzz: $f no longer fails: FIXED? move it to tests/fuzz/corpus/$t/"
     else
       what=$(grep -m1 -oE "(FUZZ_CHECK|REACH_ASSERT)\(.*\) failed|runtime error: .*|ERROR: AddressSanitizer: [a-z-]+|ERROR: libFuzzer: timeout" \

@@ -73,11 +73,19 @@ Posture ReadPosture(FuzzReader& in, bool any) {
   return p;
 }
 
+// Open finding (open/ik_behavior/crash-huge-swivel-params): finite swivel
+// params near the double range's end (min -DBL_MAX, max DBL_MAX) overflow
+// when Evaluate blends them, and the sample's initial is NaN. With
+// REACH_FUZZ_SKIP_OPEN=1 params above 1e150 are read as 0.5.
+double SwivelValue(double v) {
+  return SkipOpenFindings() && std::isfinite(v) && std::abs(v) > 1e150 ? 0.5 : v;
+}
+
 SwivelParams ReadSwivel(FuzzReader& in) {
   SwivelParams s;
-  s.initial = in.Any(-1.0, 2.5);
-  s.min = in.Any(-1.0, 1.0);
-  s.max = in.Any(0.5, 2.5);
+  s.initial = SwivelValue(in.Any(-1.0, 2.5));
+  s.min = SwivelValue(in.Any(-1.0, 1.0));
+  s.max = SwivelValue(in.Any(0.5, 2.5));
   return s;
 }
 

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -268,8 +269,15 @@ void CheckSolution(const Limb& limb, const LimbGoal& goal, double swivel,
       const double r = (pose.mid - pose.mid.dot(n) * n).norm();
       double phi = 0;
       if (r > 1e-6 * unit && SwivelOf(limb, sol.config, &phi)) {
+        // phi - swivel rounds to the ulp of a large swivel (0.06 rad at 5.7e14).
+        // Near full extension or the fold eq. 2's acos is ill-conditioned: the
+        // mid joint is off by ~sqrt(eps) (upper + lower), so by that over r in
+        // angle (1.7e-6 rad at r = 2.7e-6 (upper + lower)).
         const double d = std::abs(WrapAngle(phi - swivel));
-        FUZZ_CHECK(d <= 1e-6, "SwivelOf gives %.17g for swivel %.17g (r %.3g)", phi, swivel, r);
+        const double eps = std::numeric_limits<double>::epsilon();
+        const double tolerance = 1e-6 + 4 * eps * std::abs(swivel) + 4 * std::sqrt(eps) * unit / r;
+        FUZZ_CHECK(d <= tolerance, "SwivelOf gives %.17g for swivel %.17g (r %.3g, tolerance %.3g)",
+                   phi, swivel, r, tolerance);
       }
     }
   }

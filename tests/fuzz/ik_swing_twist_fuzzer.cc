@@ -137,6 +137,23 @@ void CheckTargetSwing(FuzzReader& in) {
   double d = -7;
   const bool ok = TargetSwing(target, &swing, &d);
   const double n = target.norm();
+  // Open finding (open/ik_swing_twist/crash-target-swing-*): TargetSwing
+  // takes norms from squares, which lose bits below ~1e-154: a target below
+  // that gives a direction 1e-8 off, and one whose x or y is that small
+  // against the rest (a target a hair off -z) a swing longer than pi. With
+  // REACH_FUZZ_SKIP_OPEN=1 such targets are only checked for finiteness.
+  if (SkipOpenFindings() && IsFinite(target)) {
+    const double big = target.cwiseAbs().maxCoeff();
+    bool tiny = big < 1e-150;
+    for (int i = 0; i < 3; ++i) {
+      const double a = std::abs(target[i]);
+      tiny = tiny || (a > 0 && a < 1e-150 * big);
+    }
+    if (tiny) {
+      FUZZ_CHECK(!ok || IsFinite(swing), "TargetSwing gave a non-finite swing");
+      return;
+    }
+  }
   if (!IsFinite(target) || !(n > 0)) {
     FUZZ_CHECK(!ok && swing == Eigen::Vector2d(7, 7) && d == -7,
                "TargetSwing accepted a target at the base or not finite");
@@ -146,11 +163,6 @@ void CheckTargetSwing(FuzzReader& in) {
   FUZZ_CHECK(IsFinite(swing) && swing.norm() <= kPi * (1 + 1e-15) && d == n,
              "swing (%.17g, %.17g) distance %.17g", swing.x(), swing.y(), d);
   if (!std::isfinite(n)) return;  // |target| overflows: the direction is that of target / inf
-  // Open finding (open/ik_swing_twist/crash-target-swing-norm-underflow):
-  // TargetSwing takes |target| as target.norm(), whose squares are subnormal
-  // below ~1e-154: the direction is 1e-8 off. With REACH_FUZZ_SKIP_OPEN=1
-  // such targets are not checked further.
-  if (SkipOpenFindings() && target.cwiseAbs().maxCoeff() < 1e-150) return;
   const Eigen::Vector3d dir = target / n;
   const Eigen::Vector3d z = SwingQuat(swing) * Eigen::Vector3d::UnitZ();
   FUZZ_CHECK((z - dir).norm() <= 1e-9,
