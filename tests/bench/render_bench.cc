@@ -245,6 +245,17 @@ void BM_RenderDefaultScene(benchmark::State& state) {
     DrawFrame(*scene, scene->recording->frames.size() / 2, &image);
     WritePng(image, path);
   }
+  // REACH_RENDER_BENCH_SHEET=path.png: a contact sheet of eight frames.
+  if (const char* path = std::getenv("REACH_RENDER_BENCH_SHEET"); path != nullptr && *path != 0) {
+    const int total = static_cast<int>(scene->recording->frames.size());
+    const std::vector<int> picks = ContactSheetFrames(total, 8);
+    ContactSheet sheet(static_cast<int>(picks.size()), image.width, image.height);
+    for (size_t i = 0; i < picks.size(); ++i) {
+      DrawFrame(*scene, static_cast<size_t>(picks[i]), &image);
+      sheet.Set(static_cast<int>(i), image, "frame " + std::to_string(picks[i]));
+    }
+    WritePng(sheet.image(), path);
+  }
   size_t frame = 0;
   long triangles = 0;
   const double cpu_start = ProcessCpuSeconds();
