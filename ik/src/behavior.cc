@@ -21,8 +21,8 @@ BehaviorEditStatus FromTriangulation(TriangulationStatus status) {
 }
 
 bool ValidSwivel(const SwivelParams& p) {
-  return std::isfinite(p.initial) && std::isfinite(p.min) && std::isfinite(p.max) &&
-         p.min <= p.initial && p.initial <= p.max;
+  return std::abs(p.initial) <= kMaxSwivelParam && std::abs(p.min) <= kMaxSwivelParam &&
+         std::abs(p.max) <= kMaxSwivelParam && p.min <= p.initial && p.initial <= p.max;
 }
 
 double FrameHalf(double semi_axis, double margin) {
@@ -75,7 +75,7 @@ BodyBehavior::BodyBehavior(const SwingEllipse& valid_range, const Posture& neutr
 
 BehaviorEditStatus BodyBehavior::CheckPosture(const Posture& posture) const {
   if (!posture.SameLayout(neutral_)) return BehaviorEditStatus::kLayoutMismatch;
-  if (!posture.AllFinite()) return BehaviorEditStatus::kInvalidInput;
+  if (!posture.AllWithin(kMaxKeyValue)) return BehaviorEditStatus::kInvalidInput;
   return BehaviorEditStatus::kOk;
 }
 
@@ -249,12 +249,18 @@ SwivelParams BodyBehavior::Swivel(KeyId key) const { return At(key).swivel; }
 
 bool TargetSwing(const Eigen::Vector3d& target_bs, Eigen::Vector2d* swing, double* distance) {
   if (!target_bs.allFinite()) return false;
-  const double d = target_bs.norm();
-  if (!(d > 0)) return false;
-  const Eigen::Vector3d dir = target_bs / d;
-  // z x dir = (-dir.y, dir.x, 0); its length is sin(angle).
+  // Norms from squares lose bits below ~1e-150 and overflow above ~1e150:
+  // outside that range the target is scaled by its largest component first.
+  const double big = target_bs.cwiseAbs().maxCoeff();
+  if (!(big > 0)) return false;
+  const bool plain = big >= 1e-150 && big <= 1e150;
+  const double d = plain ? target_bs.norm() : big * (target_bs / big).norm();
+  const Eigen::Vector3d dir = plain ? Eigen::Vector3d(target_bs / d)
+                                    : Eigen::Vector3d((target_bs / big).normalized());
+  // z x dir = (-dir.y, dir.x, 0); its length is sin(angle), by hypot: a
+  // target a hair off -z has squares that underflow, and a swing longer than pi.
   const Eigen::Vector2d axis(-dir.y(), dir.x());
-  const double sin_angle = axis.norm();
+  const double sin_angle = std::hypot(axis.x(), axis.y());
   const double angle = std::atan2(sin_angle, dir.z());
   if (sin_angle > 0) {
     *swing = axis * (angle / sin_angle);

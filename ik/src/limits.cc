@@ -1,5 +1,6 @@
 #include "reach/ik/limits.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -24,7 +25,11 @@ double EllipseExcess(const SwingEllipse& e, const Eigen::Vector2d& s) {
   const double value = EllipseValue(e, s);
   if (value <= 1.0) return 0;
   if (std::isnan(value)) return kInf;
-  return s.norm() * (1.0 - 1.0 / std::sqrt(value));
+  // |s| by hypot: its squares overflow for a huge swing (an infinite margin)
+  // and underflow for a tiny one (a zero margin, so an outside swing passed).
+  // Outside is outside: the margin is never below the smallest double.
+  const double excess = std::hypot(s.x(), s.y()) * (1.0 - 1.0 / std::sqrt(value));
+  return std::max(excess, std::numeric_limits<double>::denorm_min());
 }
 
 }  // namespace

@@ -199,6 +199,18 @@ bool Posture::AllFinite() const {
   return true;
 }
 
+bool Posture::AllWithin(double bound) const {
+  if (!layout_) return true;
+  const std::span<const int> offsets = layout_->offsets();
+  for (int j = 0; j < joint_count(); ++j) {
+    if (mask_[static_cast<size_t>(j)] == 0) continue;
+    for (int i = offsets[j]; i < offsets[j + 1]; ++i) {
+      if (!(std::abs(values_[i]) <= bound)) return false;
+    }
+  }
+  return true;
+}
+
 // ---------------------------------------------------------------- blending
 
 PostureStatus Lerp(const Posture& a, const Posture& b, double t, Posture* out) {

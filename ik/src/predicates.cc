@@ -67,8 +67,19 @@ struct Expansion {
     for (int i = 0; i < e.n; ++i) Grow(e.c[static_cast<size_t>(i)]);
   }
 
-  // The largest component has the sign of the whole sum.
-  double Estimate() const { return n == 0 ? 0.0 : c[static_cast<size_t>(n - 1)]; }
+  // The sum, rounded: the components added from the smallest up (within a
+  // few ulps for a nonoverlapping expansion). The largest component alone
+  // has the right sign but can be off by up to half its value (a power of
+  // two with the rest just below its low bit): barycentric weights from it
+  // were 0.3% off. The largest component has the sign of the whole sum, and
+  // so has the result.
+  double Estimate() const {
+    if (n == 0) return 0.0;
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += c[static_cast<size_t>(i)];
+    const double largest = c[static_cast<size_t>(n - 1)];
+    return (sum > 0) == (largest > 0) && sum != 0 ? sum : largest;
+  }
 };
 
 // The exact difference a - b as an expansion of at most two components.
@@ -162,6 +173,18 @@ double Orient2d(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   }
   const double bound = kOrientErrorBound * det_sum;
   if (det >= bound || -det >= bound) return det;
+  return Orient2dExact(a, b, c);
+}
+
+double Orient2dWithin(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                      const Eigen::Vector2d& c, double tolerance) {
+  const double det_left = (a.x() - c.x()) * (b.y() - c.y());
+  const double det_right = (a.y() - c.y()) * (b.x() - c.x());
+  const double det = det_left - det_right;
+  const double bound = kOrientErrorBound * (std::abs(det_left) + std::abs(det_right));
+  const bool sign_exact = det >= bound || -det >= bound || det_left == 0 || det_right == 0 ||
+                          (det_left > 0) != (det_right > 0);
+  if (sign_exact && bound <= tolerance) return det;
   return Orient2dExact(a, b, c);
 }
 

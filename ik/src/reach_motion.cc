@@ -63,6 +63,16 @@ bool ValidTarget(const Eigen::Vector3d& position, const Eigen::Quaterniond& orie
   return IsFinite(position) && IsUnit(orientation);
 }
 
+// A motion of `duration` from `time` over `delta` that doubles can hold: the
+// duration is not lost in the start time (start + T > start, or Evaluate(start)
+// would already be the end), and the speed and acceleration, ~|delta| / T and
+// |delta| / T^2, stay finite (T >= kMinDuration keeps T^2 a normal double).
+bool Representable(double time, double duration, const Eigen::Vector3d& delta) {
+  if (!(duration >= kMinDuration) || !(time + duration > time)) return false;
+  const double d = delta.cwiseAbs().maxCoeff();
+  return std::isfinite(d / (duration * duration));
+}
+
 }  // namespace
 
 const char* ToString(ReachMotionStatus status) {
@@ -113,7 +123,8 @@ ReachMotionStatus ReachMotion::Start(double start_time, const Eigen::Vector3d& f
                                      const Eigen::Quaterniond& to_orientation,
                                      double duration) {
   if (!std::isfinite(start_time) || !std::isfinite(duration) || duration <= 0 ||
-      !ValidTarget(from_position, from_orientation) || !ValidTarget(to_position, to_orientation)) {
+      !ValidTarget(from_position, from_orientation) || !ValidTarget(to_position, to_orientation) ||
+      !Representable(start_time, duration, to_position - from_position)) {
     return ReachMotionStatus::kInvalidInput;
   }
   HandState from;
@@ -147,6 +158,9 @@ ReachMotionStatus ReachMotion::Retarget(double time, const Eigen::Vector3d& to_p
   }
   HandState from;
   Evaluate(time, &from);
+  if (!Representable(time, duration, to_position - from.position)) {
+    return ReachMotionStatus::kInvalidInput;
+  }
   Set(time, from, to_position, to_orientation, duration);
   return ReachMotionStatus::kOk;
 }

@@ -42,6 +42,17 @@ constexpr double kHuge = 1e150;
 // Limbs (upper + lower) outside this range are refused as invalid input.
 constexpr double kMinUnit = 1e-300;
 constexpr double kMaxUnit = 1e300;
+// A bone (or end offset) this small against the other lengths is lost in
+// their sum: the triangle no longer closes in floating point and eq. 1's
+// normalisation divides 0 by 0. Such limbs are refused, not solved wrongly.
+constexpr double kMinLengthRatio = 1e-12;
+
+bool ProportionedLimb(const Limb& limb) {
+  const double u = limb.upper, l = limb.lower;
+  const double offset = limb.end_offset.stableNorm();
+  return u >= kMinLengthRatio * l && l >= kMinLengthRatio * u &&
+         offset * kMinLengthRatio <= u + l;
+}
 
 bool ValidRange(const Range& r) {
   return IsFinite(r.min) && IsFinite(r.max) && r.min <= r.max;
@@ -240,7 +251,7 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   if (!IsFinite(goal.position) || !IsFinite(swivel) || !ValidLength(limb.upper) ||
       !ValidLength(limb.lower) || !IsFinite(limb.end_offset) ||
       (goal.has_orientation && !IsUnit(goal.orientation)) ||
-      (options.check_limits && !ValidLimits(limb.limits))) {
+      (options.check_limits && !ValidLimits(limb.limits)) || !ProportionedLimb(limb)) {
     return Fail(LimbStatus::kInvalidInput);
   }
 

@@ -27,6 +27,8 @@
 #include "reach/ik/swivel_search.h"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -142,6 +144,27 @@ void Pad(double lo, double hi, SwivelIntervalSet* set) {
     }
   }
   set->count = kept;
+}
+
+// A swivel and its turn by 2 pi are the same pose: over a range of a full
+// turn or more, whatever the set holds it also holds one turn over, within
+// [lo, hi]. The analysis alone can disagree at the two ends of the range
+// where a limit is met tangentially (a valid set of one point at lo).
+void WrapTurns(double lo, double hi, SwivelIntervalSet* set) {
+  if (!(hi - lo >= 2 * kPi) || set->count == 0) return;
+  std::array<SwivelInterval, 3 * kMaxSwivelIntervals> all;
+  size_t n = 0;
+  for (int i = 0; i < set->count; ++i) {
+    const SwivelInterval& it = set->items[static_cast<size_t>(i)];
+    for (const double shift : {-2 * kPi, 0.0, 2 * kPi}) {
+      const double a = std::max(lo, it.lo + shift), b = std::min(hi, it.hi + shift);
+      if (a <= b) all[n++] = SwivelInterval{a, b};
+    }
+  }
+  std::sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n),
+            [](const SwivelInterval& x, const SwivelInterval& y) { return x.lo < y.lo; });
+  set->count = 0;
+  for (size_t i = 0; i < n; ++i) Append(set, all[i].lo, all[i].hi);
 }
 
 void Intersect(const SwivelIntervalSet& a, const SwivelIntervalSet& b, SwivelIntervalSet* out) {
@@ -271,6 +294,10 @@ constexpr double kK2 = 1.5;
 // cannot be certified is kept whole (valid) rather than split further.
 constexpr double kFirstCell = 0.3;
 constexpr double kMinCell = 1e-10;
+// Evaluations of G one band may spend; the cells left when they run out are
+// kept as valid. A tiny semi-axis makes l2 ~ 1 / r^2 so large that no cell
+// settles and every one would be halved down to kMinCell (billions).
+constexpr int kBandBudget = 4096;
 // Root refinement stops at this bracket width, rad.
 constexpr double kRootTolerance = 1e-12;
 
@@ -335,7 +362,8 @@ double RefineRoot(const SwingFn& g, GValue a, GValue b) {
 //  - G changes sign once: G0 and G1 on opposite sides and G0', G1' of the
 //    same sign with |G0' + G1'| > l2 h (then G' cannot vanish in between:
 //    the two linear bounds cross above zero);
-// else it is halved. Cells narrower than kMinCell are kept as valid.
+// else it is halved. Cells narrower than kMinCell, and all that are left once
+// kBandBudget evaluations are spent, are kept as valid.
 void ScanBand(const SwingFn& g, double a, double b, double l2, SwivelIntervalSet* out) {
   struct Cell {
     GValue lo, hi;
@@ -354,8 +382,12 @@ void ScanBand(const SwingFn& g, double a, double b, double l2, SwivelIntervalSet
   std::array<Cell, kStack> stack;
   const int cells = std::max(1, static_cast<int>(std::ceil((b - a) / kFirstCell)));
   const double width = (b - a) / cells;
+  if (!std::isfinite(l2) || cells > kBandBudget) return Append(out, a, b);
+  int budget = kBandBudget;
   GValue lo = g(a);
   for (int i = 1; i <= cells; ++i) {
+    if (budget <= 0) return Append(out, lo.x, b);
+    --budget;
     const GValue hi = g(i == cells ? b : a + i * width);
     int top = 0;
     stack[static_cast<size_t>(top++)] = Cell{lo, hi};
@@ -376,10 +408,11 @@ void ScanBand(const SwingFn& g, double a, double b, double l2, SwivelIntervalSet
         }
         continue;
       }
-      if (h < kMinCell || top + 2 > kStack) {
+      if (h < kMinCell || top + 2 > kStack || budget <= 0) {
         Append(out, c.lo.x, c.hi.x);
         continue;
       }
+      --budget;
       const GValue mid = g(0.5 * (c.lo.x + c.hi.x));
       stack[static_cast<size_t>(top++)] = Cell{mid, c.hi};  // right half later
       stack[static_cast<size_t>(top++)] = Cell{c.lo, mid};
@@ -558,6 +591,10 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   Pad(lo, hi, &sets->base_twist);
   Pad(lo, hi, &sets->mid_twist);
   Pad(lo, hi, &sets->end_swing);
+  for (SwivelIntervalSet* set : {&sets->base_swing, &sets->base_twist, &sets->mid_twist,
+                                 &sets->end_swing}) {
+    WrapTurns(lo, hi, set);
+  }
 }
 
 // ---------------------------------------------------------------------------

@@ -18,6 +18,10 @@ namespace {
 inline int Next(int i) { return i == 2 ? 0 : i + 1; }
 inline int Prev(int i) { return i == 0 ? 2 : i - 1; }
 
+// Barycentric determinants are taken within this fraction of the triangle's
+// area: weights then err by about 1e-14.
+constexpr double kWeightTolerance = 1e-14;
+
 }  // namespace
 
 const char* ToString(TriangulationStatus status) {
@@ -151,11 +155,28 @@ LocateResult SwingTriangulation::Locate(const Eigen::Vector2d& p, int* hint) con
   // and the clamping below only absorbs rounding. The denominator is their
   // sum (the same determinant, |si sj sk; 1 1 1|): each is taken relative to
   // p, so on a sliver triangle it stays accurate where Orient2d(si, sj, sk),
-  // relative to a far vertex, cancels (1% off for keys 2^-52 apart).
+  // relative to a far vertex, cancels (1% off for keys 2^-52 apart). The
+  // walk's values have an exact sign but not an exact magnitude: each is
+  // retaken within kWeightTolerance of the area (the exact determinant when
+  // the floating-point one's error bound is larger; 10% off weights on a
+  // sliver otherwise), twice when the first area was far off.
+  double area = orient[0] + orient[1] + orient[2];
+  for (int pass = 0; pass < 2; ++pass) {
+    const double tolerance = kWeightTolerance * std::abs(area);
+    if (!(tolerance > 0)) break;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector2d& a = positions_[static_cast<size_t>(tri.v[static_cast<size_t>(Next(i))])];
+      const Eigen::Vector2d& b = positions_[static_cast<size_t>(tri.v[static_cast<size_t>(Prev(i))])];
+      orient[static_cast<size_t>(i)] = Orient2dWithin(a, b, p, tolerance);
+    }
+    const double retaken = orient[0] + orient[1] + orient[2];
+    const bool settled = std::abs(retaken) >= 0.5 * std::abs(area);
+    area = retaken;
+    if (settled) break;
+  }
   const double d_alpha = orient[0];
   const double d_beta = orient[1];
   const double d_gamma = orient[2];
-  const double area = d_alpha + d_beta + d_gamma;
   double alpha = d_alpha == 0 ? 0.0 : std::clamp(d_alpha / area, 0.0, 1.0);
   double beta = d_beta == 0 ? 0.0 : std::clamp(d_beta / area, 0.0, 1.0 - alpha);
   double gamma = 0;
@@ -179,9 +200,20 @@ LocateResult SwingTriangulation::Locate(const Eigen::Vector2d& p, int* hint) con
 
 // ----------------------------------------------------------------- editing
 
+namespace {
+
+// A vertex coordinate the exact predicates can take: finite, and 0 or at
+// least kMinCoordinate in magnitude.
+bool VertexCoordinates(const Eigen::Vector2d& p) {
+  auto ok = [](double c) { return c == 0 || std::abs(c) >= kMinCoordinate; };
+  return p.allFinite() && ok(p.x()) && ok(p.y());
+}
+
+}  // namespace
+
 InsertResult SwingTriangulation::Insert(const Eigen::Vector2d& p) {
   InsertResult result;
-  if (!p.allFinite()) {
+  if (!VertexCoordinates(p)) {
     result.status = TriangulationStatus::kInvalidInput;
     return result;
   }
@@ -219,7 +251,7 @@ TriangulationStatus SwingTriangulation::Remove(VertexId v) {
 TriangulationStatus SwingTriangulation::Move(VertexId v, const Eigen::Vector2d& p) {
   if (!IsAlive(v)) return TriangulationStatus::kUnknownVertex;
   if (IsFrameVertex(v)) return TriangulationStatus::kFrameVertex;
-  if (!p.allFinite()) return TriangulationStatus::kInvalidInput;
+  if (!VertexCoordinates(p)) return TriangulationStatus::kInvalidInput;
   if (!StrictlyInsideFrame(p)) return TriangulationStatus::kOutsideFrame;
   if (positions_[static_cast<size_t>(v)] == p) return TriangulationStatus::kOk;
   {

@@ -1,11 +1,20 @@
 // Regressions found by the libFuzzer targets (tests/fuzz): each test is the
 // plain-unit form of one committed input, tests/fuzz/corpus/<target>/crash-<what>.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "reach/ik/behavior.h"
 #include "reach/ik/limb.h"
+#include "reach/ik/math.h"
+#include "reach/ik/posture.h"
+#include "reach/ik/predicates.h"
 #include "reach/ik/limits.h"
 #include "reach/ik/reach_motion.h"
 #include "reach/ik/swing_twist.h"
@@ -136,6 +145,289 @@ TEST(SwingTriangulation, LocateWeightsRebuildTheQueryOnASliverTriangle) {
   }
   EXPECT_LE((rebuilt - p).norm(), 1e-15);
   EXPECT_NEAR(r.barycentric.sum(), 1.0, 1e-15);
+}
+
+// corpus/ik_solve/crash-intervals-drop-range-end: the default arm, a
+// position-only goal in the y-z plane where the base swing meets its limit
+// tangentially at swivel 0. Over [0, 2 pi] the set held 2 pi (the same pose)
+// but not 0, though Solve at 0 is within limits: a search starting there
+// would have skipped a valid swivel.
+TEST(ComputeSwivelIntervals, AFullTurnHoldsBothEndsWhenItHoldsOne) {
+  const Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  SwivelSearch search = DefaultSearch(LimbKind::kRightArm);
+  search.min = 0;
+  search.max = 2 * kPi;
+  search.initial = kPi;
+  // The fuzzer's goal (found with clang), then goals in and near the y-z
+  // plane around it, where the limits are met tangentially at swivel 0.
+  std::vector<Eigen::Vector3d> goals = {
+      {2.3713714109262034e-315, -0.55875968839932855, -0.037250645893288553}};
+  const uint64_t seed = 11;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> y(-0.56, -0.2), z(-0.3, 0.3);
+  for (int i = 0; i < 2000; ++i) {
+    const double x = i % 3 == 0 ? 0.0 : (i % 3 == 1 ? 1e-300 : -4e-320);
+    goals.emplace_back(x, y(rng), z(rng));
+  }
+  int both = 0;
+  for (const Eigen::Vector3d& position : goals) {
+    SCOPED_TRACE(testing::Message() << "seed 11 goal " << position.transpose());
+    LimbGoal goal;
+    goal.position = position;
+    goal.for_effector = true;
+    SwivelIntervalSet set;
+    if (ComputeSwivelIntervals(limb, goal, search, &set) != LimbStatus::kReached) continue;
+    for (const double phi : {0.0, 2 * kPi}) {
+      if (Solve(limb, goal, phi).status == LimbStatus::kReached) {
+        EXPECT_TRUE(set.Contains(phi)) << "swivel " << phi << " is within limits";
+      }
+    }
+    EXPECT_EQ(set.Contains(0.0), set.Contains(2 * kPi));
+    both += set.Contains(0.0) ? 1 : 0;
+  }
+  EXPECT_GT(both, 100);  // the ends are valid often enough for the check to mean something
+}
+
+// open/ik_swing_twist/crash-swing-norm-overflow and -underflow: eq. 7's radial
+// excess took |s| from squares. A swing of 1.1e283 got an infinite margin; a
+// swing of (1e-300, 1e-300) outside semi-axes of 1e-300 (E = 2) got |s| = 0,
+// a zero margin, so the base swing passed and the mid flexion was named.
+TEST(CheckLimits, SwingNormNeitherOverflowsNorUnderflows) {
+  LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
+  LimbConfig config = LimbConfig::Zero();
+  config[0] = 1.1e283;
+  LimitCheck check = CheckLimits(limits, config);
+  EXPECT_EQ(check.joint, LimbJoint::kBaseSwing);
+  EXPECT_TRUE(std::isfinite(check.margin));
+  EXPECT_GT(check.margin, 1e283);
+
+  limits.base_swing = {1e-300, 1e-300};
+  limits.mid_flexion = {1, 2};  // config[3] = 0 is outside: named only if the swing passes
+  config.setZero();
+  config[0] = 1e-300;
+  config[1] = 1e-300;
+  check = CheckLimits(limits, config);
+  EXPECT_EQ(check.joint, LimbJoint::kBaseSwing);
+  EXPECT_GT(check.margin, 0);
+  EXPECT_NEAR(check.margin, std::hypot(1e-300, 1e-300) * (1 - 1 / std::sqrt(2.0)), 1e-315);
+}
+
+// open/ik_swing_twist/crash-target-swing-longer-than-pi and -norm-underflow:
+// TargetSwing took norms from squares; a target a hair off -z gave a swing
+// 6.7e-10 longer than pi, and a target of components ~1e-158 a direction
+// 1.5e-8 off.
+TEST(TargetSwing, TinyComponentsKeepTheSwingWithinPiAndOnTheDirection) {
+  const Eigen::Vector3d targets[] = {
+      {1e-160, 0, -1}, {0, -3e-170, -2}, {8.85e-159, 8.85e-159, 8.85e-159},
+      {-1e-300, 2e-300, 5e-301}, {1e200, -3e199, 2e200}, {4e-155, 0, -1e-150}};
+  for (const Eigen::Vector3d& target : targets) {
+    SCOPED_TRACE(testing::Message() << target.transpose());
+    Eigen::Vector2d swing;
+    double distance = 0;
+    ASSERT_TRUE(TargetSwing(target, &swing, &distance));
+    EXPECT_LE(std::hypot(swing.x(), swing.y()), kPi * (1 + 1e-15));
+    const double big = target.cwiseAbs().maxCoeff();
+    const Eigen::Vector3d dir = (target / big).normalized();
+    EXPECT_NEAR(distance / (big * (target / big).norm()), 1.0, 1e-15);
+    EXPECT_LT((SwingQuat(swing) * Eigen::Vector3d::UnitZ() - dir).norm(), 1e-12);
+  }
+}
+
+std::shared_ptr<const PostureLayout> SpineLayout() {
+  return PostureLayout::Create({{"pelvis", JointType::kRootTranslation}, {"spine", JointType::kBall}});
+}
+
+Posture SpinePosture(const std::shared_ptr<const PostureLayout>& layout, double value) {
+  Posture p(layout);
+  p.SetValues(0, std::vector<double>{0, value, 0});
+  p.SetValues(1, std::vector<double>{0.1, 0.2, 0.3});
+  return p;
+}
+
+// open/ik_behavior/crash-huge-swivel-params and crash-huge-key-values: keys
+// whose swivel params (min -DBL_MAX, max DBL_MAX) or values (~1e308) were
+// finite were accepted, and Evaluate's blend of them overflowed: a NaN
+// search initial, a non-finite posture. Such keys are now refused.
+TEST(BodyBehavior, RefusesSwivelParamsAndValuesWhoseBlendWouldOverflow) {
+  const auto layout = SpineLayout();
+  const SwingEllipse range = DefaultLimits(LimbKind::kRightArm).base_swing;
+  BodyBehavior b(range, SpinePosture(layout, 0));
+  const double big = std::numeric_limits<double>::max();
+  const Eigen::Vector2d swing(0.2, 0.3);
+  EXPECT_EQ(b.AddKey(swing, SpinePosture(layout, 0.1), SwivelParams{0, -big, big}).status,
+            BehaviorEditStatus::kInvalidInput);
+  EXPECT_EQ(b.AddKey(swing, SpinePosture(layout, 1e300)).status, BehaviorEditStatus::kInvalidInput);
+  EXPECT_EQ(b.SetSwivel(0, SwivelParams{0, -2e6, 1}), BehaviorEditStatus::kInvalidInput);
+  EXPECT_EQ(b.SetPosture(1, SpinePosture(layout, -1e151)), BehaviorEditStatus::kInvalidInput);
+  EXPECT_EQ(b.KeyCount(), kFrameVertexCount);  // nothing was added
+
+  // At the bounds, every blend stays finite.
+  for (KeyId corner = 0; corner < kFrameVertexCount; ++corner) {
+    const double sign = corner % 2 == 0 ? 1.0 : -1.0;
+    ASSERT_EQ(b.SetPosture(corner, SpinePosture(layout, sign * kMaxKeyValue)), BehaviorEditStatus::kOk);
+    ASSERT_EQ(b.SetSwivel(corner, SwivelParams{0, -kMaxSwivelParam, kMaxSwivelParam}),
+              BehaviorEditStatus::kOk);
+  }
+  const AddKeyResult added =
+      b.AddKey(swing, SpinePosture(layout, kMaxKeyValue), SwivelParams{kMaxSwivelParam, 0, kMaxSwivelParam});
+  ASSERT_EQ(added.status, BehaviorEditStatus::kOk);
+  BehaviorSample sample = b.MakeSample();
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(0.1, 0.25), Eigen::Vector2d(-1.5, 1.7), swing}) {
+    SCOPED_TRACE(testing::Message() << q.transpose());
+    ASSERT_EQ(b.Evaluate(q, nullptr, &sample), BehaviorStatus::kOk);
+    EXPECT_TRUE(sample.posture.AllFinite());
+    EXPECT_TRUE(std::isfinite(sample.search.initial) && std::isfinite(sample.search.min) &&
+                std::isfinite(sample.search.max));
+    EXPECT_LE(sample.search.min, sample.search.initial);
+    EXPECT_LE(sample.search.initial, sample.search.max);
+  }
+}
+
+// open/ik_motion/crash-duration-lost-in-start-time and
+// crash-tiny-duration-overflow: a duration lost in its start time (3.7e40 +
+// 0.5 == 3.7e40) made Evaluate(start) the end, and a duration of 1.8e-307 over
+// 8.5e62 m an infinite speed; both were kOk.
+TEST(ReachMotion, RefusesMotionsThatDoublesCannotHold) {
+  const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  const Eigen::Vector3d from(0.1, 0.2, 0.3), to(0.4, 0.1, 0.5);
+  ReachMotion m;
+  ASSERT_EQ(m.Start(1.0, from, q, to, q, 0.8), ReachMotionStatus::kOk);
+  EXPECT_EQ(m.Start(3.7e40, from, q, to, q, 0.5), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Start(0, from, q, Eigen::Vector3d(0, -8.5e62, 1.2), q, 1.8e-307),
+            ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Start(0, from, q, to, q, 0.5 * kMinDuration), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Retarget(1.5, to, q, 1e-200), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Retarget(3.7e40, to, q, 0.5), ReachMotionStatus::kInvalidInput);
+  // The refusals left the first motion as it was.
+  EXPECT_EQ(m.start_time(), 1.0);
+  EXPECT_EQ(m.duration(), 0.8);
+
+  // A short but representable motion is finite everywhere.
+  EXPECT_EQ(m.Start(2.0, from, q, to, q, 1e-100), ReachMotionStatus::kInvalidInput);  // 2 + T == 2
+  ASSERT_EQ(m.Start(0.0, from, q, to, q, 1e-100), ReachMotionStatus::kOk);
+  for (const double t : {0.0, 2.5e-101, 5e-101, 1.0}) {
+    HandState s;
+    m.Evaluate(t, &s);
+    EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration)) << t;
+  }
+}
+
+// open/ik_solve/crash-tiny-bone-wrong-side and crash-huge-end-offset: a bone
+// 1e-47 of the other (lost in upper + lower) gave a pose pointing away from
+// the goal, and an end offset of 2e37 on a 0.56 m leg kReached 2.5e37 off it.
+TEST(Solve, RefusesBonesAndOffsetsLostInTheOtherLengths) {
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0, 0, 6.28);
+  Limb leg = MakeLimb(LimbKind::kRightLeg, 8.3e-48, 6.28);
+  EXPECT_EQ(Solve(leg, goal, 0).status, LimbStatus::kInvalidInput);
+  leg = MakeLimb(LimbKind::kRightLeg, 1.4e131, 2.2e-308);
+  goal.position = Eigen::Vector3d(0, 0, 1e131);
+  EXPECT_EQ(Solve(leg, goal, 0).status, LimbStatus::kInvalidInput);
+
+  leg = MakeLimb(LimbKind::kRightLeg, 0.30, 0.26);
+  leg.end_offset = Eigen::Vector3d(0, 0, 2e37);
+  goal.position = Eigen::Vector3d(0.1, -0.3, 0.2);
+  goal.for_effector = true;
+  EXPECT_EQ(Solve(leg, goal, 0).status, LimbStatus::kInvalidInput);
+  EXPECT_EQ(SolveWithSearch(leg, goal, DefaultSearch(LimbKind::kRightLeg)).status,
+            LimbStatus::kInvalidInput);
+  // Within the bound a lopsided limb still solves exactly.
+  leg = MakeLimb(LimbKind::kRightLeg, 1.0, 1e-11);
+  goal = LimbGoal{};
+  goal.position = Eigen::Vector3d(0.3, -0.9, 0.1).normalized() * (1.0 + 0.5e-11);
+  const LimbSolution sol = Solve(leg, goal, 0, SolveOptions{.check_limits = false});
+  ASSERT_EQ(sol.status, LimbStatus::kReached);
+  EXPECT_LT((ForwardKinematics(leg, sol.config).end - goal.position).norm(), 1e-12);
+}
+
+// open/ik_solve/timeout-tiny-semi-axis-scan: with a semi-axis of 1e-300 the
+// interval scan's curvature bound overflowed, no cell ever settled and every
+// one was halved down to 1e-10 rad (billions of evaluations). The scan now
+// keeps what its budget cannot settle, and stays conservative.
+TEST(ComputeSwivelIntervals, TinySemiAxesEndAndKeepEveryValidSwivel) {
+  for (const double r : {1e-300, 1e-150, 1e-9}) {
+    SCOPED_TRACE(r);
+    Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+    limb.limits.base_swing = {1.2, r};
+    LimbGoal goal;
+    goal.position = Eigen::Vector3d(0.25, -0.3, 0.2);
+    SwivelSearch search = DefaultSearch(LimbKind::kRightArm);
+    search.min = -kPi;
+    search.max = kPi;
+    search.initial = 0;
+    SwivelIntervalSet set;
+    ASSERT_EQ(ComputeSwivelIntervals(limb, goal, search, &set), LimbStatus::kReached);
+    for (int i = 0; i <= 720; ++i) {
+      const double phi = -kPi + i * (2 * kPi / 720);
+      if (Solve(limb, goal, phi).status == LimbStatus::kReached) {
+        EXPECT_TRUE(set.Contains(phi)) << phi;
+      }
+    }
+  }
+}
+
+// open/ik_behavior/crash-subnormal-swings-insert and -not-delaunay: key
+// swings with a coordinate below 2^-250 are beyond the exact range of
+// Orient2d/InCircle; one tripped InsertAt's assertion (an abort), another
+// left a vertex inside a circumcircle. Insert and Move now refuse them.
+TEST(SwingTriangulation, RefusesCoordinatesBeyondThePredicatesExactRange) {
+  SwingTriangulation t(1.5, 1.5);
+  EXPECT_EQ(t.Insert(Eigen::Vector2d(1e-80, 0.2)).status, TriangulationStatus::kInvalidInput);
+  EXPECT_EQ(t.Insert(Eigen::Vector2d(0.3, -4.9e-324)).status, TriangulationStatus::kInvalidInput);
+  const InsertResult a = t.Insert(Eigen::Vector2d(0, 0.2));
+  ASSERT_EQ(a.status, TriangulationStatus::kOk);
+  EXPECT_EQ(t.Move(a.vertex, Eigen::Vector2d(0.1, -1e-300)), TriangulationStatus::kInvalidInput);
+  EXPECT_EQ(t.Position(a.vertex), Eigen::Vector2d(0, 0.2));
+  // From kMinCoordinate up, points are taken, and the triangulation stays Delaunay.
+  ASSERT_EQ(t.Insert(Eigen::Vector2d(kMinCoordinate, kMinCoordinate)).status, TriangulationStatus::kOk);
+  ASSERT_EQ(t.Insert(Eigen::Vector2d(-kMinCoordinate, 2 * kMinCoordinate)).status, TriangulationStatus::kOk);
+  ASSERT_EQ(t.Insert(Eigen::Vector2d(3 * kMinCoordinate, -kMinCoordinate)).status, TriangulationStatus::kOk);
+  ASSERT_EQ(t.Move(a.vertex, Eigen::Vector2d(kMinCoordinate, 0)), TriangulationStatus::kOk);
+  for (int i = 0; i < t.TriangleCount(); ++i) {
+    const std::array<VertexId, 3> v = t.Triangle(i);
+    for (VertexId w = 0; w < t.VertexIdEnd(); ++w) {
+      if (!t.IsAlive(w) || w == v[0] || w == v[1] || w == v[2]) continue;
+      EXPECT_LE(InCircle(t.Position(v[0]), t.Position(v[1]), t.Position(v[2]), t.Position(w)), 0)
+          << "vertex " << w << " inside triangle " << i << "'s circumcircle";
+    }
+  }
+}
+
+// open/ik_behavior/crash-locate-weights-off (-2, -3): near-duplicate keys
+// (2^-52 apart) make sliver triangles reaching to far vertices; a query on
+// or near the line to one of those gets determinants whose floating-point
+// error is far beyond their sum, the area, and the weights rebuilt a point
+// 10% off the query. Random slivers and queries along their long sides.
+TEST(SwingTriangulation, LocateWeightsRebuildQueriesAlongSliverTriangles) {
+  const uint64_t seed = 5;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1), along(0.01, 0.99);
+  std::uniform_int_distribution<int> ulps(1, 8);
+  double worst = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    SCOPED_TRACE(testing::Message() << "seed 5 trial " << trial);
+    const double half = 1.8;
+    SwingTriangulation t(half, half);
+    const Eigen::Vector2d base(trial % 2 == 0 ? 0.0 : 0.5 * u(rng), trial % 3 == 0 ? 0.0 : 0.5 * u(rng));
+    ASSERT_EQ(t.Insert(base).status, TriangulationStatus::kOk);
+    const double step = ulps(rng) * std::numeric_limits<double>::epsilon();
+    const Eigen::Vector2d twin = base + Eigen::Vector2d(step, trial % 4 == 0 ? step : 0.0);
+    ASSERT_EQ(t.Insert(twin).status, TriangulationStatus::kOk);
+    for (int k = 0; k < 3; ++k) t.Insert(Eigen::Vector2d(1.5 * u(rng), 1.5 * u(rng)));
+    for (VertexId far = 0; far < t.VertexIdEnd(); ++far) {
+      if (!t.IsAlive(far)) continue;
+      for (const Eigen::Vector2d& from : {base, twin}) {
+        const Eigen::Vector2d q = from + along(rng) * (t.Position(far) - from);
+        const LocateResult r = t.Locate(q, nullptr);
+        ASSERT_EQ(r.status, TriangulationStatus::kOk);
+        Eigen::Vector2d rebuilt = Eigen::Vector2d::Zero();
+        for (int k = 0; k < 3; ++k) rebuilt += r.barycentric[k] * t.Position(r.vertices[static_cast<size_t>(k)]);
+        worst = std::max(worst, (rebuilt - q).norm());
+        EXPECT_LE((rebuilt - q).norm(), 1e-12) << "query " << q.transpose();
+      }
+    }
+  }
+  RecordProperty("worst_rebuild_error", std::to_string(worst));
 }
 
 }  // namespace

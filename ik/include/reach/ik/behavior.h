@@ -37,7 +37,14 @@ using KeyId = VertexId;
 inline constexpr KeyId kNoKey = kNoVertex;
 
 // The swivel-search parameters an extended behavior blends (rad), with
-// min <= initial <= max. A blend of such triples keeps that order.
+// min <= initial <= max, each within kMaxSwivelParam. A blend of such triples
+// keeps that order.
+// Bounds on what a key holds, so that blends and the weight's interpolation
+// stay finite: a swivel beyond a million radians, or a joint value beyond
+// 1e150, means nothing (such sums overflowed to a NaN search).
+inline constexpr double kMaxSwivelParam = 1e6;
+inline constexpr double kMaxKeyValue = 1e150;
+
 struct SwivelParams {
   double initial = Deg(30);
   double min = Deg(-15);
@@ -48,7 +55,9 @@ enum class BehaviorEditStatus : uint8_t {
   kOk,
   kDuplicate,       // another key has exactly this swing
   kOutsideFrame,    // the swing is not strictly inside the frame
-  kInvalidInput,    // NaN/Inf swing or posture value, or swivel params out of order
+  // NaN/Inf swing, a posture value beyond kMaxKeyValue, swivel params out of
+  // order or beyond kMaxSwivelParam
+  kInvalidInput,
   kLayoutMismatch,  // the posture's layout is not the behavior's
   kUnknownKey,      // no key has this id
   kFrameKey,        // frame keys cannot be moved or removed

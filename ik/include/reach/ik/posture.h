@@ -110,6 +110,8 @@ class Posture {
 
   // True when every set value is finite.
   bool AllFinite() const;
+  // Every set value has |v| <= bound (NaN never is).
+  bool AllWithin(double bound) const;
 
  private:
   friend PostureStatus Lerp(const Posture& a, const Posture& b, double t, Posture* out);

@@ -17,6 +17,14 @@ namespace reach {
 double Orient2d(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                 const Eigen::Vector2d& c);
 
+// Orient2d with its magnitude within `tolerance` (> 0) of the exact value,
+// and the same exact sign: the floating-point determinant when its error
+// bound is within the tolerance, else the exact one rounded. Orient2d only
+// promises the sign; barycentric weights on a sliver triangle, whose area is
+// far below the edge products, need the magnitude too.
+double Orient2dWithin(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                      const Eigen::Vector2d& c, double tolerance);
+
 // > 0 when d lies strictly inside the circle through a, b, c, < 0 when
 // strictly outside, exactly 0 when the four points are co-circular (or a, b,
 // c collinear and d on their line). The sign assumes a, b, c counter-clockwise

@@ -17,8 +17,13 @@ namespace reach {
 
 enum class ReachMotionStatus : uint8_t {
   kOk,
-  kInvalidInput,  // NaN/Inf, non-unit quaternion, non-positive duration, bad law
+  // NaN/Inf, non-unit quaternion, non-positive duration, bad law, or a motion
+  // doubles cannot hold: a duration below kMinDuration, one lost in the start
+  // time (start + T == start), or a distance whose speed overflows.
+  kInvalidInput,
 };
+// The shortest duration a motion accepts, s: its square is a normal double.
+inline constexpr double kMinDuration = 1e-150;
 const char* ToString(ReachMotionStatus status);  // "ok", "invalid_input"
 
 // Movement time T = a + b log2(1 + D / W) (Fitts' law, Shannon form),
@@ -57,7 +62,8 @@ class ReachMotion {
   ReachMotion() = default;
 
   // A motion from rest at `from` to `to`, starting at `start_time` (s) and
-  // lasting `duration` (s, > 0). On bad input the motion is left unchanged.
+  // lasting `duration` (s, >= kMinDuration). On bad input the motion is left
+  // unchanged.
   ReachMotionStatus Start(double start_time, const Eigen::Vector3d& from_position,
                           const Eigen::Quaterniond& from_orientation,
                           const Eigen::Vector3d& to_position,

@@ -19,7 +19,8 @@ enum class LimbStatus : uint8_t {
   kJointLimit,       // config reaches the goal but violates `joint` by `margin`
   kCollision,        // config reaches the goal but the validity predicate refused it
   kInvalidInput,     // NaN/Inf, non-unit quaternion, non-positive length, bad range
-                     // (or upper + lower outside [1e-300, 1e300] m, which overflows)
+                     // (or upper + lower outside [1e-300, 1e300] m, which overflows,
+                     // or a bone or end offset 1e12 times longer than a bone)
 };
 // Lower-case names as used by `reach ik`: "reached", "unreachable_far",
 // "unreachable_near", "degenerate", "joint_limit", "collision", "invalid_input".

@@ -32,11 +32,16 @@ using VertexId = int32_t;
 inline constexpr VertexId kNoVertex = -1;
 inline constexpr int kFrameVertexCount = 4;
 
+// The smallest non-zero vertex coordinate (rad) Insert and Move accept:
+// products of smaller ones underflow, beyond the predicates' exact range
+// (predicates.h), and a swing of 1e-70 rad means nothing.
+inline constexpr double kMinCoordinate = 1e-70;
+
 enum class TriangulationStatus : uint8_t {
   kOk,
   kDuplicate,      // the point coincides exactly with an existing vertex
   kOutsideFrame,   // Insert/Move: not strictly inside the frame; Locate: outside the closed frame
-  kInvalidInput,   // NaN or infinite coordinate
+  kInvalidInput,   // NaN or infinite coordinate; Insert/Move: also one below kMinCoordinate
   kUnknownVertex,  // no live vertex has this id
   kFrameVertex,    // frame vertices cannot be removed or moved
 };
