@@ -640,6 +640,11 @@ std::shared_ptr<const BodyBehavior> BuildBehavior(const BehaviorDesc& desc, cons
             "<search> needs min <= initial <= max once the arm's defaults fill what is not given "
             "(min " + Rounded(ToDeg(search.min)) + ", initial " + Rounded(ToDeg(search.initial)) +
                 ", max " + Rounded(ToDeg(search.max)) + " degrees)");
+  for (const double v : {search.min, search.initial, search.max}) {
+    if (!(std::abs(v) <= kMaxSwivelParam))
+      ThrowAt(s.where.line > 0 ? s.where : desc.where,
+              "<search> swivels must lie within +-" + Rounded(kMaxSwivelParam) + " rad");
+  }
   const double margin = desc.frame_margin ? ToRadians(*desc.frame_margin, unit) : Deg(20);
   auto behavior = std::make_shared<BodyBehavior>(range, neutral, search, margin);
 
@@ -652,7 +657,9 @@ std::shared_ptr<const BodyBehavior> BuildBehavior(const BehaviorDesc& desc, cons
     const KeyId id = static_cast<KeyId>(k.corner);
     if (behavior->SetPosture(id, p) != BehaviorEditStatus::kOk)
       ThrowAt(k.where, "<frame-key>: the posture is not valid");
-    if (k.swivel) behavior->SetSwivel(id, swivel_of(*k.swivel));
+    if (k.swivel && behavior->SetSwivel(id, swivel_of(*k.swivel)) != BehaviorEditStatus::kOk)
+      ThrowAt(k.swivel->where, "<swivel> values must lie within +-" + Rounded(kMaxSwivelParam) +
+                                   " rad, min <= initial <= max");
   }
   const double hx = std::min(range.rx + margin, BodyBehavior::kMaxFrameHalf);
   const double hy = std::min(range.ry + margin, BodyBehavior::kMaxFrameHalf);
@@ -672,6 +679,10 @@ std::shared_ptr<const BodyBehavior> BuildBehavior(const BehaviorDesc& desc, cons
                              ": the swing range plus the frame margin)");
       case BehaviorEditStatus::kDuplicate:
         ThrowAt(k.where, "<key> 'swing' repeats another key's swing");
+      case BehaviorEditStatus::kInvalidInput:
+        ThrowAt(k.where, std::string("<key>: ") + ToString(r.status) + " (joint values must lie within +-" +
+                             Rounded(kMaxKeyValue) + ", <swivel> values within +-" +
+                             Rounded(kMaxSwivelParam) + " rad)");
       default:
         ThrowAt(k.where, std::string("<key>: ") + ToString(r.status));
     }

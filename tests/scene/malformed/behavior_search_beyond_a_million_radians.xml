@@ -1,0 +1,15 @@
+<!-- expect: 5: <search> swivels must lie within +-1000000 rad -->
+<scene version="1">
+  <character name="a" asset="builtin:default">
+    <behavior arm="right">
+      <search initial="30" min="-1e300" max="130"/>
+      <layout>
+        <joint name="spine_01" type="ball"/>
+        <joint name="pelvis.translation" type="root_translation"/>
+      </layout>
+      <key swing="0 90">
+        <joint name="spine_01" values="0 3 0"/>
+      </key>
+    </behavior>
+  </character>
+</scene>
