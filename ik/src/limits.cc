@@ -13,9 +13,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // infinitely far outside so that a broken config never passes.
 double RangeExcess(const Range& r, double v) {
   if (v >= r.min && v <= r.max) return 0;
-  if (v < r.min) return r.min - v;
-  if (v > r.max) return v - r.max;
-  return kInf;
+  if (!(v < r.min) && !(v > r.max)) return kInf;  // NaN
+  const double bound = v < r.min ? r.min : r.max;
+  const double x = v < r.min ? bound - v : v - bound;
+  // A finite value and a finite limit can be more than DBL_MAX apart: the
+  // margin is then the largest double, not infinite.
+  if (std::isinf(x) && std::isfinite(v) && std::isfinite(bound)) {
+    return std::numeric_limits<double>::max();
+  }
+  return x;
 }
 
 // Radial excess |s| (1 - 1/sqrt(E)) of eq. 7, or 0 inside. Only a NaN E (a

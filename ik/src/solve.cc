@@ -42,10 +42,10 @@ constexpr double kHuge = 1e150;
 // Limbs (upper + lower) outside this range are refused as invalid input.
 constexpr double kMinUnit = 1e-300;
 constexpr double kMaxUnit = 1e300;
-// A bone (or end offset) this small against the other lengths is lost in
-// their sum: the triangle no longer closes in floating point and eq. 1's
-// normalisation divides 0 by 0. Such limbs are refused, not solved wrongly.
-constexpr double kMinLengthRatio = 1e-12;
+// A bone (or end offset) smaller than kMinLengthRatio (solve.h) against the
+// other lengths is lost in their sum: the triangle no longer closes in
+// floating point and eq. 1's normalisation divides 0 by 0. Such limbs are
+// refused, not solved wrongly.
 
 bool ProportionedLimb(const Limb& limb) {
   const double u = limb.upper, l = limb.lower;

@@ -430,5 +430,37 @@ TEST(SwingTriangulation, LocateWeightsRebuildQueriesAlongSliverTriangles) {
   RecordProperty("worst_rebuild_error", std::to_string(worst));
 }
 
+// open/ik_swing_twist/crash-range-excess-overflow: a finite flexion (or
+// twist) limit and a finite config value more than DBL_MAX apart made
+// RangeExcess's difference overflow: an infinite margin for a finite config.
+// The margin saturates at the largest double; NaN stays infinitely outside.
+TEST(CheckLimits, RangeExcessOfFiniteValuesIsFinite) {
+  const double big = std::numeric_limits<double>::max();
+  LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
+  for (const double v : {-big, big}) {
+    SCOPED_TRACE(testing::Message() << "flexion " << v);
+    // The limit on the far side: |v - limit| is 1.5 DBL_MAX.
+    limits.mid_flexion = v < 0 ? Range{0.5 * big, 0.75 * big} : Range{-0.75 * big, -0.5 * big};
+    LimbConfig config = LimbConfig::Zero();
+    config[3] = v;
+    const LimitCheck check = CheckLimits(limits, config);
+    EXPECT_EQ(check.joint, LimbJoint::kMidFlexion);
+    EXPECT_TRUE(std::isfinite(check.margin) && check.margin > 0) << check.margin;
+  }
+  limits.base_twist = Range{-big, -0.5 * big};
+  LimbConfig config = LimbConfig::Zero();
+  config[2] = big;
+  const LimitCheck twist = CheckLimits(limits, config);
+  EXPECT_EQ(twist.joint, LimbJoint::kBaseTwist);
+  EXPECT_EQ(twist.margin, big);
+  // Normal values keep their plain difference.
+  limits = DefaultLimits(LimbKind::kRightArm);
+  config = LimbConfig::Zero();
+  config[3] = limits.mid_flexion.max + 0.25;
+  EXPECT_EQ(CheckLimits(limits, config).margin, config[3] - limits.mid_flexion.max);
+  config[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(CheckLimits(limits, config).margin, std::numeric_limits<double>::infinity());
+}
+
 }  // namespace
 }  // namespace reach

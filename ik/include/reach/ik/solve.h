@@ -22,6 +22,11 @@ enum class LimbStatus : uint8_t {
                      // (or upper + lower outside [1e-300, 1e300] m, which overflows,
                      // or a bone or end offset 1e12 times longer than a bone)
 };
+// The limb proportions Solve accepts: each bone at least kMinLengthRatio
+// times the other, and |end offset| * kMinLengthRatio at most upper + lower.
+// A length smaller than that is lost in their sum (the triangle no longer
+// closes in floating point).
+inline constexpr double kMinLengthRatio = 1e-12;
 // Lower-case names as used by `reach ik`: "reached", "unreachable_far",
 // "unreachable_near", "degenerate", "joint_limit", "collision", "invalid_input".
 const char* ToString(LimbStatus status);
