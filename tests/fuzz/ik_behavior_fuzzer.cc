@@ -2,8 +2,9 @@
 // arbitrary doubles. A sequence of operations (add, remove, move, set
 // posture, set or clear swivel params, evaluate) runs on one BodyBehavior;
 // after each the fuzzer checks what the headers promise:
-//   - edit statuses match the input (non-finite -> invalid_input, outside
-//     the frame -> outside_frame, frame keys and unknown ids refused, a
+//   - edit statuses match the input (non-finite, a swing coordinate below
+//     kMinCoordinate, a value beyond kMaxKeyValue or a swivel beyond
+//     kMaxSwivelParam -> invalid_input, outside the frame -> outside_frame, frame keys and unknown ids refused, a
 //     duplicate names the key already there) and the key set follows;
 //   - the swing triangulation stays a Delaunay triangulation of the frame:
 //     counter-clockwise triangles, mutual neighbours, 2 (V - 3) triangles, no
@@ -62,37 +63,29 @@ Posture ReadPosture(FuzzReader& in, bool any) {
     const int n = Layout()->size(j);
     for (int i = 0; i < n; ++i) {
       v[i] = any ? in.Any(-1.0, 1.0) : in.Finite(-1.0, 1.0);
-      // Open finding (open/ik_behavior/crash-huge-key-values): finite key
-      // values near the double range's end overflow in Blend3 and Evaluate
-      // returns a non-finite posture. With REACH_FUZZ_SKIP_OPEN=1 values
-      // above 1e150 are read as 1.
-      if (SkipOpenFindings() && std::abs(v[i]) > 1e150 && std::isfinite(v[i])) v[i] = 1;
     }
     p.SetValues(j, std::span<const double>(v, static_cast<size_t>(n)));
   }
   return p;
 }
 
-// Open finding (open/ik_behavior/crash-huge-swivel-params): finite swivel
-// params near the double range's end (min -DBL_MAX, max DBL_MAX) overflow
-// when Evaluate blends them, and the sample's initial is NaN. With
-// REACH_FUZZ_SKIP_OPEN=1 params above 1e150 are read as 0.5.
-double SwivelValue(double v) {
-  return SkipOpenFindings() && std::isfinite(v) && std::abs(v) > 1e150 ? 0.5 : v;
-}
-
 SwivelParams ReadSwivel(FuzzReader& in) {
   SwivelParams s;
-  s.initial = SwivelValue(in.Any(-1.0, 2.5));
-  s.min = SwivelValue(in.Any(-1.0, 1.0));
-  s.max = SwivelValue(in.Any(0.5, 2.5));
+  s.initial = in.Any(-1.0, 2.5);
+  s.min = in.Any(-1.0, 1.0);
+  s.max = in.Any(0.5, 2.5);
   return s;
 }
 
+// behavior.h: in order and each within kMaxSwivelParam (NaN never is).
 bool ValidSwivel(const SwivelParams& p) {
-  return std::isfinite(p.initial) && std::isfinite(p.min) && std::isfinite(p.max) &&
-         p.min <= p.initial && p.initial <= p.max;
+  auto within = [](double v) { return std::abs(v) <= kMaxSwivelParam; };
+  return within(p.initial) && within(p.min) && within(p.max) && p.min <= p.initial &&
+         p.initial <= p.max;
 }
+
+// behavior.h: key values are refused beyond kMaxKeyValue (and NaN/Inf).
+bool ValidPosture(const Posture& p) { return p.AllWithin(kMaxKeyValue); }
 
 bool StrictlyInside(const SwingTriangulation& t, const Eigen::Vector2d& s) {
   return s.allFinite() && std::abs(s.x()) < t.half_x() && std::abs(s.y()) < t.half_y();
@@ -108,18 +101,18 @@ KeyId PickKey(FuzzReader& in, const BodyBehavior& b) {
   return static_cast<KeyId>(in.Int(-3, 300));
 }
 
-// Open finding (open/ik_behavior/crash-subnormal-swings-*): swings with a
-// coordinate below the predicates' exact range (2^-250) break the Delaunay
-// triangulation (InsertAt asserts, circumcircles hold vertices). With
-// REACH_FUZZ_SKIP_OPEN=1 such coordinates are read as 0.
-double Swing(double c) {
-  return SkipOpenFindings() && c != 0 && std::abs(c) < 0x1p-250 ? 0.0 : c;
-}
-
 Eigen::Vector2d ReadSwing(FuzzReader& in, const BodyBehavior& b) {
   const double hx = b.triangulation().half_x(), hy = b.triangulation().half_y();
-  const double x = Swing(in.Any(-1.1 * hx, 1.1 * hx));
-  return Eigen::Vector2d(x, Swing(in.Any(-1.1 * hy, 1.1 * hy)));
+  const double x = in.Any(-1.1 * hx, 1.1 * hx);
+  return Eigen::Vector2d(x, in.Any(-1.1 * hy, 1.1 * hy));
+}
+
+// triangulation.h: a key swing AddKey/MoveKey accept: finite, each
+// coordinate 0 or at least kMinCoordinate in magnitude (smaller ones are
+// beyond the exact predicates' range).
+bool ValidKeySwing(const Eigen::Vector2d& s) {
+  auto ok = [](double c) { return c == 0 || std::abs(c) >= kMinCoordinate; };
+  return s.allFinite() && ok(s.x()) && ok(s.y());
 }
 
 void CheckTriangulation(const SwingTriangulation& t) {
@@ -351,7 +344,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         FUZZ_TRACE("AddKey(%a, %a)%s\n", s.x(), s.y(), with_swivel ? " with swivel" : "");
         const AddKeyResult r = with_swivel ? b.AddKey(s, p, sw) : b.AddKey(s, p);
         FUZZ_TRACE("  = %s key %d\n", ToString(r.status), r.key);
-        const bool bad = !p.AllFinite() || (with_swivel && !ValidSwivel(sw)) || !s.allFinite();
+        const bool bad = !ValidPosture(p) || (with_swivel && !ValidSwivel(sw)) || !ValidKeySwing(s);
         if (bad) {
           FUZZ_CHECK(r.status == BehaviorEditStatus::kInvalidInput, "bad key gave %s",
                      ToString(r.status));
@@ -400,11 +393,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           FUZZ_CHECK(st == BehaviorEditStatus::kFrameKey, "move of frame key gave %s",
                      ToString(st));
         } else if (st == BehaviorEditStatus::kOk) {
-          FUZZ_CHECK(StrictlyInside(t, s) && b.Swing(k) == s, "move ok but key not at target");
+          FUZZ_CHECK(ValidKeySwing(s) && StrictlyInside(t, s) && b.Swing(k) == s,
+                     "move ok but key not at target (or a refused swing)");
         } else {
           FUZZ_CHECK(b.Swing(k) == old, "a failed move (%s) moved the key", ToString(st));
-          if (!s.allFinite()) {
-            FUZZ_CHECK(st == BehaviorEditStatus::kInvalidInput, "NaN move gave %s",
+          if (!ValidKeySwing(s)) {
+            FUZZ_CHECK(st == BehaviorEditStatus::kInvalidInput, "NaN or tiny move gave %s",
                        ToString(st));
           } else if (!StrictlyInside(t, s)) {
             FUZZ_CHECK(st == BehaviorEditStatus::kOutsideFrame, "outside move gave %s",
@@ -421,7 +415,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const Posture p = ReadPosture(in, true);
         const BehaviorEditStatus st = b.SetPosture(k, p);
         const BehaviorEditStatus want = !b.HasKey(k)      ? BehaviorEditStatus::kUnknownKey
-                                        : !p.AllFinite() ? BehaviorEditStatus::kInvalidInput
+                                        : !ValidPosture(p) ? BehaviorEditStatus::kInvalidInput
                                                          : BehaviorEditStatus::kOk;
         FUZZ_CHECK(st == want, "set posture gave %s", ToString(st));
         break;

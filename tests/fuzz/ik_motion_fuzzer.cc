@@ -1,7 +1,7 @@
 // libFuzzer target: reach motions (paper "Animating Reaching Motions") started,
 // retargeted and evaluated with arbitrary doubles. Checks:
-//   - bad input (NaN/Inf, non-unit quaternion, duration <= 0, bad Fitts law)
-//     is kInvalidInput and leaves the motion unchanged;
+//   - bad input (NaN/Inf, non-unit quaternion, duration <= 0, bad Fitts law,
+//     a motion doubles cannot hold: see Representable) is kInvalidInput and leaves the motion unchanged;
 //   - every evaluated state of an accepted motion is finite, its orientation
 //     unit; before the start it is the start state, at and after the end the
 //     target exactly, at rest, done;
@@ -68,25 +68,33 @@ bool FittsOk(const FittsLaw& law, double distance) {
   return t <= static_cast<long double>(std::numeric_limits<double>::max());
 }
 
-// Open findings (open/ik_motion/): Start and Retarget accept
-//   - crash-tiny-duration-overflow: a duration so short, or a path so long,
-//     that the quintic's velocity (~D / T) or acceleration (~D / T^2)
-//     overflows, and Evaluate then gives Inf or NaN;
-//   - crash-duration-lost-in-start-time: a start time so large that
-//     start + T == start: the motion ends where it starts, and Evaluate at
-//     the start gives the target, not the start state.
-// With REACH_FUZZ_SKIP_OPEN=1 such calls are skipped: start + T == start, T^2
-// below DBL_MIN, or 16 times the motion's extent (path, start velocity and
-// acceleration over T, positions) over T^2 not finite.
-bool SkipOpenMotion(double start, double duration, const HandState& from,
-                    const Eigen::Vector3d& to) {
+// reach_motion.h: a motion doubles can hold. A duration below kMinDuration,
+// one lost in the start time (start + T == start), or a distance whose
+// speed overflows (its largest component over T^2 not finite) is refused.
+bool Representable(double start, double duration, const Eigen::Vector3d& delta) {
+  return duration >= kMinDuration && start + duration > start &&
+         std::isfinite(delta.cwiseAbs().maxCoeff() / (duration * duration));
+}
+
+// Open findings (open/ik_motion/crash-start-time-and-near-unit-target,
+// crash-retarget-carries-huge-angular-velocity): Start and Retarget accept
+//   - a duration whose square overflows (a Fitts law with min_duration
+//     4.5e279): Set's a0 T^2 is 0 * Inf, and every state is NaN;
+//   - a retarget carrying a velocity, acceleration or angular velocity that
+//     the new duration cannot hold (after a 1e-120 s turn, omega ~ 1e119 rad/s:
+//     RightJacobianTimes' r x (r x v) overflows to Inf, times b = 0).
+// With REACH_FUZZ_SKIP_OPEN=1 such calls are skipped: T^2 not finite, 16
+// times the carried extent (|v| T + |a| T^2 + the path) or over T^2 not
+// finite, or |omega|^3 T^2 beyond 1e300.
+bool SkipOpenMotion(double duration, const HandState& from, const Eigen::Vector3d& to) {
   if (!SkipOpenFindings()) return false;
-  if (std::isfinite(start) && start + duration == start) return true;
   const double t = duration, t2 = t * t;
-  const double extent = (to - from.position).norm() + from.velocity.norm() * t +
-                        from.acceleration.norm() * t2 + from.position.cwiseAbs().maxCoeff() +
-                        to.cwiseAbs().maxCoeff();
-  return !(t2 >= std::numeric_limits<double>::min()) || !std::isfinite(16 * extent / t2);
+  if (!std::isfinite(t2)) return true;
+  const double extent = (to - from.position).cwiseAbs().maxCoeff() + from.velocity.norm() * t +
+                        from.acceleration.norm() * t2;
+  const double w = from.angular_velocity.norm();
+  return !std::isfinite(16 * extent) || !std::isfinite(16 * extent / t2) ||
+         !(w * w * w * t2 <= 1e300);
 }
 
 // The duration a valid Start or Retarget uses.
@@ -175,8 +183,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         HandState rest;
         rest.position = from;
         if (IsFinite(from) && IsFinite(to) &&
-            SkipOpenMotion(t0, DurationOf(with_law, law, duration, (to - from).norm()), rest,
-                           to)) {
+            SkipOpenMotion(DurationOf(with_law, law, duration, (to - from).norm()), rest, to)) {
           break;
         }
         const ReachMotionStatus st = with_law ? m.Start(t0, from, qf, to, qt, law)
@@ -190,7 +197,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const bool valid = std::isfinite(t0) && IsFinite(from) && IsFinite(to) && IsUnit(qf) &&
                            IsUnit(qt) &&
                            (with_law ? FittsOk(law, (to - from).norm())
-                                     : std::isfinite(duration) && duration > 0);
+                                     : std::isfinite(duration) && duration > 0) &&
+                           Representable(t0, DurationOf(with_law, law, duration, (to - from).norm()),
+                                         to - from);
         FUZZ_CHECK(st == (valid ? ReachMotionStatus::kOk : ReachMotionStatus::kInvalidInput),
                    "Start gave %s", ToString(st));
         if (st != ReachMotionStatus::kOk) {
@@ -214,8 +223,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         HandState old;
         m.Evaluate(t, &old);
         if (IsFinite(to) &&
-            SkipOpenMotion(
-                t, DurationOf(with_law, law, duration, (to - old.position).norm()), old, to)) {
+            SkipOpenMotion(DurationOf(with_law, law, duration, (to - old.position).norm()), old,
+                           to)) {
           break;
         }
         const ReachMotionStatus st =
@@ -226,7 +235,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                    law.min_duration, ToString(st));
         const bool valid = std::isfinite(t) && IsFinite(to) && IsUnit(qt) &&
                            (with_law ? FittsOk(law, (to - old.position).norm())
-                                     : std::isfinite(duration) && duration > 0);
+                                     : std::isfinite(duration) && duration > 0) &&
+                           Representable(
+                               t, DurationOf(with_law, law, duration, (to - old.position).norm()),
+                               to - old.position);
         FUZZ_CHECK(st == (valid ? ReachMotionStatus::kOk : ReachMotionStatus::kInvalidInput),
                    "Retarget gave %s", ToString(st));
         if (st != ReachMotionStatus::kOk) {

@@ -168,29 +168,23 @@ struct GoalFacts {
   Eigen::Vector3d e = Eigen::Vector3d::Zero();  // the end joint goal (plain)
 };
 
-// Open findings (open/ik_solve/crash-tiny-bone-*, crash-huge-end-offset): a
-// bone under ~1e-16 of the other is lost in upper + lower and Solve returns a
-// pose on the wrong side as kReached, or intervals that miss valid swivels;
-// an end offset 1e37 times the limb gives kReached for a position-only
-// effector goal with FK 2.5e37 off it. With REACH_FUZZ_SKIP_OPEN=1 inputs
-// whose lengths (upper, lower, |end offset| when not 0) differ by more than
-// 1e14 are skipped.
-bool SkipDisparateLengths(const Limb& limb) {
-  const double u = std::abs(limb.upper), l = std::abs(limb.lower);
-  const double o = limb.end_offset.norm();
-  return SkipOpenFindings() &&
-         (!(u > 1e-14 * l && l > 1e-14 * u) || !(o <= 1e14 * std::min(u, l)));
+// solve.h: limbs whose lengths are out of proportion (a bone below
+// kMinLengthRatio of the other, an end offset beyond upper + lower over it)
+// are invalid input.
+bool Proportioned(const Limb& limb) {
+  const double u = limb.upper, l = limb.lower;
+  return u >= kMinLengthRatio * l && l >= kMinLengthRatio * u &&
+         limb.end_offset.stableNorm() * kMinLengthRatio <= u + l;
 }
 
-// Open finding (open/ik_solve/timeout-tiny-semi-axis-scan): with a swing
-// ellipse semi-axis so small that 1 / r^2 overflows (here 1e-300), the
-// interval scan's curvature bound l2 is infinite and ScanBand halves every
-// cell down to kMinCell (1e-10): billions of cells, a hang. With
-// REACH_FUZZ_SKIP_OPEN=1 limits with a semi-axis below 1e-3 rad are skipped.
-bool SkipTinySemiAxis(const Limb& limb) {
-  const LimbLimits& l = limb.limits;
-  return SkipOpenFindings() && (std::abs(l.base_swing.rx) < 1e-3 || std::abs(l.base_swing.ry) < 1e-3 ||
-                                std::abs(l.end_swing.rx) < 1e-3 || std::abs(l.end_swing.ry) < 1e-3);
+// Open finding (open/ik_solve/crash-tiny-end-offset-fk-miss): an end
+// offset that is not zero but far below the limb (4e-296 against 0.56 m)
+// with a position-only effector goal: kJointLimit with FK 1.2e-9 off the
+// goal. With REACH_FUZZ_SKIP_OPEN=1 such limbs (|offset| below 1e-12 of
+// upper + lower, not 0) are skipped.
+bool SkipTinyEndOffset(const Limb& limb) {
+  const double o = limb.end_offset.stableNorm();
+  return SkipOpenFindings() && o > 0 && o < 1e-12 * (std::abs(limb.upper) + std::abs(limb.lower));
 }
 
 GoalFacts Facts(const Limb& limb, const LimbGoal& goal, double swivel, bool check_limits) {
@@ -198,7 +192,7 @@ GoalFacts Facts(const Limb& limb, const LimbGoal& goal, double swivel, bool chec
   f.valid = IsFinite(goal.position) && IsFinite(swivel) && ValidLength(limb.upper) &&
             ValidLength(limb.lower) && IsFinite(limb.end_offset) &&
             (!goal.has_orientation || IsUnit(goal.orientation)) &&
-            (!check_limits || ValidLimits(limb.limits));
+            (!check_limits || ValidLimits(limb.limits)) && Proportioned(limb);
   if (!f.valid) return f;
   const double unit = limb.upper + limb.lower;
   f.moderate = unit > 1e-100 && unit < 1e100 && limb.upper > 1e-60 * unit &&
@@ -413,13 +407,7 @@ void CheckIntervals(const Limb& limb, const LimbGoal& goal, const SwivelSearch& 
     if (!(phi >= search.min && phi <= search.max)) continue;
     const LimbSolution sol = Solve(limb, goal, phi);
     if (sol.status == LimbStatus::kReached) {
-      // Open finding (open/ik_solve/crash-intervals-drop-range-end): for a
-      // search over [0, 2 pi] the set can hold 2 pi but not 0, the same
-      // swivel (default arm, goal (0, -0.5588, -0.0373)). With
-      // REACH_FUZZ_SKIP_OPEN=1 a swivel whose turn by 2 pi is in the set passes.
-      const bool same_angle_in = SkipOpenFindings() &&
-                                 (set.Contains(phi + 2 * kPi) || set.Contains(phi - 2 * kPi));
-      FUZZ_CHECK(set.Contains(phi) || same_angle_in,
+      FUZZ_CHECK(set.Contains(phi),
                  "swivel %.17g is within limits but not in the %d intervals", phi, set.count);
     }
   }
@@ -468,7 +456,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   g_print_case = PrintCase;
   g_case = Case{};
   const Limb limb = g_case.limb = ReadLimb(in);
-  if (SkipDisparateLengths(limb) || SkipTinySemiAxis(limb)) return 0;
+  if (SkipTinyEndOffset(limb)) return 0;
   const LimbGoal goal = g_case.goal = ReadGoal(in, limb);
   const double swivel = g_case.swivel = in.Any(-kPi, kPi);
   SolveOptions options;

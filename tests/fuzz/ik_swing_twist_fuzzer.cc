@@ -92,16 +92,6 @@ void CheckLimitsOf(FuzzReader& in) {
              l.base_swing.rx, l.base_swing.ry, l.base_twist.min, l.base_twist.max,
              l.mid_flexion.min, l.mid_flexion.max, l.mid_twist.min, l.mid_twist.max,
              l.end_swing.rx, l.end_swing.ry, c[0], c[1], c[2], c[3], c[4], c[5], c[6]);
-  // Open finding (open/ik_swing_twist/crash-swing-norm-*): the ellipse excess
-  // takes |s| as s.norm(), whose square overflows for |s| > ~1e154 (infinite
-  // margin) and underflows for |s| < ~1e-154 (margin 0: a violated swing
-  // passes). With REACH_FUZZ_SKIP_OPEN=1 such swings are not checked.
-  if (SkipOpenFindings()) {
-    for (int i : {0, 1, 5, 6}) {
-      const double a = std::abs(c[i]);
-      if (a > 1e150 || (a > 0 && a < 1e-150)) return;
-    }
-  }
   const LimitCheck check = CheckLimits(l, c);
   // The first joint outside, by the documented tests.
   const bool swing_in = EllipseValue(l.base_swing, Eigen::Vector2d(c[0], c[1])) <= 1;
@@ -136,34 +126,23 @@ void CheckTargetSwing(FuzzReader& in) {
   Eigen::Vector2d swing(7, 7);
   double d = -7;
   const bool ok = TargetSwing(target, &swing, &d);
-  const double n = target.norm();
-  // Open finding (open/ik_swing_twist/crash-target-swing-*): TargetSwing
-  // takes norms from squares, which lose bits below ~1e-154: a target below
-  // that gives a direction 1e-8 off, and one whose x or y is that small
-  // against the rest (a target a hair off -z) a swing longer than pi. With
-  // REACH_FUZZ_SKIP_OPEN=1 such targets are only checked for finiteness.
-  if (SkipOpenFindings() && IsFinite(target)) {
-    const double big = target.cwiseAbs().maxCoeff();
-    bool tiny = big < 1e-150;
-    for (int i = 0; i < 3; ++i) {
-      const double a = std::abs(target[i]);
-      tiny = tiny || (a > 0 && a < 1e-150 * big);
-    }
-    if (tiny) {
-      FUZZ_CHECK(!ok || IsFinite(swing), "TargetSwing gave a non-finite swing");
-      return;
-    }
-  }
+  // |target| without the squares' underflow or overflow. TargetSwing's
+  // distance is target.norm() within [1e-150, 1e150] and a scaled norm
+  // outside: within a few ulps of this one, not bit-identical.
+  const double n = target.stableNorm();
   if (!IsFinite(target) || !(n > 0)) {
     FUZZ_CHECK(!ok && swing == Eigen::Vector2d(7, 7) && d == -7,
                "TargetSwing accepted a target at the base or not finite");
     return;
   }
   FUZZ_CHECK(ok, "TargetSwing refused (%.17g, %.17g, %.17g)", target.x(), target.y(), target.z());
-  FUZZ_CHECK(IsFinite(swing) && swing.norm() <= kPi * (1 + 1e-15) && d == n,
-             "swing (%.17g, %.17g) distance %.17g", swing.x(), swing.y(), d);
+  const bool same_distance = std::isfinite(n) ? std::abs(d - n) <= 1e-15 * n : d == n;
+  FUZZ_CHECK(IsFinite(swing) && swing.norm() <= kPi * (1 + 1e-15) && same_distance,
+             "swing (%.17g, %.17g) distance %.17g, |target| %.17g", swing.x(), swing.y(), d, n);
   if (!std::isfinite(n)) return;  // |target| overflows: the direction is that of target / inf
-  const Eigen::Vector3d dir = target / n;
+  // Scaled by the largest component first, so that a tiny target has a
+  // direction too.
+  const Eigen::Vector3d dir = (target / target.cwiseAbs().maxCoeff()).normalized();
   const Eigen::Vector3d z = SwingQuat(swing) * Eigen::Vector3d::UnitZ();
   FUZZ_CHECK((z - dir).norm() <= 1e-9,
              "SwingQuat(swing) z misses the direction by %.3g: target (%.17g, %.17g, %.17g) "
