@@ -3,13 +3,15 @@
 # build-fuzz/, replays each committed corpus (seeds and regression inputs),
 # then fuzzes each target for a bounded time and prints its exec count.
 # Exits non-zero on any crash, leak, timeout, out-of-memory or sanitizer
-# report; the input that did it is left in build-fuzz/fuzz-artifacts/<name>/.
+# report; the input that did it is left in build-fuzz/fuzz-artifacts/<name>/
+# (timed runs), fuzz-artifacts/replay/<name>/ or fuzz-artifacts/open/<name>/,
+# never in the working directory (libFuzzer's default).
 # scripts/test.sh runs it last, with the CI budget of 30 s per target (7
 # targets, 2 at a time: about 2 min after the build); locally run 60 s each,
 # or 600 s for the issue's 10-minute run:
 #   FUZZ_SECONDS=60 scripts/fuzz.sh
 #
-#   FUZZ_SECONDS          fuzzing time per target, s (default 30; 0: replay only)
+#   FUZZ_SECONDS          fuzzing time per target, whole s (default 30; 0: replay only)
 #   REACH_FUZZ_JOBS       targets fuzzed at the same time (default 2)
 #   REACH_FUZZ_TARGETS    a space-separated subset, e.g. "ik_solve ik_csv" (default: all)
 #   REACH_FUZZ_BUILD_DIR  the build directory (default build-fuzz)
@@ -32,19 +34,26 @@ build_jobs="${REACH_JOBS:-2}"
 build="${REACH_FUZZ_BUILD_DIR:-build-fuzz}"
 start_time=$(date +%s)
 
+if ! [[ "$seconds" =~ ^[0-9]+$ ]]; then
+  echo "fuzz: FUZZ_SECONDS must be a non-negative integer (seconds), got '$seconds'" >&2
+  exit 2
+fi
+seconds=$((10#$seconds))
+
 if ! command -v clang++ > /dev/null; then
   echo "fuzz: clang++ not found (Debian: apt-get install clang libclang-rt-14-dev)" >&2
   exit 1
 fi
 
 echo "== $build/ (clang, libFuzzer + AddressSanitizer + UndefinedBehaviorSanitizer)"
+mkdir -p "$build"
 # REACH_SANITIZE puts ASan+UBSan on every library; fuzzer-no-link adds the
 # coverage instrumentation libFuzzer steers by. Tests must be on for tests/
 # to be configured, but only the fuzz targets are built.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DREACH_BUILD_FUZZERS=ON -DREACH_SANITIZE=ON -DREACH_BUILD_TESTS=ON -DREACH_BUILD_BENCH=OFF \
-      -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link > "$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log" >&2; exit 1; }
+      -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link > "$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log" >&2; exit 1; }
 
 list="$build/tests/fuzz/fuzzers.txt"
 if [ ! -f "$list" ]; then
@@ -65,16 +74,23 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 common=(-rss_limit_mb=2048 -timeout=25 -print_final_stats=1)
 logs="$build/fuzz-logs"
 mkdir -p "$logs"
+# libFuzzer writes crash-/timeout-/oom-/leak-<sha1> files to the working
+# directory unless told otherwise: the repository root. Each run gets its own.
+artifacts_root="$build/fuzz-artifacts"
+echo "fuzz: crash artifacts go to $artifacts_root/{replay,open,<target>}/"
 failed=0
 
 # 1. Replay: every committed input once, no mutation.
 for t in $targets; do
   corpus="tests/fuzz/corpus/$t"
   [ -d "$corpus" ] || continue
-  if "$build/tests/fuzz/${t}_fuzzer" "${common[@]}" -runs=0 "$corpus" > "$logs/$t.replay.log" 2>&1; then
+  replay_artifacts="$artifacts_root/replay/$t/"
+  mkdir -p "$replay_artifacts"
+  if "$build/tests/fuzz/${t}_fuzzer" "${common[@]}" -runs=0 -artifact_prefix="$replay_artifacts" \
+       "$corpus" > "$logs/$t.replay.log" 2>&1; then
     echo "fuzz: $t: replayed $(find "$corpus" -type f | wc -l) inputs"
   else
-    echo "fuzz: $t: REPLAY FAILED (tests/fuzz/corpus/$t); log: $logs/$t.replay.log" >&2
+    echo "fuzz: $t: REPLAY FAILED (tests/fuzz/corpus/$t); log: $logs/$t.replay.log; artifacts: $replay_artifacts" >&2
     grep -E "FUZZ_CHECK|REACH_ASSERT|ERROR: |runtime error|Running: " "$logs/$t.replay.log" | tail -6 >&2 || true
     failed=1
   fi
@@ -83,10 +99,13 @@ done
 # Open findings: replayed, reported, not failed on. An input found past the
 # other open findings may fail only with their skips on: both are tried.
 for t in $targets; do
+  open_artifacts="$artifacts_root/open/$t/"
   for f in tests/fuzz/open/"$t"/*; do
     [ -f "$f" ] || continue
-    if "$build/tests/fuzz/${t}_fuzzer" -rss_limit_mb=2048 -timeout=5 -runs=0 "$f" > "$logs/$t.open.log" 2>&1 &&
-       REACH_FUZZ_SKIP_OPEN=1 "$build/tests/fuzz/${t}_fuzzer" -rss_limit_mb=2048 -timeout=5 -runs=0 "$f" \
+    mkdir -p "$open_artifacts"
+    open_args=(-rss_limit_mb=2048 -timeout=5 -runs=0 -artifact_prefix="$open_artifacts")
+    if "$build/tests/fuzz/${t}_fuzzer" "${open_args[@]}" "$f" > "$logs/$t.open.log" 2>&1 &&
+       REACH_FUZZ_SKIP_OPEN=1 "$build/tests/fuzz/${t}_fuzzer" "${open_args[@]}" "$f" \
          > "$logs/$t.open.log" 2>&1; then
       echo "fuzz: $f no longer fails: FIXED? move it to tests/fuzz/corpus/$t/"
     else
@@ -101,7 +120,7 @@ done
 if [ "${REACH_FUZZ_OPEN:-0}" != 1 ]; then export REACH_FUZZ_SKIP_OPEN=1; fi
 run_one() {
   local t="$1"
-  local scratch="$build/fuzz-corpus/$t" artifacts="$build/fuzz-artifacts/$t/"
+  local scratch="$build/fuzz-corpus/$t" artifacts="$artifacts_root/$t/"
   mkdir -p "$scratch" "$artifacts"
   local corpus=("$scratch")
   [ -d "tests/fuzz/corpus/$t" ] && corpus+=("tests/fuzz/corpus/$t")
@@ -136,7 +155,7 @@ if [ "$seconds" -gt 0 ]; then
     printf '%-16s %12s %10s %8s  %s\n' "$t" "${execs:-?}" "${rate:-?}" "$size" "$result"
     if [ "$result" != ok ]; then
       failed=1
-      echo "fuzz: $t FAILED; log: $log" >&2
+      echo "fuzz: $t FAILED; log: $log; artifacts: $artifacts_root/$t/" >&2
       grep -E "FUZZ_CHECK|REACH_ASSERT|ERROR: |runtime error|SUMMARY|Test unit written" "$log" | tail -8 >&2 || true
     fi
   done
