@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
+#include <cstdint>
+#include <utility>
 #include <numbers>
 
 namespace reach {
@@ -346,6 +349,156 @@ SkinnedMeshData MakeBodyPartSkin(const Skeleton& skeleton, std::span<const BodyP
     }
   }
   return skin;
+}
+
+}  // namespace reach
+
+namespace reach {
+
+int OrientClosedParts(const std::vector<Eigen::Vector3d>& positions, std::vector<int>* indices) {
+  std::vector<int>& idx = *indices;
+  const size_t triangles = idx.size() / 3;
+  if (triangles == 0) return 0;
+  // Weld by position, to a grid of 1e-9 of the mesh's size: imported
+  // meshes repeat vertices per face, generated ones at their seams.
+  Eigen::Vector3d lo = positions.front(), hi = lo;
+  for (const Eigen::Vector3d& p : positions) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double size = (hi - lo).norm();
+  const double grid = size > 0 ? 1e-9 * size : 1.0;
+  using Cell = std::array<long long, 3>;
+  std::vector<Cell> cells(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) {
+    for (int c = 0; c < 3; ++c) cells[i][static_cast<size_t>(c)] = std::llround((positions[i][c] - lo[c]) / grid);
+  }
+  std::vector<int> order(positions.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  auto less = [&](int a, int b) { return cells[static_cast<size_t>(a)] < cells[static_cast<size_t>(b)]; };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<uint32_t> weld(positions.size());
+  uint32_t next = 0;
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (i > 0 && less(order[i - 1], order[i])) ++next;
+    weld[static_cast<size_t>(order[i])] = next;
+  }
+  auto corner = [&](size_t t, int k) { return weld[static_cast<size_t>(idx[3 * t + static_cast<size_t>(k)])]; };
+  // Every edge of every triangle, sorted by its undirected key: the
+  // triangles sharing an edge end up next to each other.
+  struct EdgeUse {
+    uint64_t key;   // (min << 32) | max
+    uint32_t tri;
+    bool forward;   // walked min -> max
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * triangles);
+  std::vector<char> degenerate(triangles, 0);
+  for (size_t t = 0; t < triangles; ++t) {
+    // A triangle with welded corners draws nothing: it stays out, by itself.
+    if (corner(t, 0) == corner(t, 1) || corner(t, 1) == corner(t, 2) || corner(t, 2) == corner(t, 0)) {
+      degenerate[t] = 1;
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = corner(t, k), b = corner(t, (k + 1) % 3);
+      const uint64_t key = (static_cast<uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+      uses.push_back({key, static_cast<uint32_t>(t), a < b});
+    }
+  }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key; });
+  // Triangles joined across edges that exactly two share; whether the
+  // neighbour walks the edge the same way (then one of them must flip).
+  std::vector<std::vector<std::pair<uint32_t, bool>>> neighbours(triangles);
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i == 2) {
+      const bool same = uses[i].forward == uses[i + 1].forward;
+      neighbours[uses[i].tri].push_back({uses[i + 1].tri, same});
+      neighbours[uses[i + 1].tri].push_back({uses[i].tri, same});
+    }
+    i = j;
+  }
+  // Parts by breadth-first search, each triangle's flip relative to the
+  // part's first; a flip conflict (a Moebius strip) leaves the part open.
+  std::vector<int> part(triangles, -1);
+  std::vector<char> flip(triangles, 0);
+  std::vector<char> open;
+  std::vector<uint32_t> queue;
+  for (size_t seed = 0; seed < triangles; ++seed) {
+    if (part[seed] >= 0) continue;
+    const int id = static_cast<int>(open.size());
+    open.push_back(0);
+    part[seed] = id;
+    queue.assign(1, static_cast<uint32_t>(seed));
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const uint32_t t = queue[q];
+      if (degenerate[t]) open[static_cast<size_t>(id)] = 1;
+      for (const auto& [n, same] : neighbours[t]) {
+        const char want = static_cast<char>(flip[t] ^ (same ? 1 : 0));
+        if (part[n] < 0) {
+          part[n] = id;
+          flip[n] = want;
+          queue.push_back(n);
+        } else if (flip[n] != want) {
+          open[static_cast<size_t>(id)] = 1;
+        }
+      }
+    }
+  }
+  // Closed: within the part, each edge is walked as often one way as the
+  // other (an edge of four triangles, where two closed parts touch, too).
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i != 2 || part[uses[i].tri] != part[uses[i + 1].tri]) {
+      for (size_t a = i; a < j; ++a) {
+        const int p = part[uses[a].tri];
+        int balance = 0;
+        for (size_t b = i; b < j; ++b) {
+          if (part[uses[b].tri] != p) continue;
+          balance += (uses[b].forward != (flip[uses[b].tri] != 0)) ? 1 : -1;
+        }
+        if (balance != 0) open[static_cast<size_t>(p)] = 1;
+      }
+    }
+    i = j;
+  }
+  // Outward: the signed volume (divergence theorem) of a part wound
+  // counter-clockwise from outside is positive.
+  std::vector<double> volume(open.size(), 0.0);
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);  // fewer cancelling digits
+  for (size_t t = 0; t < triangles; ++t) {
+    const Eigen::Vector3d a = positions[static_cast<size_t>(idx[3 * t])] - centre;
+    const Eigen::Vector3d b = positions[static_cast<size_t>(idx[3 * t + 1])] - centre;
+    const Eigen::Vector3d c = positions[static_cast<size_t>(idx[3 * t + 2])] - centre;
+    const double v = a.dot(b.cross(c)) / 6;
+    volume[static_cast<size_t>(part[t])] += flip[t] ? -v : v;
+  }
+  const double tiny = 1e-12 * size * size * size;
+  std::vector<int> closed, rest;
+  closed.reserve(idx.size());
+  rest.reserve(idx.size());
+  for (size_t t = 0; t < triangles; ++t) {
+    const size_t p = static_cast<size_t>(part[t]);
+    const int* tri = &idx[3 * t];
+    if (open[p] || !(std::abs(volume[p]) > tiny)) {
+      rest.insert(rest.end(), tri, tri + 3);
+      continue;
+    }
+    const bool reverse = (flip[t] != 0) != (volume[p] < 0);
+    if (reverse) {
+      closed.insert(closed.end(), {tri[0], tri[2], tri[1]});
+    } else {
+      closed.insert(closed.end(), tri, tri + 3);
+    }
+  }
+  const int count = static_cast<int>(closed.size() / 3);
+  closed.insert(closed.end(), rest.begin(), rest.end());
+  closed.insert(closed.end(), idx.begin() + static_cast<std::ptrdiff_t>(3 * triangles), idx.end());
+  idx.swap(closed);
+  return count;
 }
 
 }  // namespace reach

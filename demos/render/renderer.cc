@@ -65,6 +65,9 @@ struct GpuMesh {
   GLuint vao = 0, vbo = 0, ibo = 0, skin_vbo = 0;
   GLsizei index_count = 0;
   bool double_sided = true;
+  // Of a double-sided mesh, the first indices: its closed parts, wound
+  // outward, drawn with back faces culled.
+  GLsizei closed_index_count = 0;
   bool alive = false;
   // Bounds for fitting the shadow map: a sphere in the mesh frame, or for
   // a skinned mesh, per joint the radius around it that its vertices keep
@@ -504,8 +507,14 @@ GpuMesh Renderer::Impl::Upload(const MeshData& mesh, const SkinnedMeshData* skin
       v.color[c] = mesh.colors.empty() ? 1.0f : mesh.colors[i][c];
     }
   }
-  std::vector<uint32_t> indices(mesh.indices.begin(), mesh.indices.end());
   GpuMesh gpu;
+  std::vector<int> ordered;
+  if (mesh.double_sided) {
+    ordered = mesh.indices;
+    gpu.closed_index_count = 3 * OrientClosedParts(mesh.positions, &ordered);
+  }
+  const std::vector<int>& source = mesh.double_sided ? ordered : mesh.indices;
+  std::vector<uint32_t> indices(source.begin(), source.end());
   Eigen::Vector3d lo = mesh.positions.front(), hi = lo;
   for (const Eigen::Vector3d& p : mesh.positions) {
     lo = lo.cwiseMin(p);
@@ -683,13 +692,19 @@ void Renderer::Impl::DrawMeshItem(const MeshDraw& draw, bool depth_only, long* t
   gl.Uniform1f(p.lit, draw.lit ? 1.0f : 0.0f);
   gl.Uniform1i(p.double_sided, mesh.double_sided ? 1 : 0);
   if (draw.skinned) gl.Uniform1i(p.bone_base, draw.bone_base);
-  if (mesh.double_sided) {
-    gl.Disable(GL_CULL_FACE);
-  } else {
-    gl.Enable(GL_CULL_FACE);
-  }
   gl.BindVertexArray(mesh.vao);
-  gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+  // Hidden back faces cost a software rasteriser as much as visible ones:
+  // cull them wherever the winding is known.
+  const GLsizei culled = mesh.double_sided ? mesh.closed_index_count : mesh.index_count;
+  if (culled > 0) {
+    gl.Enable(GL_CULL_FACE);
+    gl.DrawElements(GL_TRIANGLES, culled, GL_UNSIGNED_INT, nullptr);
+  }
+  if (culled < mesh.index_count) {
+    gl.Disable(GL_CULL_FACE);
+    gl.DrawElements(GL_TRIANGLES, mesh.index_count - culled, GL_UNSIGNED_INT,
+                    reinterpret_cast<const void*>(static_cast<size_t>(culled) * sizeof(uint32_t)));
+  }
   if (triangles != nullptr) *triangles += mesh.index_count / 3;
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <random>
+#include <set>
 #include <utility>
 
 #include "reach/engine/default_character.h"
@@ -137,6 +139,84 @@ TEST(MakeBodyPartSkin, DressesTheDefaultCharacter) {
   // Left and right sides are told apart by colour.
   EXPECT_NE(BodyPartColor("upperarm_r"), BodyPartColor("upperarm_l"));
   EXPECT_EQ(BodyPartColor("spine_01"), BodyPartColor("head"));
+}
+
+
+// Closed parts of an unwelded, randomly wound and shuffled soup (a box, a
+// sphere, two boxes touching along an edge) come first, wound outward; an
+// open quad and a box with a hole stay behind as they were.
+TEST(OrientClosedParts, WindsClosedPartsOutwardAndKeepsOpenOnesAsTheyWere) {
+  const uint64_t seed = 20261213;
+  std::mt19937_64 rng(seed);
+  struct Tri {
+    std::array<Eigen::Vector3d, 3> p;
+    Eigen::Vector3d centre;  // of its part
+    bool closed;
+  };
+  std::vector<Tri> soup;
+  auto add = [&](const MeshData& m, const Eigen::Vector3d& offset, bool closed, size_t skip) {
+    for (size_t t = 0; t < m.indices.size() / 3; ++t) {
+      if (t == skip) continue;
+      Tri tri;
+      for (int k = 0; k < 3; ++k) tri.p[k] = m.positions[m.indices[3 * t + k]] + offset;
+      if (tri.p[0] == tri.p[1] || tri.p[1] == tri.p[2] || tri.p[2] == tri.p[0]) continue;  // a pole's
+      tri.centre = offset;
+      tri.closed = closed;
+      soup.push_back(tri);
+    }
+  };
+  const size_t none = std::numeric_limits<size_t>::max();
+  add(MakeBoxMesh(Eigen::Vector3d(0.5, 0.5, 0.5)), Eigen::Vector3d(0.5, 0.5, 0.5), true, none);
+  add(MakeBoxMesh(Eigen::Vector3d(0.5, 0.5, 0.5)), Eigen::Vector3d(1.5, 1.5, 0.5), true, none);
+  add(MakeSphereMesh(0.7, 12, 6), Eigen::Vector3d(-3, 0, 1), true, none);
+  add(MakeBoxMesh(Eigen::Vector3d(0.3, 0.2, 0.1)), Eigen::Vector3d(4, 0, 0), false, 5);
+  MeshData quad;
+  quad.positions = {{0, 0, 5}, {1, 0, 5}, {1, 1, 5}, {0, 1, 5}};
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  add(quad, Eigen::Vector3d::Zero(), false, none);
+  std::shuffle(soup.begin(), soup.end(), rng);
+  std::bernoulli_distribution coin(0.5);
+  for (Tri& t : soup) {
+    if (coin(rng)) std::swap(t.p[1], t.p[2]);
+  }
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<int> indices;
+  for (const Tri& t : soup) {
+    for (int k = 0; k < 3; ++k) {
+      indices.push_back(static_cast<int>(positions.size()));
+      positions.push_back(t.p[k]);
+    }
+  }
+  std::vector<int> oriented = indices;
+  const int closed = OrientClosedParts(positions, &oriented);
+  int expected = 0;
+  for (const Tri& t : soup) expected += t.closed ? 1 : 0;
+  EXPECT_EQ(closed, expected) << "seed " << seed;
+  ASSERT_EQ(oriented.size(), indices.size());
+  std::set<std::array<int, 3>> seen;
+  for (size_t t = 0; t < oriented.size() / 3; ++t) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed << ", triangle " << t);
+    const int* o = &oriented[3 * t];
+    std::array<int, 3> key = {o[0], o[1], o[2]};
+    std::sort(key.begin(), key.end());
+    EXPECT_TRUE(seen.insert(key).second);
+    // Each triangle's vertices are its own: 3i, 3i + 1, 3i + 2 of soup[i].
+    ASSERT_EQ(key[0] % 3, 0);
+    ASSERT_EQ(key[1], key[0] + 1);
+    ASSERT_EQ(key[2], key[0] + 2);
+    const Tri& source = soup[static_cast<size_t>(key[0] / 3)];
+    EXPECT_EQ(source.closed, static_cast<int>(t) < closed);
+    const Eigen::Vector3d &a = positions[o[0]], &b = positions[o[1]], &c = positions[o[2]];
+    if (source.closed) {
+      EXPECT_GT((b - a).cross(c - a).dot((a + b + c) / 3 - source.centre), 0);
+    } else {
+      // Unchanged winding: a rotation of the input's order.
+      const int* in = &indices[static_cast<size_t>(key[0])];
+      const bool rotated = (o[0] == in[0] && o[1] == in[1]) || (o[0] == in[1] && o[1] == in[2]) ||
+                           (o[0] == in[2] && o[1] == in[0]);
+      EXPECT_TRUE(rotated);
+    }
+  }
 }
 
 }  // namespace

@@ -73,6 +73,16 @@ void AppendMesh(const MeshData& part, const Eigen::Isometry3d& transform, MeshDa
 // Area-weighted vertex normals from the triangles.
 void ComputeSmoothNormals(MeshData* mesh);
 
+// Moves the triangles of the closed parts of a mesh of unknown winding to
+// the front of `indices`, each part wound counter-clockwise seen from
+// outside, and returns how many triangles that is: those can be back-face
+// culled, which spares a software rasteriser shading hidden back faces.
+// A part is a set of triangles joined across edges that two of them share
+// (vertices welded within 1e-9 of the mesh's size); it is closed when, wound
+// consistently, each of its edges is walked once each way, and its signed
+// volume is not zero. The rest keep their order and winding.
+int OrientClosedParts(const std::vector<Eigen::Vector3d>& positions, std::vector<int>* indices);
+
 // One capsule of a body, rigidly bound to its bone.
 struct SkinCapsule {
   int bone = -1;
