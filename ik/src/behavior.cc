@@ -262,8 +262,14 @@ bool TargetSwing(const Eigen::Vector3d& target_bs, Eigen::Vector2d* swing, doubl
   const Eigen::Vector2d axis(-dir.y(), dir.x());
   const double sin_angle = std::hypot(axis.x(), axis.y());
   const double angle = std::atan2(sin_angle, dir.z());
-  if (sin_angle > 0) {
+  if (sin_angle >= 1e-300) {
     *swing = axis * (angle / sin_angle);
+  } else if (sin_angle > 0) {
+    // angle / sin_angle overflows for a subnormal sin (a target a hair off
+    // -z), and the subnormal axis has few bits: its direction from the
+    // target's own x and y, scaled to 1.
+    const double m = std::max(std::abs(target_bs.x()), std::abs(target_bs.y()));
+    *swing = Eigen::Vector2d(-target_bs.y() / m, target_bs.x() / m).normalized() * angle;
   } else {
     *swing = dir.z() > 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(kPi, 0.0);
   }

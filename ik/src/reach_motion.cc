@@ -30,6 +30,13 @@ Eigen::Vector3d Log(const Eigen::Quaterniond& q) {
 // Right Jacobian of Exp: d/dt Exp(r) = Exp(r) [J_r(r) r']^ (body angular velocity).
 Eigen::Vector3d RightJacobianTimes(const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
   const double t = r.norm();
+  if (t > 1e100) {
+    // A huge angle (a retarget carrying a turn of 1e119 rad/s): r x (r x v)
+    // overflows while b underflows. The same terms about the unit axis.
+    const Eigen::Vector3d u = r / t;
+    const Eigen::Vector3d uv = u.cross(v);
+    return v - ((1.0 - std::cos(t)) / t) * uv + ((t - std::sin(t)) / t) * u.cross(uv);
+  }
   double a, b;
   if (t < 1e-4) {
     a = 0.5 - t * t / 24.0;
@@ -63,14 +70,26 @@ bool ValidTarget(const Eigen::Vector3d& position, const Eigen::Quaterniond& orie
   return IsFinite(position) && IsUnit(orientation);
 }
 
-// A motion of `duration` from `time` over `delta` that doubles can hold: the
-// duration is not lost in the start time (start + T > start, or Evaluate(start)
-// would already be the end), and the speed and acceleration, ~|delta| / T and
-// |delta| / T^2, stay finite (T >= kMinDuration keeps T^2 a normal double).
-bool Representable(double time, double duration, const Eigen::Vector3d& delta) {
-  if (!(duration >= kMinDuration) || !(time + duration > time)) return false;
-  const double d = delta.cwiseAbs().maxCoeff();
-  return std::isfinite(d / (duration * duration));
+// A motion of `duration` from `time` and state `from` over `delta` that
+// doubles can hold: the duration is not lost in the start time (start + T >
+// start, or Evaluate(start) would already be the end); T^2 is normal and
+// finite (T in [kMinDuration, kMaxDuration]); the quintics' coefficients and
+// Evaluate's Horner terms for the second derivative (up to 180 delta, 20 c5 =
+// 120 delta: kCarry bounds them) of delta, v0 T and a0 T^2 (and omega T for
+// the rotation) stay finite, and so do the speed and acceleration they give
+// over T and T^2.
+constexpr double kCarry = 256;
+bool Representable(double time, double duration, const HandState& from,
+                   const Eigen::Vector3d& delta) {
+  if (!(duration >= kMinDuration && duration <= kMaxDuration) || !(time + duration > time)) {
+    return false;
+  }
+  const double t = duration, t2 = t * t;
+  const double extent = delta.cwiseAbs().maxCoeff() + from.velocity.cwiseAbs().maxCoeff() * t +
+                        from.acceleration.cwiseAbs().maxCoeff() * t2;
+  const double turn = from.angular_velocity.cwiseAbs().maxCoeff() * t;
+  return std::isfinite(kCarry * extent) && std::isfinite(kCarry * extent / t2) &&
+         std::isfinite(kCarry * turn);
 }
 
 }  // namespace
@@ -124,7 +143,7 @@ ReachMotionStatus ReachMotion::Start(double start_time, const Eigen::Vector3d& f
                                      double duration) {
   if (!std::isfinite(start_time) || !std::isfinite(duration) || duration <= 0 ||
       !ValidTarget(from_position, from_orientation) || !ValidTarget(to_position, to_orientation) ||
-      !Representable(start_time, duration, to_position - from_position)) {
+      !Representable(start_time, duration, HandState{}, to_position - from_position)) {
     return ReachMotionStatus::kInvalidInput;
   }
   HandState from;
@@ -158,7 +177,7 @@ ReachMotionStatus ReachMotion::Retarget(double time, const Eigen::Vector3d& to_p
   }
   HandState from;
   Evaluate(time, &from);
-  if (!Representable(time, duration, to_position - from.position)) {
+  if (!Representable(time, duration, from, to_position - from.position)) {
     return ReachMotionStatus::kInvalidInput;
   }
   Set(time, from, to_position, to_orientation, duration);

@@ -462,5 +462,91 @@ TEST(CheckLimits, RangeExcessOfFiniteValuesIsFinite) {
   EXPECT_EQ(CheckLimits(limits, config).margin, std::numeric_limits<double>::infinity());
 }
 
+// open/ik_motion/crash-start-time-and-near-unit-target: a Fitts law with
+// min_duration 4.5e279 gave a duration whose square overflows; Set's a0 T^2
+// was 0 * Inf and every state of the accepted motion NaN. Durations beyond
+// kMaxDuration are refused, by Start and Retarget, law or not.
+TEST(ReachMotion, RefusesDurationsWhoseSquareOverflows) {
+  const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  const Eigen::Vector3d from(1.4, 0, 0.4), to(-1.2, 1, 1);
+  FittsLaw law;
+  law.min_duration = 4.5e279;
+  ReachMotion m;
+  EXPECT_EQ(m.Start(0, from, q, to, q, law), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Start(0, from, q, to, q, 2 * kMaxDuration), ReachMotionStatus::kInvalidInput);
+  ASSERT_EQ(m.Start(0, from, q, to, q, kMaxDuration), ReachMotionStatus::kOk);
+  for (const double t : {0.0, 0.5 * kMaxDuration}) {
+    HandState s;
+    m.Evaluate(t, &s);
+    EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration)) << t;
+  }
+  EXPECT_EQ(m.Retarget(1.0, from, q, 1e200), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.duration(), kMaxDuration);
+}
+
+// open/ik_motion/crash-retarget-carries-huge-angular-velocity: a 2.6 rad turn
+// in 5.6e-120 s (the hand does not move, so it was representable), then a
+// 0.64 s retarget inside it: the carried angular velocity, ~1e119 rad/s,
+// made r ~ 1e119 rad, and RightJacobianTimes' r x (r x v) overflowed while
+// (t - sin t) / t^3 underflowed: a NaN angular velocity. A retarget also
+// refuses a carried velocity or acceleration its duration cannot hold.
+TEST(ReachMotion, RetargetCarryingAHugeTurnStaysFinite) {
+  const Eigen::Vector3d p(-1.5707963267948966, -1.5707963267948966, -1.5707963267948966);
+  const Eigen::Quaterniond from =
+      Eigen::Quaterniond(0.44415, 0.44415, -0.77812, 0).normalized();
+  const Eigen::Quaterniond id = Eigen::Quaterniond::Identity();
+  const double t0 = 5.6047473384692256e-120, duration = 5.6047473384692256e-120;
+  ReachMotion m;
+  ASSERT_EQ(m.Start(t0, p, from, p, id, duration), ReachMotionStatus::kOk);
+  const double t = t0 + 0.5 * duration;
+  HandState old;
+  m.Evaluate(t, &old);
+  ASSERT_TRUE(IsFinite(old.angular_velocity));
+  ASSERT_GT(old.angular_velocity.norm(), 1e100);
+  const Eigen::Quaterniond half = Eigen::Quaterniond(-0.5, -0.5, -0.5, -0.5);
+  ASSERT_EQ(m.Retarget(t, Eigen::Vector3d(-0.7, -0.7, -0.7), half, 0.64), ReachMotionStatus::kOk);
+  for (const double u : {0.0, 0.1, 0.25, 0.5, 0.9}) {
+    HandState s;
+    m.Evaluate(t + u * 0.64, &s);
+    EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration) &&
+                IsFinite(s.orientation.coeffs()) && IsFinite(s.angular_velocity))
+        << "tau " << u;
+  }
+  // A hand accelerating at ~3e238 m/s^2 (a 0.5 m reach in 1e-119 s, at a
+  // fifth of it) cannot be retargeted over 1e40 s: a0 T^2 overflows (the
+  // path alone over T^2 is finite, so this was kOk and the motion NaN).
+  ASSERT_EQ(m.Start(0, Eigen::Vector3d::Zero(), id, Eigen::Vector3d(0.5, 0, 0), id, 1e-119),
+            ReachMotionStatus::kOk);
+  m.Evaluate(0.2e-119, &old);
+  ASSERT_GT(old.acceleration.norm(), 1e238);
+  EXPECT_EQ(m.Retarget(0.2e-119, Eigen::Vector3d(0.5, 0, 0), id, 1e40),
+            ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.duration(), 1e-119);
+  EXPECT_EQ(m.Retarget(0.2e-119, Eigen::Vector3d(0.5, 0, 0), id, 1e-119),
+            ReachMotionStatus::kOk);
+}
+
+// Found by a 60 s ik_swing_twist run once its TargetSwing skip was gone: a
+// target whose x or y is a subnormal fraction of the rest, a hair off -z,
+// made angle / sin(angle) = pi / 1e-320 overflow: a swing of (-inf, NaN).
+TEST(TargetSwing, SubnormalOffsetFromMinusZGivesASwingOfPi) {
+  for (const Eigen::Vector3d& target :
+       {Eigen::Vector3d(0, 1e-320, -1), Eigen::Vector3d(-4e-321, 0, -1.7e308),
+        Eigen::Vector3d(1e-320, 1e-320, -2)}) {
+    SCOPED_TRACE(testing::Message() << "target " << target.transpose());
+    Eigen::Vector2d swing;
+    double distance = 0;
+    ASSERT_TRUE(TargetSwing(target, &swing, &distance));
+    EXPECT_TRUE(swing.allFinite()) << swing.transpose();
+    EXPECT_NEAR(swing.norm(), kPi, 1e-12);
+    EXPECT_LE(swing.norm(), kPi);
+  }
+  // Ordinary targets keep their swing.
+  Eigen::Vector2d swing;
+  double distance = 0;
+  ASSERT_TRUE(TargetSwing(Eigen::Vector3d(0, 1, 0), &swing, &distance));
+  EXPECT_EQ(swing, Eigen::Vector2d(-0.5 * kPi, 0));
+}
+
 }  // namespace
 }  // namespace reach

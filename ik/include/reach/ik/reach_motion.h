@@ -18,12 +18,16 @@ namespace reach {
 enum class ReachMotionStatus : uint8_t {
   kOk,
   // NaN/Inf, non-unit quaternion, non-positive duration, bad law, or a motion
-  // doubles cannot hold: a duration below kMinDuration, one lost in the start
-  // time (start + T == start), or a distance whose speed overflows.
+  // doubles cannot hold: a duration outside [kMinDuration, kMaxDuration], one
+  // lost in the start time (start + T == start), or a distance (with, for a
+  // retarget, the velocity and acceleration it carries) whose speed or
+  // acceleration overflows.
   kInvalidInput,
 };
 // The shortest duration a motion accepts, s: its square is a normal double.
 inline constexpr double kMinDuration = 1e-150;
+// The longest, s: its square is finite (the quintic scales by T^2).
+inline constexpr double kMaxDuration = 1e150;
 const char* ToString(ReachMotionStatus status);  // "ok", "invalid_input"
 
 // Movement time T = a + b log2(1 + D / W) (Fitts' law, Shannon form),
@@ -62,7 +66,7 @@ class ReachMotion {
   ReachMotion() = default;
 
   // A motion from rest at `from` to `to`, starting at `start_time` (s) and
-  // lasting `duration` (s, >= kMinDuration). On bad input the motion is left
+  // lasting `duration` (s, in [kMinDuration, kMaxDuration]). On bad input the motion is left
   // unchanged.
   ReachMotionStatus Start(double start_time, const Eigen::Vector3d& from_position,
                           const Eigen::Quaterniond& from_orientation,
