@@ -1,7 +1,8 @@
 // libFuzzer target: reach motions (paper "Animating Reaching Motions") started,
 // retargeted and evaluated with arbitrary doubles. Checks:
 //   - bad input (NaN/Inf, non-unit quaternion, duration <= 0, bad Fitts law,
-//     a motion doubles cannot hold: see Representable) is kInvalidInput and leaves the motion unchanged;
+//     a motion doubles cannot hold: see Representable) is kInvalidInput and
+//     leaves the motion unchanged;
 //   - every evaluated state of an accepted motion is finite, its orientation
 //     unit; before the start it is the start state, at and after the end the
 //     target exactly, at rest, done;
@@ -68,33 +69,24 @@ bool FittsOk(const FittsLaw& law, double distance) {
   return t <= static_cast<long double>(std::numeric_limits<double>::max());
 }
 
-// reach_motion.h: a motion doubles can hold. A duration below kMinDuration,
-// one lost in the start time (start + T == start), or a distance whose
-// speed overflows (its largest component over T^2 not finite) is refused.
-bool Representable(double start, double duration, const Eigen::Vector3d& delta) {
-  return duration >= kMinDuration && start + duration > start &&
-         std::isfinite(delta.cwiseAbs().maxCoeff() / (duration * duration));
-}
-
-// Open findings (open/ik_motion/crash-start-time-and-near-unit-target,
-// crash-retarget-carries-huge-angular-velocity): Start and Retarget accept
-//   - a duration whose square overflows (a Fitts law with min_duration
-//     4.5e279): Set's a0 T^2 is 0 * Inf, and every state is NaN;
-//   - a retarget carrying a velocity, acceleration or angular velocity that
-//     the new duration cannot hold (after a 1e-120 s turn, omega ~ 1e119 rad/s:
-//     RightJacobianTimes' r x (r x v) overflows to Inf, times b = 0).
-// With REACH_FUZZ_SKIP_OPEN=1 such calls are skipped: T^2 not finite, 16
-// times the carried extent (|v| T + |a| T^2 + the path) or over T^2 not
-// finite, or |omega|^3 T^2 beyond 1e300.
-bool SkipOpenMotion(double duration, const HandState& from, const Eigen::Vector3d& to) {
-  if (!SkipOpenFindings()) return false;
+// reach_motion.h: a motion doubles can hold. A duration outside
+// [kMinDuration, kMaxDuration], one lost in the start time (start + T ==
+// start), or a path with the carried state (kCarry times |delta| + |v0| T +
+// |a0| T^2, largest components, and |omega| T: Evaluate's Horner terms reach
+// 180 delta) whose coefficients or speed and acceleration (over T^2)
+// overflow is refused.
+constexpr double kCarry = 256;
+bool Representable(double start, double duration, const HandState& from,
+                   const Eigen::Vector3d& delta) {
+  if (!(duration >= kMinDuration && duration <= kMaxDuration) || !(start + duration > start)) {
+    return false;
+  }
   const double t = duration, t2 = t * t;
-  if (!std::isfinite(t2)) return true;
-  const double extent = (to - from.position).cwiseAbs().maxCoeff() + from.velocity.norm() * t +
-                        from.acceleration.norm() * t2;
-  const double w = from.angular_velocity.norm();
-  return !std::isfinite(16 * extent) || !std::isfinite(16 * extent / t2) ||
-         !(w * w * w * t2 <= 1e300);
+  const double extent = delta.cwiseAbs().maxCoeff() + from.velocity.cwiseAbs().maxCoeff() * t +
+                        from.acceleration.cwiseAbs().maxCoeff() * t2;
+  const double turn = from.angular_velocity.cwiseAbs().maxCoeff() * t;
+  return std::isfinite(kCarry * extent) && std::isfinite(kCarry * extent / t2) &&
+         std::isfinite(kCarry * turn);
 }
 
 // The duration a valid Start or Retarget uses.
@@ -180,12 +172,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const bool with_law = in.Bool();
         const FittsLaw law = ReadLaw(in);
         const double duration = in.Any(0, 2);
-        HandState rest;
-        rest.position = from;
-        if (IsFinite(from) && IsFinite(to) &&
-            SkipOpenMotion(DurationOf(with_law, law, duration, (to - from).norm()), rest, to)) {
-          break;
-        }
         const ReachMotionStatus st = with_law ? m.Start(t0, from, qf, to, qt, law)
                                               : m.Start(t0, from, qf, to, qt, duration);
         FUZZ_TRACE("Start(%a, from (%a %a %a) q (%a %a %a %a), to (%a %a %a) q (%a %a %a %a), "
@@ -199,7 +185,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                            (with_law ? FittsOk(law, (to - from).norm())
                                      : std::isfinite(duration) && duration > 0) &&
                            Representable(t0, DurationOf(with_law, law, duration, (to - from).norm()),
-                                         to - from);
+                                         HandState{}, to - from);
         FUZZ_CHECK(st == (valid ? ReachMotionStatus::kOk : ReachMotionStatus::kInvalidInput),
                    "Start gave %s", ToString(st));
         if (st != ReachMotionStatus::kOk) {
@@ -222,11 +208,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const double duration = in.Any(0, 2);
         HandState old;
         m.Evaluate(t, &old);
-        if (IsFinite(to) &&
-            SkipOpenMotion(DurationOf(with_law, law, duration, (to - old.position).norm()), old,
-                           to)) {
-          break;
-        }
         const ReachMotionStatus st =
             with_law ? m.Retarget(t, to, qt, law) : m.Retarget(t, to, qt, duration);
         FUZZ_TRACE("Retarget(%a, to (%a %a %a) q (%a %a %a %a), %s %a %a %a %a) = %s\n", t,
@@ -238,7 +219,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                      : std::isfinite(duration) && duration > 0) &&
                            Representable(
                                t, DurationOf(with_law, law, duration, (to - old.position).norm()),
-                               to - old.position);
+                               old, to - old.position);
         FUZZ_CHECK(st == (valid ? ReachMotionStatus::kOk : ReachMotionStatus::kInvalidInput),
                    "Retarget gave %s", ToString(st));
         if (st != ReachMotionStatus::kOk) {
