@@ -2,7 +2,7 @@
 // collision avoidance, a collision world), add a character from a skeleton,
 // give its hands targets, tick every frame, then read poses and outcomes.
 //
-//   game_loop [frames]     (default 150 frames at 60 Hz)
+//   game_loop [frames]     (default 150 frames at 60 Hz; --help)
 //
 // Prints one line per event and per half second: each hand's status, where
 // it is, how far from its target, and the tick's time. Exits 0 when the
@@ -47,11 +47,40 @@ void PrintFrame(const reach::World& world, Entity hero, int frame, const HandTar
 
 }  // namespace
 
+constexpr const char* kUsage =
+    "usage: game_loop [frames]\n"
+    "\n"
+    "How a game embeds reach::engine: a world and a collision world (a table and\n"
+    "the floor), the default character, a reach of the right hand, a retarget in\n"
+    "mid motion, then the left hand too, ticked at 60 Hz on a two-thread pool.\n"
+    "Prints each hand's status, position, distance to go and the tick's time.\n"
+    "\n"
+    "  frames      how many frames to tick (default 150, at most 1000000)\n"
+    "  -h, --help  show this help\n"
+    "\n"
+    "Exit status: 0 when the last frame has every target reached, 1 when not,\n"
+    "2 for a bad argument.\n";
+
 int main(int argc, char** argv) {
-  const int frames = argc > 1 ? std::atoi(argv[1]) : 150;
-  if (frames <= 0) {
-    std::fprintf(stderr, "usage: game_loop [frames > 0]\n");
+  int frames = 150;
+  if (argc > 2) {
+    std::fprintf(stderr, "game_loop: one argument at most\n%s", kUsage);
     return 2;
+  }
+  if (argc == 2) {
+    const std::string arg = argv[1];
+    if (arg == "-h" || arg == "--help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    char* end = nullptr;
+    const long n = std::strtol(arg.c_str(), &end, 10);
+    if (arg.empty() || *end != '\0' || n <= 0 || n > 1000000) {
+      std::fprintf(stderr, "game_loop: frames must be a whole number in [1, 1000000], got '%s'\n%s",
+                   arg.c_str(), kUsage);
+      return 2;
+    }
+    frames = static_cast<int>(n);
   }
 
   // 1. The worlds: entities and components, and the static environment.

@@ -220,3 +220,16 @@ if(TARGET reach_scene AND TARGET reach_render)
                    --out ${_out}/broken_will_fail)
   set_tests_properties(ReachRun.BrokenSceneFails PROPERTIES WILL_FAIL TRUE LABELS demos TIMEOUT 60)
 endif()
+
+# game_loop, the embedding example: it exits 0 only when the last frame has
+# every target reached; it says how to use it and refuses a bad argument.
+if(TARGET game_loop)
+  add_test(NAME GameLoop.ReachesEveryTarget COMMAND game_loop)
+  set_tests_properties(GameLoop.ReachesEveryTarget PROPERTIES LABELS demos TIMEOUT 120)
+  add_test(NAME GameLoop.HelpSaysHowToUseIt COMMAND game_loop --help)
+  set_tests_properties(GameLoop.HelpSaysHowToUseIt PROPERTIES LABELS demos
+                       PASS_REGULAR_EXPRESSION "usage: game_loop \\[frames\\]")
+  add_test(NAME GameLoop.BadFramesIsAUsageError COMMAND game_loop 12abc)
+  set_tests_properties(GameLoop.BadFramesIsAUsageError PROPERTIES LABELS demos
+                       PASS_REGULAR_EXPRESSION "frames must be a whole number in \\[1, 1000000\\], got '12abc'")
+endif()
