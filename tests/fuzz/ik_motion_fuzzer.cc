@@ -208,6 +208,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const double duration = in.Any(0, 2);
         HandState old;
         m.Evaluate(t, &old);
+        // Open finding (open/ik_motion/crash-huge-turn-over-huge-duration): a
+        // retarget over 3.6e88 s carrying a 1e119 rad/s turn makes r ~ 1e207
+        // rad, whose norm (from squares) overflows in Exp: a NaN orientation.
+        // With REACH_FUZZ_SKIP_OPEN=1 retargets whose |omega| T is beyond 1e100
+        // are not made.
+        if (SkipOpenFindings() &&
+            !(old.angular_velocity.norm() *
+                  DurationOf(with_law, law, duration, (to - old.position).norm()) <=
+              1e100)) {
+          break;
+        }
         const ReachMotionStatus st =
             with_law ? m.Retarget(t, to, qt, law) : m.Retarget(t, to, qt, duration);
         FUZZ_TRACE("Retarget(%a, to (%a %a %a) q (%a %a %a %a), %s %a %a %a %a) = %s\n", t,

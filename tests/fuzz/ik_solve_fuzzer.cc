@@ -457,7 +457,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   g_case = Case{};
   const Limb limb = g_case.limb = ReadLimb(in);
   if (SkipTinyEndOffset(limb)) return 0;
+  // Open finding (open/ik_solve/crash-full-reach-fk-miss): default right arm
+  // with an end offset, an oriented goal at exactly upper + lower (0.56) and
+  // swivel ~pi: kJointLimit with FK 6.7e-8 off. With REACH_FUZZ_SKIP_OPEN=1
+  // goals within 1e-6 of full reach (relative) are skipped.
   const LimbGoal goal = g_case.goal = ReadGoal(in, limb);
+  if (SkipOpenFindings() && IsFinite(goal.position)) {
+    Eigen::Vector3d e = goal.position;
+    if (goal.for_effector && goal.has_orientation) e -= goal.orientation * limb.end_offset;
+    const double reach = limb.upper + limb.lower;
+    if (std::abs(e.norm() - reach) <= 1e-6 * reach) return 0;
+  }
   const double swivel = g_case.swivel = in.Any(-kPi, kPi);
   SolveOptions options;
   const uint8_t flags = in.Byte();
