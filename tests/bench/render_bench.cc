@@ -166,7 +166,8 @@ std::unique_ptr<BenchScene> MakeScene(int samples, int shadow_map, std::string* 
     MeshData mesh;
     mesh.positions = o.mesh->vertices;
     // No normals: faceted, as the flat solids are. Double-sided: the
-    // environment's winding is not consistent (culling loses shelf boards).
+    // environment's winding is not known; the renderer finds its closed
+    // parts on upload, winds them outward and culls their back faces.
     mesh.indices = o.mesh->indices;
     s->environment_triangles += mesh.triangle_count();
     s->meshes.emplace_back(s->renderer->AddMesh(mesh), o.pose_ws);
