@@ -60,7 +60,7 @@ Options:
   --max-frames N     render at most N frames (frame 0 is the initial posture)
   --sheet N          thumbnails in the contact sheet (default 12, 0: none)
   --samples N        MSAA samples (default 4, 0: none)
-  --shadow-map N     shadow map size in pixels (default 2048, 0: no shadows)
+  --shadow-map N     shadow map size in pixels (default 1024, 0: no shadows)
   --device D         auto (default), software or gpu
   --quiet            no progress bar
   -h, --help         show this help

@@ -27,7 +27,7 @@ struct RunConfig {
   int max_frames = 0;         // 0: no limit
   int sheet = 12;             // contact sheet thumbnails; 0: none
   int samples = 4;            // MSAA
-  int shadow_map = 2048;      // shadow map size, px; 0: no shadows
+  int shadow_map = 1024;      // shadow map size, px; 0: no shadows (2048: ~8 ms/frame more)
   std::string device = "auto";
   bool progress = true;
   bool help = false;
