@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -145,7 +146,11 @@ void CheckTargetSwing(FuzzReader& in) {
     return;
   }
   FUZZ_CHECK(ok, "TargetSwing refused (%.17g, %.17g, %.17g)", target.x(), target.y(), target.z());
-  const bool same_distance = std::isfinite(n) ? std::abs(d - n) <= 1e-15 * n : d == n;
+  // Relative, plus a few of the smallest doubles: a subnormal |target| has
+  // fewer bits, and one ulp of it can be 2e-15 of it.
+  const bool same_distance =
+      std::isfinite(n) ? std::abs(d - n) <= 1e-15 * n + 4 * std::numeric_limits<double>::denorm_min()
+                       : d == n;
   FUZZ_CHECK(IsFinite(swing) && swing.norm() <= kPi * (1 + 1e-15) && same_distance,
              "swing (%.17g, %.17g) distance %.17g, |target| %.17g", swing.x(), swing.y(), d, n);
   if (!std::isfinite(n)) return;  // |target| overflows: the direction is that of target / inf
