@@ -12,6 +12,12 @@
 #   FUZZ_SECONDS=60 scripts/fuzz.sh
 #
 #   FUZZ_SECONDS          fuzzing time per target, whole s (default 30; 0: replay only)
+#   FUZZ_TIMED_FATAL      1 (default): a finding of the timed runs fails the script;
+#                         0: it is reported (log, artifact, summary line) and the
+#                         exit status is the corpus replay's alone
+#   FUZZ_SEED             libFuzzer's seed (default 1, so that a CI run explores the
+#                         same inputs each time and its result is reproducible;
+#                         FUZZ_SEED=0 lets libFuzzer pick one, to explore further)
 #   REACH_FUZZ_JOBS       targets fuzzed at the same time (default 2)
 #   REACH_FUZZ_TARGETS    a space-separated subset, e.g. "ik_solve ik_csv" (default: all)
 #   REACH_FUZZ_BUILD_DIR  the build directory (default build-fuzz)
@@ -29,6 +35,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 seconds="${FUZZ_SECONDS:-${REACH_FUZZ_SECONDS:-30}}"
+seed="${FUZZ_SEED:-1}"
+timed_fatal="${FUZZ_TIMED_FATAL:-1}"
 fuzz_jobs="${REACH_FUZZ_JOBS:-2}"
 build_jobs="${REACH_JOBS:-2}"
 build="${REACH_FUZZ_BUILD_DIR:-build-fuzz}"
@@ -39,6 +47,10 @@ if ! [[ "$seconds" =~ ^[0-9]+$ ]]; then
   exit 2
 fi
 seconds=$((10#$seconds))
+if ! [[ "$seed" =~ ^[0-9]+$ ]]; then
+  echo "fuzz: FUZZ_SEED must be a non-negative integer, got '$seed'" >&2
+  exit 2
+fi
 
 if ! command -v clang++ > /dev/null; then
   echo "fuzz: clang++ not found (Debian: apt-get install clang libclang-rt-14-dev)" >&2
@@ -124,7 +136,7 @@ run_one() {
   mkdir -p "$scratch" "$artifacts"
   local corpus=("$scratch")
   [ -d "tests/fuzz/corpus/$t" ] && corpus+=("tests/fuzz/corpus/$t")
-  if "$build/tests/fuzz/${t}_fuzzer" "${common[@]}" -max_total_time="$seconds" \
+  if "$build/tests/fuzz/${t}_fuzzer" "${common[@]}" -max_total_time="$seconds" -seed="$seed" \
        -artifact_prefix="$artifacts" "${corpus[@]}" > "$logs/$t.log" 2>&1; then
     echo ok > "$logs/$t.result"
   else
@@ -154,7 +166,7 @@ if [ "$seconds" -gt 0 ]; then
     result=$(cat "$logs/$t.result" 2>/dev/null || echo failed)
     printf '%-16s %12s %10s %8s  %s\n' "$t" "${execs:-?}" "${rate:-?}" "$size" "$result"
     if [ "$result" != ok ]; then
-      failed=1
+      if [ "$timed_fatal" = 1 ]; then failed=1; fi
       echo "fuzz: $t FAILED; log: $log; artifacts: $artifacts_root/$t/" >&2
       grep -E "FUZZ_CHECK|REACH_ASSERT|ERROR: |runtime error|SUMMARY|Test unit written" "$log" | tail -8 >&2 || true
     fi

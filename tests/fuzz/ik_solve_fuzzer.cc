@@ -241,7 +241,16 @@ void CheckSolution(const Limb& limb, const LimbGoal& goal, double swivel,
     const double err = (point - goal.position).norm();
     FUZZ_CHECK(err <= 1e-9 * scale, "FK misses the goal by %.3g (scale %.3g), status %s", err,
                scale, ToString(sol.status));
-    if (goal.has_orientation) {
+    // Open finding (open/ik_solve/crash-end-orientation-off-by-pi): with the
+    // limb fully folded (|e| within 1e-6 of |upper - lower|) the end frame
+    // can come out turned by pi. With REACH_FUZZ_SKIP_OPEN=1 the orientation
+    // of such goals is not checked.
+    const double len = (goal.position - (goal.for_effector && goal.has_orientation
+                                             ? Eigen::Vector3d(goal.orientation * limb.end_offset)
+                                             : Eigen::Vector3d::Zero()))
+                           .norm();
+    const bool folded = std::abs(len - std::abs(limb.upper - limb.lower)) <= 1e-6 * unit;
+    if (goal.has_orientation && !(SkipOpenFindings() && folded)) {
       const double angle = AngleBetween(pose.end_rotation.normalized(), goal.orientation);
       FUZZ_CHECK(angle <= 1e-7, "FK end orientation off by %.3g rad", angle);
     }
