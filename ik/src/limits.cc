@@ -34,7 +34,16 @@ double EllipseExcess(const SwingEllipse& e, const Eigen::Vector2d& s) {
   // |s| by hypot: its squares overflow for a huge swing (an infinite margin)
   // and underflow for a tiny one (a zero margin, so an outside swing passed).
   // Outside is outside: the margin is never below the smallest double.
-  const double excess = std::hypot(s.x(), s.y()) * (1.0 - 1.0 / std::sqrt(value));
+  double excess = std::hypot(s.x(), s.y()) * (1.0 - 1.0 / std::sqrt(value));
+  if (std::isinf(excess) && s.allFinite()) {
+    // |s| itself beyond DBL_MAX (a finite swing of (DBL_MAX, DBL_MAX)): the
+    // same excess from s / 2 (E(s / 2) = E / 4), doubled, and saturated at
+    // the largest double like RangeExcess: a finite config never has an
+    // infinite margin.
+    const Eigen::Vector2d h = 0.5 * s;
+    const double half = std::hypot(h.x(), h.y()) * (1.0 - 0.5 / std::sqrt(EllipseValue(e, h)));
+    excess = std::min(2.0 * half, std::numeric_limits<double>::max());
+  }
   return std::max(excess, std::numeric_limits<double>::denorm_min());
 }
 

@@ -30,23 +30,18 @@ Eigen::Vector3d Log(const Eigen::Quaterniond& q) {
 // Right Jacobian of Exp: d/dt Exp(r) = Exp(r) [J_r(r) r']^ (body angular velocity).
 Eigen::Vector3d RightJacobianTimes(const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
   const double t = r.norm();
-  if (t > 1e100) {
-    // A huge angle (a retarget carrying a turn of 1e119 rad/s): r x (r x v)
-    // overflows while b underflows. The same terms about the unit axis.
-    const Eigen::Vector3d u = r / t;
-    const Eigen::Vector3d uv = u.cross(v);
-    return v - ((1.0 - std::cos(t)) / t) * uv + ((t - std::sin(t)) / t) * u.cross(uv);
-  }
-  double a, b;
   if (t < 1e-4) {
-    a = 0.5 - t * t / 24.0;
-    b = 1.0 / 6.0 - t * t / 120.0;
-  } else {
-    a = (1.0 - std::cos(t)) / (t * t);
-    b = (t - std::sin(t)) / (t * t * t);
+    const double a = 0.5 - t * t / 24.0;
+    const double b = 1.0 / 6.0 - t * t / 120.0;
+    const Eigen::Vector3d rv = r.cross(v);
+    return v - a * rv + b * r.cross(rv);
   }
-  const Eigen::Vector3d rv = r.cross(v);
-  return v - a * rv + b * r.cross(rv);
+  // v - a r x v + b r x (r x v) with a = (1 - cos t) / t^2, b = (t - sin t) /
+  // t^3, about the unit axis: r x (r x v) overflows for a large turn (r up to
+  // ~1e152 rad, v up to ~1e302 rad/s) while each term here is at most ~|v|.
+  const Eigen::Vector3d u = r / t;
+  const Eigen::Vector3d uv = u.cross(v);
+  return v - ((1.0 - std::cos(t)) / t) * uv + ((t - std::sin(t)) / t) * u.cross(uv);
 }
 
 // Quintic from (0, v0, a0) at tau = 0 to (delta, 0, 0) at tau = 1; derivatives in tau.
@@ -70,29 +65,24 @@ bool ValidTarget(const Eigen::Vector3d& position, const Eigen::Quaterniond& orie
   return IsFinite(position) && IsUnit(orientation);
 }
 
-// A motion of `duration` from `time` and state `from` over `delta` that
-// doubles can hold: the duration is not lost in the start time (start + T >
-// start, or Evaluate(start) would already be the end); T^2 is normal and
-// finite (T in [kMinDuration, kMaxDuration]); the quintics' coefficients and
-// Evaluate's Horner terms for the second derivative (up to 180 delta, 20 c5 =
-// 120 delta: kCarry bounds them) of delta, v0 T and a0 T^2 (and omega T for
-// the rotation) stay finite, and so do the speed and acceleration they give
-// over T and T^2.
-constexpr double kCarry = 256;
-bool Representable(double time, double duration, const HandState& from,
-                   const Eigen::Vector3d& delta) {
-  if (!(duration >= kMinDuration && duration <= kMaxDuration) || !(time + duration > time)) {
+}  // namespace
+
+bool IsRepresentableMotion(double start_time, double duration, const HandState& from,
+                           const Eigen::Vector3d& delta) {
+  if (!(duration >= kMinDuration && duration <= kMaxDuration) ||
+      !(start_time + duration > start_time)) {
     return false;
   }
   const double t = duration, t2 = t * t;
   const double extent = delta.cwiseAbs().maxCoeff() + from.velocity.cwiseAbs().maxCoeff() * t +
                         from.acceleration.cwiseAbs().maxCoeff() * t2;
   const double turn = from.angular_velocity.cwiseAbs().maxCoeff() * t;
-  return std::isfinite(kCarry * extent) && std::isfinite(kCarry * extent / t2) &&
-         std::isfinite(kCarry * turn);
+  // With the turn at most kMaxTurn the rotation quintic's terms stay below
+  // ~1e152 rad (66 |omega| T, components) and its derivative over T below
+  // ~1e302 rad/s: Exp's norm and RightJacobianTimes stay finite.
+  return std::isfinite(kMotionCarry * extent) && std::isfinite(kMotionCarry * extent / t2) &&
+         turn <= kMaxTurn;
 }
-
-}  // namespace
 
 const char* ToString(ReachMotionStatus status) {
   switch (status) {
@@ -143,7 +133,7 @@ ReachMotionStatus ReachMotion::Start(double start_time, const Eigen::Vector3d& f
                                      double duration) {
   if (!std::isfinite(start_time) || !std::isfinite(duration) || duration <= 0 ||
       !ValidTarget(from_position, from_orientation) || !ValidTarget(to_position, to_orientation) ||
-      !Representable(start_time, duration, HandState{}, to_position - from_position)) {
+      !IsRepresentableMotion(start_time, duration, HandState{}, to_position - from_position)) {
     return ReachMotionStatus::kInvalidInput;
   }
   HandState from;
@@ -177,7 +167,7 @@ ReachMotionStatus ReachMotion::Retarget(double time, const Eigen::Vector3d& to_p
   }
   HandState from;
   Evaluate(time, &from);
-  if (!Representable(time, duration, from, to_position - from.position)) {
+  if (!IsRepresentableMotion(time, duration, from, to_position - from.position)) {
     return ReachMotionStatus::kInvalidInput;
   }
   Set(time, from, to_position, to_orientation, duration);

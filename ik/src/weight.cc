@@ -27,7 +27,11 @@ const char* ToString(WeightStatus status) {
 double QuadraticWeight(double d, double a, double k) {
   if (d < 0) return 0;
   if (d > a / std::sqrt(k)) return 1;
-  return k * (d * d) / (a * a);
+  // k (d / a)^2, the paper's k d^2 / a^2 without its squares: for an arm
+  // length below ~1e-154 d^2 and a^2 underflow and the quotient was 0 / 0.
+  // On [0, a / sqrt(k)] d / a is at most 1 / sqrt(k), so nothing overflows.
+  const double x = d / a;
+  return k * (x * x);
 }
 
 bool IsValid(const WeightFunction& f) {

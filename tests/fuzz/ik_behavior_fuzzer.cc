@@ -269,14 +269,11 @@ void CheckHelpers(FuzzReader& in, const BodyBehavior& b, const BehaviorSample& s
   if (in.Bool()) f.arm_length = in.Any(0, 1);
   if (in.Bool()) f.k = in.Any(0, 1);
   if (in.Bool()) f.constant = in.Any(0, 1);
-  // Open finding (open/ik_behavior/crash-weight-tiny-arm-length): the
-  // quadratic weight k d^2 / a^2 with an arm length whose square underflows
-  // (and d's too) is 0 / 0 = NaN. With REACH_FUZZ_SKIP_OPEN=1 arm lengths
-  // below 1e-150 are read as 1.
-  if (SkipOpenFindings() && f.arm_length > 0 && f.arm_length < 1e-150) f.arm_length = 1;
   const double d = in.Any(-0.5, 1.5);
   double u = 0.5;
   const WeightStatus ws = EvaluateWeight(f, d, &u);
+  FUZZ_TRACE("EvaluateWeight(%s a %a k %a constant %a, d %a) = %s %a\n", ToString(f.kind),
+             f.arm_length, f.k, f.constant, d, ToString(ws), u);
   if (ws == WeightStatus::kOk) {
     FUZZ_CHECK(u >= 0 && u <= 1, "weight %.17g of d %.17g", u, d);
   } else {

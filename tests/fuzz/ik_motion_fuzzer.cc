@@ -1,8 +1,11 @@
 // libFuzzer target: reach motions (paper "Animating Reaching Motions") started,
 // retargeted and evaluated with arbitrary doubles. Checks:
 //   - bad input (NaN/Inf, non-unit quaternion, duration <= 0, bad Fitts law,
-//     a motion doubles cannot hold: see Representable) is kInvalidInput and
-//     leaves the motion unchanged;
+//     a motion doubles cannot hold: reach_motion.h's IsRepresentableMotion,
+//     the library's own statement of that bound, used here rather than a
+//     copy that could drift from it) is kInvalidInput and leaves the motion
+//     unchanged; what it accepts (turns up to kMaxTurn, extents up to
+//     DBL_MAX / kMotionCarry) must then evaluate finite;
 //   - every evaluated state of an accepted motion is finite, its orientation
 //     unit; before the start it is the start state, at and after the end the
 //     target exactly, at rest, done;
@@ -67,26 +70,6 @@ bool FittsOk(const FittsLaw& law, double distance) {
   const long double bits = std::log2(1.0L + static_cast<long double>(distance) / law.width);
   const long double t = law.a + law.b * bits;
   return t <= static_cast<long double>(std::numeric_limits<double>::max());
-}
-
-// reach_motion.h: a motion doubles can hold. A duration outside
-// [kMinDuration, kMaxDuration], one lost in the start time (start + T ==
-// start), or a path with the carried state (kCarry times |delta| + |v0| T +
-// |a0| T^2, largest components, and |omega| T: Evaluate's Horner terms reach
-// 180 delta) whose coefficients or speed and acceleration (over T^2)
-// overflow is refused.
-constexpr double kCarry = 256;
-bool Representable(double start, double duration, const HandState& from,
-                   const Eigen::Vector3d& delta) {
-  if (!(duration >= kMinDuration && duration <= kMaxDuration) || !(start + duration > start)) {
-    return false;
-  }
-  const double t = duration, t2 = t * t;
-  const double extent = delta.cwiseAbs().maxCoeff() + from.velocity.cwiseAbs().maxCoeff() * t +
-                        from.acceleration.cwiseAbs().maxCoeff() * t2;
-  const double turn = from.angular_velocity.cwiseAbs().maxCoeff() * t;
-  return std::isfinite(kCarry * extent) && std::isfinite(kCarry * extent / t2) &&
-         std::isfinite(kCarry * turn);
 }
 
 // The duration a valid Start or Retarget uses.
@@ -184,8 +167,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                            IsUnit(qt) &&
                            (with_law ? FittsOk(law, (to - from).norm())
                                      : std::isfinite(duration) && duration > 0) &&
-                           Representable(t0, DurationOf(with_law, law, duration, (to - from).norm()),
-                                         HandState{}, to - from);
+                           IsRepresentableMotion(
+                               t0, DurationOf(with_law, law, duration, (to - from).norm()),
+                               HandState{}, to - from);
         FUZZ_CHECK(st == (valid ? ReachMotionStatus::kOk : ReachMotionStatus::kInvalidInput),
                    "Start gave %s", ToString(st));
         if (st != ReachMotionStatus::kOk) {
@@ -208,17 +192,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const double duration = in.Any(0, 2);
         HandState old;
         m.Evaluate(t, &old);
-        // Open finding (open/ik_motion/crash-huge-turn-over-huge-duration): a
-        // retarget over 3.6e88 s carrying a 1e119 rad/s turn makes r ~ 1e207
-        // rad, whose norm (from squares) overflows in Exp: a NaN orientation.
-        // With REACH_FUZZ_SKIP_OPEN=1 retargets whose |omega| T is beyond 1e100
-        // are not made.
-        if (SkipOpenFindings() &&
-            !(old.angular_velocity.norm() *
-                  DurationOf(with_law, law, duration, (to - old.position).norm()) <=
-              1e100)) {
-          break;
-        }
         const ReachMotionStatus st =
             with_law ? m.Retarget(t, to, qt, law) : m.Retarget(t, to, qt, duration);
         FUZZ_TRACE("Retarget(%a, to (%a %a %a) q (%a %a %a %a), %s %a %a %a %a) = %s\n", t,
@@ -228,7 +201,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const bool valid = std::isfinite(t) && IsFinite(to) && IsUnit(qt) &&
                            (with_law ? FittsOk(law, (to - old.position).norm())
                                      : std::isfinite(duration) && duration > 0) &&
-                           Representable(
+                           IsRepresentableMotion(
                                t, DurationOf(with_law, law, duration, (to - old.position).norm()),
                                old, to - old.position);
         FUZZ_CHECK(st == (valid ? ReachMotionStatus::kOk : ReachMotionStatus::kInvalidInput),

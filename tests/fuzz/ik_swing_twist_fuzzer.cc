@@ -93,15 +93,6 @@ void CheckLimitsOf(FuzzReader& in) {
              l.base_swing.rx, l.base_swing.ry, l.base_twist.min, l.base_twist.max,
              l.mid_flexion.min, l.mid_flexion.max, l.mid_twist.min, l.mid_twist.max,
              l.end_swing.rx, l.end_swing.ry, c[0], c[1], c[2], c[3], c[4], c[5], c[6]);
-  // Open finding (open/ik_swing_twist/crash-swing-hypot-overflow): a swing
-  // of (DBL_MAX, DBL_MAX) has hypot Inf, and EllipseExcess an infinite
-  // margin. With REACH_FUZZ_SKIP_OPEN=1 swings with a component above 1e300
-  // are not checked.
-  if (SkipOpenFindings()) {
-    for (int i : {0, 1, 5, 6}) {
-      if (std::isfinite(c[i]) && std::abs(c[i]) > 1e300) return;
-    }
-  }
   const LimitCheck check = CheckLimits(l, c);
   // The first joint outside, by the documented tests.
   const bool swing_in = EllipseValue(l.base_swing, Eigen::Vector2d(c[0], c[1])) <= 1;

@@ -18,10 +18,11 @@ namespace reach {
 enum class ReachMotionStatus : uint8_t {
   kOk,
   // NaN/Inf, non-unit quaternion, non-positive duration, bad law, or a motion
-  // doubles cannot hold: a duration outside [kMinDuration, kMaxDuration], one
-  // lost in the start time (start + T == start), or a distance (with, for a
-  // retarget, the velocity and acceleration it carries) whose speed or
-  // acceleration overflows.
+  // doubles cannot hold (IsRepresentableMotion): a duration outside
+  // [kMinDuration, kMaxDuration], one lost in the start time (start + T ==
+  // start), a distance (with, for a retarget, the velocity and acceleration
+  // it carries) whose speed or acceleration overflows, or a retarget carrying
+  // a turn |omega| T beyond kMaxTurn.
   kInvalidInput,
 };
 // The shortest duration a motion accepts, s: its square is a normal double.
@@ -60,6 +61,26 @@ struct HandState {
 // Log(q0^-1 q1) (shortest arc) starting with the current angular velocity;
 // from rest that is slerp(q0, q1, 10 tau^3 - 15 tau^4 + 6 tau^5), and across a
 // retarget orientation and angular velocity are continuous.
+// What a motion from state `from` at `start_time`, lasting `duration`, over
+// the displacement `delta` (target minus start position) must satisfy to be
+// accepted by Start (from rest) and Retarget (from the current state):
+//   - duration in [kMinDuration, kMaxDuration] and not lost in the start
+//     time (start_time + duration > start_time);
+//   - kMotionCarry times the extent |delta| + |v0| T + |a0| T^2 (largest
+//     components) finite, and over T^2 (the acceleration it gives) too: the
+//     quintic's coefficients and Evaluate's Horner terms for the second
+//     derivative reach 180 delta (20 c5 = 120 delta), and kMotionCarry bounds them;
+//   - the carried turn |omega| T (largest component, rad) at most kMaxTurn.
+// Inputs are not checked for NaN here (a NaN extent or turn is refused).
+inline constexpr double kMotionCarry = 256;
+// The largest turn |omega| T (rad) a retarget may carry over its duration.
+// A turn beyond it means nothing (its sine and cosine are rounding noise),
+// and bounding it keeps the rotation vector (below ~1e152 rad) and its norm
+// from squares finite.
+inline constexpr double kMaxTurn = 1e150;
+bool IsRepresentableMotion(double start_time, double duration, const HandState& from,
+                           const Eigen::Vector3d& delta);
+
 class ReachMotion {
  public:
   // At rest at the origin, identity orientation, done.

@@ -35,7 +35,8 @@ enum class WeightStatus : uint8_t {
 };
 const char* ToString(WeightStatus status);  // "ok", "invalid_input", "invalid_output"
 
-// The paper's f_weight(d) with arm length a and k; no checks.
+// The paper's f_weight(d) with arm length a and k; no checks. Computed as
+// k (d / a)^2, so every positive finite a works (a^2 may underflow).
 double QuadraticWeight(double d, double a, double k);
 
 // True when the parameters that `f.kind` uses are in range.
