@@ -12,7 +12,8 @@
 //   - Evaluate gives barycentric weights in [0, 1] summing to 1 that
 //     reproduce the (clamped) swing from the keys' swings, the Blend3 of the
 //     three key postures (masks renormalized), swivel params in order, the
-//     same posture from any cursor, and the neutral posture for NaN/Inf;
+//     same posture from any cursor (to 1e-9 of the located keys' values),
+//     and the neutral posture for NaN/Inf;
 //   - the posture helpers (Lerp, InterpBehavior, MergeArmPostures) and the
 //     weight function never produce NaN and report bad parameters.
 // Input layout: the behavior's construction parameters, then one operation
@@ -244,9 +245,28 @@ void CheckEvaluate(const BodyBehavior& b, const Eigen::Vector2d& s, BehaviorCurs
     }
     return w;
   };
-  const double scale = 1 + sample->posture.values().cwiseAbs().maxCoeff();
+  // The tolerance scales by the values of the keys located on either side,
+  // not by the output posture: the weights are exact only to rounding (Locate
+  // takes orientations within a tolerance of the triangle's area), and a
+  // weight error e moves the blend by e times the keys' spread. On the edge
+  // between a key at y = 5e-62 and one at y = -3e-31 holding 3.5e72
+  // (corpus/ik_behavior/crash-cursor-jump-huge-key-values), s = 0 is 1.5e-31
+  // of the way: one side weights the far key 1.5e-31, the exact barycentric
+  // weight, and the other 0 (below Locate's tolerance). The postures differ by
+  // 5e41, a 1.5e-31 fraction of the keys' values, while the output itself
+  // (the near key's value) can be small. CheckBlend scales the same way.
+  auto key_scale = [&](const BehaviorSample& x, int j) {
+    double m = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Posture& key = b.KeyPosture(x.keys[static_cast<size_t>(k)]);
+      if (!key.is_set(j)) continue;
+      for (double v : key.values(j)) m = std::max(m, std::abs(v));
+    }
+    return m;
+  };
   for (int j = 0; j < sample->posture.joint_count(); ++j) {
     if (std::min(setting_weight(*sample, j), setting_weight(*fresh, j)) < 1e-9) continue;
+    const double scale = 1 + std::max(key_scale(*sample, j), key_scale(*fresh, j));
     FUZZ_CHECK(fresh->posture.is_set(j) == sample->posture.is_set(j),
                "cursor changes the mask of joint %d", j);
     const std::span<const double> a = sample->posture.values(j), c = fresh->posture.values(j);
@@ -456,7 +476,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (op % 8 == 7) CheckTriangulation(b.triangulation());
   }
   CheckTriangulation(b.triangulation());
-  CheckEvaluate(b, Eigen::Vector2d(in.Any(-1, 1), in.Any(-1, 1)), &cursor, &sample, &fresh);
+  const Eigen::Vector2d last(in.Any(-1, 1), in.Any(-1, 1));
+  FUZZ_TRACE("Evaluate(%a, %a) cursor %d\n", last.x(), last.y(), cursor.triangle);
+  CheckEvaluate(b, last, &cursor, &sample, &fresh);
   CheckHelpers(in, b, sample);
   return 0;
 }

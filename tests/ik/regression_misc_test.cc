@@ -1,19 +1,23 @@
 // Regressions found by the libFuzzer targets outside the solver (weight,
-// reach motion, limits): each test is the plain-unit form of one
+// reach motion, limits, behavior): each test is the plain-unit form of one
 // committed input, tests/fuzz/corpus/<target>/crash-<what>.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <vector>
 #include <random>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "reach/ik/behavior.h"
 #include "reach/ik/limb.h"
 #include "reach/ik/limits.h"
 #include "reach/ik/math.h"
+#include "reach/ik/posture.h"
 #include "reach/ik/reach_motion.h"
 #include "reach/ik/weight.h"
 
@@ -191,6 +195,73 @@ TEST(CheckLimits, HugeFiniteSwingHasAFiniteMargin) {
   // A non-finite swing is still infinitely far outside.
   config[0] = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(std::isinf(CheckLimits(wide, config).margin));
+}
+
+// corpus/ik_behavior/crash-cursor-jump-huge-key-values: the fuzzer's
+// cursor-continuity oracle was wrong, not the behavior. The swing s = 0 lies
+// on the edge between a key at y = 5e-62 (value 0) and one at y = -3e-31
+// (value 3.5e72), 1.5e-31 of the way: the triangle on one side weights the
+// far key 1.5e-31 (the exact barycentric weight), the other 0 (Locate's
+// orientations are exact only to a tolerance of the triangle's area). Both
+// are the blend of their weights, and they differ by 5e41: a 1.5e-31
+// fraction of the keys' values, though the output (~0) is small. Continuity
+// across cursors holds relative to the located keys' values, which is what
+// the fuzzer now checks; this pins that property of the library (with the
+// fuzzer's frame and edit history, the cursors reach both triangles: the
+// outputs here are 0 and 5.3e41). No library change, so it passes before
+// and after the oracle's fix.
+TEST(BodyBehavior, CursorsAgreeRelativeToTheLocatedKeysValues) {
+  const std::shared_ptr<const PostureLayout> layout =
+      PostureLayout::Create({{"pelvis.translation", JointType::kRootTranslation}});
+  Posture neutral(layout);
+  const double zero[3] = {0, 0, 0};
+  neutral.SetValues(0, zero);
+  BodyBehavior b(SwingEllipse{0x1.b333333333333p+0, 0x1.e666666666666p+0}, neutral,
+                 DefaultSearch(LimbKind::kRightArm), 0x1.12ae6d3f94fp-6);
+  Posture near_key(layout), far_key(layout), side_key(layout);
+  const double big[3] = {3.5e72, -2e70, 1};
+  const double side[3] = {0.5, 0.25, -1};
+  near_key.SetValues(0, zero);
+  far_key.SetValues(0, big);
+  side_key.SetValues(0, side);
+  const Eigen::Vector2d near_swing(0, 0x1.333333333p-204), far_swing(0, -0x1.9p-102);
+  // The fuzzer's edit history: a key at s itself, added first and removed.
+  const AddKeyResult at_s = b.AddKey(Eigen::Vector2d::Zero(), near_key);
+  ASSERT_EQ(at_s.status, BehaviorEditStatus::kOk);
+  ASSERT_EQ(b.AddKey(near_swing, near_key).status, BehaviorEditStatus::kOk);
+  ASSERT_EQ(b.AddKey(far_swing, far_key).status, BehaviorEditStatus::kOk);
+  ASSERT_EQ(b.RemoveKey(at_s.key), BehaviorEditStatus::kOk);
+  ASSERT_EQ(b.AddKey(Eigen::Vector2d(-0x1.535b4d03b4f6ep+0, 0x1.921fb54442d18p+0), side_key).status,
+            BehaviorEditStatus::kOk);
+  const Eigen::Vector2d s(0, 0);
+  BehaviorSample sample = b.MakeSample();
+  std::vector<Posture> results;
+  std::vector<double> far_weights;
+  for (int start = -1; start < b.triangulation().TriangleCount(); ++start) {
+    BehaviorCursor cursor;
+    cursor.triangle = start;
+    ASSERT_EQ(b.Evaluate(s, &cursor, &sample), BehaviorStatus::kOk);
+    double far_weight = 0;
+    double scale = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Posture& key = b.KeyPosture(sample.keys[static_cast<size_t>(k)]);
+      for (double v : key.values(0)) scale = std::max(scale, std::abs(v));
+      if (b.Swing(sample.keys[static_cast<size_t>(k)]) == far_swing) {
+        far_weight = sample.weights[k];
+      }
+    }
+    // The blend of its own weights, to 1e-9 of the located keys' values.
+    EXPECT_NEAR(sample.posture.values(0)[0], far_weight * big[0], 1e-9 * scale) << start;
+    results.push_back(sample.posture);
+    far_weights.push_back(far_weight);
+  }
+  const double keys_scale = 3.5e72;
+  for (size_t i = 1; i < results.size(); ++i) {
+    for (size_t c = 0; c < 3; ++c) {
+      EXPECT_NEAR(results[i].values(0)[c], results[0].values(0)[c], 1e-9 * keys_scale)
+          << "cursor " << i << ", far weights " << far_weights[i] << " and " << far_weights[0];
+    }
+  }
 }
 
 }  // namespace
