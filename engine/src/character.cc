@@ -193,6 +193,17 @@ Transform LimbBaseFrame(const LimbAdapter& limb, const Pose& pose) {
   return pose.model[limb.frame_parent] * limb.parent_from_frame;
 }
 
+LimbGoal LimbGoalInFrame(const Transform& base_ms, const Vector3d& p_ms, const Quaterniond& q_ms,
+                         bool has_orientation, bool for_effector) {
+  LimbGoal goal;
+  const Quaterniond inv = base_ms.rotation.conjugate();
+  goal.position = inv * (p_ms - base_ms.translation);
+  goal.orientation = (inv * q_ms).normalized();
+  goal.has_orientation = has_orientation;
+  goal.for_effector = for_effector;
+  return goal;
+}
+
 namespace {
 
 // Local rotation of chain joint j for `config` (intermediate joints: rest).

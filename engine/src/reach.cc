@@ -28,18 +28,6 @@ bool ValidTarget(const HandTarget& t) {
          IsFinite(t.duration);
 }
 
-// The goal of `p_ms` (effector) and `q_ms` (canonical end frame) in a limb's base frame.
-LimbGoal GoalInFrame(const Transform& frame_ms, const Vector3d& p_ms, const Quaterniond& q_ms,
-                     bool has_orientation, bool for_effector) {
-  LimbGoal goal;
-  const Quaterniond inv = frame_ms.rotation.conjugate();
-  goal.position = inv * (p_ms - frame_ms.translation);
-  goal.orientation = (inv * q_ms).normalized();
-  goal.has_orientation = has_orientation;
-  goal.for_effector = for_effector;
-  return goal;
-}
-
 bool GoalLevelFailure(LimbStatus s) {
   return s == LimbStatus::kUnreachableFar || s == LimbStatus::kUnreachableNear ||
          s == LimbStatus::kDegenerate || s == LimbStatus::kInvalidInput;
@@ -98,8 +86,8 @@ LegResult SolveLegs(const Character& ch, ReachComponent& rc, double max_drift, P
   LegResult result;
   for (int i = 0; i < 2; ++i) {
     const LimbAdapter& leg = ch.limb(kLegs[i]);
-    const LimbGoal goal = GoalInFrame(LimbBaseFrame(leg, *pose), rc.feet_ms[i].end,
-                                      rc.feet_ms[i].orientation, true, false);
+    const LimbGoal goal = LimbGoalInFrame(LimbBaseFrame(leg, *pose), rc.feet_ms[i].end,
+                                          rc.feet_ms[i].orientation, true, false);
     SwivelSearch search = DefaultSearch(leg.kind);
     search.initial = rc.leg_swivel[i];
     const LimbSolution s = SolveContinuous(leg.limb, goal, search, rc.leg_has_prev[i],
@@ -233,8 +221,8 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
     LimbOutcome& ao = out.arms[h];
     const LimbAdapter& arm = ch.limb(ArmOf(static_cast<Hand>(h)));
     const LimbGoal goal =
-        GoalInFrame(LimbBaseFrame(arm, pose), hand.goal_ms, hand.goal_orientation_ms,
-                    hand.target.has_orientation, true);
+        LimbGoalInFrame(LimbBaseFrame(arm, pose), hand.goal_ms, hand.goal_orientation_ms,
+                        hand.target.has_orientation, true);
     const bool sampled = behaving_count > 0 &&
                          (behaving[0] == h || (behaving_count == 2 && behaving[1] == h));
     const SwivelSearch& search = sampled ? hand.sample.search : rc.arm_search[h];

@@ -103,6 +103,40 @@ TEST(LimbAdapter, PlacesTheRigExactlyWhereCanonicalForwardKinematicsSays) {
   }
 }
 
+// The goal an engine hands the solver: the model-space effector and end
+// orientation of a posed limb, brought into its base frame, are canonical FK's.
+TEST(LimbGoalInFrame, GivesTheCanonicalEffectorAndEndOrientationOfAPosedLimb) {
+  for (const Rig& rig : Rigs()) {
+    SCOPED_TRACE(rig.name);
+    const Character& ch = *rig.character;
+    std::mt19937_64 rng(11);
+    for (int trial = 0; trial < 200; ++trial) {
+      SCOPED_TRACE("seed 11 trial " + std::to_string(trial));
+      Pose pose = MakeRestPose(ch.skeleton());
+      for (LimbKind kind : kLimbs) {
+        SCOPED_TRACE(ToString(kind));
+        const LimbAdapter& limb = ch.limb(kind);
+        const LimbConfig config = RandomConfig(limb.limb.limits, rng);
+        ApplyLimbConfig(ch, limb, config, &pose);
+        const LimbPose fk = ForwardKinematics(limb.limb, config);
+        const LimbEnd end = ReadLimbEnd(limb, pose);
+        const LimbGoal goal =
+            LimbGoalInFrame(LimbBaseFrame(limb, pose), end.effector, end.orientation, true, true);
+        EXPECT_LT((goal.position - fk.effector).norm(), 1e-12);
+        EXPECT_LT(AngleBetween(goal.orientation, fk.end_rotation), 1e-12);
+        EXPECT_NEAR(goal.orientation.norm(), 1.0, 1e-15);
+        EXPECT_TRUE(goal.has_orientation);
+        EXPECT_TRUE(goal.for_effector);
+        const LimbGoal joint = LimbGoalInFrame(LimbBaseFrame(limb, pose), end.end,
+                                               end.orientation, false, false);
+        EXPECT_LT((joint.position - fk.end).norm(), 1e-12);
+        EXPECT_FALSE(joint.has_orientation);
+        EXPECT_FALSE(joint.for_effector);
+      }
+    }
+  }
+}
+
 TEST(LimbAdapter, ReadLimbConfigInvertsApplyLimbConfig) {
   for (const Rig& rig : Rigs()) {
     SCOPED_TRACE(rig.name);

@@ -148,17 +148,6 @@ std::string WhyNotKept(const Character& ch, const LimbAdapter& limb, const LimbG
   return "the old swivel was still valid (the search started elsewhere, or the drift)";
 }
 
-LimbGoal GoalInFrame(const Transform& frame_ms, const Vector3d& p_ms, const Quaterniond& q_ms,
-                     bool has_orientation, bool for_effector) {
-  LimbGoal goal;
-  const Quaterniond inv = frame_ms.rotation.conjugate();
-  goal.position = inv * (p_ms - frame_ms.translation);
-  goal.orientation = (inv * q_ms).normalized();
-  goal.has_orientation = has_orientation;
-  goal.for_effector = for_effector;
-  return goal;
-}
-
 // Follows one character through a run, tick by tick.
 class Tracker {
  public:
@@ -202,8 +191,9 @@ class Tracker {
       if (has_arm_[h]) {
         const ReachHand& hand = rc->hands[static_cast<size_t>(h)];
         const LimbAdapter& arm = ch.limb(ArmOf(static_cast<Hand>(h)));
-        const LimbGoal goal = GoalInFrame(LimbBaseFrame(arm, cc->pose), hand.goal_ms,
-                                          hand.goal_orientation_ms, hand.target.has_orientation, true);
+        const LimbGoal goal = LimbGoalInFrame(LimbBaseFrame(arm, cc->pose), hand.goal_ms,
+                                              hand.goal_orientation_ms,
+                                              hand.target.has_orientation, true);
         Consider(h == 0 ? "right elbow" : "left elbow", arm_swivel_[h], a.swivel, tick, [&](int* kind) {
           return WhyNotKept(ch, arm, goal, arm_swivel_[h], cc->pose, cc->model_to_world, collision,
                             rc->body, rc->settings.self_collision, kind);
@@ -218,8 +208,8 @@ class Tracker {
       if (has_leg_[l]) {
         const LimbAdapter& limb = ch.limb(l == 0 ? LimbKind::kRightLeg : LimbKind::kLeftLeg);
         const LimbEnd& foot = rc->feet_ms[static_cast<size_t>(l)];
-        const LimbGoal goal = GoalInFrame(LimbBaseFrame(limb, cc->pose), foot.end, foot.orientation,
-                                          true, false);
+        const LimbGoal goal = LimbGoalInFrame(LimbBaseFrame(limb, cc->pose), foot.end,
+                                              foot.orientation, true, false);
         Consider(l == 0 ? "right knee" : "left knee", leg_swivel_[l], leg.swivel, tick, [&](int* kind) {
           return WhyNotKept(ch, limb, goal, leg_swivel_[l], cc->pose, cc->model_to_world, nullptr,
                             rc->body, false, kind);

@@ -42,6 +42,7 @@
 #include "reach/ik/limb.h"
 #include "reach/ik/limits.h"
 #include "reach/ik/posture.h"
+#include "reach/ik/solve.h"
 
 namespace reach {
 
@@ -116,6 +117,13 @@ class Character {
 // The limb's canonical base frame in model space. pose.model of frame_parent
 // must be current.
 Transform LimbBaseFrame(const LimbAdapter& limb, const Pose& pose);
+
+// The limb goal of an effector position `p_ms` and a canonical end-frame
+// orientation `q_ms` (both model space) in the limb base frame `base_ms`
+// (LimbBaseFrame). The orientation is renormalized against rounding.
+LimbGoal LimbGoalInFrame(const Transform& base_ms, const Eigen::Vector3d& p_ms,
+                         const Eigen::Quaterniond& q_ms, bool has_orientation,
+                         bool for_effector);
 
 // Writes `config` into the local rotations of the limb's base, mid and end
 // (the joints between them back to rest), then refreshes pose.model of the
