@@ -180,6 +180,8 @@ struct Renderer::Impl {
   Program Link(const char* vertex, const char* fragment, const std::string& defines, const char* name);
   void CreateFramebuffers();
   GpuMesh Upload(const MeshData& mesh, const SkinnedMeshData* skin);
+  // Frees the GL objects of pool[id - 1]; unknown or removed ids are ignored.
+  void Release(std::vector<GpuMesh>& pool, uint32_t id);
   void AddInstanceAttributes(GpuMesh* mesh);
   void ClearFrame();
   void ClearItems();
@@ -600,6 +602,17 @@ void Renderer::Impl::AddInstanceAttributes(GpuMesh* mesh) {
   gl.BindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
+void Renderer::Impl::Release(std::vector<GpuMesh>& pool, uint32_t id) {
+  if (id == 0 || id > pool.size()) return;
+  GpuMesh& m = pool[id - 1];
+  if (!m.alive) return;
+  egl->MakeCurrent();
+  gl.DeleteVertexArrays(1, &m.vao);
+  GLuint buffers[3] = {m.vbo, m.ibo, m.skin_vbo};
+  gl.DeleteBuffers(3, buffers);
+  m = GpuMesh();
+}
+
 void Renderer::Impl::ClearFrame() {
   ClearItems();
   overlay.clear();
@@ -799,25 +812,11 @@ SkinnedMeshId Renderer::AddSkinnedMesh(const SkinnedMeshData& mesh) {
 }
 
 void Renderer::RemoveMesh(MeshId id) {
-  if (!id.valid() || id.value > impl_->meshes.size()) return;
-  GpuMesh& m = impl_->meshes[id.value - 1];
-  if (!m.alive) return;
-  impl_->egl->MakeCurrent();
-  impl_->gl.DeleteVertexArrays(1, &m.vao);
-  GLuint buffers[3] = {m.vbo, m.ibo, m.skin_vbo};
-  impl_->gl.DeleteBuffers(3, buffers);
-  m = GpuMesh();
+  if (id.valid()) impl_->Release(impl_->meshes, id.value);
 }
 
 void Renderer::RemoveSkinnedMesh(SkinnedMeshId id) {
-  if (!id.valid() || id.value > impl_->skinned.size()) return;
-  GpuMesh& m = impl_->skinned[id.value - 1];
-  if (!m.alive) return;
-  impl_->egl->MakeCurrent();
-  impl_->gl.DeleteVertexArrays(1, &m.vao);
-  GLuint buffers[3] = {m.vbo, m.ibo, m.skin_vbo};
-  impl_->gl.DeleteBuffers(3, buffers);
-  m = GpuMesh();
+  if (id.valid()) impl_->Release(impl_->skinned, id.value);
 }
 
 int Renderer::RequiredJoints(SkinnedMeshId id) const {

@@ -293,6 +293,42 @@ TEST(Renderer, DropsBadInputAndDrawsTheRest) {
   EXPECT_EQ(bad.rgb, empty.rgb);
 }
 
+// A removed mesh is dropped like an unknown one; removing it again, or an id
+// that never existed, does nothing; the other meshes still draw.
+TEST(Renderer, RemovedMeshesAreDroppedAndTheRestStillDraw) {
+  std::unique_ptr<Renderer> renderer = MakeRenderer(SmallOptions());
+  ASSERT_NE(renderer, nullptr);
+  Camera camera;
+  camera.eye = Eigen::Vector3d(0, 1.2, 3);
+  camera.target = Eigen::Vector3d(0, 1, 0);
+  const MeshId kept = renderer->AddMesh(MakeSphereMesh(0.3));
+  const MeshId removed = renderer->AddMesh(MakeBoxMesh(Eigen::Vector3d(0.3, 0.3, 0.3)));
+  const Skeleton skeleton({JointDef{"root", -1, Transform{}}, JointDef{"child", 0, Transform{}}});
+  const SkinnedMeshId skin = renderer->AddSkinnedMesh(
+      MakeCapsuleSkin(skeleton, std::vector<SkinCapsule>{{1, {0, 0, 0}, {0, 0.3, 0}, 0.05}}));
+  renderer->RemoveMesh(removed);
+  renderer->RemoveMesh(removed);
+  renderer->RemoveMesh(MeshId{999});
+  renderer->RemoveMesh(MeshId{});
+  renderer->RemoveSkinnedMesh(skin);
+  renderer->RemoveSkinnedMesh(skin);
+  renderer->RemoveSkinnedMesh(SkinnedMeshId{999});
+  EXPECT_EQ(renderer->RequiredJoints(skin), 0);
+
+  const std::vector<Transform> pose(2);
+  Image image;
+  ASSERT_TRUE(renderer->BeginFrame(camera));
+  renderer->DrawMesh(removed, Eigen::Isometry3d(Eigen::Translation3d(0.6, 1, 0)), Rgb(0xe02020));
+  renderer->DrawSkinnedMesh(skin, Eigen::Isometry3d::Identity(), pose, Rgb(0xe02020));
+  renderer->DrawMesh(kept, Eigen::Isometry3d(Eigen::Translation3d(-0.6, 1, 0)), Rgb(0xe02020));
+  const FrameStats stats = renderer->EndFrame(&image);
+  EXPECT_EQ(stats.dropped, 2);
+  EXPECT_EQ(stats.items, 1);
+  const RedPixels red = FindRed(image);
+  EXPECT_GT(red.count, 500);
+  EXPECT_LT(red.hi.x(), image.width / 2.0);  // only the kept sphere, on the left
+}
+
 TEST(Renderer, InvalidCameraShowsOnlyTheBackground) {
   std::unique_ptr<Renderer> renderer = MakeRenderer(SmallOptions());
   ASSERT_NE(renderer, nullptr);
