@@ -58,9 +58,9 @@ TEST(EvaluateWeight, QuadraticIsExactForArmLengthsWhoseSquareUnderflows) {
 }
 
 // corpus/ik_motion/crash-huge-turn-over-huge-duration: a retarget over
-// 3.6e88 s carrying a ~1e119 rad/s turn was accepted (kCarry |omega| T was
-// finite); the rotation vector reached ~1e210 rad, whose norm from squares
-// overflows, and Evaluate gave a NaN orientation. Such a turn (beyond
+// 3.6e88 s carrying a ~1e119 rad/s turn was accepted (kMotionCarry |omega| T
+// was finite); the rotation vector reached ~1e207 rad, whose norm from
+// squares overflows, and Evaluate gave a NaN orientation. Such a turn (beyond
 // kMaxTurn) is now refused.
 TEST(ReachMotion, RefusesARetargetCarryingAHugeTurn) {
   const Eigen::Vector3d p(-0x1.921fb54442d18p+0, -0x1.921fb54442d18p+0, -0x1.921fb54442d18p+0);
