@@ -23,7 +23,9 @@
 // not polynomial; its roots are bracketed on cells certified by a bound on
 // G'' and refined by bracketed Newton steps (see ScanBand). v3 is the same at
 // every swivel (it is taken from Solve itself); for a position-only effector
-// goal eq. 4's f has a y part, which shifts v2 by -atan2(fy, fx).
+// goal eq. 4's f has a y part, which shifts v2 by -atan2(fy, fx). Past a
+// swing of kBetaCap (3 rad) the twists lose their conditioning (PastCap):
+// there the joints after that swing are kept, not analysed.
 #include "reach/ik/swivel_search.h"
 
 #include <algorithm>
@@ -43,10 +45,13 @@ namespace {
 // ---------------------------------------------------------------------------
 // Search parameters and the candidate lattice.
 
+// Ends beyond kMaxSearchSwivel are refused: past it the ulp of phi outgrows
+// the intervals' pad, and near DBL_MAX a midpoint overflows.
 bool ValidSearch(const SwivelSearch& s) {
   return IsFinite(s.initial) && IsFinite(s.min) && IsFinite(s.max) && IsFinite(s.step) &&
          IsFinite(s.growth) && s.min <= s.max && s.step > 0 && s.growth >= 0 &&
-         s.max_tests >= 1 && s.initial >= s.min && s.initial <= s.max;
+         s.max_tests >= 1 && s.initial >= s.min && s.initial <= s.max &&
+         std::abs(s.min) <= kMaxSearchSwivel && std::abs(s.max) <= kMaxSearchSwivel;
 }
 
 // The candidates in the order the paper tries them: initial, then
@@ -116,6 +121,15 @@ class SwivelLattice {
 // plain check accepts (roots are refined to ~1e-12).
 constexpr double kPad = 1e-10;
 
+// The pad of a range: kPad plus a few ulps of its ends, for roots placed by
+// turns of kTwoPi (off 2 pi by 2.4e-16, so by ~0.2 eps |phi| after |phi| / 2 pi
+// turns) and rounded to doubles of |phi| (0.5 eps |phi|): 0.7 eps |phi|,
+// rounded up to 4 (9e-10 rad at kMaxSearchSwivel).
+double PadOf(double lo, double hi) {
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  return kPad + 4.0 * kEps * std::max(std::abs(lo), std::abs(hi));
+}
+
 void Append(SwivelIntervalSet* set, double lo, double hi) {
   if (set->count > 0 && lo <= set->items[set->count - 1].hi) {
     set->items[set->count - 1].hi = std::max(set->items[set->count - 1].hi, hi);
@@ -131,12 +145,13 @@ void Whole(double lo, double hi, SwivelIntervalSet* set) {
   Append(set, lo, hi);
 }
 
-// Widens every interval by kPad within [lo, hi], merging those that meet.
+// Widens every interval by PadOf(lo, hi) within [lo, hi], merging those that meet.
 void Pad(double lo, double hi, SwivelIntervalSet* set) {
+  const double pad = PadOf(lo, hi);
   int kept = 0;
   for (int i = 0; i < set->count; ++i) {
     const SwivelInterval& it = set->items[static_cast<size_t>(i)];
-    const double a = std::max(lo, it.lo - kPad), b = std::min(hi, it.hi + kPad);
+    const double a = std::max(lo, it.lo - pad), b = std::min(hi, it.hi + pad);
     if (kept > 0 && a <= set->items[static_cast<size_t>(kept - 1)].hi) {
       set->items[static_cast<size_t>(kept - 1)].hi = b;
     } else {
@@ -179,6 +194,23 @@ void Intersect(const SwivelIntervalSet& a, const SwivelIntervalSet& b, SwivelInt
     } else {
       ++j;
     }
+  }
+  *out = r;
+}
+
+// The union of two sorted sets (past kMaxSwivelIntervals pieces Append
+// bridges a gap, which only adds).
+void Unite(const SwivelIntervalSet& a, const SwivelIntervalSet& b, SwivelIntervalSet* out) {
+  if (b.count == 0) {
+    if (out != &a) *out = a;
+    return;
+  }
+  SwivelIntervalSet r;
+  int i = 0, j = 0;
+  while (i < a.count || j < b.count) {
+    const bool from_a = j == b.count || (i < a.count && a.items[i].lo <= b.items[j].lo);
+    const SwivelInterval& it = from_a ? a.items[i++] : b.items[j++];
+    Append(&r, it.lo, it.hi);
   }
   *out = r;
 }
@@ -464,20 +496,49 @@ void SwingSet(const TrigVec& p, const SwingEllipse& limit, double lo, double hi,
              out);
 }
 
+// Where the swing of a rotation R (z to the column p, pz = cos b) is past
+// kBetaCap, what follows it is not analysed. R's twist has the closed form
+// (R10 - R01, R00 + R11) = (4 qw qz, 2 (qw^2 - qz^2)), qw^2 + qz^2 =
+// cos^2(b / 2), which falls to the rounding of R's entries as b nears pi,
+// while the solver's quaternion still resolves a twist that turns by up to
+// pi within 1e-8 rad of phi. And the solver's base swing quaternion is
+// normalize(1 + mz, -my, mx, 0): near pi 1 + mz = 2 cos^2(b / 2) cancels, so
+// its base frame, and v4..v6 with it, leave the closed forms by
+// ~eps / cos(b / 2) and more (1.2e-10 rad seen at b = pi - 2e-5).
+void PastCap(const Trig& pz, double lo, double hi, SwivelIntervalSet* out) {
+  constexpr double z_cap = -0.98999249660044542;  // cos(kBetaCap)
+  out->count = 0;
+  if (pz.a - std::sqrt(pz.b * pz.b + pz.c * pz.c) >= z_cap) return;  // never past it
+  Events ev;
+  AddRoots(Trig{pz.a - z_cap, pz.b, pz.c}, lo, hi, &ev);
+  if (ev.overflow) return Whole(lo, hi, out);
+  FromEvents(lo, hi, &ev,
+             [&](double phi, double, double, SwivelIntervalSet*) {
+               return pz.At(std::cos(phi), std::sin(phi)) < z_cap;
+             },
+             out);
+}
+
 // ---------------------------------------------------------------------------
 // The per-joint valid sets of one goal.
 
 struct LimitSets {
   SwivelIntervalSet base_swing, base_twist, mid_twist, end_swing;
+  // Where sets keep swivels unanalysed (PastCap): the base swing past the
+  // cap keeps v2..v6, the end swing past it v4. A later joint's set there
+  // proves the pose out of limits, but not which joint CheckLimits names first.
+  SwivelIntervalSet base_kept, end_kept;
   bool mid_flexion_ok = true;
 
   // The first joint (in CheckLimits' v0..v6 order) that the sets prove
-  // violated at phi, or kNone.
+  // violated at phi, or kNone (also when they cannot tell which joint).
   LimbJoint Classify(double phi) const {
     if (!base_swing.Contains(phi)) return LimbJoint::kBaseSwing;
     if (!base_twist.Contains(phi)) return LimbJoint::kBaseTwist;
+    if (base_kept.Contains(phi)) return LimbJoint::kNone;
     if (!mid_flexion_ok) return LimbJoint::kMidFlexion;
     if (!mid_twist.Contains(phi)) return LimbJoint::kMidTwist;
+    if (end_kept.Contains(phi)) return LimbJoint::kNone;
     if (!end_swing.Contains(phi)) return LimbJoint::kEndSwing;
     return LimbJoint::kNone;
   }
@@ -509,6 +570,7 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
                       double hi, LimitSets* sets) {
   Whole(lo, hi, &sets->base_swing);
   sets->base_twist = sets->mid_twist = sets->end_swing = sets->base_swing;
+  sets->base_kept.count = sets->end_kept.count = 0;
   const LimbLimits& lim = limb.limits;
   const double v3 = at.config[3];
   sets->mid_flexion_ok = v3 >= lim.mid_flexion.min - kPad && v3 <= lim.mid_flexion.max + kPad;
@@ -555,16 +617,18 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   B.b << -ca * u, u.cross(n), sa * u;
   B.c << -ca * v, v.cross(n), sa * v;
 
-  SwingSet(TrigVec{B.a.col(2), B.b.col(2), B.c.col(2)}, lim.base_swing, lo, hi,
-           &sets->base_swing);
   // v2 = atan2(f x g) - atan2(f): turn (den, num) of B's twist by -atan2(fy, fx).
   const double fn = std::sqrt(fx * fx + fy * fy);
   if (!(fn > 0)) return;
+  SwingSet(TrigVec{B.a.col(2), B.b.col(2), B.c.col(2)}, lim.base_swing, lo, hi,
+           &sets->base_swing);
   const double cf = fx / fn, sf = fy / fn;
   const Trig num2 = Combine(B.Entry(1, 0), 1.0, B.Entry(0, 1), -1.0);
   const Trig den2 = Combine(B.Entry(0, 0), 1.0, B.Entry(1, 1), 1.0);
   TwistSet(Combine(num2, cf, den2, -sf), Combine(den2, cf, num2, sf), lim.base_twist, lo, hi,
            &sets->base_twist);
+  PastCap(B.Entry(2, 2), lo, hi, &sets->base_kept);
+  Unite(sets->base_twist, sets->base_kept, &sets->base_twist);
 
   if (!goal.has_orientation) {
     // v4 = v5 = v6 = 0 at every swivel.
@@ -581,18 +645,19 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
     TwistSet(Combine(M.Entry(1, 0), 1.0, M.Entry(0, 1), -1.0),
              Combine(M.Entry(0, 0), 1.0, M.Entry(1, 1), 1.0), lim.mid_twist, lo, hi,
              &sets->mid_twist);
+    PastCap(M.Entry(2, 2), lo, hi, &sets->end_kept);
+    Unite(sets->mid_twist, sets->end_kept, &sets->mid_twist);
+    Unite(sets->mid_twist, sets->base_kept, &sets->mid_twist);
+    Unite(sets->end_swing, sets->base_kept, &sets->end_swing);
     const Eigen::RowVector3d sgn(-1.0, -1.0, 1.0);
     SwingSet(TrigVec{M.a.row(2).cwiseProduct(sgn).transpose(),
                      M.b.row(2).cwiseProduct(sgn).transpose(),
                      M.c.row(2).cwiseProduct(sgn).transpose()},
              lim.end_swing, lo, hi, &sets->end_swing);
   }
-  Pad(lo, hi, &sets->base_swing);
-  Pad(lo, hi, &sets->base_twist);
-  Pad(lo, hi, &sets->mid_twist);
-  Pad(lo, hi, &sets->end_swing);
   for (SwivelIntervalSet* set : {&sets->base_swing, &sets->base_twist, &sets->mid_twist,
-                                 &sets->end_swing}) {
+                                 &sets->end_swing, &sets->base_kept, &sets->end_kept}) {
+    Pad(lo, hi, set);
     WrapTurns(lo, hi, set);
   }
 }

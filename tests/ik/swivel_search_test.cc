@@ -525,6 +525,8 @@ TEST(SwivelSearch, InvalidSearchParametersAreInvalidInput) {
   with([&](SwivelSearch& s) { std::swap(s.min, s.max); });
   with([&](SwivelSearch& s) { s.initial = s.max + 1e-9; });  // outside: not clamped
   with([&](SwivelSearch& s) { s.initial = s.min - 1; });
+  with([&](SwivelSearch& s) { s.min = -2 * kMaxSearchSwivel; });  // ends beyond the bound
+  with([&](SwivelSearch& s) { s.initial = s.max = 2 * kMaxSearchSwivel; });
   for (size_t i = 0; i < bad.size(); ++i) {
     for (const bool intervals : {false, true}) {
       bad[i].use_limit_intervals = intervals;

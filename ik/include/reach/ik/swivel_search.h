@@ -13,12 +13,18 @@
 
 namespace reach {
 
+// Search ranges end within +-kMaxSearchSwivel rad (a million radians, as
+// behavior.h's kMaxSwivelParam); beyond it a search is kInvalidInput. Past
+// it the swivel's ulp outgrows the intervals' rounding margins, and near
+// DBL_MAX their arithmetic overflows (a swivel that far means nothing).
+inline constexpr double kMaxSearchSwivel = 1e6;
+
 struct SwivelSearch {
   // Preferred swivel angle, rad. Any value within [min, max], e.g. the
   // previous frame's swivel for continuity; outside is kInvalidInput (not
   // clamped).
   double initial = Deg(30);
-  double min = Deg(-15);     // search range, rad, min <= max
+  double min = Deg(-15);     // search range, rad, min <= max, within kMaxSearchSwivel
   double max = Deg(130);
   double step = Deg(2);      // first increment, rad, > 0
   double growth = 0;         // added to the step after each pair of tries, rad, >= 0
@@ -61,8 +67,8 @@ using SwivelPredicate = FunctionRef<bool(const LimbSolution&)>;
 // reason. Goals that are unreachable, degenerate or invalid at the initial
 // swivel (such a status does not depend on the swivel) return Solve's result
 // at once with tests = 0, as do invalid search parameters (kInvalidInput:
-// non-finite values, min > max, step <= 0, growth < 0, max_tests < 1,
-// initial outside [min, max]). Allocates nothing.
+// non-finite values, min > max, min or max beyond kMaxSearchSwivel, step <= 0,
+// growth < 0, max_tests < 1, initial outside [min, max]). Allocates nothing.
 LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const SwivelSearch& search,
                              SwivelPredicate predicate = {});
 
@@ -83,12 +89,15 @@ struct SwivelIntervalSet {
 // The sub-intervals of [search.min, search.max] where the solution of `goal`
 // at that swivel satisfies limb.limits, sorted and disjoint. Each joint value
 // is a closed form in phi; the interval bounds are its crossings of the
-// limits, refined to about 1e-12 rad and widened by 1e-10 rad. Conservative:
+// limits, refined to about 1e-12 rad and widened by 1e-10 rad plus 4 ulps of
+// the range's larger end (9e-10 rad at kMaxSearchSwivel). Conservative:
 // every swivel whose plain solve is within limits is contained; a contained
 // swivel is within limits except within ~1e-9 rad of a bound, and except
 // where the analysis keeps more than it proves: more than
-// kMaxSwivelIntervals pieces (merged), swings past 3 rad, goals within 1e-4
-// rad of the base y axis and ranges wider than 4 pi (kept whole). Costs
+// kMaxSwivelIntervals pieces (merged), swings past 3 rad (the swing's own
+// limit and the twist next to it: v2 where the base swing, v4 where the end
+// swing is past 3 rad), goals within 1e-4 rad of the base y axis and ranges
+// wider than 4 pi (kept whole). Costs
 // several Solves (SolveWithSearch computes it only once the initial swivel
 // has failed). Returns the status of the goal itself (kReached when the
 // intervals could be computed, even if empty; otherwise *out is empty and the

@@ -1,0 +1,396 @@
+// Regressions of the swivel search's limit intervals found by the ik_solve
+// fuzzer (each test is the plain-unit form of one committed input,
+// tests/fuzz/corpus/ik_solve/crash-intervals-<what>), and a property test of
+// the intervals' conservativeness over random limbs, limits and goals.
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "reach/ik/limb.h"
+#include "reach/ik/limits.h"
+#include "reach/ik/math.h"
+#include "reach/ik/solve.h"
+#include "reach/ik/swivel_search.h"
+
+namespace reach {
+namespace {
+
+// corpus/ik_solve/crash-intervals-exclude-a-valid-swivel: a limb of two equal
+// bones folded onto a goal 4e-8 from the base with the identity orientation.
+// Near phi = pi/2 the end swing is within 1e-8 of pi, where the closed form
+// of the mid twist, (M10 - M01, M00 + M11) ~ cos^2(swing / 2), is all
+// rounding: the analysis found no swivel within the mid twist's range, while
+// the solver's quaternion resolves v4 = 0 at pi/2 (valid only within ~1e-8
+// rad of it). The search with the intervals skipped the valid lattice point
+// and reported joint_limit.
+TEST(SolveWithSearch, IntervalsKeepAValidSwivelWhereTheEndSwingNearsPi) {
+  Limb limb = MakeLimb(LimbKind::kRightArm, 2, 2);
+  limb.end_offset = Eigen::Vector3d(-0.19843750009276848, 8.9123823220541437e-313, -0.2);
+  limb.limits = {{1.7453292519943295, 1},
+                 {-1.5707963267948966, 4},
+                 {0, 4},
+                 {-1.5707963267948966, 1.5707963267948966},
+                 {1.3089969389957472, 4}};
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(4.0000000000000001e-08, 4.0000000000000001e-300,
+                                  3.853712037561723e-321);
+  goal.orientation = Eigen::Quaterniond::Identity();
+  goal.has_orientation = true;
+  SwivelSearch search = DefaultSearch(limb.kind);
+  search.initial = 0.52359877559829882;
+  search.min = -0.26179938779914941;
+  search.max = 2.2689280275926285;
+  search.step = 0.034906585039886591;
+
+  const double valid = kPi / 2;  // a lattice point: initial + 30 steps
+  ASSERT_EQ(Solve(limb, goal, valid).status, LimbStatus::kReached);
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, search, &set), LimbStatus::kReached);
+  EXPECT_TRUE(set.Contains(valid));
+
+  const LimbSolution with = SolveWithSearch(limb, goal, search);
+  search.use_limit_intervals = false;
+  const LimbSolution without = SolveWithSearch(limb, goal, search);
+  ASSERT_EQ(without.status, LimbStatus::kReached);
+  EXPECT_EQ(with.status, LimbStatus::kReached);
+  EXPECT_EQ(with.swivel, without.swivel);
+  EXPECT_EQ(with.config, without.config);
+}
+
+// corpus/ik_solve/crash-intervals-huge-search-range: a search of the one
+// swivel -DBL_MAX. The interval scan's midpoint (lo + hi) / 2 overflowed to
+// -Inf, whose cos is NaN: kReached with no interval although Solve at
+// -DBL_MAX is within limits. Such ends are now refused (kMaxSearchSwivel).
+TEST(ComputeSwivelIntervals, RefusesSearchEndsBeyondTheBound) {
+  const Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0.43938676366194274, 0.1467698981489263, 0.21435040554456289);
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  SwivelSearch search = DefaultSearch(limb.kind);
+  search.initial = search.min = search.max = -DBL_MAX;
+  search.step = 1;
+  search.max_tests = 123;
+  ASSERT_EQ(Solve(limb, goal, -DBL_MAX).status, LimbStatus::kReached);
+  SwivelIntervalSet set;
+  EXPECT_EQ(ComputeSwivelIntervals(limb, goal, search, &set), LimbStatus::kInvalidInput);
+  EXPECT_EQ(set.count, 0);
+  const LimbSolution sol = SolveWithSearch(limb, goal, search);
+  EXPECT_EQ(sol.status, LimbStatus::kInvalidInput);
+  EXPECT_EQ(sol.tests, 0);
+
+  // Either end just past the bound is refused; the bound itself is a search.
+  const double past = std::nextafter(kMaxSearchSwivel, DBL_MAX);
+  for (const double end : {past, -past}) {
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.initial = s.min = s.max = end;
+    EXPECT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kInvalidInput) << end;
+    s.min = std::min(end, 0.0);
+    s.max = std::max(end, 0.0);
+    s.initial = 0;
+    EXPECT_EQ(SolveWithSearch(limb, goal, s).status, LimbStatus::kInvalidInput) << end;
+  }
+  for (const double end : {kMaxSearchSwivel, -kMaxSearchSwivel}) {
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.initial = s.min = s.max = end;
+    ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached) << end;
+    EXPECT_EQ(set.Contains(end), Solve(limb, goal, end).ok()) << end;
+  }
+}
+
+// At the bound the intervals stay conservative: their roots are placed by
+// ~1.6e5 turns of 2 pi and rounded to doubles of 1e6 (ulp 1.2e-10), which
+// the range's pad covers.
+TEST(ComputeSwivelIntervals, ConservativeNearTheBound) {
+  Limb limb = MakeLimb(LimbKind::kLeftArm, 0.3, 0.26);
+  LimbConfig config;
+  config << 0.4, -0.3, 0.2, 1.2, 0.3, 0.2, -0.1;
+  const LimbPose pose = ForwardKinematics(limb, config);
+  LimbGoal goal;
+  goal.position = pose.end;
+  goal.orientation = pose.end_rotation;
+  SwivelSearch s;
+  s.max = kMaxSearchSwivel;
+  s.min = s.max - 2 * kPi;
+  s.initial = s.min;
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  ASSERT_GT(set.count, 0);
+  int valid = 0, invalid = 0;
+  for (int k = 0; k <= 4000; ++k) {
+    const double phi = s.min + (s.max - s.min) * k / 4000;
+    const bool ok = Solve(limb, goal, phi).ok();
+    (ok ? valid : invalid)++;
+    if (ok) {
+      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    }
+  }
+  EXPECT_GT(valid, 0);
+  EXPECT_GT(invalid, 0);  // the limits bind: the set has bounds to get right
+}
+
+// ---------------------------------------------------------------------------
+// Conservativeness over random limbs, limits and goals.
+
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+// Any limits the solver accepts: semi-axes from tiny to past pi, twist and
+// flexion ranges narrow or wide, anywhere in [-4, 4].
+LimbLimits RandomLimits(std::mt19937_64& rng) {
+  auto axis = [&] {
+    return Uniform(rng, 0, 1) < 0.1 ? Uniform(rng, 1e-3, 0.05) : Uniform(rng, 0.05, 4);
+  };
+  auto range = [&](double lo, double hi) {
+    double a = Uniform(rng, lo, hi), b = Uniform(rng, lo, hi);
+    if (a > b) std::swap(a, b);
+    return Range{a, b};
+  };
+  LimbLimits l;
+  l.base_swing = {axis(), axis()};
+  l.base_twist = range(-4, 4);
+  l.mid_flexion = Uniform(rng, 0, 1) < 0.5 ? Range{0, 4} : range(0, kPi);
+  l.mid_twist = range(-4, 4);
+  l.end_swing = {axis(), axis()};
+  return l;
+}
+
+// A swing of angle near pi (within 10^-k, k in [1, 9]) or anywhere.
+Eigen::Vector2d RandomSwing(std::mt19937_64& rng) {
+  const double a = Uniform(rng, -kPi, kPi);
+  const double r = Uniform(rng, 0, 1) < 0.25 ? kPi - std::pow(10.0, -Uniform(rng, 1, 9))
+                                             : Uniform(rng, 0, 3);
+  return Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+}
+
+// Folded, extended or bent; a few flexions a hair off a bound.
+double RandomFlexion(std::mt19937_64& rng) {
+  const double u = Uniform(rng, 0, 1);
+  if (u < 0.15) return kPi - std::pow(10.0, -Uniform(rng, 1, 7));
+  if (u < 0.25) return std::pow(10.0, -Uniform(rng, 1, 7));
+  return Uniform(rng, 0.05, kPi - 0.05);
+}
+
+struct RandomCase {
+  Limb limb;
+  LimbConfig config;  // the goal's pose
+  LimbGoal goal;
+};
+
+// A random limb (two equal bones half the time, which fold onto the base),
+// random limits, and the goal of a random configuration whose swings come
+// near pi a quarter of the time. Most limits are then widened to hold that
+// configuration, so that the goal has valid swivels for the limits to bound.
+RandomCase MakeRandomCase(std::mt19937_64& rng) {
+  constexpr LimbKind kKinds[] = {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg,
+                                 LimbKind::kLeftLeg};
+  RandomCase c;
+  const LimbKind kind = kKinds[std::uniform_int_distribution<int>(0, 3)(rng)];
+  c.limb = MakeLimb(kind, Uniform(rng, 0.1, 2), Uniform(rng, 0.1, 2));
+  if (Uniform(rng, 0, 1) < 0.5) c.limb.lower = c.limb.upper;
+  if (Uniform(rng, 0, 1) < 0.3) {
+    c.limb.end_offset = Eigen::Vector3d(Uniform(rng, -0.2, 0.2), Uniform(rng, -0.2, 0.2),
+                                        Uniform(rng, -0.2, 0.2));
+  }
+  LimbLimits& l = c.limb.limits;
+  l = RandomLimits(rng);
+  const Eigen::Vector2d base = RandomSwing(rng), end = RandomSwing(rng);
+  c.config << base.x(), base.y(), Uniform(rng, -kPi, kPi), RandomFlexion(rng),
+      Uniform(rng, -kPi, kPi), end.x(), end.y();
+  if (Uniform(rng, 0, 1) < 0.7) {
+    auto hold = [&](Range* r, double v) {
+      r->min = std::min(r->min, v - Uniform(rng, 0, 0.2));
+      r->max = std::max(r->max, v + Uniform(rng, 0, 0.2));
+    };
+    auto hold_swing = [&](SwingEllipse* e, const Eigen::Vector2d& sw) {
+      const double k = std::hypot(sw.x() / e->rx, sw.y() / e->ry) * (1 + Uniform(rng, 0, 0.1));
+      if (k > 1) {
+        e->rx *= k;
+        e->ry *= k;
+      }
+    };
+    hold_swing(&l.base_swing, base);
+    hold(&l.base_twist, c.config[2]);
+    hold(&l.mid_flexion, c.config[3]);
+    hold(&l.mid_twist, c.config[4]);
+    hold_swing(&l.end_swing, end);
+  }
+  const LimbPose pose = ForwardKinematics(c.limb, c.config);
+  c.goal.position = pose.end;
+  c.goal.orientation = pose.end_rotation.normalized();
+  const double what = Uniform(rng, 0, 1);
+  if (what < 0.15) {
+    c.goal.has_orientation = false;
+  } else if (what < 0.3) {
+    c.goal.for_effector = true;
+    c.goal.position = pose.effector;
+    c.goal.has_orientation = Uniform(rng, 0, 1) < 0.5;
+  }
+  return c;
+}
+
+// The case in full, for a failure message.
+std::string Describe(const Limb& limb, const LimbGoal& goal, const SwivelSearch& s) {
+  const LimbLimits& l = limb.limits;
+  char text[1024];
+  std::snprintf(text, sizeof(text),
+                "%s upper %.17g lower %.17g offset (%.17g, %.17g, %.17g) limits {{%.17g, %.17g}, "
+                "{%.17g, %.17g}, {%.17g, %.17g}, {%.17g, %.17g}, {%.17g, %.17g}} goal (%.17g, "
+                "%.17g, %.17g) wxyz (%.17g, %.17g, %.17g, %.17g) orientation %d effector %d "
+                "search [%.17g, %.17g] from %.17g",
+                ToString(limb.kind), limb.upper, limb.lower, limb.end_offset.x(),
+                limb.end_offset.y(), limb.end_offset.z(), l.base_swing.rx, l.base_swing.ry,
+                l.base_twist.min, l.base_twist.max, l.mid_flexion.min, l.mid_flexion.max,
+                l.mid_twist.min, l.mid_twist.max, l.end_swing.rx, l.end_swing.ry,
+                goal.position.x(), goal.position.y(), goal.position.z(), goal.orientation.w(),
+                goal.orientation.x(), goal.orientation.y(), goal.orientation.z(),
+                goal.has_orientation, goal.for_effector, s.min, s.max, s.initial);
+  return text;
+}
+
+TEST(SwivelIntervals, ContainEverySwivelWithinRandomLimits) {
+  constexpr uint64_t kSeed = 0x436f6e73657276ULL;
+  constexpr int kScan = 400;
+  std::mt19937_64 rng(kSeed);
+  int goals = 0, partial = 0, singular = 0;
+  for (int trial = 0; trial < 2500; ++trial) {
+    SCOPED_TRACE(testing::Message() << "seed " << kSeed << " trial " << trial);
+    const RandomCase c = MakeRandomCase(rng);
+    const Limb& limb = c.limb;
+    const LimbGoal& goal = c.goal;
+    const LimbConfig& config = c.config;
+    const bool near_pi =
+        std::hypot(config[0], config[1]) > 3 || std::hypot(config[5], config[6]) > 3;
+    SwivelSearch s = DefaultSearch(limb.kind);
+    const double range = Uniform(rng, 0, 1);
+    if (range < 0.3) {  // more than a full turn: WrapTurns
+      s.min = Uniform(rng, -2 * kPi, -kPi);
+      s.max = Uniform(rng, kPi, 2 * kPi);
+    } else if (range < 0.6) {
+      s.min = Uniform(rng, -kPi, 0);
+      s.max = Uniform(rng, 0, kPi);
+    }
+    if (Uniform(rng, 0, 1) < 0.2) {  // anywhere up to the bound, where ulps are 1e-10
+      const double shift = Uniform(rng, -kMaxSearchSwivel - s.min, kMaxSearchSwivel - s.max);
+      s.min += shift;
+      s.max += shift;
+    }
+    s.initial = Uniform(rng, s.min, s.max);
+    SwivelIntervalSet set;
+    if (ComputeSwivelIntervals(limb, goal, s, &set) != LimbStatus::kReached) continue;
+    ++goals;
+    for (int i = 0; i < set.count; ++i) {
+      const SwivelInterval& it = set.items[static_cast<size_t>(i)];
+      ASSERT_LE(it.lo, it.hi);
+      ASSERT_GE(it.lo, s.min);
+      ASSERT_LE(it.hi, s.max);
+      if (i > 0) {
+        ASSERT_GT(it.lo, set.items[static_cast<size_t>(i - 1)].hi);
+      }
+    }
+    // A fine scan, points just outside the bounds, and the generating pose's
+    // own swivel (near-pi swings are valid only within ~1e-8 rad of it) and
+    // points around it.
+    std::vector<double> phis;
+    for (int k = 0; k <= kScan; ++k) {
+      phis.push_back(std::min(s.max, s.min + (s.max - s.min) * k / kScan));  // no ulp past max
+    }
+    // Just outside each bound (by an ulp up to 1e-9 rad): invalid unless the
+    // bound is off by more than its pad.
+    for (int i = 0; i < set.count; ++i) {
+      const SwivelInterval& it = set.items[static_cast<size_t>(i)];
+      for (const double d : {0.0, 1e-11, 1e-10, 3e-10, 1e-9}) {
+        const double below = std::nextafter(it.lo - d, -DBL_MAX);
+        const double above = std::nextafter(it.hi + d, DBL_MAX);
+        if (below >= s.min) phis.push_back(below);
+        if (above <= s.max) phis.push_back(above);
+      }
+    }
+    double own = 0;
+    if (SwivelOf(limb, config, &own)) {
+      for (const double turn : {-2 * kPi, 0.0, 2 * kPi}) {
+        for (const double d : {0.0, -1e-9, 1e-9, -1e-7, 1e-7, -1e-5, 1e-5}) {
+          if (own + turn + d >= s.min && own + turn + d <= s.max) phis.push_back(own + turn + d);
+        }
+      }
+    }
+    int valid = 0, invalid = 0;
+    for (const double phi : phis) {
+      const LimbSolution sol = Solve(limb, goal, phi);
+      if (sol.ok()) {
+        ++valid;
+        ASSERT_TRUE(set.Contains(phi))
+            << "phi " << phi << " is within limits but excluded; config "
+            << sol.config.transpose() << "\n" << Describe(limb, goal, s);
+      } else {
+        ++invalid;
+      }
+    }
+    if (valid > 0 && invalid > 0) ++partial;
+    if (near_pi && valid > 0) ++singular;
+  }
+  RecordProperty("goals", std::to_string(goals));
+  RecordProperty("partial", std::to_string(partial));
+  RecordProperty("singular", std::to_string(singular));
+  // Most goals are analysed, many with limits that bind on part of the range,
+  // and swings past kBetaCap are well represented.
+  EXPECT_GT(goals, 2000);
+  EXPECT_GT(partial, 400);
+  EXPECT_GT(singular, 500);
+}
+
+// The search gives the same answer (status, swivel, first violated joint)
+// with and without the intervals, on the same random cases.
+TEST(SolveWithSearch, IntervalsChangeNoAnswerWithinRandomLimits) {
+  constexpr uint64_t kSeed = 0x53616d65ULL;
+  std::mt19937_64 rng(kSeed);
+  int reached = 0, limited = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    SCOPED_TRACE(testing::Message() << "seed " << kSeed << " trial " << trial);
+    const RandomCase c = MakeRandomCase(rng);
+    const Limb& limb = c.limb;
+    const LimbGoal& goal = c.goal;
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.min = Uniform(rng, -kPi, 0);
+    s.max = Uniform(rng, 0, kPi);
+    s.initial = Uniform(rng, s.min, s.max);
+    s.step = Deg(Uniform(rng, 0.5, 4));
+    s.max_tests = 200;
+    // Half the time the generating swivel is a lattice point past the
+    // initial one (near-pi swings are valid only within ~1e-8 rad of it).
+    double own = 0;
+    if (Uniform(rng, 0, 1) < 0.5 && SwivelOf(limb, c.config, &own) && own >= s.min &&
+        own <= s.max) {
+      const double before = own - std::uniform_int_distribution<int>(1, 6)(rng) * s.step;
+      if (before >= s.min) s.initial = before;
+    }
+    const LimbSolution with = SolveWithSearch(limb, goal, s);
+    s.use_limit_intervals = false;
+    const LimbSolution without = SolveWithSearch(limb, goal, s);
+    SCOPED_TRACE(Describe(limb, goal, s));
+    ASSERT_EQ(with.status, without.status);
+    EXPECT_EQ(with.swivel, without.swivel);
+    EXPECT_EQ(with.joint, without.joint);
+    EXPECT_LE(with.tests, without.tests);
+    if (with.ok()) ++reached;
+    if (with.status == LimbStatus::kJointLimit) ++limited;
+  }
+  RecordProperty("reached", std::to_string(reached));
+  RecordProperty("limited", std::to_string(limited));
+  EXPECT_GT(reached, 100);
+  EXPECT_GT(limited, 1000);
+}
+
+}  // namespace
+}  // namespace reach
