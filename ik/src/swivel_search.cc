@@ -145,13 +145,16 @@ void Whole(double lo, double hi, SwivelIntervalSet* set) {
   Append(set, lo, hi);
 }
 
-// Widens every interval by PadOf(lo, hi) within [lo, hi], merging those that meet.
+// Widens every interval by PadOf(lo, hi) within [lo, hi], merging those that
+// meet; those (computed over the range widened by the pad) that stay outside
+// it are dropped.
 void Pad(double lo, double hi, SwivelIntervalSet* set) {
   const double pad = PadOf(lo, hi);
   int kept = 0;
   for (int i = 0; i < set->count; ++i) {
     const SwivelInterval& it = set->items[static_cast<size_t>(i)];
     const double a = std::max(lo, it.lo - pad), b = std::min(hi, it.hi + pad);
+    if (!(a <= b)) continue;
     if (kept > 0 && a <= set->items[static_cast<size_t>(kept - 1)].hi) {
       set->items[static_cast<size_t>(kept - 1)].hi = b;
     } else {
@@ -611,6 +614,11 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   ca /= cs_norm;
   sa /= cs_norm;
 
+  // The sets are computed over the range widened by the pad, then padded and
+  // cut to it: a valid set that ends within the pad outside the range (a
+  // bound met at lo itself, rounded to just before it) still pads into it.
+  const double xlo = lo - PadOf(lo, hi), xhi = hi + PadOf(lo, hi);
+
   // B(phi) = B.a + B.b cos(phi) + B.c sin(phi), columns as in the file comment.
   TrigMat B;
   B.a << sa * n, Eigen::Vector3d::Zero(), ca * n;
@@ -620,14 +628,14 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   // v2 = atan2(f x g) - atan2(f): turn (den, num) of B's twist by -atan2(fy, fx).
   const double fn = std::sqrt(fx * fx + fy * fy);
   if (!(fn > 0)) return;
-  SwingSet(TrigVec{B.a.col(2), B.b.col(2), B.c.col(2)}, lim.base_swing, lo, hi,
+  SwingSet(TrigVec{B.a.col(2), B.b.col(2), B.c.col(2)}, lim.base_swing, xlo, xhi,
            &sets->base_swing);
   const double cf = fx / fn, sf = fy / fn;
   const Trig num2 = Combine(B.Entry(1, 0), 1.0, B.Entry(0, 1), -1.0);
   const Trig den2 = Combine(B.Entry(0, 0), 1.0, B.Entry(1, 1), 1.0);
-  TwistSet(Combine(num2, cf, den2, -sf), Combine(den2, cf, num2, sf), lim.base_twist, lo, hi,
+  TwistSet(Combine(num2, cf, den2, -sf), Combine(den2, cf, num2, sf), lim.base_twist, xlo, xhi,
            &sets->base_twist);
-  PastCap(B.Entry(2, 2), lo, hi, &sets->base_kept);
+  PastCap(B.Entry(2, 2), xlo, xhi, &sets->base_kept);
   Unite(sets->base_twist, sets->base_kept, &sets->base_twist);
 
   if (!goal.has_orientation) {
@@ -643,9 +651,9 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
     M.b = ry_t * B.b.transpose() * qe;
     M.c = ry_t * B.c.transpose() * qe;
     TwistSet(Combine(M.Entry(1, 0), 1.0, M.Entry(0, 1), -1.0),
-             Combine(M.Entry(0, 0), 1.0, M.Entry(1, 1), 1.0), lim.mid_twist, lo, hi,
+             Combine(M.Entry(0, 0), 1.0, M.Entry(1, 1), 1.0), lim.mid_twist, xlo, xhi,
              &sets->mid_twist);
-    PastCap(M.Entry(2, 2), lo, hi, &sets->end_kept);
+    PastCap(M.Entry(2, 2), xlo, xhi, &sets->end_kept);
     Unite(sets->mid_twist, sets->end_kept, &sets->mid_twist);
     Unite(sets->mid_twist, sets->base_kept, &sets->mid_twist);
     Unite(sets->end_swing, sets->base_kept, &sets->end_swing);
@@ -653,7 +661,7 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
     SwingSet(TrigVec{M.a.row(2).cwiseProduct(sgn).transpose(),
                      M.b.row(2).cwiseProduct(sgn).transpose(),
                      M.c.row(2).cwiseProduct(sgn).transpose()},
-             lim.end_swing, lo, hi, &sets->end_swing);
+             lim.end_swing, xlo, xhi, &sets->end_swing);
   }
   for (SwivelIntervalSet* set : {&sets->base_swing, &sets->base_twist, &sets->mid_twist,
                                  &sets->end_swing, &sets->base_kept, &sets->end_kept}) {

@@ -139,6 +139,30 @@ TEST(ComputeSwivelIntervals, ConservativeNearTheBound) {
   EXPECT_GT(invalid, 0);  // the limits bind: the set has bounds to get right
 }
 
+// corpus/ik_solve/crash-intervals-bound-at-range-end (a 120 s run after the
+// fixes above): a goal at full reach whose base twist is -pi/2 - phi, on its
+// bound -pi/2 at phi = 0, and a search from min = 1e-300. Solve at 1e-300
+// rounds v2 to -pi/2 exactly (within limits), but the bound's root, computed
+// a hair below 0, fell outside the range, which was analysed before the pad:
+// the valid set [root - pad, root] was never formed and the intervals came
+// out empty. The sets are now computed over the range widened by the pad.
+TEST(ComputeSwivelIntervals, KeepAValidSetThatEndsJustOutsideTheRange) {
+  const Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  LimbGoal goal;
+  goal.position =
+      Eigen::Vector3d(2.3713714109262034e-315, -0.55875968839932855, -0.037250645893288553);
+  goal.has_orientation = false;
+  SwivelSearch s = DefaultSearch(limb.kind);
+  s.min = 1e-300;
+  ASSERT_EQ(Solve(limb, goal, s.min).status, LimbStatus::kReached);
+  ASSERT_EQ(Solve(limb, goal, 1e-9).status, LimbStatus::kJointLimit);  // only the very end
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  EXPECT_TRUE(set.Contains(s.min));
+  ASSERT_EQ(set.count, 1);  // and no more than the end itself
+  EXPECT_LT(set.items[0].hi, 1e-9);
+}
+
 // ---------------------------------------------------------------------------
 // Conservativeness over random limbs, limits and goals.
 
