@@ -87,6 +87,7 @@ struct Flexion {
   // and f_x = d2 sin(v3) >= 0, so (1, 0) gives the same atan2 and stays
   // defined at full extension.
   double fx = 1, fy = 0;
+  double fz = 0;  // the effector point: z of R_y(v3) w (eq. 4's f is its x, y)
 };
 
 // Paper eq. 2 with the minus sign: v3 = pi - acos((d1^2 + d2^2 - L^2) / (2 d1 d2)).
@@ -131,14 +132,21 @@ Flexion EffectorFlexion(const EffectorLink& l, double v3) {
   Flexion f;
   f.v3 = v3;
   f.q = Eigen::Quaterniond(std::cos(0.5 * v3), 0.0, std::sin(0.5 * v3), 0.0);
-  f.fx = l.w.x() * std::cos(v3) + l.w.z() * std::sin(v3);
+  const double c = std::cos(v3), s = std::sin(v3);
+  f.fx = l.w.x() * c + l.w.z() * s;
   f.fy = l.w.y();
+  f.fz = l.w.z() * c - l.w.x() * s;
   return f;
 }
-double EffectorFlexionAngle(const EffectorLink& l, double d1, double len) {
+// theta = v3 + gamma from |e|^2 = |w|^2 + d1^2 + 2 d1 rho cos(theta) by its
+// half angle: 1 - cos(theta) ~ reach_max^2 - L^2 and 1 + cos(theta) ~
+// L^2 - reach_min^2, each a product of a difference of lengths. An acos of the
+// cosine would be off by ~sqrt(eps) next to either bound.
+double EffectorFlexionAngle(const EffectorLink& l, double len) {
   if (!(l.rho > 0)) return 0;  // distance independent of v3
-  const double k = (len * len - l.length * l.length - d1 * d1) / (2.0 * d1 * l.rho);
-  return std::acos(std::clamp(k, -1.0, 1.0)) - l.gamma;
+  const double s = std::sqrt(std::max(0.0, l.reach_max - len) * (l.reach_max + len));
+  const double c = std::sqrt(std::max(0.0, len - l.reach_min) * (len + l.reach_min));
+  return 2.0 * std::atan2(s, c) - l.gamma;
 }
 
 // Upper end of the flexion range for the folded closest pose, within [0, pi].
@@ -147,17 +155,33 @@ double FoldLimit(const LimbLimits& limits) {
   return IsFinite(m) ? std::clamp(m, 0.0, kPi) : kPi;
 }
 
-// Eqs. 1, 3, 4 and 5-6 from the swivel frame and the triangle. n, u, v: the
-// orbit frame; d1, d2: triangle sides at the base (upper) and at the mid joint.
+// (cos, sin) of alpha, the angle at the base between the upper bone and e, up
+// to a positive factor, from the triangle of the plain limb:
+// d1 cos(alpha) ~ d1^2 + L^2 - d2^2, d1 sin(alpha) ~ sqrt(A B C D).
+struct BaseAngle {
+  double ca, sa;
+};
+BaseAngle PlainBaseAngle(double d1, double d2, double len, const Triangle& t) {
+  return BaseAngle{len * len + (d1 - d2) * (d1 + d2), std::sqrt(t.a * t.b * t.c * t.d)};
+}
+// For the effector point, from the flexion actually used: the effector is at
+// p = (0, 0, d1) + R_y(v3) w in the upper bone's frame, and (fx, fy) of
+// eq. 4 are p's x and y. Taking alpha from p rather than from the triangle of
+// the goal distance keeps it consistent with v3 (the effector lands on the
+// goal ray; only |p| carries v3's rounding).
+BaseAngle EffectorBaseAngle(double d1, const Flexion& flex) {
+  return BaseAngle{d1 + flex.fz, std::sqrt(flex.fx * flex.fx + flex.fy * flex.fy)};
+}
+
+// Eqs. 1, 3, 4 and 5-6 from the swivel frame and the angle at the base. n,
+// u, v: the orbit frame.
 void SolveFromTriangle(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
-                       const Eigen::Vector3d& v, double d1, double d2, double len,
-                       const Triangle& t, const Flexion& flex, double swivel,
-                       const LimbGoal& goal, LimbConfig* config) {
+                       const Eigen::Vector3d& v, BaseAngle alpha, const Flexion& flex,
+                       double swivel, const LimbGoal& goal, LimbConfig* config) {
   // Eq. 1: m = c + r (u cos phi + v sin phi) with c = n d1 cos(alpha),
-  // r = d1 sin(alpha); alpha (the angle at the base) from the same triangle:
-  // d1 cos(alpha) ~ d1^2 + L^2 - d2^2, d1 sin(alpha) ~ sqrt(A B C D).
-  double ca = len * len + (d1 - d2) * (d1 + d2);
-  double sa = std::sqrt(t.a * t.b * t.c * t.d);
+  // r = d1 sin(alpha).
+  double ca = alpha.ca;
+  double sa = alpha.sa;
   const double cs_scale = 1.0 / std::sqrt(ca * ca + sa * sa);
   ca *= cs_scale;
   sa *= cs_scale;
@@ -168,13 +192,23 @@ void SolveFromTriangle(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
 
   // Eq. 3: the swing taking z to m, about z x m. Its quaternion is the
   // normalized (1 + z.m, z x m); the 2D axis-angle needs the angle itself.
-  const double hxy = std::sqrt(m.x() * m.x() + m.y() * m.y());
+  // Near m = -z, 1 + m_z cancels (to rounding noise larger than the true
+  // value, which turned the quaternion away from the axis-angle's pi); there
+  // it is (1 - m_z^2) / (1 - m_z) = hxy^2 / (1 - m_z), and the quaternion is
+  // scaled by 1 / hxy so that nothing is squared below the double range.
+  double hxy = std::sqrt(m.x() * m.x() + m.y() * m.y());
+  if (hxy < 1e-140) hxy = std::hypot(m.x(), m.y());  // squares below ~1e-308 lose bits
   Eigen::Quaterniond q_swing;
   if (hxy > 0) {
-    const double per_h = std::atan2(hxy, m.z()) / hxy;
-    (*config)[0] = -m.y() * per_h;
-    (*config)[1] = m.x() * per_h;
-    q_swing = Eigen::Quaterniond(1.0 + m.z(), -m.y(), m.x(), 0.0);
+    const double ax = m.x() / hxy, ay = m.y() / hxy;  // the unit swing axis is (-ay, ax)
+    const double angle = std::atan2(hxy, m.z());
+    (*config)[0] = -ay * angle;
+    (*config)[1] = ax * angle;
+    if (m.z() >= 0) {
+      q_swing = Eigen::Quaterniond(1.0 + m.z(), -m.y(), m.x(), 0.0);
+    } else {
+      q_swing = Eigen::Quaterniond(hxy / (1.0 - m.z()), -ay, ax, 0.0);
+    }
     q_swing.normalize();
   } else if (m.z() > 0) {
     (*config)[0] = (*config)[1] = 0;
@@ -322,12 +356,11 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
     } else if (folded) {
       v3 = FoldLimit(limb.limits);
     } else {
-      v3 = EffectorFlexionAngle(link, d1, len_used);
+      v3 = EffectorFlexionAngle(link, len_used);
     }
     flex = EffectorFlexion(link, v3);
-    if (folded) len_used = (Eigen::Vector3d(0, 0, d1) + flex.q * link.w).norm();
-    SolveFromTriangle(n, u, v, d1, side, len_used, MakeTriangle(d1, side, len_used), flex, swivel,
-                      goal, &sol.config);
+    SolveFromTriangle(n, u, v, EffectorBaseAngle(d1, flex), flex, swivel, goal,
+                      &sol.config);
   } else {
     if (folded) {
       // Folded to the flexion limit: the end lies on the goal ray at the
@@ -338,7 +371,8 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
     }
     const Triangle t = MakeTriangle(d1, d2, len_used);
     flex = PlainFlexion(t);
-    SolveFromTriangle(n, u, v, d1, d2, len_used, t, flex, swivel, goal, &sol.config);
+    SolveFromTriangle(n, u, v, PlainBaseAngle(d1, d2, len_used, t), flex, swivel, goal,
+                      &sol.config);
   }
 
   if (!IsFinite(sol.config) || !IsFinite(sol.margin)) {

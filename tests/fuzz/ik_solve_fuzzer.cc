@@ -177,16 +177,6 @@ bool Proportioned(const Limb& limb) {
          limb.end_offset.stableNorm() * kMinLengthRatio <= u + l;
 }
 
-// Open finding (open/ik_solve/crash-tiny-end-offset-fk-miss): an end
-// offset that is not zero but far below the limb (4e-296 against 0.56 m)
-// with a position-only effector goal: kJointLimit with FK 1.2e-9 off the
-// goal. With REACH_FUZZ_SKIP_OPEN=1 such limbs (|offset| below 1e-12 of
-// upper + lower, not 0) are skipped.
-bool SkipTinyEndOffset(const Limb& limb) {
-  const double o = limb.end_offset.stableNorm();
-  return SkipOpenFindings() && o > 0 && o < 1e-12 * (std::abs(limb.upper) + std::abs(limb.lower));
-}
-
 GoalFacts Facts(const Limb& limb, const LimbGoal& goal, double swivel, bool check_limits) {
   GoalFacts f;
   f.valid = IsFinite(goal.position) && IsFinite(swivel) && ValidLength(limb.upper) &&
@@ -241,16 +231,7 @@ void CheckSolution(const Limb& limb, const LimbGoal& goal, double swivel,
     const double err = (point - goal.position).norm();
     FUZZ_CHECK(err <= 1e-9 * scale, "FK misses the goal by %.3g (scale %.3g), status %s", err,
                scale, ToString(sol.status));
-    // Open finding (open/ik_solve/crash-end-orientation-off-by-pi): with the
-    // limb fully folded (|e| within 1e-6 of |upper - lower|) the end frame
-    // can come out turned by pi. With REACH_FUZZ_SKIP_OPEN=1 the orientation
-    // of such goals is not checked.
-    const double len = (goal.position - (goal.for_effector && goal.has_orientation
-                                             ? Eigen::Vector3d(goal.orientation * limb.end_offset)
-                                             : Eigen::Vector3d::Zero()))
-                           .norm();
-    const bool folded = std::abs(len - std::abs(limb.upper - limb.lower)) <= 1e-6 * unit;
-    if (goal.has_orientation && !(SkipOpenFindings() && folded)) {
+    if (goal.has_orientation) {
       const double angle = AngleBetween(pose.end_rotation.normalized(), goal.orientation);
       FUZZ_CHECK(angle <= 1e-7, "FK end orientation off by %.3g rad", angle);
     }
@@ -276,9 +257,15 @@ void CheckSolution(const Limb& limb, const LimbGoal& goal, double swivel,
         // Near full extension or the fold eq. 2's acos is ill-conditioned: the
         // mid joint is off by ~sqrt(eps) (upper + lower), so by that over r in
         // angle (1.7e-6 rad at r = 2.7e-6 (upper + lower)).
+        // Near the y axis the swivel frame's u (eq. 1) turns by |de| / axis
+        // for a move de of the end off the goal, axis being the end's distance
+        // from y: FK's end rounds by ~eps (upper + lower), 2.2e-6 rad at
+        // axis 1.4e-10 for upper + lower 2.5 (corpus crash-swivelof-near-y-axis).
         const double d = std::abs(WrapAngle(phi - swivel));
         const double eps = std::numeric_limits<double>::epsilon();
-        const double tolerance = 1e-6 + 4 * eps * std::abs(swivel) + 4 * std::sqrt(eps) * unit / r;
+        const double axis = std::hypot(pose.end.x(), pose.end.z());
+        const double tolerance = 1e-6 + 4 * eps * std::abs(swivel) +
+                                 4 * std::sqrt(eps) * unit / r + 8 * eps * unit / axis;
         FUZZ_CHECK(d <= tolerance, "SwivelOf gives %.17g for swivel %.17g (r %.3g, tolerance %.3g)",
                    phi, swivel, r, tolerance);
       }
@@ -471,18 +458,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   g_print_case = PrintCase;
   g_case = Case{};
   const Limb limb = g_case.limb = ReadLimb(in);
-  if (SkipTinyEndOffset(limb)) return 0;
-  // Open finding (open/ik_solve/crash-full-reach-fk-miss): default right arm
-  // with an end offset, an oriented goal at exactly upper + lower (0.56) and
-  // swivel ~pi: kJointLimit with FK 6.7e-8 off. With REACH_FUZZ_SKIP_OPEN=1
-  // goals within 1e-6 of full reach (relative) are skipped.
   const LimbGoal goal = g_case.goal = ReadGoal(in, limb);
-  if (SkipOpenFindings() && IsFinite(goal.position)) {
-    Eigen::Vector3d e = goal.position;
-    if (goal.for_effector && goal.has_orientation) e -= goal.orientation * limb.end_offset;
-    const double reach = limb.upper + limb.lower;
-    if (std::abs(e.norm() - reach) <= 1e-6 * reach) return 0;
-  }
   const double swivel = g_case.swivel = in.Any(-kPi, kPi);
   SolveOptions options;
   const uint8_t flags = in.Byte();

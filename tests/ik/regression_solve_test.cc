@@ -1,0 +1,227 @@
+// Regressions of the analytical solve (paper eqs. 1-6) found by the ik_solve
+// fuzzer: each test is the plain-unit form of one committed input,
+// tests/fuzz/corpus/ik_solve/crash-<what>, plus a seeded property test of the
+// input class it stands for.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "reach/ik/limb.h"
+#include "reach/ik/math.h"
+#include "reach/ik/solve.h"
+
+namespace reach {
+namespace {
+
+// How far FK of a solution is from the goal: the point the goal places (end
+// joint or effector), and the end orientation (0 for position-only goals).
+struct Miss {
+  double position = 0;
+  double angle = 0;
+};
+Miss MissOf(const Limb& limb, const LimbGoal& goal, const LimbSolution& sol) {
+  const LimbPose pose = ForwardKinematics(limb, sol.config);
+  Miss m;
+  m.position = ((goal.for_effector ? pose.effector : pose.end) - goal.position).norm();
+  if (goal.has_orientation) {
+    m.angle = pose.end_rotation.normalized().angularDistance(goal.orientation);
+  }
+  return m;
+}
+
+// corpus/ik_solve/crash-tiny-end-offset-fk-miss: a position-only effector goal
+// at full reach with an end offset of 4e-296. The effector flexion came from
+// acos of the law of cosines, ~sqrt(eps) off next to full reach, while the
+// angle at the base came from the goal distance's triangle: the two disagreed
+// and FK missed by 1.2e-9 (joint_limit).
+TEST(LimbSolve, TinyEndOffsetEffectorGoalAtFullReachLandsOnTheGoal) {
+  Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  limb.end_offset = Eigen::Vector3d(7.2911220141239639e-304, 5.6008897575375819e-308,
+                                    3.9142709371415789e-296);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(-0.48591461536958469, -1.3877787807814457e-17,
+                                  -0.27836484435041081);
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  const LimbSolution sol = Solve(limb, goal, -3.1253324961480402);
+  EXPECT_EQ(sol.status, LimbStatus::kJointLimit);
+  EXPECT_LE(MissOf(limb, goal, sol).position, 1e-14);
+}
+
+// corpus/ik_solve/crash-effector-fk-miss-6.5e-9: the same acos with an end
+// offset of 0.178: reached, but FK 6.5e-9 off.
+TEST(LimbSolve, EffectorGoalAtFullReachLandsOnTheGoal) {
+  Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  limb.end_offset = Eigen::Vector3d(0, 0, 0.17803494939069148);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(4.0452340742852088e-275, 0.14300795380941658,
+                                  -0.7240471750303048);
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  const LimbSolution sol = Solve(limb, goal, 2.7966334602544434, {.check_limits = false});
+  EXPECT_EQ(sol.status, LimbStatus::kReached);
+  EXPECT_LE(MissOf(limb, goal, sol).position, 1e-14);
+}
+
+// corpus/ik_solve/crash-effector-huge-offset-fk-miss: the class of the CI
+// run's unsaved "FK misses the goal by 1.61 (scale 5.96e+08)", found again
+// by the pre-fix fuzzer: bones of 1.5 m, an end offset of 6e8 m, a
+// position-only effector goal. The acos was off by more than the bones
+// could make up: FK 0.76 m off (reached).
+TEST(LimbSolve, EffectorGoalWithAHugeEndOffsetLandsOnTheGoal) {
+  Limb limb = MakeLimb(LimbKind::kLeftArm, 1.5137254901960784, 1.5137254901960784);
+  limb.end_offset = Eigen::Vector3d(-595821443.51370239, 0.10274509803921567, 0.10274509803921567);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(-547450248.44743919, 128222070.98188743, -197130714.33866385);
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  const LimbSolution sol = Solve(limb, goal, -3.1415925614259539, {.check_limits = false});
+  EXPECT_EQ(sol.status, LimbStatus::kReached);
+  // 1e-14 of upper + lower + |end offset| (the fuzzer allows 1e-9 of it).
+  EXPECT_LE(MissOf(limb, goal, sol).position, 1e-14 * 5.96e8);
+}
+
+// The class of both: position-only effector goals within 1e-16..1e-4 of the
+// effector's longest or shortest reach, at random offsets, directions and
+// swivels.
+TEST(LimbSolve, EffectorGoalsNextToTheReachBoundsLandOnTheGoal) {
+  const std::uint64_t seed = 2101;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> exponent(-16.0, -4.0);
+  int failures = 0;
+  for (int i = 0; i < 20000 && failures < 10; ++i) {
+    Limb limb = MakeLimb(static_cast<LimbKind>(i % 4), 0.3, 0.26);
+    // Negligible, tiny (as against a limb of 6e8 m, the CI run's "FK misses
+    // the goal by 1.61 (scale 5.96e+08)") or palm-sized offsets.
+    const double sizes[] = {1e-200, 1e-9, 0.2};
+    const double size = sizes[i % 3];
+    limb.end_offset = size * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    // The effector's reach bounds: |(0,0,upper) + R_y(v3) w| at v3 + gamma = 0, pi.
+    const Eigen::Vector3d w = Eigen::Vector3d(0, 0, limb.lower) + limb.end_offset;
+    const double rho = std::hypot(w.x(), w.z());
+    const bool far = i % 2 == 0;
+    const double bound = std::hypot(limb.upper + (far ? rho : -rho), w.y());
+    Eigen::Vector3d dir(unit(rng), unit(rng), unit(rng));
+    if (std::hypot(dir.x(), dir.z()) < 0.1) dir.x() = 0.5;  // off the degenerate y axis
+    LimbGoal goal;
+    goal.position = dir.normalized() * bound * (1.0 + (far ? -1 : 1) * std::pow(10.0, exponent(rng)));
+    goal.has_orientation = false;
+    goal.for_effector = true;
+    const double swivel = kPi * unit(rng);
+    const LimbSolution sol = Solve(limb, goal, swivel, {.check_limits = false});
+    const Miss miss = MissOf(limb, goal, sol);
+    if (sol.status != LimbStatus::kReached || miss.position > 1e-14) {
+      ++failures;
+      ADD_FAILURE() << "seed " << seed << " case " << i << ": " << ToString(sol.status)
+                    << " miss " << miss.position << " offset " << limb.end_offset.transpose()
+                    << " goal " << goal.position.transpose() << " swivel " << swivel;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+// corpus/ik_solve/crash-full-reach-fk-miss: a goal at full reach on -z, so the
+// base swing is ~pi. m's distance from the z axis (5e-159) was taken as the
+// root of a subnormal square, 4e-8 off, and scaled the swing angle by that:
+// FK 6.7e-8 off the goal.
+TEST(LimbSolve, FullReachGoalOnMinusZLandsOnTheGoal) {
+  Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  limb.end_offset = Eigen::Vector3d(0, -0.013333333333333336, 0);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0, -3.0590604449528442e-159, -0.56000000000000005);
+  const LimbSolution sol = Solve(limb, goal, 3.1415916535897934);
+  EXPECT_EQ(sol.status, LimbStatus::kJointLimit);
+  const Miss miss = MissOf(limb, goal, sol);
+  EXPECT_LE(miss.position, 1e-14);
+  EXPECT_LE(miss.angle, 1e-12);
+}
+
+// corpus/ik_solve/crash-fk-miss-0.03-joint-limit: a right leg with the upper
+// bone along -z (the goal at a right angle, swivel 0). The swing quaternion's
+// 1 + m_z cancelled to rounding noise (2e-16 for a true 1e-32), so the
+// quaternion used by eqs. 4-6 was turned ~2 rad away from the axis-angle
+// (v0, v1) FK uses: FK 0.031 off the goal, the orientation 0.98 rad off.
+TEST(LimbSolve, UpperBoneAlongMinusZLandsOnTheGoal) {
+  Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+  limb.limits.base_swing = {1.0471975511965976, 1.9198621771937625};
+  limb.limits.base_twist = {0, 0.78539816339744828};
+  limb.limits.mid_flexion = {0, 3.9373904727253572};
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(1.2000613082130733e-16, 0.26000000000000001,
+                                  -0.30000000000000004);
+  goal.orientation = Eigen::Quaterniond(0.70710678118654746, -0.70710678118654757,
+                                        1.1102230246251565e-16, -5.5511151231257827e-17);
+  ASSERT_TRUE(IsUnit(goal.orientation));
+  const LimbSolution sol = Solve(limb, goal, 0);
+  EXPECT_EQ(sol.status, LimbStatus::kJointLimit);
+  const Miss miss = MissOf(limb, goal, sol);
+  EXPECT_LE(miss.position, 1e-14);
+  EXPECT_LE(miss.angle, 1e-12);
+}
+
+// corpus/ik_solve/crash-end-orientation-off-by-pi: a left arm folded (upper
+// 0.001, lower 0.5, goal at 0.499 on +z), so the upper bone points along -z:
+// the same cancellation made the swing quaternion ~identity where FK swings
+// by pi, and the end orientation came out pi off.
+TEST(LimbSolve, FoldedLimbAlongZKeepsTheEndOrientation) {
+  const Limb limb = MakeLimb(LimbKind::kLeftArm, 0.001, 0.5);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(-1.2246467991473531e-19, 7.498798913309288e-33, 0.499);
+  goal.orientation = Eigen::Quaterniond(0.077579752025402779, -0.30240037838370504,
+                                        0.95001862783266988, 3.5750238964720171e-09);
+  ASSERT_TRUE(IsUnit(goal.orientation));
+  const LimbSolution sol = Solve(limb, goal, -2.3534379307362717e-185, {.check_limits = false});
+  EXPECT_EQ(sol.status, LimbStatus::kReached);
+  const Miss miss = MissOf(limb, goal, sol);
+  EXPECT_LE(miss.position, 1e-14);
+  EXPECT_LE(miss.angle, 1e-12);
+}
+
+// The class of the last three: oriented goals whose solution swings the upper
+// bone to within 1e-300..1e-2 rad of -z (base swing ~pi), at random twists,
+// flexions and end orientations. The goal is FK of such a configuration and
+// is solved at its own swivel.
+TEST(LimbSolve, BaseSwingNextToPiLandsOnTheGoal) {
+  const std::uint64_t seed = 2102;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> exponent(-300.0, -2.0);
+  int failures = 0;
+  for (int i = 0; i < 20000 && failures < 10; ++i) {
+    const Limb limb = MakeLimb(static_cast<LimbKind>(i % 4), 0.3, 0.26);
+    LimbConfig c;
+    const double axis = kPi * unit(rng);
+    const double swing = kPi - (i % 5 == 0 ? 0.0 : std::pow(10.0, exponent(rng)));
+    c[0] = swing * std::cos(axis);
+    c[1] = swing * std::sin(axis);
+    c[2] = kPi * unit(rng);
+    c[3] = i % 7 == 0 ? 0.0 : 0.5 * kPi * (1.0 + unit(rng));  // straight to folded
+    c[4] = kPi * unit(rng);
+    c[5] = 0.5 * unit(rng);
+    c[6] = 0.5 * unit(rng);
+    const LimbPose p = ForwardKinematics(limb, c);
+    double swivel = 0;
+    if (!SwivelOf(limb, c, &swivel)) swivel = 0;  // straight: any swivel
+    LimbGoal goal;
+    goal.position = p.end;
+    goal.orientation = p.end_rotation.normalized();
+    const LimbSolution sol = Solve(limb, goal, swivel, {.check_limits = false});
+    if (sol.status == LimbStatus::kDegenerate) continue;  // the goal on the y axis
+    const Miss miss = MissOf(limb, goal, sol);
+    if (sol.status != LimbStatus::kReached || miss.position > 1e-12 || miss.angle > 1e-9) {
+      ++failures;
+      ADD_FAILURE() << "seed " << seed << " case " << i << ": " << ToString(sol.status)
+                    << " miss " << miss.position << " angle " << miss.angle << "\n  config "
+                    << c.transpose() << "\n  solved " << sol.config.transpose();
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+}  // namespace
+}  // namespace reach
