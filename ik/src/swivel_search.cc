@@ -504,10 +504,11 @@ void SwingSet(const TrigVec& p, const SwingEllipse& limit, double lo, double hi,
 // (R10 - R01, R00 + R11) = (4 qw qz, 2 (qw^2 - qz^2)), qw^2 + qz^2 =
 // cos^2(b / 2), which falls to the rounding of R's entries as b nears pi,
 // while the solver's quaternion still resolves a twist that turns by up to
-// pi within 1e-8 rad of phi. And the solver's base swing quaternion is
-// normalize(1 + mz, -my, mx, 0): near pi 1 + mz = 2 cos^2(b / 2) cancels, so
-// its base frame, and v4..v6 with it, leave the closed forms by
-// ~eps / cos(b / 2) and more (1.2e-10 rad seen at b = pi - 2e-5).
+// pi within 1e-8 rad of phi. And the base swing's axis (-my, mx) / |m_xy| is
+// only known to ~eps / sin(b) (m's rounding over its small x-y part), while
+// a swing near pi about an axis turned by d turns the frame by ~2 d: the
+// solver's base frame, and v4..v6 with it, leave the closed forms by that
+// and more (1.2e-10 rad at b = pi - 2e-5 with an earlier solve.cc).
 void PastCap(const Trig& pz, double lo, double hi, SwivelIntervalSet* out) {
   constexpr double z_cap = -0.98999249660044542;  // cos(kBetaCap)
   out->count = 0;
