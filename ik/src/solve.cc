@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "reach/ik/math.h"
 #include "reach/ik/swing_twist.h"
@@ -336,7 +337,8 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   bool folded = false;
   if (len > reach_max + kReachSlack * scale) {
     sol.status = LimbStatus::kUnreachableFar;
-    sol.margin = (len - reach_max) * unit;
+    // A goal near DBL_MAX is farther than a double holds in metres: saturate.
+    sol.margin = std::min((len - reach_max) * unit, std::numeric_limits<double>::max());
     len_used = reach_max;
   } else if (len < reach_min - kReachSlack * scale) {
     sol.status = LimbStatus::kUnreachableNear;

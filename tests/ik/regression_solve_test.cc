@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -221,6 +222,20 @@ TEST(LimbSolve, BaseSwingNextToPiLandsOnTheGoal) {
     }
   }
   EXPECT_EQ(failures, 0);
+}
+
+// corpus/ik_solve/crash-far-margin-overflow (the 120 s run after these fixes):
+// a goal of -1.66e308 on each axis is 2.9e308 m out of reach, beyond the
+// double range: the unreachable margin came out Inf. It saturates at DBL_MAX.
+TEST(LimbSolve, FarMarginOfAGoalNearTheDoubleRangeIsFinite) {
+  const Limb limb = MakeLimb(LimbKind::kLeftLeg, 1.968627450980392, 0.36718702092002775);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d::Constant(-1.6621328048980969e+308);
+  goal.has_orientation = false;
+  const LimbSolution sol = Solve(limb, goal, 0.0);
+  EXPECT_EQ(sol.status, LimbStatus::kUnreachableFar);
+  EXPECT_EQ(sol.margin, std::numeric_limits<double>::max());
+  EXPECT_TRUE(sol.config.isZero(0.0));
 }
 
 }  // namespace
