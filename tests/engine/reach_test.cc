@@ -12,6 +12,7 @@
 
 #include "reach/engine/default_character.h"
 #include "support/office_environment.h"
+#include "support/whole_body.h"
 #include "allocation_counter.h"
 #include "test_rig.h"
 
@@ -21,10 +22,12 @@ namespace {
 using Eigen::Quaterniond;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
-
-double Angle(const Quaterniond& a, const Quaterniond& b) {
-  return Eigen::AngleAxisd(a.conjugate() * b).angle();
-}
+using testing::Angle;
+using testing::ExpectNoContacts;
+using testing::ExpectWholeBodyReach;
+using testing::Goal;
+using testing::RandomGoal;
+using testing::Target;
 
 struct RigSetup {
   const char* name;
@@ -51,89 +54,6 @@ RigSetup TestRigSetup() {
   m << -1, 0, 0, 0, 0, 1, 0, 1, 0;
   r.setup.model_to_world.rotation = Quaterniond(m);
   return r;
-}
-
-// A configuration well inside the limits with the elbow bent, for goals.
-LimbConfig RandomConfig(const LimbLimits& l, std::mt19937_64& rng, double min_flexion) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  auto swing = [&](const SwingEllipse& e, double scale) {
-    Vector2d s;
-    do s = Vector2d(u(rng), u(rng));
-    while (s.squaredNorm() > 1);
-    return Vector2d(scale * e.rx * s.x(), scale * e.ry * s.y());
-  };
-  auto range = [&](const Range& r, double scale) {
-    return 0.5 * (r.min + r.max) + 0.5 * scale * (r.max - r.min) * u(rng);
-  };
-  const Vector2d bs = swing(l.base_swing, 0.7), es = swing(l.end_swing, 0.5);
-  LimbConfig c;
-  c << bs.x(), bs.y(), range(l.base_twist, 0.5), std::uniform_real_distribution<double>(min_flexion, Deg(110))(rng),
-      range(l.mid_twist, 0.5), es.x(), es.y();
-  return c;
-}
-
-struct Goal {
-  Vector3d position_ws;
-  Quaterniond orientation_ws;
-};
-
-// The goal a random arm configuration gives from the initial shoulder.
-Goal RandomGoal(const World& world, Entity e, Hand hand, std::mt19937_64& rng,
-                double min_flexion = Deg(30)) {
-  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
-  const ReachComponent* rc = world.Get<ReachComponent>(e);
-  const LimbAdapter& arm = cc->character->limb(ArmOf(hand));
-  const LimbPose fk = ForwardKinematics(arm.limb, RandomConfig(arm.limb.limits, rng, min_flexion));
-  const Transform shoulder_ws = cc->model_to_world * rc->init_shoulder_ms[static_cast<int>(hand)];
-  return {shoulder_ws * fk.effector, (shoulder_ws.rotation * fk.end_rotation).normalized()};
-}
-
-
-HandTarget Target(const Goal& g, bool animate = false) {
-  HandTarget t;
-  t.position_ws = g.position_ws;
-  t.orientation_ws = g.orientation_ws;
-  t.animate = animate;
-  return t;
-}
-
-// Every property of a whole-body reach that holds: the hand on its goal,
-// both feet where p_init had them, every limb within its limits.
-void ExpectWholeBodyReach(const World& world, Entity e, Hand hand, const Goal& goal) {
-  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
-  const ReachComponent* rc = world.Get<ReachComponent>(e);
-  ASSERT_NE(cc, nullptr);
-  const std::optional<LimbEnd> h = GetHandWorld(world, e, hand);
-  ASSERT_TRUE(h.has_value());
-  EXPECT_LE((h->effector - goal.position_ws).norm(), 1e-6) << ToString(hand);
-  EXPECT_LE(Angle(h->orientation, goal.orientation_ws), 1e-6) << ToString(hand);
-  const Character& ch = *cc->character;
-  for (int i = 0; i < 2; ++i) {
-    const LimbAdapter& leg = ch.limb(i == 0 ? LimbKind::kRightLeg : LimbKind::kLeftLeg);
-    const LimbEnd foot = ReadLimbEnd(leg, cc->pose);
-    EXPECT_LE((foot.end - rc->feet_ms[i].end).norm(), 1e-6) << ToString(leg.kind);
-    EXPECT_LE((foot.effector - rc->feet_ms[i].effector).norm(), 1e-6) << ToString(leg.kind);
-    EXPECT_LE(Angle(foot.orientation, rc->feet_ms[i].orientation), 1e-6) << ToString(leg.kind);
-  }
-  for (LimbKind kind : {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg, LimbKind::kLeftLeg}) {
-    const LimbAdapter& limb = ch.limb(kind);
-    const LimitCheck check = CheckLimits(limb.limb.limits, ReadLimbConfig(ch, limb, cc->pose));
-    // Reading the pose back may land a hair outside a bound the search hit exactly.
-    EXPECT_TRUE(check.ok() || check.margin <= 1e-9)
-        << ToString(kind) << " " << ToString(check.joint) << " by " << check.margin;
-  }
-}
-
-// No contact between body parts (the filter's allowed pairs aside) and none
-// with the environment, by the collision world's own full-body query.
-void ExpectNoContacts(const CollisionWorld& collision, const World& world, Entity e) {
-  const ReachComponent* rc = world.Get<ReachComponent>(e);
-  std::vector<Contact> contacts(8);
-  const CollisionReport r = collision.QueryBody(rc->body, contacts);
-  ASSERT_EQ(r.status, CollisionStatus::kOk);
-  EXPECT_FALSE(r.collides) << (r.contact_count > 0 ? std::string(contacts[0].part) + " - " +
-                                                          std::string(contacts[0].other)
-                                                    : std::string());
 }
 
 CollisionWorld MakeOffice() {
