@@ -808,6 +808,21 @@ AddBodyResult CollisionWorld::AddBody(std::span<const int> parents,
       body->filter[static_cast<size_t>(i * n + j)] = s;
     }
   }
+  for (const auto& [name_a, name_b] : filter.ignored_pairs) {
+    bool found_a = false, found_b = false;
+    for (int i = 0; i < n; ++i) found_a |= body->parts[static_cast<size_t>(i)].name == name_a;
+    for (int j = 0; j < n; ++j) found_b |= body->parts[static_cast<size_t>(j)].name == name_b;
+    if (!found_a || !found_b) return r;
+    for (int i = 0; i < n; ++i) {
+      if (body->parts[static_cast<size_t>(i)].name != name_a) continue;
+      for (int j = 0; j < n; ++j) {
+        if (body->parts[static_cast<size_t>(j)].name != name_b) continue;
+        const auto ij = static_cast<size_t>(i * n + j), ji = static_cast<size_t>(j * n + i);
+        if (body->filter[ij] == SelfPairState::kSameBone) continue;
+        body->filter[ij] = body->filter[ji] = SelfPairState::kDisabledByUser;
+      }
+    }
+  }
   body->state = body->filter;
   body->tested.assign(static_cast<size_t>(n), 0);
   for (int i = 0; i < n; ++i) {

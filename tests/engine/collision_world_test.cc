@@ -486,6 +486,32 @@ TEST(CollisionWorld, UserCanDisableAndEnableSelfPairs) {
   EXPECT_EQ(world.SetSelfPairEnabled(CharacterBodyId{}, 0, 1, true), CollisionStatus::kUnknownId);
 }
 
+// The filter's ignored pairs, by part name, are disabled from the start; an
+// unknown name fails the body rather than silently testing the pair.
+TEST(CollisionWorld, FilterIgnoresNamedPairs) {
+  const Chain c;
+  const std::vector<BodyPartDesc> parts = ChainParts(c);
+  const BonePlacement placed{3, c.Bend({0, kPi / 2, kPi / 2, kPi / 2 + 0.35})[3]};
+  std::array<Contact, 4> out;
+  CollisionWorld world;
+  SelfCollisionFilter filter;
+  filter.ignored_pairs = {{parts[3].name, parts[0].name}};
+  const AddBodyResult ignored = world.AddBody(c.parents, c.rest, parts, filter);
+  ASSERT_TRUE(ignored.ok());
+  EXPECT_EQ(world.SelfPair(ignored.id, 0, 3), SelfPairState::kDisabledByUser);
+  EXPECT_EQ(world.SelfPair(ignored.id, 3, 0), SelfPairState::kDisabledByUser);
+  EXPECT_TRUE(world.QueryParts(ignored.id, std::span(&placed, 1), out).free());
+  // The same bend collides without it, and the user can still enable it.
+  const AddBodyResult tested = world.AddBody(c.parents, c.rest, parts);
+  ASSERT_TRUE(tested.ok());
+  EXPECT_EQ(tested.tested_pairs, ignored.tested_pairs + 1);
+  EXPECT_TRUE(world.QueryParts(tested.id, std::span(&placed, 1), out).collides);
+  ASSERT_EQ(world.SetSelfPairEnabled(ignored.id, 0, 3, true), CollisionStatus::kOk);
+  EXPECT_TRUE(world.QueryParts(ignored.id, std::span(&placed, 1), out).collides);
+  filter.ignored_pairs = {{parts[3].name, "no such part"}};
+  EXPECT_EQ(world.AddBody(c.parents, c.rest, parts, filter).status, CollisionStatus::kInvalidInput);
+}
+
 TEST(CollisionWorld, PlacedBonesCarryTheirDescendants) {
   const Chain c;
   // Turning b1 by 45 deg swings b2 and b3 with it; a small ball sits on b3's

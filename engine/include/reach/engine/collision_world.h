@@ -32,6 +32,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -105,6 +106,11 @@ struct SelfCollisionFilter {
   // tested: they touch by construction, not by posture.
   bool exclude_rest_overlaps = true;
   double rest_clearance = 0.0;
+  // Pairs of part names never tested (kDisabledByUser): parts that may
+  // touch by design, such as a rigid pony tail against the upper back, or a
+  // prop the rig carries. Every part of a name counts; a name that matches
+  // no part makes AddBody fail with kInvalidInput.
+  std::vector<std::pair<std::string, std::string>> ignored_pairs;
 };
 
 // Why a self pair is or is not tested (CollisionWorld::SelfPair).
