@@ -14,7 +14,11 @@
   <character name="bcn" asset="${assimp_models}/X/BCN_Epileptic.X" ground="true"
              fallback="builtin:default">
     <placement position="0 0 0.15"/>
-    <body-parts fit="mesh"/>
+    <!-- The pony tail is rigid: leaning back to reach up would press it into
+         the upper back, which the body correction would then refuse. -->
+    <body-parts fit="mesh">
+      <ignore a="B_Spine3" b="B_PTail3"/>
+    </body-parts>
     <behavior arm="right" file="${resources}/behaviors/normal.xml"/>
     <behavior arm="left" file="${resources}/behaviors/normal.xml" mirror="true"/>
   </character>

@@ -326,6 +326,23 @@ class Builder {
               "character " + Quoted(c.name) + " has " + std::to_string(parts.size()) +
                   " body parts; at most " + std::to_string(kMaxBodyParts) +
                   " are allowed (fit fewer, or use fit=\"none\" and list them)");
+    // A fallback to the built-in character drops the pairs naming the
+    // asset's parts, as it drops the asset's mesh.
+    const bool fell_back = builtin && c.asset != kBuiltinDefaultCharacter;
+    for (const IgnoredPairDesc& pair : b.ignored) {
+      bool known = true;
+      for (const std::string* name : {&pair.a, &pair.b}) {
+        if (std::any_of(parts.begin(), parts.end(),
+                        [&](const BodyPartDesc& d) { return d.name == *name; }))
+          continue;
+        known = false;
+        if (!fell_back)
+          ThrowAt(pair.where, "<ignore>: character " + Quoted(c.name) + " has no body part " +
+                                  Quoted(*name) + " (parts are named after their bones, or" +
+                                  " as a <capsule> or <hull> names them)");
+      }
+      if (known) setup->filter.ignored_pairs.emplace_back(pair.a, pair.b);
+    }
     setup->parts = std::move(parts);
     setup->filter.adjacent_hops = b.adjacent_hops;
     setup->filter.rest_clearance = b.rest_clearance;

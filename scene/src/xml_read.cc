@@ -321,7 +321,17 @@ struct SceneReader {
     e.CheckAttributes();
     if (b.hulls && b.fit != PartFit::kMesh)
       e.FailAt("hulls", "<body-parts> 'hulls' needs fit=\"mesh\"");
-    for (Element& p : e.Children({"capsule", "hull"})) {
+    for (Element& p : e.Children({"capsule", "hull", "ignore"})) {
+      if (std::string_view(p.tag()) == "ignore") {
+        IgnoredPairDesc pair;
+        pair.where = p.where();
+        pair.a = p.RequireName("a");
+        pair.b = p.RequireName("b");
+        p.CheckAttributes();
+        p.CheckEmpty();
+        b.ignored.push_back(std::move(pair));
+        continue;
+      }
       PartDesc d;
       d.where = p.where();
       d.name = p.RequireName("name");

@@ -188,7 +188,7 @@ void WriteCharacter(Writer& w, const SceneDesc& scene, const CharacterDesc& c) {
   }
   const BodyPartsDesc& b = c.body_parts;
   if (b.fit != PartFit::kDefault || b.hulls || b.adjacent_hops != 1 || b.rest_clearance != 0 ||
-      !b.parts.empty()) {
+      !b.parts.empty() || !b.ignored.empty()) {
     w.Open("body-parts");
     if (b.fit != PartFit::kDefault) w.Attr("fit", ToString(b.fit));
     if (b.hulls) w.Bool("hulls", true);
@@ -207,6 +207,12 @@ void WriteCharacter(Writer& w, const SceneDesc& scene, const CharacterDesc& c) {
         for (const Eigen::Vector3d& q : p.points) flat.insert(flat.end(), {q.x(), q.y(), q.z()});
         w.Nums("points", flat);
       }
+      w.Close();
+    }
+    for (const IgnoredPairDesc& pair : b.ignored) {
+      w.Open("ignore");
+      w.Attr("a", pair.a);
+      w.Attr("b", pair.b);
       w.Close();
     }
     w.Close();

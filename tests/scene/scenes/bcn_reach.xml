@@ -4,7 +4,11 @@
      the tasks, placed from the character's own shoulders. -->
 <scene version="1" name="bcn_reach">
   <character name="bcn" asset="${assimp_models}/X/BCN_Epileptic.X" ground="true">
-    <body-parts fit="mesh"/>
+    <!-- The pony tail is rigid: leaning back to reach up would press it into
+         the upper back, which the body correction would then refuse. -->
+    <body-parts fit="mesh">
+      <ignore a="B_Spine3" b="B_PTail3"/>
+    </body-parts>
     <behavior arm="right" file="${resources}/behaviors/normal.xml"/>
     <behavior arm="left" file="${resources}/behaviors/normal.xml" mirror="true"/>
   </character>

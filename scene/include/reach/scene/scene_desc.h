@@ -93,12 +93,21 @@ struct PartDesc {
   friend bool operator==(const PartDesc&, const PartDesc&) = default;
 };
 
+// <ignore a b/>: a self pair never tested, by part names
+// (SelfCollisionFilter::ignored_pairs).
+struct IgnoredPairDesc {
+  std::string a, b;
+  SourceLocation where;
+  friend bool operator==(const IgnoredPairDesc&, const IgnoredPairDesc&) = default;
+};
+
 struct BodyPartsDesc {
   PartFit fit = PartFit::kDefault;
   bool hulls = false;     // kMesh: convex hulls instead of capsules
   int adjacent_hops = 1;  // SelfCollisionFilter
   double rest_clearance = 0;
   std::vector<PartDesc> parts;  // added to the fitted ones
+  std::vector<IgnoredPairDesc> ignored;
   SourceLocation where;
   friend bool operator==(const BodyPartsDesc&, const BodyPartsDesc&) = default;
 };
