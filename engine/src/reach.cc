@@ -105,20 +105,26 @@ LegResult SolveLegs(const Character& ch, ReachComponent& rc, double max_drift, P
   return result;
 }
 
-// The body, except the reaching arms, against the environment.
+// The body, except the reaching arms, against the environment and, with
+// self-collision on, against itself: a behavior posture that bends the
+// spine into a pony tail or a hanging arm is corrected like one that bends
+// it into a table. The reaching arms' contacts are the arm search's.
 bool BodyFree(const CollisionWorld& collision, ReachComponent& rc,
               const std::array<bool, 2>& reaching, ReachOutcome* out) {
   QueryOptions options;
   options.environment = true;
-  options.self = false;
+  options.self = rc.settings.self_collision;
   options.clearance = rc.settings.clearance;
   const CollisionReport r = collision.QueryBody(rc.body, rc.contacts, options);
   ++out->collision_queries;
   if (r.status != CollisionStatus::kOk) return false;
+  auto in_reaching_arm = [&](int part) {
+    const int bone = rc.part_bones[part];
+    return (reaching[0] && rc.arm_joints[0][bone]) || (reaching[1] && rc.arm_joints[1][bone]);
+  };
   for (int i = 0; i < r.contact_count; ++i) {
     const Contact& c = rc.contacts[i];
-    const int bone = rc.part_bones[c.part_index];
-    if ((reaching[0] && rc.arm_joints[0][bone]) || (reaching[1] && rc.arm_joints[1][bone])) continue;
+    if (in_reaching_arm(c.part_index) || (c.self() && in_reaching_arm(c.other_part))) continue;
     out->body_part = c.part;
     out->body_other = c.other;
     return false;

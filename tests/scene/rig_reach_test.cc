@@ -1,13 +1,18 @@
 // Both third-party rigs (BCN_Epileptic.X and CMU 01_01.bvh) load and drive
 // whole-body reaching: at the end of each reach the hand is on its goal, the
-// feet have stayed put, and the body behavior moved the torso.
+// feet have stayed put, and the body behavior moved the torso. BCN also takes
+// the engine's whole-body checks on seeded random goals in the office.
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "reach/scene/export.h"
 #include "reach/scene/scene.h"
+#include "support/office_environment.h"
+#include "support/whole_body.h"
 
 namespace reach {
 namespace {
@@ -78,6 +83,60 @@ void ExpectRigReaches(const std::string& file) {
 
 TEST(RigReach, BcnEpilepticReachesItsGoalsWithTheWholeBody) {
   ExpectRigReaches(kScenes + "/bcn_reach.xml");
+}
+
+// The engine's whole-body reach (tests/engine/reach_test.cc) on the imported
+// rig, with its mesh-fitted body parts: random goals with an orientation,
+// each reached within 1e-6 m and rad, both feet planted, every limb within
+// its limits, and no contact inside the body or with the 12k-triangle office.
+TEST(RigReach, BcnEpilepticReachesRandomGoalsFreeOfContactsInTheOffice) {
+  const std::string file = kScenes + "/bcn_reach.xml";
+  const Scene scene = BuildScene(ReadSceneFile(file), file);
+  CharacterSetup setup = scene.characters[0].setup;
+  // Stand it in the office's frame: its left, up and forward on x, y, z, the
+  // root over the origin.
+  const Character& ch = *setup.character;
+  const Eigen::Quaterniond to_office(Eigen::Matrix3d(ch.body_axes().transpose()));
+  Pose init = *setup.initial_pose;
+  UpdateModel(ch.skeleton(), &init);
+  Eigen::Vector3d root = to_office * (setup.model_to_world * init.model[0].translation);
+  root.y() = 0;
+  setup.model_to_world = Transform{-root, to_office} * setup.model_to_world;
+
+  // No floor slab: the scene grounds the lowest mesh vertex, and the capsules
+  // fitted around the feet reach a little below the soles.
+  CollisionWorld collision;
+  testing::AddOfficeEnvironment(collision, testing::MakeOfficeEnvironment());
+  World world;
+  const Entity e = AddCharacter(world, setup, &collision);
+  testing::ExpectNoContacts(collision, world, e);  // p_init is free
+  TickOptions options;
+  options.collision = &collision;
+  int reached = 0, tries = 0;
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 120; ++i) {
+    SCOPED_TRACE("seed 5 target " + std::to_string(i));
+    const Hand hand = i % 2 == 0 ? Hand::kRight : Hand::kLeft;
+    const testing::Goal goal = testing::RandomGoal(world, e, hand, rng);
+    ASSERT_EQ(SetReachTarget(world, e, hand, testing::Target(goal)), TargetStatus::kOk);
+    Tick(world, options);
+    const ReachOutcome* o = GetOutcome(world, e);
+    ++tries;
+    // A random arm pose may put the hand into the furniture or the body:
+    // then the status says so, and the pose stays free.
+    if (o->status == LimbStatus::kReached) {
+      ++reached;
+      testing::ExpectWholeBodyReach(world, e, hand, goal);
+    } else {
+      EXPECT_TRUE(o->status == LimbStatus::kCollision || o->status == LimbStatus::kJointLimit)
+          << ToString(o->status) << " at " << ToString(o->stage);
+    }
+    testing::ExpectNoContacts(collision, world, e);
+    ClearReachTarget(world, e, hand);
+  }
+  std::printf("BCN in the office: %d of %d random goals reached\n", reached, tries);
+  EXPECT_GE(reached, tries * 3 / 4);
+  RemoveCharacter(world, e, &collision);
 }
 
 TEST(RigReach, CmuBvhSkeletonReachesItsGoalsWithTheWholeBody) {

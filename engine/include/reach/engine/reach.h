@@ -81,7 +81,8 @@ struct ReachSettings {
   // How fast a valid elbow (or knee) drifts back toward the preferred swivel, rad/s.
   double swivel_rate = Deg(180);
   double clearance = 0;  // m: nearer than this counts as contact
-  bool self_collision = true;  // the arm search also tests the body's own parts
+  // The arm search, and the body's correction, also test the body's own parts.
+  bool self_collision = true;
 };
 
 // Which part of the tick an outcome is about.
@@ -113,7 +114,8 @@ struct ReachOutcome {
   double weight = 0;       // u = f_weight(d) of the goals
   double weight_used = 0;  // u after the collision correction
   int corrections = 0;     // times u was lowered
-  // The body collides with the environment even at u = 0: the pair.
+  // The body collides with the environment (or, with self_collision, with
+  // itself) even at u = 0: the pair.
   bool body_collides = false;
   std::string_view body_part, body_other;
   int collision_queries = 0;
