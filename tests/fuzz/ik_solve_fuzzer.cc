@@ -46,7 +46,8 @@ bool ValidLength(double d) { return d > 0 && std::isfinite(d); }
 bool ValidSearch(const SwivelSearch& s) {
   return IsFinite(s.initial) && IsFinite(s.min) && IsFinite(s.max) && IsFinite(s.step) &&
          IsFinite(s.growth) && s.min <= s.max && s.step > 0 && s.growth >= 0 &&
-         s.max_tests >= 1 && s.initial >= s.min && s.initial <= s.max;
+         s.max_tests >= 1 && s.initial >= s.min && s.initial <= s.max &&
+         std::abs(s.min) <= kMaxSearchSwivel && std::abs(s.max) <= kMaxSearchSwivel;
 }
 
 // The rotation angle between two unit quaternions.
@@ -376,12 +377,6 @@ void CheckIntervals(const Limb& limb, const LimbGoal& goal, const SwivelSearch& 
     return;
   }
   FUZZ_CHECK(ValidSearch(search), "intervals computed for an invalid search");
-  // Open finding (open/ik_solve/crash-intervals-huge-search-range): a search
-  // from -DBL_MAX gives kReached with no intervals though the swivel
-  // -DBL_MAX is within limits (the range's width overflows; WrapTurns and
-  // the scan's cells meet an infinite width). With REACH_FUZZ_SKIP_OPEN=1
-  // searches with an end beyond 1e6 rad are not checked.
-  if (SkipOpenFindings() && !(std::abs(search.min) <= 1e6 && std::abs(search.max) <= 1e6)) return;
   for (int i = 0; i < set.count; ++i) {
     const SwivelInterval& it = set.items[static_cast<size_t>(i)];
     FUZZ_CHECK(std::isfinite(it.lo) && std::isfinite(it.hi) && it.lo <= it.hi,
