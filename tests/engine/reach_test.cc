@@ -1,6 +1,8 @@
 #include "reach/engine/reach.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -523,6 +525,34 @@ TEST(ReachDeterminism, TenCharacterSceneHashesAlikeSerialAndParallel) {
   // The hash does see the poses: another scene gives another hash.
   EXPECT_NE(serial, RunTenCharacterScene(0, 10));
   std::printf("pose hash after 1000 ticks: %016llx\n", static_cast<unsigned long long>(serial));
+}
+
+// And in another process: nothing in a tick depends on addresses, thread
+// timing or uninitialised memory. The test runs itself as a child, which
+// prints its hash.
+TEST(ReachDeterminism, TenCharacterSceneHashesAlikeInAnotherProcess) {
+  const uint64_t mine = RunTenCharacterScene(1, 9);
+  if (std::getenv("REACH_DETERMINISM_CHILD") != nullptr) {
+    std::printf("child pose hash: %016llx\n", static_cast<unsigned long long>(mine));
+    return;
+  }
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  ASSERT_FALSE(ec) << ec.message();
+  const std::string command =
+      "REACH_DETERMINISM_CHILD=1 '" + self.string() +
+      "' --gtest_filter=ReachDeterminism.TenCharacterSceneHashesAlikeInAnotherProcess 2>&1";
+  FILE* child = popen(command.c_str(), "r");
+  ASSERT_NE(child, nullptr);
+  char line[512];
+  unsigned long long theirs = 0;
+  bool found = false;
+  while (std::fgets(line, sizeof line, child) != nullptr) {
+    found |= std::sscanf(line, "child pose hash: %llx", &theirs) == 1;
+  }
+  EXPECT_EQ(pclose(child), 0);
+  ASSERT_TRUE(found) << "the child printed no hash";
+  EXPECT_EQ(theirs, static_cast<unsigned long long>(mine));
 }
 
 }  // namespace
