@@ -43,20 +43,32 @@ LimbSolution SolveContinuous(const Limb& limb, const LimbGoal& goal, const Swive
   if (!has_prev || !IsFinite(prev)) return SolveWithSearch(limb, goal, search, predicate);
   const double start = std::clamp(prev, search.min, search.max);
   const double toward = start + std::clamp(search.initial - start, -max_drift, max_drift);
+  // The candidates count against search.max_tests as the search's own do
+  // (joint-limited ones too), so that the bound holds for the whole tick.
   int tests = 0;
+  LimbSolution last;
   const double candidates[2] = {toward, start};
   for (int c = 0; c < (toward == start ? 1 : 2); ++c) {
     LimbSolution s = Solve(limb, goal, candidates[c]);
     if (GoalLevelFailure(s.status)) return s;
-    if (!s.ok()) continue;  // a joint limit at this swivel
     ++tests;
-    if (!predicate || predicate(s)) {
-      s.tests = tests;
-      return s;
+    if (s.ok()) {
+      if (!predicate || predicate(s)) {
+        s.tests = tests;
+        return s;
+      }
+      s.status = LimbStatus::kCollision;
+      s.margin = 0;
     }
+    last = s;
+  }
+  if (tests >= search.max_tests) {
+    last.tests = tests;
+    return last;
   }
   SwivelSearch from_prev = search;
   from_prev.initial = start;
+  from_prev.max_tests = search.max_tests - tests;
   LimbSolution s = SolveWithSearch(limb, goal, from_prev, predicate);
   s.tests += tests;
   return s;

@@ -177,6 +177,44 @@ TEST(ReachOutcome, TargetInsideAnObstacleIsBlockedAndNamesThePair) {
   EXPECT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
 }
 
+// Keeping the previous swivel costs validity tests too: they count against
+// the search's bound, so a tick never spends more than search.max_tests.
+TEST(ReachOutcome, PreviousSwivelTestsCountAgainstTheSearchBound) {
+  CollisionWorld collision;
+  RigSetup rig = DefaultRig();
+  rig.setup.behaviors = {};  // the hand's own search: arm_search
+  World world;
+  const Entity e = AddCharacter(world, rig.setup, &collision);
+  std::mt19937_64 rng(6);
+  const Goal goal = RandomGoal(world, e, Hand::kRight, rng);
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, Target(goal)), TargetStatus::kOk);
+  TickOptions options;
+  options.collision = &collision;
+  Tick(world, options);
+  ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
+  // A ball where the elbow is: the old swivel and its neighbours collide.
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const LimbEnd arm = ReadLimbEnd(cc->character->limb(LimbKind::kRightArm), cc->pose);
+  ASSERT_TRUE(collision.AddSphere("ball", cc->model_to_world * arm.mid, 0.03).ok());
+  SwivelSearch& search = world.Get<ReachComponent>(e)->arm_search[0];
+  search.max_tests = 3;
+  search.use_limit_intervals = false;  // every candidate is tested
+  Tick(world, options);
+  const ReachOutcome* o = GetOutcome(world, e);
+  EXPECT_EQ(o->status, LimbStatus::kCollision);
+  EXPECT_EQ(o->arms[0].other, "ball");
+  EXPECT_GE(o->arms[0].tests, 1);
+  EXPECT_LE(o->arms[0].tests, 3) << "swivel " << o->arms[0].swivel;
+  // With the default bound the search gets around the ball, within it.
+  search.max_tests = 80;
+  Tick(world, options);
+  EXPECT_EQ(o->status, LimbStatus::kReached)
+      << ToString(o->status) << " " << o->arms[0].part << " - " << o->arms[0].other << " after "
+      << o->arms[0].tests << " tests";
+  EXPECT_LE(o->arms[0].tests, 80);
+  ExpectWholeBodyReach(world, e, Hand::kRight, goal);
+}
+
 TEST(ReachOutcome, WristBentBackIsAJointLimitOfTheEndSwing) {
   World world;
   const Entity e = AddCharacter(world, DefaultRig().setup);
