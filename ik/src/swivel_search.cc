@@ -291,10 +291,18 @@ void FromEvents(double lo, double hi, Events* ev, const Valid& valid, SwivelInte
 // ---------------------------------------------------------------------------
 // Twist constraints (v2, v4): v = atan2(num, den) within `range`.
 
+// A twist's closed form and the solver's value differ by rounding (a few
+// 1e-16 rad). Where the twist runs along its bound (a leg's goal in its x-z
+// plane with v3 = pi/2 has v2 = 0 at every swivel, on a bound of 0) the two
+// noises have unrelated signs and their crossings of the bound are anywhere:
+// no pad in phi covers that, so the sets take each bound this much wider, in
+// value (a bound met with slope s then moves by only kTwistSlack / s in phi).
+constexpr double kTwistSlack = 1e-12;  // rad
+
 void TwistSet(const Trig& num, const Trig& den, const Range& range, double lo, double hi,
               SwivelIntervalSet* out) {
-  const double t0 = std::max(range.min, -kPi);
-  const double t1 = std::min(range.max, kPi);
+  const double t0 = std::max(range.min - kTwistSlack, -kPi);
+  const double t1 = std::min(range.max + kTwistSlack, kPi);
   if (t0 <= -kPi && t1 >= kPi) return Whole(lo, hi, out);
   if (t0 > t1) {
     out->count = 0;
@@ -309,7 +317,7 @@ void TwistSet(const Trig& num, const Trig& den, const Range& range, double lo, d
              [&](double phi, double, double, SwivelIntervalSet*) {
                const double cs = std::cos(phi), sn = std::sin(phi);
                const double v = std::atan2(num.At(cs, sn), den.At(cs, sn));
-               return v >= range.min && v <= range.max;
+               return v >= t0 && v <= t1;
              },
              out);
 }

@@ -163,6 +163,54 @@ TEST(ComputeSwivelIntervals, KeepAValidSetThatEndsJustOutsideTheRange) {
   EXPECT_LT(set.items[0].hi, 1e-9);
 }
 
+// corpus/ik_solve/crash-intervals-exclude-a-swivel-at-1.95 (the seeded 30 s
+// run of the test command): a right leg's goal in its x-z plane (y =
+// -2.4e-106) with v3 = pi/2 has v2 = 0 at every swivel, and 0 is the base
+// twist's lower bound. Solve's v2 and the closed form's are both rounding
+// (|v2| < 4e-16) of unrelated signs, so the bound's roots fell wherever the
+// closed form's noise crossed 0 and the set kept only [1.12, 1.57], while
+// Solve is within limits at 1.9516 and elsewhere. The twist sets now take
+// each bound kTwistSlack wider in value.
+TEST(ComputeSwivelIntervals, KeepATwistThatRunsAlongItsBound) {
+  Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+  limb.limits = {{1.0471975511965976, 1.9198621771937625},
+                 {0, 0.78539816339744828},
+                 {0, 3.9373904727253572},
+                 {-0.52359877559829882, 0.52359877559829882},
+                 {0.52359877559829882, 0.78539816339744828}};
+  LimbGoal goal;
+  goal.position =
+      Eigen::Vector3d(0.26000000000000006, -2.3603700531400247e-106, -0.30000000000000004);
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  SwivelSearch s = DefaultSearch(limb.kind);
+  s.initial = 1.5707963267948966;
+  s.min = 0.52359877559829882;
+  s.max = 2.6179938779914944;
+  s.step = 0.034906585039886591;
+
+  const double valid = 1.951595436320932;
+  ASSERT_EQ(Solve(limb, goal, valid).status, LimbStatus::kReached);
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  EXPECT_TRUE(set.Contains(valid));
+  // Every swivel whose plain solve is within limits, across the range.
+  for (int k = 0; k <= 600; ++k) {
+    const double phi = s.min + (s.max - s.min) * k / 600;
+    const LimbSolution sol = Solve(limb, goal, phi);
+    EXPECT_LT(std::abs(sol.config[2]), 1e-15) << "phi " << phi;  // v2 on its bound
+    if (sol.ok()) {
+      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    }
+  }
+  const LimbSolution with = SolveWithSearch(limb, goal, s);
+  s.use_limit_intervals = false;
+  const LimbSolution without = SolveWithSearch(limb, goal, s);
+  EXPECT_EQ(with.status, without.status);
+  EXPECT_EQ(with.swivel, without.swivel);
+  EXPECT_EQ(with.config, without.config);
+}
+
 // ---------------------------------------------------------------------------
 // Conservativeness over random limbs, limits and goals.
 
