@@ -74,67 +74,63 @@ TEST(LimbAdapter, BaseFrameHasTheCanonicalBodyAxes) {
   }
 }
 
-TEST(LimbAdapter, PlacesTheRigExactlyWhereCanonicalForwardKinematicsSays) {
+// Calls check(ch, limb, pose, fk) for 200 seeded random poses of each limb
+// of each rig, with the limb posed in `pose` and fk its canonical FK.
+template <class Check>
+void ForEachRandomPosedLimb(uint64_t seed, Check check) {
   for (const Rig& rig : Rigs()) {
     SCOPED_TRACE(rig.name);
     const Character& ch = *rig.character;
-    std::mt19937_64 rng(7);
+    std::mt19937_64 rng(seed);
     for (int trial = 0; trial < 200; ++trial) {
-      SCOPED_TRACE("seed 7 trial " + std::to_string(trial));
+      SCOPED_TRACE("seed " + std::to_string(seed) + " trial " + std::to_string(trial));
       Pose pose = MakeRestPose(ch.skeleton());
       for (LimbKind kind : kLimbs) {
         SCOPED_TRACE(ToString(kind));
         const LimbAdapter& limb = ch.limb(kind);
         const LimbConfig config = RandomConfig(limb.limb.limits, rng);
         ApplyLimbConfig(ch, limb, config, &pose);
-        const LimbPose fk = ForwardKinematics(limb.limb, config);
-        const Transform frame_inv = LimbBaseFrame(limb, pose).Inverse();
-        const LimbEnd end = ReadLimbEnd(limb, pose);
-        EXPECT_LT((frame_inv * end.mid - fk.mid).norm(), 1e-12);
-        EXPECT_LT((frame_inv * end.end - fk.end).norm(), 1e-12);
-        EXPECT_LT((frame_inv * end.effector - fk.effector).norm(), 1e-12);
-        EXPECT_LT(AngleBetween(frame_inv.rotation * end.orientation, fk.end_rotation), 1e-12);
-        // The rig's own bones keep their lengths: the model matches a full update.
-        Pose full = pose;
-        UpdateModel(ch.skeleton(), &full);
-        EXPECT_LT((full.model[limb.end].translation - end.end).norm(), 1e-12);
+        check(ch, limb, pose, ForwardKinematics(limb.limb, config));
       }
     }
   }
 }
 
+TEST(LimbAdapter, PlacesTheRigExactlyWhereCanonicalForwardKinematicsSays) {
+  ForEachRandomPosedLimb(7, [](const Character& ch, const LimbAdapter& limb, const Pose& pose,
+                               const LimbPose& fk) {
+    const Transform frame_inv = LimbBaseFrame(limb, pose).Inverse();
+    const LimbEnd end = ReadLimbEnd(limb, pose);
+    EXPECT_LT((frame_inv * end.mid - fk.mid).norm(), 1e-12);
+    EXPECT_LT((frame_inv * end.end - fk.end).norm(), 1e-12);
+    EXPECT_LT((frame_inv * end.effector - fk.effector).norm(), 1e-12);
+    EXPECT_LT(AngleBetween(frame_inv.rotation * end.orientation, fk.end_rotation), 1e-12);
+    // The rig's own bones keep their lengths: the model matches a full update.
+    Pose full = pose;
+    UpdateModel(ch.skeleton(), &full);
+    EXPECT_LT((full.model[limb.end].translation - end.end).norm(), 1e-12);
+  });
+}
+
 // The goal an engine hands the solver: the model-space effector and end
 // orientation of a posed limb, brought into its base frame, are canonical FK's.
 TEST(LimbGoalInFrame, GivesTheCanonicalEffectorAndEndOrientationOfAPosedLimb) {
-  for (const Rig& rig : Rigs()) {
-    SCOPED_TRACE(rig.name);
-    const Character& ch = *rig.character;
-    std::mt19937_64 rng(11);
-    for (int trial = 0; trial < 200; ++trial) {
-      SCOPED_TRACE("seed 11 trial " + std::to_string(trial));
-      Pose pose = MakeRestPose(ch.skeleton());
-      for (LimbKind kind : kLimbs) {
-        SCOPED_TRACE(ToString(kind));
-        const LimbAdapter& limb = ch.limb(kind);
-        const LimbConfig config = RandomConfig(limb.limb.limits, rng);
-        ApplyLimbConfig(ch, limb, config, &pose);
-        const LimbPose fk = ForwardKinematics(limb.limb, config);
-        const LimbEnd end = ReadLimbEnd(limb, pose);
-        const LimbGoal goal =
-            LimbGoalInFrame(LimbBaseFrame(limb, pose), end.effector, end.orientation, true, true);
-        EXPECT_LT((goal.position - fk.effector).norm(), 1e-12);
-        EXPECT_LT(AngleBetween(goal.orientation, fk.end_rotation), 1e-12);
-        EXPECT_NEAR(goal.orientation.norm(), 1.0, 1e-15);
-        EXPECT_TRUE(goal.has_orientation);
-        EXPECT_TRUE(goal.for_effector);
-        const LimbGoal joint = LimbGoalInFrame(LimbBaseFrame(limb, pose), end.end,
-                                               end.orientation, false, false);
-        EXPECT_LT((joint.position - fk.end).norm(), 1e-12);
-        EXPECT_FALSE(joint.has_orientation);
-        EXPECT_FALSE(joint.for_effector);
-      }
-    }
-  }
+  ForEachRandomPosedLimb(11, [](const Character&, const LimbAdapter& limb, const Pose& pose,
+                                const LimbPose& fk) {
+    const LimbEnd end = ReadLimbEnd(limb, pose);
+    const LimbGoal goal =
+        LimbGoalInFrame(LimbBaseFrame(limb, pose), end.effector, end.orientation, true, true);
+    EXPECT_LT((goal.position - fk.effector).norm(), 1e-12);
+    EXPECT_LT(AngleBetween(goal.orientation, fk.end_rotation), 1e-12);
+    EXPECT_NEAR(goal.orientation.norm(), 1.0, 1e-15);
+    EXPECT_TRUE(goal.has_orientation);
+    EXPECT_TRUE(goal.for_effector);
+    const LimbGoal joint = LimbGoalInFrame(LimbBaseFrame(limb, pose), end.end,
+                                           end.orientation, false, false);
+    EXPECT_LT((joint.position - fk.end).norm(), 1e-12);
+    EXPECT_FALSE(joint.has_orientation);
+    EXPECT_FALSE(joint.for_effector);
+  });
 }
 
 TEST(LimbAdapter, ReadLimbConfigInvertsApplyLimbConfig) {
