@@ -157,13 +157,23 @@ double FoldLimit(const LimbLimits& limits) {
 }
 
 // (cos, sin) of alpha, the angle at the base between the upper bone and e, up
-// to a positive factor, from the triangle of the plain limb:
-// d1 cos(alpha) ~ d1^2 + L^2 - d2^2, d1 sin(alpha) ~ sqrt(A B C D).
+// to a positive factor.
 struct BaseAngle {
   double ca, sa;
 };
-BaseAngle PlainBaseAngle(double d1, double d2, double len, const Triangle& t) {
-  return BaseAngle{len * len + (d1 - d2) * (d1 + d2), std::sqrt(t.a * t.b * t.c * t.d)};
+// For the plain limb, from the flexion actually used, like the effector's
+// below: the end is at p = (d2 sin v3, 0, d1 + d2 cos v3) in the upper bone's
+// frame, and with (c, s) = (cos, sin)(v3 / 2) of flex.q (unit),
+// d1 + d2 cos(v3) = (d1 + d2) c^2 + (d1 - d2) s^2, d2 sin(v3) = 2 d2 s c.
+// The end then lands on the goal ray, and only |p| carries v3's rounding,
+// which moves it by ~d1 times that. Alpha from the triangle of the goal
+// distance (d1 cos(alpha) ~ d1^2 + L^2 - d2^2, d1 sin(alpha) ~ sqrt(A B C D))
+// is fixed by differences of the long sides only to ~eps / d1 rad when d1 is
+// far shorter than d2, which turned the lower bone off the ray by that
+// (FK 3.4e-8 off at d1 = 2.6e-12 d2: corpus/ik_solve/crash-tiny-upper-bone-fk-miss).
+BaseAngle PlainBaseAngle(double d1, double d2, const Flexion& flex) {
+  const double c = flex.q.w(), s = flex.q.y();
+  return BaseAngle{(d1 + d2) * c * c + (d1 - d2) * s * s, 2.0 * d2 * s * c};
 }
 // For the effector point, from the flexion actually used: the effector is at
 // p = (0, 0, d1) + R_y(v3) w in the upper bone's frame, and (fx, fy) of
@@ -373,8 +383,7 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
     }
     const Triangle t = MakeTriangle(d1, d2, len_used);
     flex = PlainFlexion(t);
-    SolveFromTriangle(n, u, v, PlainBaseAngle(d1, d2, len_used, t), flex, swivel, goal,
-                      &sol.config);
+    SolveFromTriangle(n, u, v, PlainBaseAngle(d1, d2, flex), flex, swivel, goal, &sol.config);
   }
 
   if (!IsFinite(sol.config) || !IsFinite(sol.margin)) {

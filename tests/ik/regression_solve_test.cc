@@ -224,6 +224,120 @@ TEST(LimbSolve, BaseSwingNextToPiLandsOnTheGoal) {
   EXPECT_EQ(failures, 0);
 }
 
+// corpus/ik_solve/crash-tiny-upper-bone-fk-miss: a right leg with an upper
+// bone of 1.04e-13 against a lower one of 0.04, an oriented effector goal at
+// full reach. The triangle's factors A = d1 + d2 - L and C = L + d1 - d2 are
+// only as large as the tiny bone but carry the rounding of the long sides, so
+// the flexion came out 0.039 rad and the angle at the base, taken from the
+// triangle of the goal distance, disagreed with it by ~eps / d1: the lower
+// bone pointed off the goal ray and FK missed by 3.4e-8 (joint_limit).
+TEST(LimbSolve, TinyUpperBoneAtFullReachLandsOnTheGoal) {
+  Limb limb = MakeLimb(LimbKind::kRightLeg, 1.0387856152602488e-13, 0.04);
+  limb.end_offset = Eigen::Vector3d(0.04, 0.04, 0.04);
+  limb.limits.base_swing = {0.04, 1.9198621771937625};
+  limb.limits.base_twist = {0.04, 0.04};
+  limb.limits.mid_flexion = {0.04, 0.04};
+  limb.limits.end_swing = {0.04, 0.78539816339744828};
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(-0.045727442661076118, 0.033201188793470504,
+                                  0.07448605403006732);
+  goal.orientation = Eigen::Quaterniond(0.64647021875924093, 0.04458803673413908,
+                                        -0.76158730533479513, 0.0085404678127037892);
+  goal.for_effector = true;
+  ASSERT_TRUE(IsUnit(goal.orientation));
+  const LimbSolution sol = Solve(limb, goal, -kPi);
+  EXPECT_EQ(sol.status, LimbStatus::kJointLimit);
+  const Miss miss = MissOf(limb, goal, sol);
+  EXPECT_LE(miss.position, 1e-14 * 0.109);  // the fuzzer allows 1e-9 of upper + lower + offset
+  EXPECT_LE(miss.angle, 1e-12);
+}
+
+// corpus/ik_solve/crash-tiny-upper-fk-miss-1.6e-9: upper 1.16e-8 against
+// lower 1.0, the goal halfway between the fold and full reach: the same
+// disagreement, FK 1.6e-9 off (reached).
+TEST(LimbSolve, TinyUpperBoneInsideTheReachLandsOnTheGoal) {
+  const Limb limb = MakeLimb(LimbKind::kLeftArm, 1.1641532185403987e-08, 0.99997579376212686);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0.79815979870297804, 0.17606519182806349,
+                                  0.57610204917838692);
+  goal.orientation = Eigen::Quaterniond(-0.23946779006097849, 0.35437897316220185,
+                                        0.78339124152932182, -0.45096439282826101);
+  ASSERT_TRUE(IsUnit(goal.orientation));
+  const LimbSolution sol = Solve(limb, goal, 2.8585217256526582e-314,
+                                 {.check_limits = false, .closest_if_unreachable = true});
+  EXPECT_EQ(sol.status, LimbStatus::kReached);
+  const Miss miss = MissOf(limb, goal, sol);
+  EXPECT_LE(miss.position, 1e-14);
+  EXPECT_LE(miss.angle, 1e-12);
+}
+
+// corpus/ik_solve/crash-fk-miss-1.5e-9-joint-limit (the seeded 30 s run on
+// 68e1f46): upper 3.26e-9 against lower 0.361, near full reach: FK 1.5e-9
+// off (joint_limit).
+TEST(LimbSolve, TinyUpperBoneNearFullReachLandsOnTheGoal) {
+  const Limb limb = MakeLimb(LimbKind::kLeftArm, 3.2596290119131163e-09, 0.36078439707886062);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(-0.34570466620994333, 2.3247161612072487e-10,
+                                  -0.1032166010638455);
+  goal.orientation = Eigen::Quaterniond(0.17103121842520411, -0.57245402707083815,
+                                        -0.22955621944390261, -0.76834149395239171);
+  ASSERT_TRUE(IsUnit(goal.orientation));
+  const LimbSolution sol = Solve(limb, goal, 0);
+  EXPECT_EQ(sol.status, LimbStatus::kJointLimit);
+  const Miss miss = MissOf(limb, goal, sol);
+  EXPECT_LE(miss.position, 1e-14 * 0.361);
+  EXPECT_LE(miss.angle, 1e-12);
+}
+
+// The class of the three: an upper bone 1e-12..1e-6 of the lower one, goals
+// that FK of a random configuration places (oriented, position-only, or for
+// the effector with its orientation), or at exactly full reach or the fold,
+// solved at a random swivel.
+TEST(LimbSolve, TinyUpperBoneLandsOnTheGoal) {
+  const std::uint64_t seed = 2103;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> exponent(-12.0, -6.0);
+  int failures = 0;
+  for (int i = 0; i < 20000 && failures < 10; ++i) {
+    const double lower = 0.05 + std::abs(unit(rng));
+    Limb limb = MakeLimb(static_cast<LimbKind>(i % 4), lower * std::pow(10.0, exponent(rng)),
+                         lower);
+    if (i % 3 == 2) limb.end_offset = 0.1 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    LimbConfig c;
+    for (int j = 0; j < 7; ++j) c[j] = kPi * unit(rng);
+    c[3] = 0.5 * kPi * (1.0 + unit(rng));  // straight to folded
+    const LimbPose p = ForwardKinematics(limb, c);
+    LimbGoal goal;
+    goal.position = p.end;
+    goal.orientation = p.end_rotation.normalized();
+    const int kind = i % 5;
+    if (kind == 1) goal.has_orientation = false;
+    if (kind == 2) {
+      goal.position = p.effector;
+      goal.for_effector = true;
+    }
+    if (kind >= 3) {  // at full reach or the fold
+      const double bound = kind == 3 ? limb.upper + limb.lower : limb.lower - limb.upper;
+      goal.position = p.end.normalized() * bound;
+    }
+    const double swivel = kPi * unit(rng);
+    const LimbSolution sol = Solve(limb, goal, swivel, {.check_limits = false});
+    if (sol.status == LimbStatus::kDegenerate) continue;  // the goal on the y axis
+    const Miss miss = MissOf(limb, goal, sol);
+    const double scale = limb.upper + limb.lower + limb.end_offset.norm();
+    if (sol.status != LimbStatus::kReached || miss.position > 1e-14 * scale ||
+        miss.angle > 1e-9) {
+      ++failures;
+      ADD_FAILURE() << "seed " << seed << " case " << i << ": " << ToString(sol.status)
+                    << " miss " << miss.position << " angle " << miss.angle << " upper "
+                    << limb.upper << " lower " << limb.lower << "\n  config " << c.transpose()
+                    << "\n  solved " << sol.config.transpose();
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
 // corpus/ik_solve/crash-far-margin-overflow (the 120 s run after these fixes):
 // a goal of -1.66e308 on each axis is 2.9e308 m out of reach, beyond the
 // double range: the unreachable margin came out Inf. It saturates at DBL_MAX.
