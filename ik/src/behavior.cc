@@ -25,13 +25,27 @@ bool ValidSwivel(const SwivelParams& p) {
          std::abs(p.max) <= kMaxSwivelParam && p.min <= p.initial && p.initial <= p.max;
 }
 
-double FrameHalf(double semi_axis, double margin) {
-  REACH_ASSERT(std::isfinite(semi_axis) && semi_axis > 0, "swing ellipse semi-axes must be > 0");
-  REACH_ASSERT(std::isfinite(margin) && margin > 0, "frame margin must be > 0");
-  return std::min(semi_axis + margin, BodyBehavior::kMaxFrameHalf);
-}
-
 }  // namespace
+
+Eigen::Vector2d BodyBehavior::FrameHalves(const SwingEllipse& e, double margin) {
+  REACH_ASSERT(std::isfinite(e.rx) && e.rx > 0 && std::isfinite(e.ry) && e.ry > 0,
+               "swing ellipse semi-axes must be > 0");
+  REACH_ASSERT(std::isfinite(margin) && margin > 0, "frame margin must be > 0");
+  const double c = kMaxFrameCorner;
+  const double box = std::hypot(e.rx, e.ry);
+  if (box >= c) return Eigen::Vector2d(e.rx, e.ry) * (c / box);
+  // The wider axis keeps its margin as far as the corner allows, the narrower
+  // one takes what is left; both stay >= their semi-axis since box < c.
+  // (Lowering both margins alike moved the default arm's frame edge to 0.1
+  // deg past its across-the-body key at y = 125 deg, and the thin triangles
+  // between them jolted the body of figure10.xml by 5 cm/frame^2.)
+  const bool x_wider = e.rx >= e.ry;
+  const double wide = x_wider ? e.rx : e.ry, narrow = x_wider ? e.ry : e.rx;
+  const double h_wide = std::min(wide + margin, std::sqrt((c - narrow) * (c + narrow)));
+  const double h_narrow =  // (the max: rounding may take the root below `narrow`)
+      std::max(narrow, std::min(narrow + margin, std::sqrt((c - h_wide) * (c + h_wide))));
+  return x_wider ? Eigen::Vector2d(h_wide, h_narrow) : Eigen::Vector2d(h_narrow, h_wide);
+}
 
 const char* ToString(BehaviorEditStatus status) {
   switch (status) {
@@ -58,11 +72,12 @@ const char* ToString(BehaviorStatus status) {
 BodyBehavior::BodyBehavior(const SwingEllipse& valid_range, const Posture& neutral,
                            const SwivelSearch& default_search, double frame_margin)
     : valid_range_(valid_range),
+      frame_margin_(frame_margin),
       neutral_(neutral),
       default_search_(default_search),
       default_swivel_{default_search.initial, default_search.min, default_search.max},
-      triangulation_(FrameHalf(valid_range.rx, frame_margin),
-                     FrameHalf(valid_range.ry, frame_margin)) {
+      triangulation_(FrameHalves(valid_range, frame_margin).x(),
+                     FrameHalves(valid_range, frame_margin).y()) {
   REACH_ASSERT(neutral_.has_layout(), "the neutral posture needs a layout");
   REACH_ASSERT(neutral_.AllFinite(), "the neutral posture must be finite");
   REACH_ASSERT(ValidSwivel(default_swivel_), "default search needs min <= initial <= max");

@@ -678,8 +678,7 @@ std::shared_ptr<const BodyBehavior> BuildBehavior(const BehaviorDesc& desc, cons
       ThrowAt(k.swivel->where, "<swivel> values must lie within +-" + Rounded(kMaxSwivelParam) +
                                    " rad, min <= initial <= max");
   }
-  const double hx = std::min(range.rx + margin, BodyBehavior::kMaxFrameHalf);
-  const double hy = std::min(range.ry + margin, BodyBehavior::kMaxFrameHalf);
+  const double hx = behavior->triangulation().half_x(), hy = behavior->triangulation().half_y();
   for (const BehaviorKeyDesc& k : desc.keys) {
     Posture p(layout);
     for (const JointValuesDesc& v : k.joints) set(&p, v);
@@ -693,7 +692,8 @@ std::shared_ptr<const BodyBehavior> BuildBehavior(const BehaviorDesc& desc, cons
                              xml::FormatNumber(k.swing.y()) + ") lies outside the behavior's frame (|x| < " +
                              Rounded(unit == AngleUnit::kDegrees ? ToDeg(hx) : hx) + ", |y| < " +
                              Rounded(unit == AngleUnit::kDegrees ? ToDeg(hy) : hy) + " " + ToString(unit) +
-                             ": the swing range plus the frame margin)");
+                             ": the swing range plus the frame margin, the corners kept " +
+                             Rounded(ToDeg(kPi - BodyBehavior::kMaxFrameCorner)) + " degrees from a swing of pi)");
       case BehaviorEditStatus::kDuplicate:
         ThrowAt(k.where, "<key> 'swing' repeats another key's swing");
       case BehaviorEditStatus::kInvalidInput:
@@ -738,7 +738,7 @@ BehaviorDesc DescribeBehavior(const BodyBehavior& behavior, LimbKind arm, AngleU
   d.angles = unit;
   const SwingEllipse& r = behavior.valid_range();
   d.range = Vector2d(angle(r.rx), angle(r.ry));
-  const double margin = behavior.triangulation().half_x() - r.rx;
+  const double margin = behavior.frame_margin();
   if (std::abs(margin - Deg(20)) > 1e-12) d.frame_margin = angle(margin);
   if (weight) {
     d.weight.kind = weight->kind;

@@ -84,6 +84,52 @@ struct LinearField {
   }
 };
 
+// The frame contains the ellipse (when its bounding box can stay out of the
+// singularity), its corners keep kMaxFrameCorner from it, the wider axis keeps
+// its margin wherever the corner allows, and the narrower gets the rest.
+TEST(BodyBehavior, FrameContainsTheEllipseWithCornersAwayFromTheSingularity) {
+  std::mt19937_64 rng(52);
+  std::uniform_real_distribution<double> axis(Deg(5), Deg(175)), margin(Deg(1), Deg(60));
+  const double c = BodyBehavior::kMaxFrameCorner;
+  for (int i = 0; i < 10000; ++i) {
+    const SwingEllipse e{axis(rng), axis(rng)};
+    const double m = margin(rng);
+    SCOPED_TRACE("seed 52 case " + std::to_string(i) + ": rx " + std::to_string(e.rx) + " ry " +
+                 std::to_string(e.ry) + " margin " + std::to_string(m));
+    const Eigen::Vector2d h = BodyBehavior::FrameHalves(e, m);
+    EXPECT_LE(h.norm(), c * (1 + 1e-15));
+    if (std::hypot(e.rx, e.ry) >= c) {
+      EXPECT_NEAR(h.x() / h.y(), e.rx / e.ry, 1e-12);  // cut, axes scaled alike
+      EXPECT_NEAR(h.norm(), c, 1e-12);
+      continue;
+    }
+    EXPECT_GE(h.x(), e.rx);
+    EXPECT_GE(h.y(), e.ry);
+    EXPECT_LE(h.x(), e.rx + m);
+    EXPECT_LE(h.y(), e.ry + m);
+    const bool x_wider = e.rx >= e.ry;
+    const double wide_margin = x_wider ? h.x() - e.rx : h.y() - e.ry;
+    const double narrow_margin = x_wider ? h.y() - e.ry : h.x() - e.rx;
+    if (std::hypot(e.rx + m, e.ry + m) <= c) {
+      EXPECT_DOUBLE_EQ(h.x(), e.rx + m);  // room for the full margin: given on both axes
+      EXPECT_DOUBLE_EQ(h.y(), e.ry + m);
+    } else {
+      EXPECT_NEAR(h.norm(), c, 1e-12);  // as much as the corner allows
+      // The narrower axis gives up its margin first: the wider keeps all of
+      // its margin unless the narrower one's is gone.
+      if (narrow_margin > 1e-12) {
+        EXPECT_NEAR(wide_margin, m, 1e-12);
+      }
+    }
+  }
+  // The default arm's (100, 110) deg ellipse: y keeps its 20 deg, x gets 9.5
+  // deg of its 20, so the corners sit at 170 deg.
+  const Eigen::Vector2d arm = BodyBehavior::FrameHalves(DefaultLimits(LimbKind::kRightArm).base_swing, Deg(20));
+  EXPECT_NEAR(arm.norm(), c, 1e-12);
+  EXPECT_NEAR(arm.y(), Deg(130), 1e-12);
+  EXPECT_GT(arm.x() - Deg(100), Deg(9.5));
+}
+
 TEST(BodyBehavior, StartsWithFourFrameKeysHoldingTheNeutralPosture) {
   std::mt19937_64 rng(51);
   const auto layout = BodyLayout();
@@ -207,7 +253,8 @@ TEST(BodyBehavior, BlendsLinearPosturesExactly) {
   }
   BehaviorSample sample = b.MakeSample();
   for (int trial = 0; trial < 500; ++trial) {
-    const Eigen::Vector2d s = RandomSwingInEllipse(rng, kShoulder, 1.2);
+    // Past the ellipse, up to the frame's narrower half (109.5 of 100 deg on x).
+    const Eigen::Vector2d s = RandomSwingInEllipse(rng, kShoulder, 1.09);
     ASSERT_EQ(b.Evaluate(s, nullptr, &sample), BehaviorStatus::kOk);
     EXPECT_LE(MaxAbsDiff(sample.posture, field.At(layout, s)), 1e-12) << "seed 66, trial " << trial;
   }

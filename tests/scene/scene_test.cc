@@ -78,6 +78,9 @@ TEST(DescribeBehavior, EngineDefaultBehaviorSurvivesTheXmlRoundTrip) {
       const std::shared_ptr<const BodyBehavior> rebuilt =
           BuildBehavior(back, *character, {}, reference.layout());
       ASSERT_EQ(rebuilt->KeyCount(), reference.KeyCount());
+      // The frame, whose x half is less than semi-axis + margin (FrameHalves).
+      EXPECT_NEAR(rebuilt->triangulation().half_x(), reference.triangulation().half_x(), 1e-12);
+      EXPECT_NEAR(rebuilt->triangulation().half_y(), reference.triangulation().half_y(), 1e-12);
       BehaviorSample sa = rebuilt->MakeSample(), sb = reference.MakeSample();
       const uint64_t seed = 7;
       std::mt19937_64 rng(seed);

@@ -98,9 +98,8 @@ struct BehaviorSample {
 class BodyBehavior {
  public:
   // `valid_range`: the shoulder's swing ellipse (eq. 7). The frame is the
-  // rectangle (+-half_x, +-half_y) with half = semi-axis + frame_margin, kept
-  // at most kMaxFrameHalf so that no vertex comes near the swing singularity
-  // (an ellipse wider than that is cut by the frame: swings beyond are clamped).
+  // rectangle (+-half_x, +-half_y) of FrameHalves: it contains the ellipse
+  // and its corners stay out of the swing singularity (|s| = pi).
   // `neutral`: gives the layout of every key posture, the frame keys'
   // initial posture and the result of invalid queries; must have a layout and
   // finite values. `default_search`: the search of keys without swivel params.
@@ -109,7 +108,13 @@ class BodyBehavior {
                const SwivelSearch& default_search = DefaultSearch(LimbKind::kRightArm),
                double frame_margin = Deg(20));
 
-  static constexpr double kMaxFrameHalf = kPi - Deg(10);
+  // The frame's corners have a swing of at most kMaxFrameCorner, 10 degrees
+  // short of the singularity: half = semi-axis + frame_margin, the margin of
+  // the narrower axis lowered as far as that needs (then the wider one's).
+  // An ellipse whose bounding box already reaches it is cut by the frame,
+  // axes scaled alike: swings beyond are clamped. Returns (half_x, half_y).
+  static constexpr double kMaxFrameCorner = kPi - Deg(10);
+  static Eigen::Vector2d FrameHalves(const SwingEllipse& valid_range, double frame_margin);
 
   // Adds the key (swing, posture), without or with its own swivel params.
   AddKeyResult AddKey(const Eigen::Vector2d& swing, const Posture& posture);
@@ -144,6 +149,8 @@ class BodyBehavior {
   const std::shared_ptr<const PostureLayout>& layout() const { return neutral_.layout(); }
   const SwivelSearch& default_search() const { return default_search_; }
   const SwingEllipse& valid_range() const { return valid_range_; }
+  // The margin given to the constructor (FrameHalves may give an axis less).
+  double frame_margin() const { return frame_margin_; }
   const SwingTriangulation& triangulation() const { return triangulation_; }
 
  private:
@@ -159,6 +166,7 @@ class BodyBehavior {
   const Key& At(KeyId key) const;
 
   SwingEllipse valid_range_;
+  double frame_margin_;
   Posture neutral_;
   SwivelSearch default_search_;
   SwivelParams default_swivel_;
