@@ -207,11 +207,24 @@ void SolveFromTriangle(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
   // value, which turned the quaternion away from the axis-angle's pi); there
   // it is (1 - m_z^2) / (1 - m_z) = hxy^2 / (1 - m_z), and the quaternion is
   // scaled by 1 / hxy so that nothing is squared below the double range.
-  double hxy = std::sqrt(m.x() * m.x() + m.y() * m.y());
-  if (hxy < 1e-140) hxy = std::hypot(m.x(), m.y());  // squares below ~1e-308 lose bits
+  // The axis comes from m's x-y part (mx, my) over its norm hm. Squares below
+  // ~1e-308 lose bits, and so does a subnormal norm (a few bits left at
+  // 1e-320, where (ax, ay) came out 1e-5 off unit and (v0, v1) swung by that
+  // much more or less than the angle: FK 1.7e-6 off a full-reach goal on -z,
+  // corpus/ik_solve/crash-subnormal-swing-axis-fk-miss): below 1e-140 the part
+  // is scaled by 2^600 (exactly) first.
+  double mx = m.x(), my = m.y();
+  double hxy = std::sqrt(mx * mx + my * my);
+  double hm = hxy;
+  if (hxy < 1e-140) {
+    mx *= 0x1p600;
+    my *= 0x1p600;
+    hm = std::sqrt(mx * mx + my * my);
+    hxy = hm * 0x1p-600;
+  }
   Eigen::Quaterniond q_swing;
-  if (hxy > 0) {
-    const double ax = m.x() / hxy, ay = m.y() / hxy;  // the unit swing axis is (-ay, ax)
+  if (hm > 0) {
+    const double ax = mx / hm, ay = my / hm;  // the unit swing axis is (-ay, ax)
     const double angle = std::atan2(hxy, m.z());
     (*config)[0] = -ay * angle;
     (*config)[1] = ax * angle;

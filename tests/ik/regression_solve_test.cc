@@ -338,6 +338,59 @@ TEST(LimbSolve, TinyUpperBoneLandsOnTheGoal) {
   EXPECT_EQ(failures, 0);
 }
 
+// corpus/ik_solve/crash-subnormal-swing-axis-fk-miss (the 10-minute
+// run after the fix above): a goal at full reach on -z whose x and y are
+// subnormal (3e-320, 2.7e-318), so m = n and its x-y part is subnormal too.
+// Its norm kept only a few bits: the swing axis (ax, ay) came out ~1e-6 off
+// unit and (v0, v1) swung by that much more or less than pi: FK 6.4e-7 off.
+TEST(LimbSolve, FullReachGoalOnMinusZWithSubnormalXYLandsOnTheGoal) {
+  const Limb limb = MakeLimb(LimbKind::kLeftArm, 0.3, 0.26);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(3.0459147066112849e-320, 2.7198412616689791e-318,
+                                  -0.56000000000000005);
+  const LimbSolution sol = Solve(limb, goal, 0);
+  EXPECT_EQ(sol.status, LimbStatus::kJointLimit);
+  const Miss miss = MissOf(limb, goal, sol);
+  EXPECT_LE(miss.position, 1e-14);
+  EXPECT_LE(miss.angle, 1e-12);
+}
+
+// Its class: goals at full reach on -z or +z whose x and y are each
+// 1e-323..1e-140 of the limb (or zero), at random proportions, orientations
+// and swivels.
+TEST(LimbSolve, FullReachGoalsNextToTheZAxisLandOnTheGoal) {
+  const std::uint64_t seed = 2104;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> exponent(-323.0, -140.0);
+  int failures = 0;
+  for (int i = 0; i < 20000 && failures < 10; ++i) {
+    const double upper = 0.05 + std::abs(unit(rng)), lower = 0.05 + std::abs(unit(rng));
+    const Limb limb = MakeLimb(static_cast<LimbKind>(i % 4), upper, lower);
+    const double reach = upper + lower;
+    LimbGoal goal;
+    goal.position = Eigen::Vector3d(i % 7 == 0 ? 0.0 : unit(rng) * std::pow(10.0, exponent(rng)),
+                                    unit(rng) * std::pow(10.0, exponent(rng)),
+                                    (i % 3 == 0 ? 1.0 : -1.0) * reach);
+    goal.position.head<2>() *= reach;
+    goal.orientation = Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng));
+    if (goal.orientation.norm() < 0.1) goal.orientation = Eigen::Quaterniond::Identity();
+    goal.orientation.normalize();
+    const double swivel = kPi * unit(rng);
+    const LimbSolution sol = Solve(limb, goal, swivel, {.check_limits = false});
+    const Miss miss = MissOf(limb, goal, sol);
+    if (sol.status != LimbStatus::kReached || miss.position > 1e-14 * reach ||
+        miss.angle > 1e-9) {
+      ++failures;
+      ADD_FAILURE() << "seed " << seed << " case " << i << ": " << ToString(sol.status)
+                    << " miss " << miss.position << " angle " << miss.angle << " goal "
+                    << goal.position.transpose() << " upper " << upper << " lower " << lower
+                    << " swivel " << swivel;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
 // corpus/ik_solve/crash-far-margin-overflow (the 120 s run after these fixes):
 // a goal of -1.66e308 on each axis is 2.9e308 m out of reach, beyond the
 // double range: the unreachable margin came out Inf. It saturates at DBL_MAX.
