@@ -209,8 +209,8 @@ void SolveFromTriangle(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
   // scaled by 1 / hxy so that nothing is squared below the double range.
   // The axis comes from m's x-y part (mx, my) over its norm hm. Squares below
   // ~1e-308 lose bits, and so does a subnormal norm (a few bits left at
-  // 1e-320, where (ax, ay) came out 1e-5 off unit and (v0, v1) swung by that
-  // much more or less than the angle: FK 1.7e-6 off a full-reach goal on -z,
+  // 1e-318, where (ax, ay) came out ~1e-6 off unit and (v0, v1) swung by that
+  // much more or less than the angle: FK 6.4e-7 off a full-reach goal on -z,
   // corpus/ik_solve/crash-subnormal-swing-axis-fk-miss): below 1e-140 the part
   // is scaled by 2^600 (exactly) first.
   double mx = m.x(), my = m.y();
