@@ -6,12 +6,12 @@
 # report; the input that did it is left in build-fuzz/fuzz-artifacts/<name>/
 # (timed runs), fuzz-artifacts/replay/<name>/ or fuzz-artifacts/open/<name>/,
 # never in the working directory (libFuzzer's default).
-# scripts/test.sh runs it last, with the CI budget of 30 s per target (7
-# targets, 2 at a time: about 2 min after the build); locally run 60 s each,
-# or 600 s for the issue's 10-minute run:
-#   FUZZ_SECONDS=60 scripts/fuzz.sh
+# scripts/test.sh runs it last, with the CI budget of 60 s per target (7
+# targets, 2 at a time: about 4 min after the build); locally run longer,
+# e.g. 600 s for the issue's 10-minute run:
+#   FUZZ_SECONDS=600 FUZZ_SEED=0 scripts/fuzz.sh
 #
-#   FUZZ_SECONDS          fuzzing time per target, whole s (default 30; 0: replay only)
+#   FUZZ_SECONDS          fuzzing time per target, whole s (default 60; 0: replay only)
 #   FUZZ_TIMED_FATAL      1 (default): a finding of the timed runs fails the script;
 #                         0: it is reported (log, artifact, summary line) and the
 #                         exit status is the corpus replay's alone
@@ -34,7 +34,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-seconds="${FUZZ_SECONDS:-${REACH_FUZZ_SECONDS:-30}}"
+seconds="${FUZZ_SECONDS:-${REACH_FUZZ_SECONDS:-60}}"
 seed="${FUZZ_SEED:-1}"
 timed_fatal="${FUZZ_TIMED_FATAL:-1}"
 fuzz_jobs="${REACH_FUZZ_JOBS:-2}"

@@ -3,7 +3,7 @@
 # in build/ (RelWithDebInfo), once in build-asan/ under AddressSanitizer +
 # UndefinedBehaviorSanitizer; then builds the libFuzzer targets with clang in
 # build-fuzz/, replays their corpora and fuzzes each for FUZZ_SECONDS
-# (default 30: CI's budget; scripts/fuzz.sh). Any failure, a crash while
+# (default 60: CI's budget; scripts/fuzz.sh). Any failure, a crash while
 # replaying a corpus included, fails the command; what the timed runs find is
 # reported (FUZZ_TIMED_FATAL=1 makes it fatal too).
 set -euo pipefail
@@ -32,6 +32,6 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 echo "== build-fuzz/ (libFuzzer targets, clang)"
 # The corpus replay (every seed and every fixed finding) fails the command.
 # The timed runs report what they find without failing it: ik_solve's still
-# finds open solver edge cases within its 30 s (tests/fuzz/open/README.md),
+# finds open solver edge cases within its 60 s (tests/fuzz/open/README.md),
 # which would otherwise block every change until they are fixed.
 FUZZ_TIMED_FATAL="${FUZZ_TIMED_FATAL:-0}" scripts/fuzz.sh
