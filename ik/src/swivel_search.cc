@@ -464,25 +464,46 @@ void ScanBand(const SwingFn& g, double a, double b, double l2, SwivelIntervalSet
   }
 }
 
+// The swing's closed form p(phi) and the solver's swing (v0, v1 or v5, v6)
+// differ by rounding: a few ulps of p's entries, so a few 1e-16 rad in the
+// swing angle b and a relative error of a few eps / b in G. Where the swing
+// runs along the ellipse (the mid direction and the end's swing are the same
+// at every swivel at full reach, and sit on the bound) G is that rounding at
+// every phi, of either sign: no pad in phi covers it. So the sets take each
+// semi-axis kSwingSlack wider, as the twist sets take their bounds
+// (kTwistSlack): G on the bound then has 2 kSwingSlack / r of K to spare,
+// ~1000 times its rounding, and a bound met with slope s moves by only
+// ~kSwingSlack / s in phi. (A semi-axis below ~1e-12 becomes mostly slack.)
+constexpr double kSwingSlack = 1e-12;  // rad
+// In z = cos b that slack is only sin(b) kSwingSlack, below pz's own rounding
+// (a few eps) for b < 1e-3: the band's outer end is taken this much lower in
+// z (1.3e-14 rad past kBetaCap at most), so that a swing at rmax, a circle's
+// included, is judged by G (b from atan2, accurate), not by pz's rounding
+// against cos(rmax).
+constexpr double kSwingZSlack = 8 * std::numeric_limits<double>::epsilon();
+
 void SwingSet(const TrigVec& p, const SwingEllipse& limit, double lo, double hi,
               SwivelIntervalSet* out) {
-  const double rmin = std::min(limit.rx, limit.ry);
-  const double rmax = std::max(limit.rx, limit.ry);
-  if (!(rmin > 0) || !IsFinite(rmax) || rmin >= kBetaCap) return Whole(lo, hi, out);
+  const double rx = limit.rx + kSwingSlack, ry = limit.ry + kSwingSlack;
+  const double rmin = std::min(rx, ry);
+  const double rmax = std::max(rx, ry);
+  if (!(limit.rx > 0 && limit.ry > 0) || !IsFinite(rmax) || rmin >= kBetaCap) {
+    return Whole(lo, hi, out);
+  }
   const double rcap = std::min(rmax, kBetaCap);
   // Swing angle b = acos(pz): b <= rmin is inside the ellipse, b > rmax
   // outside; only the band between needs G. Past kBetaCap the set is kept
   // (conservatively) unless the whole ellipse lies within the cap.
   const double z_in = std::cos(rmin);
-  const double z_cap = std::cos(rcap);
+  const double z_cap = std::cos(rcap) - kSwingZSlack;
   const bool beyond_cap_invalid = rmax <= kBetaCap;
   const Trig z = p.Component(2);
   Events ev;
   AddRoots(Trig{z.a - z_in, z.b, z.c}, lo, hi, &ev);
-  if (rcap > rmin) AddRoots(Trig{z.a - z_cap, z.b, z.c}, lo, hi, &ev);
+  AddRoots(Trig{z.a - z_cap, z.b, z.c}, lo, hi, &ev);
   if (ev.overflow) return Whole(lo, hi, out);
 
-  SwingFn g{p, 1.0 / (limit.rx * limit.rx), 1.0 / (limit.ry * limit.ry)};
+  SwingFn g{p, 1.0 / (rx * rx), 1.0 / (ry * ry)};
   // |G''| <= 2 (pn^2 + pn) / rmin^2 + K'' zn^2 + K' zn over phi, with
   // |p_xy| <= 1, |p'|, |p''| <= pn (the largest singular value of [b c]) and
   // |pz'|, |pz''| <= zn; 1% margin for p being unit only to rounding.

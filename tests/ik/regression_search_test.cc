@@ -211,6 +211,95 @@ TEST(ComputeSwivelIntervals, KeepATwistThatRunsAlongItsBound) {
   EXPECT_EQ(with.config, without.config);
 }
 
+// corpus/ik_solve/crash-intervals-base-swing-along-its-bound (the 10-minute
+// run on 674c7d0): a left leg's oriented goal at exactly full reach whose
+// direction is a swing of 0.04 rad about x, and base_swing.rx = 0.04. The mid
+// direction is the same at every swivel and sits on the ellipse: Solve's v0
+// is 0.04 = rx (eq. 7's left side 1), within limits for swivels in
+// [pi/3, 2pi/3], while SwingSet's closed form of G, constant over phi, came
+// out a rounding above 0 and the intervals were empty. The swing sets now
+// take each semi-axis kSwingSlack wider.
+TEST(ComputeSwivelIntervals, KeepABaseSwingThatRunsAlongItsBound) {
+  Limb limb = MakeLimb(LimbKind::kLeftLeg, 0.47659301722342917, 0.040000000000000001);
+  limb.limits = {{0.040000000000000001, 1.9198621771937625},
+                 {-0.78539816339744828, 0.69813170079773179},
+                 {0, 2.530727415391778},
+                 {-0.52359877559829882, 0.52359877559829882},
+                 {0.040000000000000001, 0.78539816339744828}};
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0, -0.020658210804229367, 0.51617979790996682);
+  goal.orientation = Eigen::Quaterniond(0.99980000666657776, 0.01999866669333308, 0, 0);
+  goal.has_orientation = true;
+  SwivelSearch s = DefaultSearch(limb.kind);
+  s.initial = 1.5707963267948966;
+  s.min = 0.52359877559829882;
+  s.max = 2.6179938779914944;
+  s.step = 0.034906585039886591;
+
+  const double valid = 1.0947974398873521;
+  ASSERT_EQ(Solve(limb, goal, valid).status, LimbStatus::kReached);
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  EXPECT_TRUE(set.Contains(valid));
+  int reached = 0;
+  for (int k = 0; k <= 600; ++k) {
+    const double phi = s.min + (s.max - s.min) * k / 600;
+    const LimbSolution sol = Solve(limb, goal, phi);
+    const Eigen::Vector2d swing(sol.config[0], sol.config[1]);
+    EXPECT_NEAR(EllipseValue(limb.limits.base_swing, swing), 1.0, 1e-14) << "phi " << phi;
+    if (sol.ok()) {
+      ++reached;
+      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    }
+  }
+  EXPECT_GT(reached, 100);
+  // Still tight: the valid swivels are [pi/3, 2pi/3] (the base twist).
+  ASSERT_EQ(set.count, 1);
+  EXPECT_NEAR(set.items[0].lo, kPi / 3, 1e-9);
+  EXPECT_NEAR(set.items[0].hi, 2 * kPi / 3, 1e-9);
+}
+
+// corpus/ik_solve/crash-intervals-end-swing-along-its-bound (the 10-minute
+// run on 00045f9): the same on the end swing, with no unusual numbers. A
+// right leg with its default limits, the goal (0.396, 0, 0.396) at full
+// reach with the identity orientation: v6 = -0.785 = -end_swing.ry at every
+// swivel. Solve is within limits for swivels in [pi/3, 2pi/3], the intervals
+// were empty, and the search with them reported joint_limit (end_swing)
+// where the one without them reached the goal.
+TEST(SolveWithSearch, IntervalsKeepAnEndSwingThatRunsAlongItsBound) {
+  const Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0.39597979746446665, 0, 0.39597979746446665);
+  goal.orientation = Eigen::Quaterniond::Identity();
+  goal.has_orientation = true;
+  SwivelSearch s = DefaultSearch(limb.kind);
+
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  int reached = 0;
+  for (int k = 0; k <= 600; ++k) {
+    const double phi = s.min + (s.max - s.min) * k / 600;
+    const LimbSolution sol = Solve(limb, goal, phi);
+    EXPECT_NEAR(sol.config[6], -limb.limits.end_swing.ry, 1e-15) << "phi " << phi;
+    if (sol.ok()) {
+      ++reached;
+      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    }
+  }
+  EXPECT_GT(reached, 50);  // of ~200 in [pi/3, 2pi/3]: CheckLimits refuses some by rounding
+  ASSERT_EQ(set.count, 1);
+  EXPECT_NEAR(set.items[0].lo, kPi / 3, 1e-9);
+  EXPECT_NEAR(set.items[0].hi, 2 * kPi / 3, 1e-9);
+
+  const LimbSolution with = SolveWithSearch(limb, goal, s);
+  s.use_limit_intervals = false;
+  const LimbSolution without = SolveWithSearch(limb, goal, s);
+  ASSERT_EQ(without.status, LimbStatus::kReached);
+  EXPECT_EQ(with.status, without.status);
+  EXPECT_EQ(with.swivel, without.swivel);
+  EXPECT_EQ(with.config, without.config);
+}
+
 // ---------------------------------------------------------------------------
 // Conservativeness over random limbs, limits and goals.
 
@@ -420,6 +509,112 @@ TEST(SwivelIntervals, ContainEverySwivelWithinRandomLimits) {
   EXPECT_GT(goals, 2000);
   EXPECT_GT(partial, 400);
   EXPECT_GT(singular, 500);
+}
+
+// A swing (v0, v1 or v5, v6) that a goal at full reach needs at every swivel,
+// and an ellipse through it: about x or y alone with that semi-axis equal
+// to the swing, a circle of its radius, or any ellipse scaled onto it. Swing
+// angles from 1e-6 to 2.9 rad.
+Eigen::Vector2d SwingOnItsBound(std::mt19937_64& rng, SwingEllipse* e) {
+  const double r = std::pow(10.0, Uniform(rng, -6, std::log10(2.9)));
+  const double a = Uniform(rng, -kPi, kPi);
+  const double sign = Uniform(rng, 0, 1) < 0.5 ? -1.0 : 1.0;
+  const double u = Uniform(rng, 0, 1);
+  if (u < 0.25) {
+    *e = {r, Uniform(rng, 0.05, 3)};
+    return Eigen::Vector2d(sign * r, 0);
+  }
+  if (u < 0.5) {
+    *e = {Uniform(rng, 0.05, 3), r};
+    return Eigen::Vector2d(0, sign * r);
+  }
+  const Eigen::Vector2d sw(r * std::cos(a), r * std::sin(a));
+  if (u < 0.65) {
+    *e = {r, r};
+    return sw;
+  }
+  *e = {Uniform(rng, 0.05, 3), Uniform(rng, 0.05, 3)};
+  const double k = std::sqrt(EllipseValue(*e, sw));
+  e->rx *= k;
+  e->ry *= k;
+  return sw;
+}
+
+// The class of crash-intervals-{base,end}-swing-along-its-bound: at full
+// reach (v3 = 0) the mid direction and the end's swing are the same at every
+// swivel, and here one or both sit on their ellipse, so CheckLimits accepts
+// or refuses each swivel by rounding alone. The other limits hold every
+// swivel. Conservative: every swivel Solve accepts is in the intervals.
+// Tight: with the ellipse 1e-10 rad narrower (more for tiny ones) no swivel
+// is kept.
+TEST(SwivelIntervals, KeepASwingThatRunsAlongItsBoundAtFullReach) {
+  constexpr uint64_t kSeed = 0x5377696e67ULL;
+  constexpr LimbKind kKinds[] = {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg,
+                                 LimbKind::kLeftLeg};
+  std::mt19937_64 rng(kSeed);
+  int goals = 0, accepted = 0, refused = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    SCOPED_TRACE(testing::Message() << "seed " << kSeed << " trial " << trial);
+    const LimbKind kind = kKinds[std::uniform_int_distribution<int>(0, 3)(rng)];
+    Limb limb = MakeLimb(kind, Uniform(rng, 0.1, 2), Uniform(rng, 0.1, 2));
+    LimbLimits& l = limb.limits;
+    l = {{3.5, 3.5}, {-4, 4}, {0, 4}, {-4, 4}, {3.5, 3.5}};
+    const int which = std::uniform_int_distribution<int>(0, 2)(rng);  // base, end, both
+    Eigen::Vector2d base(Uniform(rng, -1, 1), Uniform(rng, -1, 1));
+    Eigen::Vector2d end(Uniform(rng, -1, 1), Uniform(rng, -1, 1));
+    if (which != 1) base = SwingOnItsBound(rng, &l.base_swing);
+    if (which != 0) end = SwingOnItsBound(rng, &l.end_swing);
+    LimbConfig config;
+    config << base.x(), base.y(), Uniform(rng, -kPi, kPi), 0, Uniform(rng, -kPi, kPi), end.x(),
+        end.y();
+    const LimbPose pose = ForwardKinematics(limb, config);
+    // FK's end lands on |e| = upper + lower only to rounding, and one ulp
+    // short of it already bends the limb by ~1e-8: past it by less than
+    // Solve's kReachSlack, the goal is solved at v3 = 0 exactly.
+    LimbGoal goal;
+    goal.position = pose.end * (1 + 4e-13);
+    goal.orientation = pose.end_rotation.normalized();
+    goal.has_orientation = true;
+    SwivelSearch s = DefaultSearch(limb.kind);
+    if (trial % 2 == 1) {
+      s.min = -kPi - 0.5;
+      s.max = kPi + 0.5;
+      s.initial = Uniform(rng, s.min, s.max);
+    }
+    SwivelIntervalSet set;
+    if (ComputeSwivelIntervals(limb, goal, s, &set) != LimbStatus::kReached) continue;
+    ++goals;
+    SCOPED_TRACE(Describe(limb, goal, s));
+    for (int k = 0; k <= 200; ++k) {
+      const double phi = s.min + (s.max - s.min) * k / 200;
+      const LimbSolution sol = Solve(limb, goal, phi);
+      if (sol.ok()) {
+        ++accepted;
+        ASSERT_TRUE(set.Contains(phi)) << "phi " << phi << " is within limits but excluded";
+      } else {
+        ++refused;
+        ASSERT_EQ(sol.status, LimbStatus::kJointLimit) << "phi " << phi;
+        ASSERT_EQ(sol.config[3], 0.0);
+      }
+    }
+    // Narrower by 1e-10 rad, and by pz's resolution in angle below 1e-5 rad
+    // (an ulp of cos b near 1 is ~1e-16 / b in b, and the sets read b <= rmin
+    // from pz >= cos(rmin)).
+    Limb narrower = limb;
+    SwingEllipse& e = which != 1 ? narrower.limits.base_swing : narrower.limits.end_swing;
+    const double d = 1e-10 + 1e-15 / std::min(e.rx, e.ry);
+    e.rx -= d;
+    e.ry -= d;
+    ASSERT_EQ(ComputeSwivelIntervals(narrower, goal, s, &set), LimbStatus::kReached);
+    EXPECT_EQ(set.count, 0) << "[" << set.items[0].lo << ", " << set.items[0].hi << "]";
+  }
+  RecordProperty("goals", std::to_string(goals));
+  RecordProperty("accepted", std::to_string(accepted));
+  RecordProperty("refused", std::to_string(refused));
+  // Most goals are solved at full reach, and CheckLimits goes both ways.
+  EXPECT_GT(goals, 500);
+  EXPECT_GT(accepted, 10000);
+  EXPECT_GT(refused, 10000);
 }
 
 // The search gives the same answer (status, swivel, first violated joint)
