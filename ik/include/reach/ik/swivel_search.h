@@ -93,8 +93,9 @@ struct SwivelIntervalSet {
 // the range's larger end (9e-10 rad at kMaxSearchSwivel). Conservative:
 // every swivel whose plain solve is within limits is contained; a contained
 // swivel is within limits except within ~1e-9 rad of a bound or where a
-// twist is within 1e-12 rad of its limit (the sets take the twist limits
-// that much wider, for a twist that runs along its bound), and except
+// twist is within 1e-12 rad of its limit or a swing within 1e-12 rad of its
+// ellipse (the sets take the twist limits and the semi-axes that much wider,
+// for a joint that runs along its bound), and except
 // where the analysis keeps more than it proves: more than
 // kMaxSwivelIntervals pieces (merged), swings past 3 rad (the swing's own
 // limit and the twist next to it: v2 where the base swing, v4 where the end
