@@ -415,8 +415,23 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   return sol;
 }
 
-bool SwivelFromMid(const Limb& limb, const Eigen::Vector3d& end, const Eigen::Vector3d& mid,
-                   double* swivel) {
+namespace {
+
+// SwivelFromMid, and for SwivelOf the normal of the limb's plane (the plane
+// of base, mid and end joints): when given, the part of mid normal to n is
+// projected into that plane. n comes from the end joint, which FK forms as
+// mid + the lower bone: near the base (|end| far below upper + lower) that
+// sum cancels, so n carries FK's rounding de ~ eps (upper + lower) over |end|
+// in angle. The part of mid normal to n moves by |mid.n| times that, against
+// its length r: SwivelOf was off by |mid.n| |de| / (|end| r), 4.3e-4 rad at
+// |end| = 1.9e-9, r = 3.1e-4 and a 0.74 upper bone
+// (corpus/ik_solve/crash-swivelof-near-base-at-the-fold). The plane comes
+// from the configuration's rotations, with no cancellation, and holds mid and
+// end: n's error within it only moves mid's part normal to n along itself, so
+// the projection leaves n's turn of u (eq. 1), ~|de| / |end| over n's distance
+// from y (1e-6 rad there).
+bool Swivel(const Limb& limb, const Eigen::Vector3d& end, const Eigen::Vector3d& mid,
+            const Eigen::Vector3d* plane_normal, double* swivel) {
   if (!IsFinite(end) || !IsFinite(mid)) return false;
   const double scale = std::abs(limb.upper) + std::abs(limb.lower);
   const double len = end.norm();
@@ -425,15 +440,26 @@ bool SwivelFromMid(const Limb& limb, const Eigen::Vector3d& end, const Eigen::Ve
   Eigen::Vector3d u, v;
   if (!SwivelBasis(n, IsMirrored(limb.kind), &u, &v)) return false;
   // Inverse of eq. 1: the part of m normal to n is r (u cos phi + v sin phi).
-  const Eigen::Vector3d w = mid - mid.dot(n) * n;
+  Eigen::Vector3d w = mid - mid.dot(n) * n;
   if (!(w.norm() > kDegenerateTolerance * scale)) return false;
+  if (plane_normal != nullptr) w -= w.dot(*plane_normal) * *plane_normal;
   *swivel = std::atan2(w.dot(v), w.dot(u));
   return true;
 }
 
+}  // namespace
+
+bool SwivelFromMid(const Limb& limb, const Eigen::Vector3d& end, const Eigen::Vector3d& mid,
+                   double* swivel) {
+  return Swivel(limb, end, mid, nullptr, swivel);
+}
+
 bool SwivelOf(const Limb& limb, const LimbConfig& config, double* swivel) {
   const LimbPose pose = ForwardKinematics(limb, config);
-  return SwivelFromMid(limb, pose.end, pose.mid, swivel);
+  // Both bones lie in the base frame's x-z plane (eq. 2's flexion is about
+  // its y), so its y is the limb plane's normal, free of the cancellation.
+  const Eigen::Vector3d normal = pose.base_rotation * Eigen::Vector3d::UnitY();
+  return Swivel(limb, pose.end, pose.mid, &normal, swivel);
 }
 
 }  // namespace reach

@@ -405,5 +405,81 @@ TEST(LimbSolve, FarMarginOfAGoalNearTheDoubleRangeIsFinite) {
   EXPECT_TRUE(sol.config.isZero(0.0));
 }
 
+// corpus/ik_solve/crash-swivelof-near-base-at-the-fold (and -2, the right
+// arm): bones 1.9e-9 apart, the goal 1.9e-9 from the base at the fold. Solve's
+// configuration has the swivel asked for (FK in long double gives 7e-8), but
+// FK's end, mid + lower bone, cancels to 1.9e-9 with an error ~eps: n was off
+// by 1.9e-7 rad and the mid's part normal to n, 0.74 m along n, by 1.4e-7 m
+// against its r = 3.1e-4: SwivelOf gave 4.3e-4 rad. It takes the limb plane
+// from the configuration now; what is left is n's turn of u, ~|de| / |e| over
+// n's distance from y (0.19): 1e-6.
+TEST(LimbSolve, SwivelOfAGoalNearTheBaseAtTheFoldIsTheSwivelAskedFor) {
+  const struct {
+    LimbKind kind;
+    Eigen::Vector3d goal;
+  } cases[] = {
+      {LimbKind::kLeftArm, {-3.5707121282839578e-10, -1.8280993137471697e-09, 0}},
+      {LimbKind::kRightArm, {1.1677121474785605e-09, -1.4511703182551049e-09, 0}},
+  };
+  for (const auto& c : cases) {
+    Limb limb = MakeLimb(c.kind, 0.3, 0.26);
+    limb.upper = 0.73725490009813921;
+    limb.lower = 0.73725490196078436;
+    LimbGoal goal;
+    goal.position = c.goal;
+    const LimbSolution sol = Solve(limb, goal, 0);
+    ASSERT_EQ(sol.status, LimbStatus::kJointLimit) << ToString(c.kind);
+    EXPECT_LE(MissOf(limb, goal, sol).position, 1e-15) << ToString(c.kind);
+    double phi = 1;
+    ASSERT_TRUE(SwivelOf(limb, sol.config, &phi)) << ToString(c.kind);
+    EXPECT_LE(std::abs(phi), 1e-5) << ToString(c.kind);
+  }
+}
+
+// Its class: goals 1e-12..1e-6 (upper + lower) from the base at the fold, the
+// bones that far apart, at random directions off the y axis and swivels.
+// Solve puts the mid joint within r of the axis, r as small as the rounding
+// of the fold allows; SwivelOf is within n's turn of u, 8 eps (upper + lower)
+// over the end's distance from y, of the swivel asked for (the fuzzer's
+// bound without its sqrt(eps) / r term).
+TEST(LimbSolve, SwivelOfGoalsNearTheBaseAtTheFoldIsTheSwivelAskedFor) {
+  const std::uint64_t seed = 2105;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> exponent(-12.0, -6.0);
+  const double eps = std::numeric_limits<double>::epsilon();
+  int failures = 0, checked = 0;
+  for (int i = 0; i < 20000 && failures < 10; ++i) {
+    const double upper = 0.05 + std::abs(unit(rng));
+    const double gap = std::pow(10.0, exponent(rng));
+    const double lower = upper * (1 + (i % 2 == 0 ? gap : -gap));
+    const Limb limb = MakeLimb(static_cast<LimbKind>(i % 4), upper, lower);
+    const double reach = upper + lower;
+    Eigen::Vector3d dir(unit(rng), unit(rng), unit(rng));
+    if (std::hypot(dir.x(), dir.z()) < 0.05) continue;
+    LimbGoal goal;
+    goal.position = dir.normalized() * std::abs(upper - lower);
+    const double swivel = kPi * unit(rng);
+    const LimbSolution sol = Solve(limb, goal, swivel, {.check_limits = false});
+    if (sol.status != LimbStatus::kReached) continue;
+    const LimbPose pose = ForwardKinematics(limb, sol.config);
+    const Eigen::Vector3d n = pose.end.normalized();
+    const double r = (pose.mid - pose.mid.dot(n) * n).norm();
+    double phi = 0;
+    if (!(r > 1e-6 * reach) || !SwivelOf(limb, sol.config, &phi)) continue;
+    ++checked;
+    const double axis = std::hypot(pose.end.x(), pose.end.z());
+    const double d = std::abs(WrapAngle(phi - swivel));
+    if (d > 1e-12 + 8 * eps * reach / axis) {
+      ++failures;
+      ADD_FAILURE() << "seed " << seed << " case " << i << ": SwivelOf " << phi << " for "
+                    << swivel << " (r " << r << ", axis " << axis << ") goal "
+                    << goal.position.transpose() << " upper " << upper << " lower " << lower;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_EQ(failures, 0);
+}
+
 }  // namespace
 }  // namespace reach
