@@ -85,7 +85,11 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
 bool SwivelFromMid(const Limb& limb, const Eigen::Vector3d& end, const Eigen::Vector3d& mid,
                    double* swivel);
 
-// The swivel angle of a configuration: SwivelFromMid of its forward kinematics.
+// The swivel angle of a configuration: SwivelFromMid of its forward
+// kinematics, with the mid joint's part normal to the base-end axis taken in
+// the limb plane the configuration's rotations give (its normal is the base
+// frame's y), so that a goal near the base keeps its swivel where FK's end
+// cancels.
 bool SwivelOf(const Limb& limb, const LimbConfig& config, double* swivel);
 
 }  // namespace reach
