@@ -38,7 +38,7 @@ Eigen::Vector2d BodyBehavior::FrameHalves(const SwingEllipse& e, double margin) 
   // one takes what is left; both stay >= their semi-axis since box < c.
   // (Lowering both margins alike moved the default arm's frame edge to 0.1
   // deg past its across-the-body key at y = 125 deg, and the thin triangles
-  // between them jolted the body of figure10.xml by 5 cm/frame^2.)
+  // between them jolted the bodies of figure10.xml by up to 13 cm/frame^2.)
   const bool x_wider = e.rx >= e.ry;
   const double wide = x_wider ? e.rx : e.ry, narrow = x_wider ? e.ry : e.rx;
   const double h_wide = std::min(wide + margin, std::sqrt((c - narrow) * (c + narrow)));
