@@ -7,8 +7,15 @@
 #include "reach/ik/math.h"
 #include "reach/ik/swing_twist.h"
 
+#include "effector_link.h"
+
 namespace reach {
 namespace {
+
+using ik_detail::EffectorF;
+using ik_detail::EffectorFOf;
+using ik_detail::EffectorLink;
+using ik_detail::MakeEffectorLink;
 
 // Relative tolerance of the degenerate cases: the goal counts as at the base
 // when |e| <= kDegenerateTolerance (upper + lower), and as on the y axis when
@@ -89,6 +96,10 @@ struct Flexion {
   // defined at full extension.
   double fx = 1, fy = 0;
   double fz = 0;  // the effector point: z of R_y(v3) w (eq. 4's f is its x, y)
+  // The effector point: |(fx, fy)|, the true distance of the effector from
+  // the upper bone's axis (EffectorBaseAngle), even where (fx, fy) is set to
+  // eq. 4's limiting direction (1, 0).
+  double fn = 0;
 };
 
 // Paper eq. 2 with the minus sign: v3 = pi - acos((d1^2 + d2^2 - L^2) / (2 d1 d2)).
@@ -105,38 +116,18 @@ Flexion PlainFlexion(const Triangle& t) {
   return f;
 }
 
-// A position-only effector goal: the effector is the point w fixed in the mid
-// frame after flexion, so the base-effector distance is
-// |(0,0,d1) + R_y(v3) w|^2 = |w|^2 + d1^2 + 2 d1 (wz cos v3 - wx sin v3)
-//                          = |w|^2 + d1^2 + 2 d1 rho cos(v3 + gamma)
-// with rho = |(wx, wz)|, gamma = atan2(wx, wz).
-struct EffectorLink {
-  Eigen::Vector3d w;
-  double length;  // |w|, the mid-to-effector side of the triangle
-  double rho, gamma;
-  double reach_max, reach_min;  // |e| at cos(v3 + gamma) = 1 and -1
-};
-EffectorLink MakeEffectorLink(double d1, double d2, const Eigen::Vector3d& offset) {
-  EffectorLink l;
-  l.w = Eigen::Vector3d(0, 0, d2) + offset;
-  l.length = l.w.norm();
-  l.rho = std::sqrt(l.w.x() * l.w.x() + l.w.z() * l.w.z());
-  l.gamma = std::atan2(l.w.x(), l.w.z());
-  const double wy2 = l.w.y() * l.w.y();
-  l.reach_max = std::sqrt((d1 + l.rho) * (d1 + l.rho) + wy2);
-  l.reach_min = std::sqrt((d1 - l.rho) * (d1 - l.rho) + wy2);
-  return l;
-}
-// The flexion v3 and eq. 4's f. Of the two flexions at a distance, Solve takes
-// v3 + gamma in [0, pi]: eq. 2's minus sign when the offset is zero.
+// The flexion v3 and eq. 4's f (effector_link.h). Of the two flexions at a
+// distance, Solve takes v3 + gamma in [0, pi]: eq. 2's minus sign when the
+// offset is zero.
 Flexion EffectorFlexion(const EffectorLink& l, double v3) {
   Flexion f;
   f.v3 = v3;
   f.q = Eigen::Quaterniond(std::cos(0.5 * v3), 0.0, std::sin(0.5 * v3), 0.0);
-  const double c = std::cos(v3), s = std::sin(v3);
-  f.fx = l.w.x() * c + l.w.z() * s;
-  f.fy = l.w.y();
-  f.fz = l.w.z() * c - l.w.x() * s;
+  const EffectorF ef = EffectorFOf(l, v3);  // the intervals' f, bit for bit
+  f.fx = ef.x;
+  f.fy = ef.y;
+  f.fn = ef.norm;
+  f.fz = l.w.z() * std::cos(v3) - l.w.x() * std::sin(v3);
   return f;
 }
 // theta = v3 + gamma from |e|^2 = |w|^2 + d1^2 + 2 d1 rho cos(theta) by its
@@ -181,7 +172,7 @@ BaseAngle PlainBaseAngle(double d1, double d2, const Flexion& flex) {
 // the goal distance keeps it consistent with v3 (the effector lands on the
 // goal ray; only |p| carries v3's rounding).
 BaseAngle EffectorBaseAngle(double d1, const Flexion& flex) {
-  return BaseAngle{d1 + flex.fz, std::sqrt(flex.fx * flex.fx + flex.fy * flex.fy)};
+  return BaseAngle{d1 + flex.fz, flex.fn};
 }
 
 // Eqs. 1, 3, 4 and 5-6 from the swivel frame and the angle at the base. n,

@@ -39,6 +39,8 @@
 #include "reach/ik/math.h"
 #include "reach/ik/swing_twist.h"
 
+#include "effector_link.h"
+
 namespace reach {
 namespace {
 
@@ -615,12 +617,18 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   const bool effector_point =
       goal.for_effector && !goal.has_orientation && !limb.end_offset.isZero(0.0);
   // Eq. 4's f, up to a positive factor: (1, 0) for the plain limb; for a
-  // position-only effector the mid-to-effector link w turned by v3.
+  // position-only effector the mid-to-effector link w turned by v3, from the
+  // same link in the same units as Solve's, so that its sign is Solve's
+  // where it is a rounding (effector_link.h).
   double fx = 1, fy = 0;
   if (effector_point) {
-    const Eigen::Vector3d w = Eigen::Vector3d(0, 0, limb.lower) + limb.end_offset;
-    fx = w.x() * std::cos(v3) + w.z() * std::sin(v3);
-    fy = w.y();
+    const double to_unit = 1.0 / (limb.upper + limb.lower);
+    const ik_detail::EffectorF f = ik_detail::EffectorFOf(
+        ik_detail::MakeEffectorLink(limb.upper * to_unit, limb.lower * to_unit,
+                                    limb.end_offset * to_unit),
+        v3);
+    fx = f.x;
+    fy = f.y;
   }
   const double len = e.norm();
   if (!(len > 0)) return;

@@ -14,6 +14,7 @@
 #include "reach/ik/limb.h"
 #include "reach/ik/math.h"
 #include "reach/ik/solve.h"
+#include "reach/ik/swivel_search.h"
 
 namespace reach {
 namespace {
@@ -478,6 +479,101 @@ TEST(LimbSolve, SwivelOfGoalsNearTheBaseAtTheFoldIsTheSwivelAskedFor) {
     }
   }
   EXPECT_GT(checked, 1000);
+  EXPECT_EQ(failures, 0);
+}
+
+// The largest joint difference of two configurations, twists wrapped.
+double ConfigDistance(const LimbConfig& a, const LimbConfig& b) {
+  double d = 0;
+  for (int i = 0; i < 7; ++i) d = std::max(d, std::abs(WrapAngle(a[i] - b[i])));
+  return d;
+}
+
+// corpus/ik_solve/crash-intervals-effector-on-the-bone-axis-at-full-reach: a
+// right leg with an end offset of -2.7e-108 in x, so the effector point lies
+// on the lower bone's axis, and a position-only effector goal at full reach.
+// Eq. 4's f = (wx cos v3 + wz sin v3, wy) was (0, 0) there, and the base twist
+// came out 0 at every swivel: reached at 0.52, outside the intervals
+// ([1.047, 2.531], the plain limb's, whose twist follows the swivel). f now
+// takes the plain limb's limiting (1, 0), and the solution is the plain
+// limb's.
+TEST(LimbSolve, EffectorOnTheLowerBoneAxisAtFullReachSolvesAsThePlainLimb) {
+  Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+  limb.end_offset = Eigen::Vector3d(-2.7249887192247843e-108, 0, 0);
+  const Limb plain = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0.32331615074619047, 0.32331615074619047,
+                                  0.32331615074619047);
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  SwivelSearch search = DefaultSearch(limb.kind);
+  search.initial = 1.5707963267948966;
+  search.min = 0.52359877559829882;
+  search.max = 2.6179938779914944;
+  search.step = 0.034906585039886591;
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, search, &set), LimbStatus::kReached);
+  for (int k = 0; k <= 24; ++k) {
+    const double phi = search.min + (search.max - search.min) * k / 24;
+    const LimbSolution sol = Solve(limb, goal, phi);
+    const LimbSolution want = Solve(plain, goal, phi);
+    EXPECT_EQ(sol.status, want.status) << "swivel " << phi;
+    EXPECT_LE(ConfigDistance(sol.config, want.config), 1e-12) << "swivel " << phi;
+    if (sol.status == LimbStatus::kReached) {
+      EXPECT_TRUE(set.Contains(phi)) << "swivel " << phi;
+    }
+  }
+}
+
+// The class: end offsets along the lower bone's axis (none, or up to 0.2 m
+// either way) with a part in the flexion plane normal to it of 0 to 1e-100,
+// goals at full reach (to a few ulps) at random directions and swivels. The
+// solution is that of the plain limb with the lower bone as long as the
+// effector link, and the intervals contain every swivel Solve reaches. (A
+// part along y is left out: at full reach it turns eq. 4's f to (0, wy), a
+// different base twist from the plain limb's, rightly.)
+TEST(LimbSolve, EffectorsOnTheLowerBoneAxisAtFullReachSolveAsThePlainLimb) {
+  const std::uint64_t seed = 2106;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> ulps(-4, 4);
+  const double eps = std::numeric_limits<double>::epsilon();
+  int failures = 0, reached = 0;
+  for (int i = 0; i < 4000 && failures < 100000; ++i) {
+    const LimbKind kind = static_cast<LimbKind>(i % 4);
+    Limb limb = MakeLimb(kind, 0.3, 0.26);
+    const double along = i % 3 == 0 ? 0.0 : 0.2 * unit(rng);
+    const double normal = i % 5 == 0 ? 0.0 : 1e-100 * unit(rng);
+    limb.end_offset = Eigen::Vector3d(normal, 0, along);
+    const Limb plain = MakeLimb(kind, limb.upper, limb.lower + along);
+    Eigen::Vector3d dir(unit(rng), unit(rng), unit(rng));
+    if (std::hypot(dir.x(), dir.z()) < 0.1) dir.x() = 0.5;  // off the degenerate y axis
+    LimbGoal goal;
+    goal.position = dir.normalized() * (plain.upper + plain.lower) * (1.0 + ulps(rng) * eps);
+    goal.has_orientation = false;
+    goal.for_effector = true;
+    const SwivelSearch search = DefaultSearch(kind);
+    SwivelIntervalSet set;
+    const LimbStatus status = ComputeSwivelIntervals(limb, goal, search, &set);
+    for (int k = 0; k < 4; ++k) {
+      const double phi = search.min + (search.max - search.min) * (0.5 + 0.5 * unit(rng));
+      const LimbSolution sol = Solve(limb, goal, phi);
+      const LimbSolution want = Solve(plain, goal, phi);
+      const double d = ConfigDistance(sol.config, want.config);
+      const bool missed = sol.status == LimbStatus::kReached &&
+                          !(status == LimbStatus::kReached && set.Contains(phi));
+      reached += sol.status == LimbStatus::kReached;
+      if (d > 1e-6 || missed) {
+        ++failures;
+        ADD_FAILURE() << "seed " << seed << " case " << i << ": " << ToString(sol.status)
+                      << " (plain " << ToString(want.status) << ") config off by " << d
+                      << (missed ? ", not in the intervals" : "") << " offset "
+                      << limb.end_offset.transpose() << " goal " << goal.position.transpose()
+                      << " kind " << ToString(kind) << " swivel " << phi;
+      }
+    }
+  }
+  EXPECT_GT(reached, 100);
   EXPECT_EQ(failures, 0);
 }
 
