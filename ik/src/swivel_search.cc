@@ -613,7 +613,9 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
 
   // The point the triangle reaches, as in Solve.
   Eigen::Vector3d e = goal.position;
-  if (goal.for_effector && goal.has_orientation) e -= goal.orientation * limb.end_offset;
+  if (goal.for_effector && goal.has_orientation) {
+    e -= goal.orientation.normalized() * limb.end_offset;
+  }
   const bool effector_point =
       goal.for_effector && !goal.has_orientation && !limb.end_offset.isZero(0.0);
   // Eq. 4's f, up to a positive factor: (1, 0) for the plain limb; for a

@@ -577,5 +577,79 @@ TEST(LimbSolve, EffectorsOnTheLowerBoneAxisAtFullReachSolveAsThePlainLimb) {
   EXPECT_EQ(failures, 0);
 }
 
+// corpus/ik_solve/crash-near-unit-orientation-offset-fk-miss: an oriented
+// effector goal whose orientation has |q|^2 = 1 - 5.8e-8, unit within
+// kUnitTolerance, and a palm of 0.28 m. The end joint's goal was position -
+// q * end_offset with Eigen's q * v, which takes q as unit and stretched the
+// offset by ~5.8e-8: FK's effector (on the normalized orientation) missed by
+// 3.2e-8.
+TEST(LimbSolve, NearUnitOrientationWithAnEndOffsetLandsTheEffectorOnTheGoal) {
+  Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  limb.end_offset = Eigen::Vector3d(-0.19378661392111951, 9.4677001326163264e-306, 0.2);
+  LimbGoal goal;
+  goal.position =
+      Eigen::Vector3d(0.39195741905885789, 0.39195741905885789, 0.07961635067360795);
+  goal.orientation = Eigen::Quaterniond(0, 3.2114266979681025e-322, -0.99999997112900019,
+                                        1.7800590868057611e-307);
+  goal.has_orientation = true;
+  goal.for_effector = true;
+  ASSERT_TRUE(IsUnit(goal.orientation));
+  const LimbSolution sol = Solve(limb, goal, -2.3535810106820319e-185, {.check_limits = false});
+  EXPECT_EQ(sol.status, LimbStatus::kReached);
+  const Miss miss = MissOf(limb, goal, sol);
+  EXPECT_LE(miss.position, 1e-14);
+  EXPECT_LE(miss.angle, 1e-12);
+}
+
+// The class: oriented effector goals placed by FK of random configurations,
+// with the orientation scaled by 1 + d, |d| < kUnitTolerance, and end offsets
+// up to 0.2 m a side. Solve (and the intervals, which place the end joint
+// the same way) take the orientation normalized: the effector lands on the
+// goal, and every swivel Solve reaches within limits is in the intervals.
+TEST(LimbSolve, NearUnitOrientationsWithEndOffsetsLandTheEffectorOnTheGoal) {
+  const std::uint64_t seed = 3307;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int failures = 0, in_limits = 0;
+  for (int i = 0; i < 4000 && failures < 10; ++i) {
+    const LimbKind kind = static_cast<LimbKind>(i % 4);
+    Limb limb = MakeLimb(kind, 0.3, 0.26);
+    limb.end_offset = 0.2 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    LimbConfig c;
+    for (int j = 0; j < 7; ++j) c[j] = 1.2 * unit(rng);
+    c[3] = 0.1 + 1.4 * (0.5 + 0.5 * unit(rng));  // bent: away from the fold and full reach
+    const LimbPose pose = ForwardKinematics(limb, c);
+    LimbGoal goal;
+    goal.position = pose.effector;
+    const double d = 0.99 * kUnitTolerance * unit(rng);
+    goal.orientation = Eigen::Quaterniond(pose.end_rotation.normalized().coeffs() * (1.0 + d));
+    goal.has_orientation = true;
+    goal.for_effector = true;
+    const double swivel = kPi * unit(rng);
+    const LimbSolution sol = Solve(limb, goal, swivel, {.check_limits = false});
+    const Miss miss = MissOf(limb, goal, sol);
+    bool missed_interval = false;
+    if (Solve(limb, goal, swivel).status == LimbStatus::kReached) {
+      ++in_limits;
+      SwivelSearch search = DefaultSearch(kind);
+      search.min = swivel - 0.1;
+      search.max = swivel + 0.1;
+      search.initial = swivel;
+      SwivelIntervalSet set;
+      missed_interval = ComputeSwivelIntervals(limb, goal, search, &set) != LimbStatus::kReached ||
+                        !set.Contains(swivel);
+    }
+    if (sol.status != LimbStatus::kReached || miss.position > 1e-13 || missed_interval) {
+      ++failures;
+      ADD_FAILURE() << "seed " << seed << " case " << i << ": " << ToString(sol.status)
+                    << " miss " << miss.position << (missed_interval ? ", not in the intervals" : "")
+                    << " |q| - 1 = " << d << " offset " << limb.end_offset.transpose()
+                    << " goal " << goal.position.transpose() << " swivel " << swivel;
+    }
+  }
+  EXPECT_GT(in_limits, 20);
+  EXPECT_EQ(failures, 0);
+}
+
 }  // namespace
 }  // namespace reach

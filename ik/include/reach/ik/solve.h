@@ -33,7 +33,8 @@ const char* ToString(LimbStatus status);
 
 struct LimbGoal {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // base frame, m
-  // Orientation of the end joint frame in the base frame (q_e). Must be unit.
+  // Orientation of the end joint frame in the base frame (q_e). Must be unit
+  // to kUnitTolerance; it is normalized before use.
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   // Without orientation the goal is position-only: the end swing stays neutral
   // (v5 = v6 = 0) and the mid twist v4 = 0.
