@@ -191,7 +191,11 @@ GoalFacts Facts(const Limb& limb, const LimbGoal& goal, double swivel, bool chec
                limb.end_offset.norm() < 1e60 * unit && std::abs(swivel) < 1e15;
   f.plain = !(goal.for_effector && !goal.has_orientation && !limb.end_offset.isZero(0.0));
   f.e = goal.position;
-  if (goal.for_effector && goal.has_orientation) f.e -= goal.orientation * limb.end_offset;
+  // As Solve places it: with the orientation normalized (it is unit only to
+  // kUnitTolerance, and a palm of 6e8 m turns even its rounding into 3e-7 m).
+  if (goal.for_effector && goal.has_orientation) {
+    f.e -= goal.orientation.normalized() * limb.end_offset;
+  }
   return f;
 }
 
