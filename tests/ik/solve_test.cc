@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <random>
@@ -257,8 +258,13 @@ TEST(LimbSolve, RoundTripsRandomReachablePoses) {
       }
     }
     EXPECT_EQ(failures, 0) << ToString(k);
-    RecordProperty(std::string(ToString(k)) + "_worst_position_m", std::to_string(worst_position));
-    RecordProperty(std::string(ToString(k)) + "_worst_angle_rad", std::to_string(worst_angle));
+    // %g, not std::to_string's %f: the worst errors are ~1e-16 and printed
+    // as "0.000000" by it.
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", worst_position);
+    RecordProperty(std::string(ToString(k)) + "_worst_position_m", text);
+    std::snprintf(text, sizeof text, "%.3g", worst_angle);
+    RecordProperty(std::string(ToString(k)) + "_worst_angle_rad", text);
   }
 }
 
