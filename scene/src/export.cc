@@ -1,9 +1,11 @@
-// BVH and CSV export, and recording a whole scene run.
+// BVH and CSV export, frame file names, and recording a whole scene run.
 #include "reach/scene/export.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 
 #include "reach/ik/math.h"
 #include "xml_util.h"
@@ -248,6 +250,52 @@ std::string CharacterPath(const std::string& path, const std::string& name, int 
   if (count <= 1) return path;
   const std::filesystem::path p(path);
   return (p.parent_path() / (p.stem().string() + "_" + name + p.extension().string())).string();
+}
+
+std::string FramePath(const std::string& pattern, int frame) {
+  auto fail = [&](const std::string& why) {
+    throw std::invalid_argument("frame pattern '" + pattern + "': " + why +
+                                " (expected one integer conversion such as %04d; %% for a '%')");
+  };
+  std::string out;
+  bool converted = false;
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') {
+      out += pattern[i];
+      continue;
+    }
+    if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+      out += '%';
+      ++i;
+      continue;
+    }
+    // %[flags][width][.precision](d|i|u), formatted alone as %...d.
+    std::string spec = "%";
+    size_t k = i + 1;
+    while (k < pattern.size() && std::string_view("-+ 0").find(pattern[k]) != std::string_view::npos)
+      spec += pattern[k++];
+    auto digits = [&](const char* what) {
+      const size_t from = k;
+      while (k < pattern.size() && pattern[k] >= '0' && pattern[k] <= '9') spec += pattern[k++];
+      if (k - from > 2) fail(std::string("the ") + what + " has more than two digits");
+    };
+    digits("width");
+    if (k < pattern.size() && pattern[k] == '.') {
+      spec += pattern[k++];
+      digits("precision");
+    }
+    if (k >= pattern.size() || std::string_view("diu").find(pattern[k]) == std::string_view::npos)
+      fail("the conversion at " + std::to_string(i) + " is not d, i or u");
+    if (converted) fail("more than one conversion");
+    converted = true;
+    spec += 'd';
+    char text[256];
+    std::snprintf(text, sizeof text, spec.c_str(), frame);
+    out += text;
+    i = k;
+  }
+  if (!converted) fail("no conversion for the frame number");
+  return out;
 }
 
 }  // namespace reach

@@ -1,8 +1,10 @@
 // Scene and behavior XML to plain data, with every check that needs no asset.
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "reach/ik/math.h"
+#include "reach/scene/export.h"
 #include "reach/scene/scene_xml.h"
 #include "xml_util.h"
 
@@ -652,6 +654,13 @@ struct SceneReader {
         o.csv = e.Name("csv").value_or("");
         o.gltf = e.Name("gltf").value_or("");
         o.frames = e.Name("frames").value_or("");
+        if (!o.frames.empty()) {
+          try {
+            FramePath(o.frames, 0);
+          } catch (const std::invalid_argument& ex) {
+            e.FailAt("frames", std::string("<output> 'frames': ") + ex.what());
+          }
+        }
         e.CheckAttributes();
         e.CheckEmpty();
       }

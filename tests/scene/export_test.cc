@@ -11,6 +11,8 @@
 
 #include "reach/ik/math.h"
 #include "reach/scene/asset_import.h"
+#include "reach/scene/load_error.h"
+#include "reach/scene/scene_xml.h"
 
 namespace reach {
 namespace {
@@ -182,6 +184,38 @@ TEST(RunScene, RecordsMotionAndReportThatExport) {
 TEST(CharacterPath, SuffixesTheNameOnlyForSeveralCharacters) {
   EXPECT_EQ(CharacterPath("out/run.bvh", "a", 1), "out/run.bvh");
   EXPECT_EQ(CharacterPath("out/run.bvh", "tired", 3), "out/run_tired.bvh");
+}
+
+TEST(FramePath, FormatsTheFrameNumberWithItsFlagsAndWidth) {
+  EXPECT_EQ(FramePath("shots/f_%04d.png", 7), "shots/f_0007.png");
+  EXPECT_EQ(FramePath("f%d.png", 1234), "f1234.png");
+  EXPECT_EQ(FramePath("f%u.png", 12), "f12.png");
+  EXPECT_EQ(FramePath("%-3i|", 5), "5  |");
+  EXPECT_EQ(FramePath("%.3d", 5), "005");
+  EXPECT_EQ(FramePath("100%%_%02d%%.png", 3), "100%_03%.png");
+  EXPECT_EQ(FramePath("d_%03d/img.png", 42), "d_042/img.png");
+}
+
+TEST(FramePath, RejectsPatternsWithoutExactlyOneIntegerConversion) {
+  for (const char* bad : {"f.png", "f_%%.png", "%d_%d.png", "f_%s.png", "f_%ld.png", "f_%f.png", "f_%",
+                          "f_%04", "f_%123d.png", "f_%.100d.png", "f_%n.png", "f_%#x.png", "f_%*d.png"}) {
+    EXPECT_THROW(FramePath(bad, 0), std::invalid_argument) << bad;
+  }
+}
+
+TEST(FramePath, TheSceneLoaderRejectsABadFramesPattern) {
+  const std::string xml = "<scene version=\"1\">\n  <output frames=\"shots/f_%s.png\"/>\n</scene>\n";
+  try {
+    ReadScene(xml, "bad_frames.xml");
+    FAIL() << "no LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(e.message().find("<output> 'frames': frame pattern 'shots/f_%s.png'"), std::string::npos)
+        << e.message();
+  }
+  const SceneDesc good =
+      ReadScene("<scene version=\"1\"><output frames=\"shots/f_%04d.png\"/></scene>", "good.xml");
+  EXPECT_EQ(good.output.frames, "shots/f_%04d.png");
 }
 
 }  // namespace

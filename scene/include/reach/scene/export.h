@@ -1,6 +1,6 @@
 // Export of what a scene produces: the motion as BVH (Blender, MotionBuilder
-// and assimp read it) and a per-frame report as CSV. RunScene plays a whole
-// scene and records both.
+// and assimp read it) or glTF 2.0, and a per-frame report as CSV. RunScene
+// plays a whole scene and records both.
 #pragma once
 
 #include <array>
@@ -37,6 +37,20 @@ struct Motion {
 // a motion without frames or with frames of the wrong size.
 std::string WriteBvh(const Motion& motion, double scale = 1.0);
 void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);  // + std::runtime_error
+
+// glTF 2.0 of the motion, through assimp: the skeleton as a node hierarchy
+// (each node's translation and rotation its joint's rest local transform)
+// under an identity root node "Scene" (with '_' added while a joint has
+// that name), and one animation "motion" with a translation and a rotation channel per
+// joint, key k at k * frame_time s (linear), values as Pose::local. No mesh:
+// the skeleton only. The extension, in any case, picks the format: ".glb" one
+// binary file, ".gltf" the JSON and its buffer in a .bin file beside it
+// ("walk.gltf": "walk.bin"). Values are stored as float.
+// Throws std::invalid_argument for another extension, a motion without
+// frames, frames of the wrong size or non-finite values, or a skeleton with
+// more than one root; std::runtime_error when the file cannot be written
+// (the directory must exist).
+void SaveGltf(const Motion& motion, const std::string& path);
 
 // One hand in one frame of a run.
 struct HandReport {
@@ -93,5 +107,12 @@ SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool = n
 // `path` for character `name` of a scene with `count` characters: the path
 // itself for one, "<stem>_<name><ext>" for several.
 std::string CharacterPath(const std::string& path, const std::string& name, int count);
+
+// The file name of frame `frame` for a printf pattern with exactly one
+// integer conversion: '%', flags from "-+ 0", a width and a precision of at
+// most two digits each, then 'd', 'i' or 'u' (e.g. "shots/f_%04d.png");
+// "%%" is a '%'. Throws std::invalid_argument, saying why, for any other
+// pattern (the scene loader checks <output frames> with it).
+std::string FramePath(const std::string& pattern, int frame);
 
 }  // namespace reach
