@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +48,10 @@ display or GPU needed) and writes into the output directory:
   frames/<name>_NNNN.png   PNG frames (see --frames)
   <name>_sheet.png         a contact sheet of the run
   summary.txt              the summary table printed on stdout
+The files the scene's <output bvh csv gltf frames> names are written too,
+relative to the working directory (several characters: <stem>_<name> for bvh
+and gltf; frames, a printf pattern taking the frame number, gets the frames
+--frames picks).
 The summary gives the targets reached per hand, the failures by reason, the
 IK time per tick (median and p99) and the render frame rate.
 
@@ -205,6 +210,21 @@ std::string Summary(const Scene& scene, const std::vector<FrameReport>& report, 
 
 bool IsFileDefault(const RunConfig& config) { return config.scene.empty(); }
 
+// Creates the directory of a file the scene's <output> names (relative to the
+// working directory); says which name could not be made.
+bool MakeParentDirectory(const std::string& path, std::string_view what, std::ostream& err) {
+  const fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) return true;
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) {
+    err << "reach: <output " << what << "=\"" << path << "\">: cannot create the directory "
+        << parent.string() << ": " << ec.message() << '\n';
+    return false;
+  }
+  return true;
+}
+
 // CPU time of every thread of the process (llvmpipe rasterises on threads
 // of its own), s.
 double ProcessCpuSeconds() {
@@ -353,6 +373,33 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     }
   }
 
+  // The scene's <output> names, besides the output directory's files: their
+  // directories now, so that a bad name fails before the run.
+  const OutputDesc& named = scene->output;
+  if (!named.gltf.empty()) {
+    std::string ext = fs::path(named.gltf).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".gltf" && ext != ".glb") {
+      err << "reach: <output gltf=\"" << named.gltf
+          << "\">: the name needs the extension .gltf or .glb\n";
+      return kExitFailure;
+    }
+  }
+  if (!MakeParentDirectory(named.bvh, "bvh", err) || !MakeParentDirectory(named.csv, "csv", err) ||
+      !MakeParentDirectory(named.gltf, "gltf", err)) {
+    return kExitFailure;
+  }
+  // The pattern was checked when the scene loaded (FramePath throws otherwise).
+  auto named_frame = [&](int frame) {
+    return named.frames.empty() ? std::string() : FramePath(named.frames, frame);
+  };
+  try {
+    if (config.frame_every > 0 && !MakeParentDirectory(named_frame(0), "frames", err)) return kExitFailure;
+  } catch (const std::exception& e) {
+    err << "reach: <output frames>: " << e.what() << '\n';
+    return kExitFailure;
+  }
+
   // Renderer.
   RendererOptions ro;
   ro.width = config.width > 0 ? config.width : scene->output.width;
@@ -448,7 +495,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   Image image;
   double render_seconds = 0, png_seconds = 0, query_seconds = 0, render_cpu = 0;
   FrameStats stats;
-  int pngs = 0;
+  int pngs = 0, named_pngs = 0;
   const Clock::time_point start = Clock::now();
   record();
   for (int i = 0; i < frames; ++i) {
@@ -481,8 +528,25 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
       char file[64];
       std::snprintf(file, sizeof file, "_%04d.png", i);
       const Clock::time_point p0 = Clock::now();
+      const std::string png = (out_dir / "frames" / (name + file)).string();
       try {
-        WritePng(image, (out_dir / "frames" / (name + file)).string());
+        WritePng(image, png);
+        if (!named.frames.empty()) {
+          // The same PNG again under the scene's name for it.
+          const std::string copy = named_frame(i);
+          if (!MakeParentDirectory(copy, "frames", err)) return kExitFailure;
+          // (Unless the name is the output directory's own file.)
+          std::error_code same, copy_error;
+          if (!fs::equivalent(png, copy, same)) {
+            fs::copy_file(png, copy, fs::copy_options::overwrite_existing, copy_error);
+          }
+          if (copy_error) {
+            err << "reach: <output frames=\"" << named.frames << "\">: cannot write " << copy << ": "
+                << copy_error.message() << '\n';
+            return kExitFailure;
+          }
+          ++named_pngs;
+        }
       } catch (const std::exception& e) {
         err << "reach: " << e.what() << '\n';
         return kExitFailure;
@@ -510,6 +574,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   }
   const std::string csv = (out_dir / (name + ".csv")).string();
   const std::string bvh = (out_dir / (name + ".bvh")).string();
+  std::vector<std::string> named_written;
   try {
     SaveReportCsv(report, csv, names);
     written.push_back(fs::path(csv).filename().string());
@@ -525,6 +590,31 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     }
   } catch (const std::exception& e) {
     err << "reach: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  const char* writing = "";  // the <output> attribute being written
+  try {
+    if (!named.csv.empty()) {
+      writing = "csv";
+      SaveReportCsv(report, named.csv, names);
+      named_written.push_back(named.csv);
+    }
+    for (size_t c = 0; c < count; ++c) {
+      if (!named.bvh.empty()) {
+        writing = "bvh";
+        const std::string path = CharacterPath(named.bvh, names[c], static_cast<int>(count));
+        SaveBvh(motions[c], path);
+        named_written.push_back(path);
+      }
+      if (!named.gltf.empty()) {
+        writing = "gltf";
+        const std::string path = CharacterPath(named.gltf, names[c], static_cast<int>(count));
+        SaveGltf(motions[c], path);
+        named_written.push_back(path);
+      }
+    }
+  } catch (const std::exception& e) {
+    err << "reach: <output " << writing << ">: " << e.what() << '\n';
     return kExitFailure;
   }
   if (pngs > 0) written.push_back("frames/ (" + std::to_string(pngs) + " PNG)");
@@ -547,6 +637,12 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   s << "wrote " << out_dir.string() << "/:";
   for (const std::string& w : written) s << ' ' << w;
   s << '\n';
+  if (named_pngs > 0) named_written.push_back(named.frames + " (" + std::to_string(named_pngs) + " PNG)");
+  if (!named_written.empty()) {
+    s << "wrote the scene's <output> names:";
+    for (const std::string& w : named_written) s << ' ' << w;
+    s << '\n';
+  }
   out << s.str();
   std::ofstream summary(out_dir / "summary.txt");
   summary << s.str();

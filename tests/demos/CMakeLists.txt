@@ -58,8 +58,13 @@ function(reach_cli_test name)
   if(NOT DEFINED T_TIMEOUT)
     set(T_TIMEOUT 60)
   endif()
+  # Each test runs in a directory of its own: a scene's <output> names are
+  # relative to the working directory (the shipped scenes name files), and
+  # tests of the same scene run in parallel.
+  set(_cwd ${CMAKE_CURRENT_BINARY_DIR}/cwd/${name})
+  file(MAKE_DIRECTORY ${_cwd})
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs}
-           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_reach.cmake)
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_reach.cmake WORKING_DIRECTORY ${_cwd})
   set_tests_properties(${name} PROPERTIES LABELS demos TIMEOUT ${T_TIMEOUT})
 endfunction()
 
@@ -163,6 +168,30 @@ if(TARGET reach_scene AND TARGET reach_render)
   reach_cli_test(ReachRun.EndTimeStopsTheRun
                  ARGS "run ${PROJECT_SOURCE_DIR}/resources/scenes/figure11.xml --size 64x48 --samples 0 --quiet --no-video --frames none --end-time 0.1 --out ${_out}/end_time"
                  EXIT 0 CLEAN ${_out}/end_time STDOUT "render: 4 frames at 64x48" FILES ${_out}/end_time/figure11.csv)
+
+  # The files the scene's <output> names, relative to the working directory,
+  # besides the output directory's; their directories made; the frames that
+  # --frames picks.
+  set(_named ${CMAKE_CURRENT_BINARY_DIR}/cwd/ReachRun.SceneOutputNamesAreWritten/named)
+  reach_cli_test(ReachRun.SceneOutputNamesAreWritten
+                 ARGS "run ${_data}/output_names.xml ${_fast} --frames 2 --sheet 0 --out named/out"
+                 EXIT 0 CLEAN ${_named} NO_STDERR
+                 FILES ${_named}/motion.bvh,${_named}/report.csv,${_named}/deep/motion.glb,${_named}/shots/f_000.png,${_named}/shots/f_002.png,${_named}/out/output_names.bvh,${_named}/out/output_names.csv,${_named}/out/frames/output_names_0002.png
+                 NO_FILES ${_named}/shots/f_001.png
+                 STDOUT "wrote the scene's <output> names: named/report.csv named/motion.bvh named/deep/motion.glb named/shots/f_%03d.png [(]2 PNG[)]")
+  # A name that cannot be written: exit 1 saying which, before the run (no
+  # CSV in the output directory) when its directory cannot be made.
+  set(_unwritable ${CMAKE_CURRENT_BINARY_DIR}/cwd/ReachRun.UnwritableOutputNameFailsBeforeTheRun/out)
+  reach_cli_test(ReachRun.UnwritableOutputNameFailsBeforeTheRun
+                 ARGS "run ${_data}/output_unwritable.xml ${_fast} --out out"
+                 EXIT 1 CLEAN ${_unwritable} NO_FILES ${_unwritable}/output_unwritable.csv
+                 STDERR "reach: <output bvh=./dev/null/motion.bvh.>: cannot create the directory /dev/null: ")
+  reach_cli_test(ReachRun.OutputNameThatIsADirectoryFails
+                 ARGS "run ${_data}/output_is_a_directory.xml ${_fast} --out out"
+                 EXIT 1 STDERR "reach: <output csv>: [.]: cannot write the file")
+  reach_cli_test(ReachRun.OutputGltfNeedsGltfOrGlb
+                 ARGS "run ${_data}/output_bad_gltf.xml ${_fast} --out out"
+                 EXIT 1 STDERR "reach: <output gltf=.motion.fbx.>: the name needs the extension .gltf or .glb")
 
   # The figure demos.
   reach_cli_test(ReachDemos.Figure10Runs ARGS "figure10 ${_figure} --out ${_out}/figure10"
