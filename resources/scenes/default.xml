@@ -40,5 +40,6 @@
 
   <camera eye="1.6 1.7 2.4" target="-0.2 1.1 0.3" up="0 1 0" fov="45"/>
   <output width="960" height="540" fps="30" duration="6.5"
-          bvh="default.bvh" csv="default.csv" frames="default_%04d.png"/>
+          bvh="out/default/default.bvh" csv="out/default/default.csv" gltf="out/default/default.glb"
+          frames="out/default/frames/default_%04d.png"/>
 </scene>

@@ -186,8 +186,11 @@
   <!-- What the demos write: image size (pixels), frames per second, duration
        (s; default: until the last task ends), and files (relative to the
        working directory; empty or absent: not written): bvh (the motion),
-       csv (the per-frame report), gltf (the animated character), frames
-       (a printf pattern for images). -->
-  <output width="960" height="540" fps="30" duration="4" bvh="example.bvh" csv="example.csv"
-          gltf="example.glb" frames="example_%04d.png"/>
+       csv (the per-frame report), gltf (the animated skeleton, .gltf or
+       .glb), frames (a printf pattern for the images `reach run` keeps:
+       every Nth with its option frames N). Here they name reach run's own
+       files in its default output directory, and a .glb besides. -->
+  <output width="960" height="540" fps="30" duration="4"
+          bvh="out/example/example.bvh" csv="out/example/example.csv" gltf="out/example/example.glb"
+          frames="out/example/frames/example_%04d.png"/>
 </scene>

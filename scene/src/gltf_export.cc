@@ -1,6 +1,5 @@
 // glTF 2.0 export of a motion through assimp's glTF exporters.
-#include <assimp/Exporter.hpp>
-#include <assimp/scene.h>
+#include "reach/scene/export.h"
 
 #include <cctype>
 #include <cmath>
@@ -8,19 +7,21 @@
 #include <memory>
 #include <stdexcept>
 
-#include "reach/scene/export.h"
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
 
 namespace reach {
 namespace {
 
 aiVector3D ToAssimp(const Eigen::Vector3d& v) {
-  return aiVector3D(static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()));
+  return aiVector3D(static_cast<float>(v.x()), static_cast<float>(v.y()),
+                    static_cast<float>(v.z()));
 }
 
 aiQuaternion ToAssimp(const Eigen::Quaterniond& q) {
   const Eigen::Quaterniond n = q.normalized();
-  return aiQuaternion(static_cast<float>(n.w()), static_cast<float>(n.x()), static_cast<float>(n.y()),
-                      static_cast<float>(n.z()));
+  return aiQuaternion(static_cast<float>(n.w()), static_cast<float>(n.x()),
+                      static_cast<float>(n.y()), static_cast<float>(n.z()));
 }
 
 bool Finite(const Transform& t) {
@@ -51,19 +52,28 @@ void SaveGltf(const Motion& motion, const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   const char* format = ext == ".gltf" ? "gltf2" : ext == ".glb" ? "glb2" : nullptr;
-  if (format == nullptr)
-    throw std::invalid_argument("glTF export: '" + path + "' needs the extension .gltf or .glb (any case)");
+  if (format == nullptr) {
+    throw std::invalid_argument("glTF export: '" + path +
+                                "' needs the extension .gltf or .glb (any case)");
+  }
   if (!motion.skeleton) throw std::invalid_argument("glTF export: no skeleton");
   if (motion.frames.empty()) throw std::invalid_argument("glTF export: no frames");
-  if (!(motion.frame_time > 0) || !std::isfinite(motion.frame_time))
+  if (!(motion.frame_time > 0) || !std::isfinite(motion.frame_time)) {
     throw std::invalid_argument("glTF export: the frame time must be > 0");
+  }
   const Skeleton& s = *motion.skeleton;
   const int n = s.joint_count();
   for (const std::vector<Transform>& f : motion.frames) {
-    if (static_cast<int>(f.size()) != n)
-      throw std::invalid_argument("glTF export: a frame does not have the skeleton's joint count");
-    for (const Transform& t : f)
-      if (!Finite(t)) throw std::invalid_argument("glTF export: a frame has a non-finite or zero transform");
+    if (static_cast<int>(f.size()) != n) {
+      throw std::invalid_argument(
+          "glTF export: a frame does not have the skeleton's joint count");
+    }
+    for (const Transform& t : f) {
+      if (!Finite(t)) {
+        throw std::invalid_argument(
+            "glTF export: a frame has a non-finite or zero transform");
+      }
+    }
   }
   std::vector<std::vector<int>> children(static_cast<size_t>(n));
   int root = -1;
@@ -117,8 +127,10 @@ void SaveGltf(const Motion& motion, const std::string& path) {
   scene->mAnimations = new aiAnimation*[1]{anim.release()};
 
   Assimp::Exporter exporter;
-  if (exporter.Export(scene.get(), format, path) != aiReturn_SUCCESS)
-    throw std::runtime_error("glTF export: cannot write " + path + ": " + exporter.GetErrorString());
+  if (exporter.Export(scene.get(), format, path) != aiReturn_SUCCESS) {
+    throw std::runtime_error("glTF export: cannot write " + path + ": " +
+                             exporter.GetErrorString());
+  }
 }
 
 }  // namespace reach
