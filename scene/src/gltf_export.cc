@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -24,8 +25,30 @@ aiQuaternion ToAssimp(const Eigen::Quaterniond& q) {
                       static_cast<float>(n.y()), static_cast<float>(n.z()));
 }
 
+// Finite as the float the file stores (a translation past FLT_MAX would be
+// written as inf), and a rotation that normalizes.
 bool Finite(const Transform& t) {
-  return t.translation.allFinite() && t.rotation.coeffs().allFinite() && t.rotation.norm() > 1e-9;
+  constexpr double kMax = std::numeric_limits<float>::max();
+  return t.translation.allFinite() && t.translation.cwiseAbs().maxCoeff() <= kMax &&
+         t.rotation.coeffs().allFinite() && t.rotation.norm() > 1e-9;
+}
+
+// assimp's format for the path's extension: "glb2" for .glb in any case,
+// "gltf2" for .gltf in lower case only (the exporter names the buffer file
+// by the last ".gltf" in the path, case-sensitively: "walk.GLTF" would get
+// "walk.GLTF.bin", and "a.gltf_x/walk.GLTF" a buffer "a.bin" outside its
+// directory).
+const char* GltfFormat(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  std::string lower = ext;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == ".glb") return "glb2";
+  if (ext == ".gltf") return "gltf2";
+  if (lower == ".gltf") {
+    throw std::invalid_argument("glTF export: '" + path +
+                                "': the JSON form needs the extension .gltf in lower case");
+  }
+  throw std::invalid_argument("glTF export: '" + path + "' needs the extension .glb or .gltf");
 }
 
 // The node of joint j and, below it, its children's; `children` by joint.
@@ -48,14 +71,10 @@ aiNode* MakeNode(const Skeleton& s, const std::vector<std::vector<int>>& childre
 
 }  // namespace
 
+void CheckGltfPath(const std::string& path) { GltfFormat(path); }
+
 void SaveGltf(const Motion& motion, const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  const char* format = ext == ".gltf" ? "gltf2" : ext == ".glb" ? "glb2" : nullptr;
-  if (format == nullptr) {
-    throw std::invalid_argument("glTF export: '" + path +
-                                "' needs the extension .gltf or .glb (any case)");
-  }
+  const char* format = GltfFormat(path);
   if (!motion.skeleton) throw std::invalid_argument("glTF export: no skeleton");
   if (motion.frames.empty()) throw std::invalid_argument("glTF export: no frames");
   if (!(motion.frame_time > 0) || !std::isfinite(motion.frame_time)) {
@@ -71,7 +90,7 @@ void SaveGltf(const Motion& motion, const std::string& path) {
     for (const Transform& t : f) {
       if (!Finite(t)) {
         throw std::invalid_argument(
-            "glTF export: a frame has a non-finite or zero transform");
+            "glTF export: a frame has a non-finite (as a float) or zero transform");
       }
     }
   }

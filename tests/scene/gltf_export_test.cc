@@ -175,10 +175,31 @@ TEST(SaveGltf, UnwritablePathIsARuntimeError) {
   fs::remove(TempPath("reach_gltf_dir.bin"));
 }
 
-TEST(SaveGltf, TheExtensionIsCaseInsensitive) {
+TEST(SaveGltf, TheGlbExtensionIsCaseInsensitive) {
   const std::string path = TempPath("reach_gltf_upper.GLB");
   ExpectGltfRoundTrip(RandomMotion(5, 3), path);
   fs::remove(path);
+}
+
+// assimp names the .gltf's buffer by the last ".gltf" in the path,
+// case-sensitively: "walk.GLTF" would get "walk.GLTF.bin".
+TEST(SaveGltf, TheGltfExtensionMustBeLowerCase) {
+  const Motion m = RandomMotion(1, 2);
+  for (const char* name : {"reach_gltf_upper.GLTF", "reach_gltf_upper.glTF"}) {
+    EXPECT_THROW(SaveGltf(m, TempPath(name)), std::invalid_argument) << name;
+    EXPECT_THROW(CheckGltfPath(TempPath(name)), std::invalid_argument) << name;
+    EXPECT_FALSE(fs::exists(TempPath(name))) << name;
+  }
+  EXPECT_NO_THROW(CheckGltfPath("a.gltf_x/walk.gltf"));
+  EXPECT_NO_THROW(CheckGltfPath("walk.GLB"));
+}
+
+// A translation past FLT_MAX would be stored as inf.
+TEST(SaveGltf, RejectsValuesBeyondTheFloatRange) {
+  Motion m = RandomMotion(1, 3);
+  m.frames[2][0].translation.y() = 1e39;
+  EXPECT_THROW(SaveGltf(m, TempPath("reach_gltf_bad.glb")), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(TempPath("reach_gltf_bad.glb")));
 }
 
 }  // namespace

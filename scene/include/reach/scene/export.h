@@ -41,16 +41,20 @@ void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);
 // glTF 2.0 of the motion, through assimp: the skeleton as a node hierarchy
 // (each node's translation and rotation its joint's rest local transform)
 // under an identity root node "Scene" (with '_' added while a joint has
-// that name), and one animation "motion" with a translation and a rotation channel per
-// joint, key k at k * frame_time s (linear), values as Pose::local. No mesh:
-// the skeleton only. The extension, in any case, picks the format: ".glb" one
-// binary file, ".gltf" the JSON and its buffer in a .bin file beside it
+// that name), and one animation "motion" with a translation and a rotation
+// channel per joint, key k at k * frame_time s (linear), values as
+// Pose::local. No mesh: the skeleton only. The extension picks the format:
+// ".glb" (any case) one binary file, ".gltf" (lower case: assimp names the
+// buffer by it) the JSON and its buffer in a .bin file beside it
 // ("walk.gltf": "walk.bin"). Values are stored as float.
 // Throws std::invalid_argument for another extension, a motion without
-// frames, frames of the wrong size or non-finite values, or a skeleton with
-// more than one root; std::runtime_error when the file cannot be written
-// (the directory must exist).
+// frames, frames of the wrong size or values that are not finite as floats,
+// or a skeleton with more than one root; std::runtime_error when the file
+// cannot be written (the directory must exist).
 void SaveGltf(const Motion& motion, const std::string& path);
+// Throws SaveGltf's std::invalid_argument for a path whose extension it does
+// not take, before there is a motion to write.
+void CheckGltfPath(const std::string& path);
 
 // One hand in one frame of a run.
 struct HandReport {
