@@ -5,8 +5,7 @@
 # summary table (targets reached, failures by reason, IK time per tick,
 # render frame rate) and writes out/default/: default.mp4 and default.gif
 # (ffmpeg), default.csv (the per-frame report), default.bvh, PNG frames,
-# default_sheet.png (the contact sheet) and default.glb (the motion as glTF,
-# named by the scene's <output>).
+# default_sheet.png (the contact sheet) and default.glb (the motion as glTF).
 #
 # Arguments go to `reach run`: scripts/run.sh --size 640x480, or another
 # scene: scripts/run.sh resources/scenes/figure10.xml.

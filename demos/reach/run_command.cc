@@ -3,7 +3,6 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +13,7 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "command.h"
@@ -44,7 +44,8 @@ display or GPU needed) and writes into the output directory:
   <name>.mp4, <name>.gif   the video, when ffmpeg is installed
   <name>.csv               one row per frame and character (status, goals,
                            errors, swivel, weights, IK time)
-  <name>.bvh               the motion (one file per character)
+  <name>.bvh, <name>.glb   the motion as BVH and as glTF 2.0 (one file each
+                           per character)
   frames/<name>_NNNN.png   PNG frames (see --frames)
   <name>_sheet.png         a contact sheet of the run
   summary.txt              the summary table printed on stdout
@@ -212,14 +213,17 @@ bool IsFileDefault(const RunConfig& config) { return config.scene.empty(); }
 
 // Creates the directory of a file the scene's <output> names (relative to the
 // working directory); says which name could not be made.
-bool MakeParentDirectory(const std::string& path, std::string_view what, std::ostream& err) {
+// `value`: the attribute's own value, for the message (the frames pattern
+// rather than one frame's file).
+bool MakeParentDirectory(const std::string& path, std::string_view what, std::ostream& err,
+                         std::string_view value = {}) {
   const fs::path parent = fs::path(path).parent_path();
   if (parent.empty()) return true;
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) {
-    err << "reach: <output " << what << "=\"" << path << "\">: cannot create the directory "
-        << parent.string() << ": " << ec.message() << '\n';
+    err << "reach: <output " << what << "=\"" << (value.empty() ? path : value)
+        << "\">: cannot create the directory " << parent.string() << ": " << ec.message() << '\n';
     return false;
   }
   return true;
@@ -377,11 +381,10 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   // directories now, so that a bad name fails before the run.
   const OutputDesc& named = scene->output;
   if (!named.gltf.empty()) {
-    std::string ext = fs::path(named.gltf).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".gltf" && ext != ".glb") {
-      err << "reach: <output gltf=\"" << named.gltf
-          << "\">: the name needs the extension .gltf or .glb\n";
+    try {
+      CheckGltfPath(named.gltf);
+    } catch (const std::invalid_argument& e) {
+      err << "reach: <output gltf=\"" << named.gltf << "\">: " << e.what() << '\n';
       return kExitFailure;
     }
   }
@@ -394,7 +397,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     return named.frames.empty() ? std::string() : FramePath(named.frames, frame);
   };
   try {
-    if (config.frame_every > 0 && !MakeParentDirectory(named_frame(0), "frames", err)) return kExitFailure;
+    if (config.frame_every > 0 && !MakeParentDirectory(named_frame(0), "frames", err, named.frames)) return kExitFailure;
   } catch (const std::exception& e) {
     err << "reach: <output frames>: " << e.what() << '\n';
     return kExitFailure;
@@ -534,7 +537,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
         if (!named.frames.empty()) {
           // The same PNG again under the scene's name for it.
           const std::string copy = named_frame(i);
-          if (!MakeParentDirectory(copy, "frames", err)) return kExitFailure;
+          if (!MakeParentDirectory(copy, "frames", err, named.frames)) return kExitFailure;
           // (Unless the name is the output directory's own file.)
           std::error_code same, copy_error;
           if (!fs::equivalent(png, copy, same)) {
@@ -574,14 +577,19 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   }
   const std::string csv = (out_dir / (name + ".csv")).string();
   const std::string bvh = (out_dir / (name + ".bvh")).string();
+  const std::string glb = (out_dir / (name + ".glb")).string();
   std::vector<std::string> named_written;
   try {
     SaveReportCsv(report, csv, names);
     written.push_back(fs::path(csv).filename().string());
     for (size_t c = 0; c < count; ++c) {
-      const std::string path = CharacterPath(bvh, names[c], static_cast<int>(count));
-      SaveBvh(motions[c], path);
-      written.push_back(fs::path(path).filename().string());
+      const int n = static_cast<int>(count);
+      const std::string bvh_path = CharacterPath(bvh, names[c], n);
+      SaveBvh(motions[c], bvh_path);
+      written.push_back(fs::path(bvh_path).filename().string());
+      const std::string glb_path = CharacterPath(glb, names[c], n);
+      SaveGltf(motions[c], glb_path);
+      written.push_back(fs::path(glb_path).filename().string());
     }
     if (sheet) {
       const std::string path = (out_dir / (name + "_sheet.png")).string();

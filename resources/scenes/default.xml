@@ -39,7 +39,5 @@
   </tasks>
 
   <camera eye="1.6 1.7 2.4" target="-0.2 1.1 0.3" up="0 1 0" fov="45"/>
-  <output width="960" height="540" fps="30" duration="6.5"
-          bvh="out/default/default.bvh" csv="out/default/default.csv" gltf="out/default/default.glb"
-          frames="out/default/frames/default_%04d.png"/>
+  <output width="960" height="540" fps="30" duration="6.5"/>
 </scene>

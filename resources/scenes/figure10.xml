@@ -59,7 +59,5 @@
   </tasks>
 
   <camera eye="0 1.5 4.2" target="0 1.0 0" up="0 1 0" fov="45"/>
-  <output width="1280" height="540" fps="30" duration="7"
-          bvh="out/figure10/figure10.bvh" csv="out/figure10/figure10.csv" gltf="out/figure10/figure10.glb"
-          frames="out/figure10/frames/figure10_%04d.png"/>
+  <output width="1280" height="540" fps="30" duration="7"/>
 </scene>

@@ -20,7 +20,5 @@
   </tasks>
 
   <camera eye="-2.2 1.4 1.2" target="0 1.0 0" up="0 1 0" fov="40"/>
-  <output fps="30" duration="5.5"
-          bvh="out/figure11/figure11.bvh" csv="out/figure11/figure11.csv" gltf="out/figure11/figure11.glb"
-          frames="out/figure11/frames/figure11_%04d.png"/>
+  <output fps="30" duration="5.5"/>
 </scene>

@@ -149,7 +149,7 @@ if(TARGET reach_scene AND TARGET reach_render)
 
   # reach run: the default scene, and every output it writes (video when ffmpeg is there).
   find_program(_ffmpeg ffmpeg)
-  set(_default_files ${_out}/default/default.csv,${_out}/default/default.bvh,${_out}/default/default_sheet.png,${_out}/default/summary.txt,${_out}/default/frames/default_0000.png,${_out}/default/frames/default_0002.png)
+  set(_default_files ${_out}/default/default.csv,${_out}/default/default.bvh,${_out}/default/default.glb,${_out}/default/default_sheet.png,${_out}/default/summary.txt,${_out}/default/frames/default_0000.png,${_out}/default/frames/default_0002.png)
   set(_video_args "--no-video")
   if(_ffmpeg)
     set(_video_args "")
@@ -191,7 +191,7 @@ if(TARGET reach_scene AND TARGET reach_render)
                  EXIT 1 STDERR "reach: <output csv>: [.]: cannot write the file")
   reach_cli_test(ReachRun.OutputGltfNeedsGltfOrGlb
                  ARGS "run ${_data}/output_bad_gltf.xml ${_fast} --out out"
-                 EXIT 1 STDERR "reach: <output gltf=.motion.fbx.>: the name needs the extension .gltf or .glb")
+                 EXIT 1 STDERR "reach: <output gltf=.motion.fbx.>: glTF export: .motion.fbx. needs the extension .glb or .gltf")
 
   # The figure demos.
   reach_cli_test(ReachDemos.Figure10Runs ARGS "figure10 ${_figure} --out ${_out}/figure10"

@@ -86,8 +86,8 @@ TEST(SceneXml, ExampleHasEveryElement) {
   EXPECT_EQ(s.obstacles.size(), 4u);
   EXPECT_EQ(s.tasks.size(), 3u);
   ASSERT_TRUE(s.camera.has_value());
-  EXPECT_EQ(s.output.bvh, "out/example/example.bvh");
-  EXPECT_EQ(s.output.gltf, "out/example/example.glb");
+  EXPECT_EQ(s.output.bvh, "out/example/named/example.bvh");
+  EXPECT_EQ(s.output.gltf, "out/example/named/example.gltf");
   EXPECT_EQ(s.output.duration, 4.0);
 }
 
