@@ -307,9 +307,10 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   // The point the triangle reaches: the end joint, or for a position-only
   // effector goal the effector point itself (with its own lower side).
   // The orientation is unit only to kUnitTolerance, and Eigen's q * v takes
-  // it as unit: |q|^2 = 1 - d stretched the offset by ~d, which moved the
-  // effector off the goal by up to 2e-6 |end_offset|
-  // (corpus/ik_solve/crash-near-unit-orientation-offset-fk-miss).
+  // it as unit: with |q|^2 = 1 - d it gives R v - d (R v - v), R the rotation
+  // of q / |q|, which moved the effector off the goal by up to 2 d
+  // |end_offset| (~4e-6 |end_offset| at the tolerance; 3.2e-8 m with a 0.28 m
+  // palm: corpus/ik_solve/crash-near-unit-orientation-offset-fk-miss).
   Eigen::Vector3d e = goal.position;
   if (goal.for_effector && goal.has_orientation) {
     e -= goal.orientation.normalized() * limb.end_offset;
