@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "reach/ik/math.h"
+
 namespace reach {
 namespace {
 
@@ -22,6 +24,26 @@ double RangeExcess(const Range& r, double v) {
     return std::numeric_limits<double>::max();
   }
   return x;
+}
+
+constexpr double kTwoPi = 2.0 * kPi;
+
+bool IsArc(const Range& r, double v) {
+  return std::abs(v) <= kMaxTwistAngle && std::abs(r.min) <= kMaxTwistAngle &&
+         std::abs(r.max) <= kMaxTwistAngle && r.min <= r.max;
+}
+
+// RangeExcess around the circle: the turn from v to the nearer end of the arc.
+double TwistExcess(const Range& r, double v) {
+  const double a = TwistInRange(r, v);
+  if (a >= r.min && a <= r.max) return 0;
+  if (!IsArc(r, v)) return RangeExcess(r, v);
+  // Both turns are in [0, 2 pi); neither is 0 (v would be within r).
+  double past_max = std::fmod(v - r.max, kTwoPi);
+  if (past_max < 0) past_max += kTwoPi;
+  double before_min = std::fmod(r.min - v, kTwoPi);
+  if (before_min < 0) before_min += kTwoPi;
+  return std::max(std::min(past_max, before_min), std::numeric_limits<double>::denorm_min());
 }
 
 // Radial excess |s| (1 - 1/sqrt(E)) of eq. 7, or 0 inside. Only a NaN E (a
@@ -49,6 +71,24 @@ double EllipseExcess(const SwingEllipse& e, const Eigen::Vector2d& s) {
 
 }  // namespace
 
+double TwistInRange(const Range& r, double v) {
+  if ((v >= r.min && v <= r.max) || !IsArc(r, v)) return v;
+  // The nearest alias on v's side of the arc: the first at or above min for
+  // v below it, the last at or below max for v above it; k from the quotient,
+  // then corrected by one for its rounding.
+  double a = v;
+  if (v < r.min) {
+    a = v + std::ceil((r.min - v) / kTwoPi) * kTwoPi;
+    if (a < r.min) a += kTwoPi;
+    if (a - kTwoPi >= r.min) a -= kTwoPi;
+  } else {
+    a = v - std::ceil((v - r.max) / kTwoPi) * kTwoPi;
+    if (a > r.max) a -= kTwoPi;
+    if (a + kTwoPi <= r.max) a += kTwoPi;
+  }
+  return a >= r.min && a <= r.max ? a : v;
+}
+
 const char* ToString(LimbJoint joint) {
   switch (joint) {
     case LimbJoint::kNone: return "none";
@@ -71,9 +111,9 @@ LimitCheck CheckLimits(const LimbLimits& limits, const LimbConfig& config) {
   // A value that is not a number fails every test below (its excess is inf).
   double x = EllipseExcess(limits.base_swing, Eigen::Vector2d(config[0], config[1]));
   if (x > 0) return LimitCheck{LimbJoint::kBaseSwing, x};
-  if ((x = RangeExcess(limits.base_twist, config[2])) > 0) return {LimbJoint::kBaseTwist, x};
+  if ((x = TwistExcess(limits.base_twist, config[2])) > 0) return {LimbJoint::kBaseTwist, x};
   if ((x = RangeExcess(limits.mid_flexion, config[3])) > 0) return {LimbJoint::kMidFlexion, x};
-  if ((x = RangeExcess(limits.mid_twist, config[4])) > 0) return {LimbJoint::kMidTwist, x};
+  if ((x = TwistExcess(limits.mid_twist, config[4])) > 0) return {LimbJoint::kMidTwist, x};
   x = EllipseExcess(limits.end_swing, Eigen::Vector2d(config[5], config[6]));
   if (x > 0) return LimitCheck{LimbJoint::kEndSwing, x};
   return LimitCheck{};

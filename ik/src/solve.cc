@@ -402,6 +402,11 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
     // overflow): refuse rather than return NaN.
     return Fail(LimbStatus::kInvalidInput);
   }
+  // The twists are angles; each is returned as its alias within its range
+  // (atan2's pi is -pi in a range [-pi, 0], and which of the two atan2 gives
+  // at the cut is rounding: corpus/ik_solve/crash-twist-at-pi-*).
+  sol.config[2] = TwistInRange(limb.limits.base_twist, sol.config[2]);
+  sol.config[4] = TwistInRange(limb.limits.mid_twist, sol.config[4]);
   if (sol.status == LimbStatus::kReached && options.check_limits) {
     const LimitCheck check = CheckLimits(limb.limits, sol.config);
     if (!check.ok()) {

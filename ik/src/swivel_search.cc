@@ -291,7 +291,7 @@ void FromEvents(double lo, double hi, Events* ev, const Valid& valid, SwivelInte
 }
 
 // ---------------------------------------------------------------------------
-// Twist constraints (v2, v4): v = atan2(num, den) within `range`.
+// Twist constraints (v2, v4): v = atan2(num, den) on the arc of `range`.
 
 // A twist's closed form and the solver's value differ by rounding (a few
 // 1e-16 rad). Where the twist runs along its bound (a leg's goal in its x-z
@@ -303,13 +303,25 @@ constexpr double kTwistSlack = 1e-12;  // rad
 
 void TwistSet(const Trig& num, const Trig& den, const Range& range, double lo, double hi,
               SwivelIntervalSet* out) {
-  const double t0 = std::max(range.min - kTwistSlack, -kPi);
-  const double t1 = std::min(range.max + kTwistSlack, kPi);
-  if (t0 <= -kPi && t1 >= kPi) return Whole(lo, hi, out);
+  double t0 = range.min - kTwistSlack;
+  double t1 = range.max + kTwistSlack;
+  // An arc (limits.h TwistInRange), unless a bound is beyond kMaxTwistAngle:
+  // then the range is compared as it is, and only its part within [-pi, pi]
+  // is ever met.
+  const bool arc = std::abs(range.min) <= kMaxTwistAngle && std::abs(range.max) <= kMaxTwistAngle;
+  if (!arc) {
+    t0 = std::max(t0, -kPi);
+    t1 = std::min(t1, kPi);
+    if (t0 <= -kPi && t1 >= kPi) return Whole(lo, hi, out);
+  } else if (t1 - t0 >= 2.0 * kPi) {
+    return Whole(lo, hi, out);
+  }
   if (t0 > t1) {
     out->count = 0;
     return;
   }
+  // The value crosses a bound t where sin(v - t) = 0 (and at t + pi, an
+  // event too many); the cut at pi is no crossing on an arc.
   Events ev;
   for (const double t : {t0, t1}) {
     AddRoots(Combine(num, std::cos(t), den, -std::sin(t)), lo, hi, &ev);
@@ -319,7 +331,10 @@ void TwistSet(const Trig& num, const Trig& den, const Range& range, double lo, d
              [&](double phi, double, double, SwivelIntervalSet*) {
                const double cs = std::cos(phi), sn = std::sin(phi);
                const double v = std::atan2(num.At(cs, sn), den.At(cs, sn));
-               return v >= t0 && v <= t1;
+               if (!arc) return v >= t0 && v <= t1;
+               double turn = std::fmod(v - t0, 2.0 * kPi);  // from t0, in [0, 2 pi)
+               if (turn < 0) turn += 2.0 * kPi;
+               return turn <= t1 - t0;
              },
              out);
 }
@@ -680,7 +695,8 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
 
   if (!goal.has_orientation) {
     // v4 = v5 = v6 = 0 at every swivel.
-    const bool twist_ok = lim.mid_twist.min <= kPad && lim.mid_twist.max >= -kPad;
+    const double v4 = TwistInRange(lim.mid_twist, 0.0);  // as Solve returns it
+    const bool twist_ok = v4 >= lim.mid_twist.min - kPad && v4 <= lim.mid_twist.max + kPad;
     if (!twist_ok) sets->mid_twist.count = 0;
   } else {
     const Eigen::Matrix3d ry_t =

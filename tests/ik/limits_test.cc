@@ -1,5 +1,6 @@
 #include "reach/ik/limits.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -184,6 +185,100 @@ TEST(CheckLimits, AgreesWithAPerJointTest) {
     ASSERT_EQ(r.joint, expected) << "seed " << seed << " case " << i;
     EXPECT_EQ(r.margin > 0, expected != LimbJoint::kNone) << "seed " << seed << " case " << i;
   }
+}
+
+TEST(TwistInRange, IsTheAliasWithinTheRange) {
+  const Range across{Deg(170), Deg(190)};  // crosses pi
+  EXPECT_NEAR(TwistInRange(across, Deg(-175)), Deg(185), 1e-14);
+  EXPECT_EQ(TwistInRange(across, Deg(175)), Deg(175));  // within: itself, bit for bit
+  EXPECT_EQ(TwistInRange(across, Deg(100)), Deg(100));  // no alias within: itself
+  // atan2's pi at the cut is the -pi of a range that ends there, exactly.
+  EXPECT_EQ(TwistInRange(Range{-kPi, 0.5}, kPi), -kPi);
+  EXPECT_EQ(TwistInRange(Range{-0.5, kPi}, -kPi), kPi);
+  // Several turns away, and the nearest alias of a range wider than 2 pi.
+  EXPECT_NEAR(TwistInRange(Range{-0.5, 0.5}, 0.25 + 6 * kPi), 0.25, 1e-14);
+  EXPECT_NEAR(TwistInRange(Range{-4, 4}, 5), 5 - 2 * kPi, 1e-15);
+  EXPECT_NEAR(TwistInRange(Range{-4, 4}, -5), -5 + 2 * kPi, 1e-15);
+  // Beyond kMaxTwistAngle, and for an invalid range or value: as it is.
+  EXPECT_EQ(TwistInRange(Range{200, 201}, 200.5 - 2 * kPi), 200.5 - 2 * kPi);
+  EXPECT_EQ(TwistInRange(Range{0, 1}, 1e300), 1e300);
+  EXPECT_EQ(TwistInRange(Range{1, 0}, 0.5 + 2 * kPi), 0.5 + 2 * kPi);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(TwistInRange(Range{nan, 1}, 0.5 + 2 * kPi), 0.5 + 2 * kPi);
+  EXPECT_TRUE(std::isnan(TwistInRange(Range{0, 1}, nan)));
+}
+
+TEST(CheckLimits, TakesTwistRangesAsArcs) {
+  for (const int i : {2, 4}) {
+    SCOPED_TRACE(testing::Message() << "v" << i);
+    const LimbJoint joint = i == 2 ? LimbJoint::kBaseTwist : LimbJoint::kMidTwist;
+    LimbLimits l = TestLimits();
+    Range& r = i == 2 ? l.base_twist : l.mid_twist;
+    auto check = [&](double v) {
+      LimbConfig c = Inside();
+      c[i] = v;
+      return CheckLimits(l, c);
+    };
+    r = {Deg(170), Deg(190)};
+    EXPECT_TRUE(check(Deg(-175)).ok());
+    EXPECT_TRUE(check(Deg(185)).ok());
+    EXPECT_TRUE(check(-kPi).ok());
+    // Outside, by the turn to the nearer end, either way round.
+    EXPECT_EQ(check(Deg(160)).joint, joint);
+    EXPECT_NEAR(check(Deg(160)).margin, Deg(10), 1e-14);
+    EXPECT_NEAR(check(Deg(-160)).margin, Deg(10), 1e-14);
+    EXPECT_NEAR(check(Deg(-160) - 4 * kPi).margin, Deg(10), 1e-13);
+    EXPECT_NEAR(check(Deg(5)).margin, Deg(165), 1e-14);
+    // A range ending at -pi holds atan2's pi.
+    r = {-kPi, 0.5};
+    EXPECT_TRUE(check(kPi).ok());
+    EXPECT_NEAR(check(2.0).margin, kPi - 2.0, 1e-15);
+    // A range 2 pi wide holds every angle.
+    r = {-4, 4};
+    for (const double v : {3.9, -3.9, 4.5, -4.5, 100.0}) EXPECT_TRUE(check(v).ok()) << v;
+    // Beyond kMaxTwistAngle the range is compared as it is.
+    r = {200, 201};
+    EXPECT_TRUE(check(200.5).ok());
+    EXPECT_EQ(check(200.5 - 64 * kPi).joint, joint);
+  }
+}
+
+// Property: a twist passes exactly when one of its aliases v + 2 pi k lies in
+// the range, and its margin is the shortest turn to the range.
+TEST(CheckLimits, TwistAgreesWithItsAliases) {
+  const std::uint64_t seed = 34;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-9.0, 9.0);
+  LimbLimits l = TestLimits();
+  int inside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    double a = u(rng), b = u(rng);
+    if (a > b) std::swap(a, b);
+    if (i % 2 == 0) b = a + (b - a) / 4;  // narrower ranges half the time
+    l.base_twist = {a, b};
+    LimbConfig c = Inside();
+    c[2] = 2.0 * u(rng);
+    // Far from the bounds (in every alias) only, where rounding cannot decide.
+    bool in = false, near_bound = false;
+    double turn = std::numeric_limits<double>::infinity();
+    for (int k = -6; k <= 6; ++k) {
+      const double alias = c[2] + 2 * kPi * k;
+      in = in || (alias >= a && alias <= b);
+      near_bound = near_bound || std::abs(alias - a) < 1e-9 || std::abs(alias - b) < 1e-9;
+      turn = std::min({turn, std::abs(alias - a), std::abs(alias - b)});
+    }
+    if (near_bound) continue;
+    const LimitCheck r = CheckLimits(l, c);
+    ASSERT_EQ(r.ok(), in) << "seed " << seed << " case " << i << " v " << c[2] << " in ["
+                          << a << ", " << b << "]";
+    if (in) {
+      ++inside;
+    } else {
+      EXPECT_EQ(r.joint, LimbJoint::kBaseTwist) << "seed " << seed << " case " << i;
+      EXPECT_NEAR(r.margin, turn, 1e-12) << "seed " << seed << " case " << i;
+    }
+  }
+  EXPECT_GT(inside, 2000);
 }
 
 }  // namespace

@@ -211,6 +211,56 @@ TEST(ComputeSwivelIntervals, KeepATwistThatRunsAlongItsBound) {
   EXPECT_EQ(with.config, without.config);
 }
 
+// corpus/ik_solve/crash-twist-at-pi-intervals-change-the-answer (CI's seeded
+// 60 s run in a clean clone of 2979c75): the goal of the test above turned to
+// x < 0, which puts v2 at pi at every swivel, on a base twist range of
+// [-pi, pi/4]. Which side of the cut atan2 gave was rounding: Solve's -pi was
+// within limits for swivels in [-2.0, -1.13], the closed form's pi past
+// -pi/2 was not, and the search with the intervals answered -pi/2 where the
+// plain one answered -1.15. A twist range is now an arc (TwistInRange).
+TEST(ComputeSwivelIntervals, KeepATwistOnItsBoundAtPi) {
+  Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+  limb.limits = {{1.0471975511965976, 1.9198621771937625},
+                 {-3.1415926535897931, 0.78539816339744828},
+                 {0, 3.9373904727253572},
+                 {-0.52359877559829882, 0.52359877559829882},
+                 {0.52359877559829882, 0.78539816339744828}};
+  LimbGoal goal;
+  goal.position =
+      Eigen::Vector3d(-0.25999999999999995, -3.1840816777831187e-17, -0.30000000000000004);
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  SwivelSearch s = DefaultSearch(limb.kind);
+  s.initial = 1.5707963267948966;
+  s.min = -3.8684709538321371;
+  s.max = 2.6179938779914944;
+  s.step = 0.034906585039886591;
+  s.max_tests = 226;
+
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  int reached = 0;
+  for (int k = 0; k <= 600; ++k) {
+    const double phi = s.min + (s.max - s.min) * k / 600;
+    const LimbSolution sol = Solve(limb, goal, phi);
+    if (sol.ok()) {
+      ++reached;
+      // On the cut, as the alias within the range.
+      EXPECT_GE(sol.config[2], -kPi) << "phi " << phi;
+      EXPECT_NEAR(sol.config[2], -kPi, 1e-14) << "phi " << phi;
+      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    }
+  }
+  EXPECT_GT(reached, 50);
+  const LimbSolution with = SolveWithSearch(limb, goal, s);
+  s.use_limit_intervals = false;
+  const LimbSolution without = SolveWithSearch(limb, goal, s);
+  EXPECT_EQ(with.status, LimbStatus::kReached);
+  EXPECT_EQ(with.status, without.status);
+  EXPECT_EQ(with.swivel, without.swivel);
+  EXPECT_EQ(with.config, without.config);
+}
+
 // corpus/ik_solve/crash-intervals-base-swing-along-its-bound (the 10-minute
 // run on 674c7d0): a left leg's oriented goal at exactly full reach whose
 // direction is a swing of 0.04 rad about x, and base_swing.rx = 0.04. The mid

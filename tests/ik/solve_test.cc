@@ -268,6 +268,47 @@ TEST(LimbSolve, RoundTripsRandomReachablePoses) {
   }
 }
 
+// Twist ranges are arcs (limits.h TwistInRange): a range across pi, such as
+// [150, 210] deg, holds the twists on both sides of the cut, and Solve gives
+// each twist as its alias within the range, so a pose whose twists lie in
+// such ranges solves back to the same numbers, beyond pi or below -pi.
+TEST(LimbSolve, RoundTripsTwistsInRangesAcrossPi) {
+  const std::uint64_t seed = 47;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  constexpr int kCases = 20000;
+  int beyond_pi = 0;
+  for (LimbKind k : kKinds) {
+    Limb limb = TestLimb(k);
+    int failures = 0;
+    for (int i = 0; i < kCases && failures < 10; ++i) {
+      // Ranges 0.3 to 2 rad wide about +-pi, each crossing it.
+      auto across = [&] {
+        const double w = 0.3 + 1.7 * u(rng);
+        const double mid = (u(rng) < 0.5 ? kPi : -kPi) + (u(rng) - 0.5) * 0.9 * w;
+        return Range{mid - 0.5 * w, mid + 0.5 * w};
+      };
+      limb.limits.base_twist = across();
+      limb.limits.mid_twist = across();
+      const LimbConfig c = RandomConfig(rng, limb.limits, Deg(5));
+      beyond_pi += (std::abs(c[2]) > kPi) + (std::abs(c[4]) > kPi);
+      const LimbPose p = ForwardKinematics(limb, c);
+      double phi = 0;
+      ASSERT_TRUE(SwivelOf(limb, c, &phi)) << ToString(k) << " seed " << seed << " case " << i;
+      const LimbSolution s = Solve(limb, GoalOf(p, false), phi);
+      const double joint = JointDistance(s.config, c);
+      if (s.status != LimbStatus::kReached || joint > 1e-9) {
+        ++failures;
+        ADD_FAILURE() << ToString(k) << " seed " << seed << " case " << i << ": "
+                      << ToString(s.status) << " " << ToString(s.joint) << " joint " << joint
+                      << "\n  config " << c.transpose() << "\n  solved " << s.config.transpose();
+      }
+    }
+    EXPECT_EQ(failures, 0) << ToString(k);
+  }
+  EXPECT_GT(beyond_pi, kCases);  // about half of the twists lie past the cut
+}
+
 // Position-only goals leave the end swing and the mid twist neutral.
 TEST(LimbSolve, RoundTripsPositionOnlyGoals) {
   const std::uint64_t seed = 44;

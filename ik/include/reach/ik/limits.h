@@ -34,16 +34,29 @@ struct Range {
 
 struct LimbLimits {
   SwingEllipse base_swing;  // (v0, v1)
-  Range base_twist;         // v2
+  Range base_twist;         // v2, an arc of angles (TwistInRange)
   Range mid_flexion;        // v3, within [0, pi] (eq. 2 takes the minus sign)
-  Range mid_twist;          // v4
+  Range mid_twist;          // v4, an arc of angles (TwistInRange)
   SwingEllipse end_swing;   // (v5, v6)
 };
+
+// A twist (v2, v4) is an angle, so its range is an arc: v is within it when
+// some v + 2 pi k (k an integer) lies in [min, max]. A range may so cross pi
+// ([170, 190] deg holds -175 deg), a twist of pi is also one of -pi (which
+// side atan2 gives there is rounding), and a range 2 pi wide holds every
+// twist. A value or bound beyond kMaxTwistAngle (16 turns) is compared as it
+// is, so that an alias is never off by more than a few 1e-15 rad.
+inline constexpr double kMaxTwistAngle = 100;  // rad
+
+// The twist v as the value within r it is an alias of: v itself when v lies
+// in [min, max] (or when no alias does, or r is invalid), else the alias
+// v + 2 pi k within r nearest to v. Solve returns its twists so.
+double TwistInRange(const Range& r, double v);
 
 struct LimitCheck {
   LimbJoint joint = LimbJoint::kNone;  // first violated joint, in v0..v6 order
   // How far outside, rad, > 0 when violated. For a range: the distance to the
-  // nearest bound. For an ellipse: the radial excess |s| (1 - 1/sqrt(E)),
+  // nearest bound, for a twist around the circle (at most pi). For an ellipse: the radial excess |s| (1 - 1/sqrt(E)),
   // where E is the left side of eq. 7. Finite for a finite config (at most
   // the largest double, where the true distance is beyond it); infinite only
   // for a NaN/Inf value.
