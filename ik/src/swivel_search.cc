@@ -737,14 +737,24 @@ struct Tally {
   std::array<int, kJointCount> by_joint{};
   std::array<double, kStatusCount> first_by_status{};
   std::array<double, kJointCount> first_by_joint{};
+  std::array<int, kJointCount> first_index{};  // candidate index of first_by_joint
 
-  void Add(LimbStatus status, LimbJoint joint, double phi) {
+  // Candidates come in lattice order (index), except the joints added late
+  // (AddJoint) for candidates whose status was added at their turn.
+  void AddStatus(LimbStatus status, double phi) {
     const auto s = static_cast<size_t>(status);
     if (by_status[s]++ == 0) first_by_status[s] = phi;
-    if (status == LimbStatus::kJointLimit) {
-      const auto j = static_cast<size_t>(joint);
-      if (by_joint[j]++ == 0) first_by_joint[j] = phi;
+  }
+  void AddJoint(LimbJoint joint, double phi, int index) {
+    const auto j = static_cast<size_t>(joint);
+    if (by_joint[j]++ == 0 || index < first_index[j]) {
+      first_by_joint[j] = phi;
+      first_index[j] = index;
     }
+  }
+  void Add(LimbStatus status, LimbJoint joint, double phi, int index) {
+    AddStatus(status, phi);
+    if (status == LimbStatus::kJointLimit) AddJoint(joint, phi, index);
   }
 };
 
@@ -811,13 +821,19 @@ LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const Swive
   bool have_sets = false;
   int candidates = 0;  // lattice points considered, tested or skipped
   int tests = 0;       // of which solved and checked
+  int unnamed = 0;  // skipped candidates whose joint is named only if needed
   double phi = 0;
   while (candidates < search.max_tests && lattice.Next(&phi)) {
-    ++candidates;
+    const int index = candidates++;
     if (have_sets) {
       const LimbJoint joint = sets.Classify(phi);
-      if (joint != LimbJoint::kNone) {  // proved out of limits: no test needed
-        tally.Add(LimbStatus::kJointLimit, joint, phi);
+      if (joint == LimbJoint::kBaseSwing) {  // proved out of limits: no test needed
+        tally.Add(LimbStatus::kJointLimit, joint, phi, index);
+        continue;
+      }
+      if (joint != LimbJoint::kNone) {
+        tally.AddStatus(LimbStatus::kJointLimit, phi);
+        ++unnamed;
         continue;
       }
     }
@@ -833,9 +849,9 @@ LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const Swive
         sol.tests = tests;
         return sol;
       }
-      tally.Add(LimbStatus::kCollision, LimbJoint::kNone, phi);
+      tally.Add(LimbStatus::kCollision, LimbJoint::kNone, phi, index);
     } else {
-      tally.Add(sol.status, sol.joint, phi);
+      tally.Add(sol.status, sol.joint, phi, index);
     }
     if (candidates == 1 && search.use_limit_intervals && search.min < search.max) {
       // Lazily: a goal valid at `initial` never pays for the intervals.
@@ -847,6 +863,21 @@ LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const Swive
   // Nothing valid: the reason that blocked most candidates, reported with the
   // pose of the first (closest to initial) candidate it blocked.
   const auto status = static_cast<LimbStatus>(ArgMax(tally.by_status));
+  if (status == LimbStatus::kJointLimit && unnamed > 0) {
+    // The sets prove a skipped candidate out of limits, but they name the
+    // joint CheckLimits would name first only for the base swing (the first
+    // in order): an earlier joint whose value runs along its bound is in its
+    // set (taken a hair wider) while Solve's rounding may put it a hair
+    // outside, and that joint is named (corpus/ik_solve/crash-twist-at-pi-*).
+    // So they are solved now, as the plain search would have: not tested.
+    SwivelLattice again(search);
+    for (int index = 0; index < candidates && again.Next(&phi); ++index) {
+      const LimbJoint joint = index > 0 ? sets.Classify(phi) : LimbJoint::kNone;
+      if (joint == LimbJoint::kNone || joint == LimbJoint::kBaseSwing) continue;
+      const LimbSolution sol = Solve(limb, goal, phi);
+      tally.AddJoint(sol.status == LimbStatus::kJointLimit ? sol.joint : joint, phi, index);
+    }
+  }
   LimbJoint joint = LimbJoint::kNone;
   double report_phi = tally.first_by_status[static_cast<size_t>(status)];
   if (status == LimbStatus::kJointLimit) {

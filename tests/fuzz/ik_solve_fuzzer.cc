@@ -365,10 +365,11 @@ void CheckSearch(const Limb& limb, const LimbGoal& goal, const SwivelSearch& sea
                                          : SolveWithSearch(limb, goal, other);
   FUZZ_CHECK(alt.status == sol.status, "intervals %d: %s, without: %s",
              search.use_limit_intervals, ToString(sol.status), ToString(alt.status));
-  if (sol.status == LimbStatus::kReached) {
-    FUZZ_CHECK(alt.swivel == sol.swivel && alt.config == sol.config,
-               "intervals change the answer: swivel %.17g vs %.17g", sol.swivel, alt.swivel);
-  }
+  // Also when nothing was valid: the same swivel, pose and joint reported.
+  FUZZ_CHECK(alt.swivel == sol.swivel && alt.config == sol.config && alt.joint == sol.joint,
+             "intervals change the answer (%s): swivel %.17g vs %.17g, joint %s vs %s",
+             ToString(sol.status), sol.swivel, alt.swivel, ToString(sol.joint),
+             ToString(alt.joint));
 }
 
 void CheckIntervals(const Limb& limb, const LimbGoal& goal, const SwivelSearch& search,

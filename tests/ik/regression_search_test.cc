@@ -709,5 +709,85 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerWithinRandomLimits) {
   EXPECT_GT(limited, 1000);
 }
 
+// Twists on the cut at pi, where which side atan2 gives is rounding: goals
+// whose v2 is 0 or pi at every swivel (the family of the fuzz case) and goals
+// of random configurations, with twist ranges that end at -pi or pi, or cross
+// it. The search gives the
+// same answer with the intervals as without, and the intervals hold every
+// swivel the plain solve reaches within limits.
+TEST(SolveWithSearch, IntervalsChangeNoAnswerForTwistsAtPi) {
+  constexpr uint64_t kSeed = 0x63757421ULL;
+  constexpr int kScan = 200;
+  std::mt19937_64 rng(kSeed);
+  auto at_pi = [&](double half) {  // a range that ends at -pi or pi, or crosses it
+    switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
+      case 0: return Range{-kPi, -kPi + Uniform(rng, 0.1, 2 * half)};
+      case 1: return Range{kPi - Uniform(rng, 0.1, 2 * half), kPi};
+      case 2: return Range{kPi - Uniform(rng, 0, half), kPi + Uniform(rng, 0.1, half)};
+      default: return Range{-kPi - Uniform(rng, 0.1, half), -kPi + Uniform(rng, 0, half)};
+    }
+  };
+  int reached = 0, scanned_valid = 0, scanned_family = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    SCOPED_TRACE(testing::Message() << "seed " << kSeed << " trial " << trial);
+    RandomCase c = MakeRandomCase(rng);
+    Limb& limb = c.limb;
+    LimbGoal& goal = c.goal;
+    limb.limits.base_twist = at_pi(1.5);
+    if (Uniform(rng, 0, 1) < 0.5) limb.limits.mid_twist = at_pi(1.5);
+    if (trial % 2 == 0) {
+      // A position-only goal whose orbit circle passes through -z (the mid
+      // joint at -upper z is one of its solutions), in the base x-z plane or
+      // a rounding off it: v2 is then 0 at every swivel, or pi where the goal
+      // has x < 0, as in the fuzz case.
+      if (Uniform(rng, 0, 1) < 0.5) {
+        limb.limits = DefaultLimits(limb.kind);
+        limb.limits.base_twist = at_pi(1.5);
+      }
+      limb.limits.mid_flexion = {0, kPi};
+      const double b = Uniform(rng, -kPi, kPi);
+      const double y = Uniform(rng, 0, 1) < 0.3 ? 0.0 : Uniform(rng, -2e-16, 2e-16);
+      goal = LimbGoal{};
+      goal.position = Eigen::Vector3d(0, 0, -limb.upper) +
+                      limb.lower * Eigen::Vector3d(std::sin(b), y, std::cos(b));
+      goal.has_orientation = false;
+      goal.for_effector = Uniform(rng, 0, 1) < 0.5;
+      if (goal.for_effector) limb.end_offset.setZero();
+    }
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.min = Uniform(rng, -kPi, 0);
+    s.max = Uniform(rng, 0, kPi);
+    s.initial = Uniform(rng, s.min, s.max);
+    s.step = Deg(Uniform(rng, 0.5, 4));
+    s.max_tests = 200;
+    SCOPED_TRACE(Describe(limb, goal, s));
+    SwivelIntervalSet set;
+    if (ComputeSwivelIntervals(limb, goal, s, &set) == LimbStatus::kReached) {
+      for (int k = 0; k <= kScan; ++k) {
+        const double phi = std::min(s.min + (s.max - s.min) * k / kScan, s.max);
+        const LimbSolution sol = Solve(limb, goal, phi);
+        if (!sol.ok()) continue;
+        ++scanned_valid;
+        if (trial % 2 == 0) ++scanned_family;
+        ASSERT_TRUE(set.Contains(phi)) << "phi " << phi;
+        ASSERT_GE(sol.config[2], limb.limits.base_twist.min);
+        ASSERT_LE(sol.config[2], limb.limits.base_twist.max);
+      }
+    }
+    const LimbSolution with = SolveWithSearch(limb, goal, s);
+    s.use_limit_intervals = false;
+    const LimbSolution without = SolveWithSearch(limb, goal, s);
+    ASSERT_EQ(with.status, without.status);
+    EXPECT_EQ(with.swivel, without.swivel);
+    EXPECT_EQ(with.joint, without.joint);
+    if (with.ok()) ++reached;
+  }
+  RecordProperty("reached", std::to_string(reached));
+  RecordProperty("scanned_valid", std::to_string(scanned_valid));
+  RecordProperty("scanned_family", std::to_string(scanned_family));
+  EXPECT_GT(reached, 100);
+  EXPECT_GT(scanned_valid, 5000);
+}
+
 }  // namespace
 }  // namespace reach

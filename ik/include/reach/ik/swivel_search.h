@@ -55,14 +55,16 @@ using SwivelPredicate = FunctionRef<bool(const LimbSolution&)>;
 // predicate if within limits); the predicate is called at most that often.
 // Without use_limit_intervals that is every candidate up to the answer. With
 // it, once the initial candidate fails, ComputeSwivelIntervals' sets are
-// computed and candidates they prove out of limits are skipped: not solved,
-// not tested, not shown to the predicate, but still counted against
-// max_tests, so the answer is identical to the plain search.
+// computed and candidates they prove out of limits are skipped: not tested,
+// not shown to the predicate, but still counted against max_tests, so the
+// answer is identical to the plain search. (Skipped candidates are not solved
+// either, unless no candidate is valid: then those not out on the base swing
+// are solved to name their joint as the plain search does.)
 //
 // When no candidate is valid: the status that blocked most candidates
 // (skipped ones count as kJointLimit; ties go to kJointLimit over
 // kCollision), and for kJointLimit the joint that was most often the first
-// violated (ties to the earlier joint in v0..v6). The pose, swivel and margin
+// violated (CheckLimits' joint; ties to the earlier joint in v0..v6). The pose, swivel and margin
 // are those of the first candidate (closest to initial) blocked by that
 // reason. Goals that are unreachable, degenerate or invalid at the initial
 // swivel (such a status does not depend on the swivel) return Solve's result
