@@ -56,10 +56,10 @@ double TwistInRange(const Range& r, double v);
 struct LimitCheck {
   LimbJoint joint = LimbJoint::kNone;  // first violated joint, in v0..v6 order
   // How far outside, rad, > 0 when violated. For a range: the distance to the
-  // nearest bound, for a twist around the circle (at most pi). For an ellipse: the radial excess |s| (1 - 1/sqrt(E)),
-  // where E is the left side of eq. 7. Finite for a finite config (at most
-  // the largest double, where the true distance is beyond it); infinite only
-  // for a NaN/Inf value.
+  // nearest bound, for a twist around the circle (at most pi). For an
+  // ellipse: the radial excess |s| (1 - 1/sqrt(E)), where E is the left side
+  // of eq. 7. Finite for a finite config (at most the largest double, where
+  // the true distance is beyond it); infinite only for a NaN/Inf value.
   double margin = 0;
   bool ok() const { return joint == LimbJoint::kNone; }
 };

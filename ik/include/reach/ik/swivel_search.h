@@ -64,13 +64,14 @@ using SwivelPredicate = FunctionRef<bool(const LimbSolution&)>;
 // When no candidate is valid: the status that blocked most candidates
 // (skipped ones count as kJointLimit; ties go to kJointLimit over
 // kCollision), and for kJointLimit the joint that was most often the first
-// violated (CheckLimits' joint; ties to the earlier joint in v0..v6). The pose, swivel and margin
-// are those of the first candidate (closest to initial) blocked by that
-// reason. Goals that are unreachable, degenerate or invalid at the initial
-// swivel (such a status does not depend on the swivel) return Solve's result
-// at once with tests = 0, as do invalid search parameters (kInvalidInput:
-// non-finite values, min > max, min or max beyond kMaxSearchSwivel, step <= 0,
-// growth < 0, max_tests < 1, initial outside [min, max]). Allocates nothing.
+// violated (CheckLimits' joint; ties to the earlier joint in v0..v6). The
+// pose, swivel and margin are those of the first candidate (closest to
+// initial) blocked by that reason. Goals that are unreachable, degenerate or
+// invalid at the initial swivel (such a status does not depend on the
+// swivel) return Solve's result at once with tests = 0, as do invalid search
+// parameters (kInvalidInput: non-finite values, min > max, min or max beyond
+// kMaxSearchSwivel, step <= 0, growth < 0, max_tests < 1, initial outside
+// [min, max]). Allocates nothing.
 LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const SwivelSearch& search,
                              SwivelPredicate predicate = {});
 
