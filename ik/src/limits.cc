@@ -6,6 +6,8 @@
 
 #include "reach/ik/math.h"
 
+#include "twist_range.h"
+
 namespace reach {
 namespace {
 
@@ -27,24 +29,6 @@ double RangeExcess(const Range& r, double v) {
 }
 
 constexpr double kTwoPi = 2.0 * kPi;
-
-bool IsArc(const Range& r, double v) {
-  return std::abs(v) <= kMaxTwistAngle && std::abs(r.min) <= kMaxTwistAngle &&
-         std::abs(r.max) <= kMaxTwistAngle && r.min <= r.max;
-}
-
-// RangeExcess around the circle: the turn from v to the nearer end of the arc.
-double TwistExcess(const Range& r, double v) {
-  const double a = TwistInRange(r, v);
-  if (a >= r.min && a <= r.max) return 0;
-  if (!IsArc(r, v)) return RangeExcess(r, v);
-  // Both turns are in [0, 2 pi); neither is 0 (v would be within r).
-  double past_max = std::fmod(v - r.max, kTwoPi);
-  if (past_max < 0) past_max += kTwoPi;
-  double before_min = std::fmod(r.min - v, kTwoPi);
-  if (before_min < 0) before_min += kTwoPi;
-  return std::max(std::min(past_max, before_min), std::numeric_limits<double>::denorm_min());
-}
 
 // Radial excess |s| (1 - 1/sqrt(E)) of eq. 7, or 0 inside. Only a NaN E (a
 // NaN swing) is infinitely far outside: an E that overflows (a semi-axis
@@ -72,21 +56,45 @@ double EllipseExcess(const SwingEllipse& e, const Eigen::Vector2d& s) {
 }  // namespace
 
 double TwistInRange(const Range& r, double v) {
-  if ((v >= r.min && v <= r.max) || !IsArc(r, v)) return v;
-  // The nearest alias on v's side of the arc: the first at or above min for
-  // v below it, the last at or below max for v above it; k from the quotient,
-  // then corrected by one for its rounding.
+  if ((v >= r.min && v <= r.max) || !(std::abs(v) <= kMaxTwistAngle)) return v;
+  const ik_detail::TwistRangeKind kind = ik_detail::KindOf(r);
+  if (kind == ik_detail::TwistRangeKind::kLinear) return v;
+  // The nearest alias on v's side of the range: the first at or above min
+  // for v below it, the last at or below max for v above it; k from the
+  // quotient, then corrected by one for its rounding. A whole range's bound
+  // on that side may be too far for the alias to be exact: v then stays.
   double a = v;
   if (v < r.min) {
+    if (!(r.min <= kMaxTwistAngle)) return v;
     a = v + std::ceil((r.min - v) / kTwoPi) * kTwoPi;
     if (a < r.min) a += kTwoPi;
     if (a - kTwoPi >= r.min) a -= kTwoPi;
   } else {
+    if (!(r.max >= -kMaxTwistAngle)) return v;
     a = v - std::ceil((v - r.max) / kTwoPi) * kTwoPi;
     if (a > r.max) a -= kTwoPi;
     if (a + kTwoPi <= r.max) a += kTwoPi;
   }
   return a >= r.min && a <= r.max ? a : v;
+}
+
+double TwistExcess(const Range& r, double v) {
+  const double a = TwistInRange(r, v);
+  if (a >= r.min && a <= r.max) return 0;
+  if (!std::isfinite(v)) return RangeExcess(r, v);  // NaN or Inf is no angle
+  switch (ik_detail::KindOf(r)) {
+    case ik_detail::TwistRangeKind::kWhole: return 0;
+    case ik_detail::TwistRangeKind::kLinear: return RangeExcess(r, v);
+    case ik_detail::TwistRangeKind::kArc: break;
+  }
+  if (!(std::abs(v) <= kMaxTwistAngle)) return RangeExcess(r, v);
+  // The turns past max and before min, both in [0, 2 pi) and neither 0 (v
+  // would be within r); the shorter is the margin.
+  double past_max = std::fmod(v - r.max, kTwoPi);
+  if (past_max < 0) past_max += kTwoPi;
+  double before_min = std::fmod(r.min - v, kTwoPi);
+  if (before_min < 0) before_min += kTwoPi;
+  return std::max(std::min(past_max, before_min), std::numeric_limits<double>::denorm_min());
 }
 
 const char* ToString(LimbJoint joint) {

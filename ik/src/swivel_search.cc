@@ -40,6 +40,7 @@
 #include "reach/ik/swing_twist.h"
 
 #include "effector_link.h"
+#include "twist_range.h"
 
 namespace reach {
 namespace {
@@ -303,18 +304,20 @@ constexpr double kTwistSlack = 1e-12;  // rad
 
 void TwistSet(const Trig& num, const Trig& den, const Range& range, double lo, double hi,
               SwivelIntervalSet* out) {
+  // Read as CheckLimits reads it (limits.h TwistInRange): every angle, an
+  // arc, or (a bound beyond kMaxTwistAngle) [min, max] as it is, of which
+  // only the part within [-pi, pi] is ever met.
+  const ik_detail::TwistRangeKind kind = ik_detail::KindOf(range);
+  const bool arc = kind == ik_detail::TwistRangeKind::kArc;
   double t0 = range.min - kTwistSlack;
   double t1 = range.max + kTwistSlack;
-  // An arc (limits.h TwistInRange), unless a bound is beyond kMaxTwistAngle:
-  // then the range is compared as it is, and only its part within [-pi, pi]
-  // is ever met.
-  const bool arc = std::abs(range.min) <= kMaxTwistAngle && std::abs(range.max) <= kMaxTwistAngle;
+  if (kind == ik_detail::TwistRangeKind::kWhole || (arc && t1 - t0 >= 2.0 * kPi)) {
+    return Whole(lo, hi, out);
+  }
   if (!arc) {
     t0 = std::max(t0, -kPi);
     t1 = std::min(t1, kPi);
     if (t0 <= -kPi && t1 >= kPi) return Whole(lo, hi, out);
-  } else if (t1 - t0 >= 2.0 * kPi) {
-    return Whole(lo, hi, out);
   }
   if (t0 > t1) {
     out->count = 0;
@@ -695,8 +698,7 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
 
   if (!goal.has_orientation) {
     // v4 = v5 = v6 = 0 at every swivel.
-    const double v4 = TwistInRange(lim.mid_twist, 0.0);  // as Solve returns it
-    const bool twist_ok = v4 >= lim.mid_twist.min - kPad && v4 <= lim.mid_twist.max + kPad;
+    const bool twist_ok = TwistExcess(lim.mid_twist, 0.0) <= kPad;
     if (!twist_ok) sets->mid_twist.count = 0;
   } else {
     const Eigen::Matrix3d ry_t =

@@ -77,6 +77,27 @@ void CheckDecomposition(const Eigen::Quaterniond& q, bool twist_first) {
              r.value.swing.y(), r.value.twist);
 }
 
+// limits.h: a twist range is an arc (some v + 2 pi k within it), every finite
+// angle when 2 pi wide or wider, and compared as it is where a bound or the
+// value is beyond kMaxTwistAngle. Sets *near when an alias is within 1e-12
+// of a bound, where rounding may decide.
+bool TwistIn(const Range& r, double v, bool* near) {
+  if (v >= r.min && v <= r.max) return true;
+  if (!std::isfinite(v)) return false;
+  if (r.max - r.min >= 2 * kPi) return true;
+  if (!(std::abs(v) <= kMaxTwistAngle && std::abs(r.min) <= kMaxTwistAngle &&
+        std::abs(r.max) <= kMaxTwistAngle)) {
+    return false;
+  }
+  bool in = false;
+  for (int k = -40; k <= 40; ++k) {
+    const double a = v + 2 * kPi * k;
+    in = in || (a >= r.min && a <= r.max);
+    *near = *near || std::abs(a - r.min) < 1e-12 || std::abs(a - r.max) < 1e-12;
+  }
+  return in;
+}
+
 void CheckLimitsOf(FuzzReader& in) {
   LimbLimits l = DefaultLimits(static_cast<LimbKind>(in.Int(0, 3)));
   double* fields[] = {&l.base_swing.rx, &l.base_swing.ry, &l.base_twist.min, &l.base_twist.max,
@@ -96,9 +117,10 @@ void CheckLimitsOf(FuzzReader& in) {
   const LimitCheck check = CheckLimits(l, c);
   // The first joint outside, by the documented tests.
   const bool swing_in = EllipseValue(l.base_swing, Eigen::Vector2d(c[0], c[1])) <= 1;
-  const bool twist_in = c[2] >= l.base_twist.min && c[2] <= l.base_twist.max;
+  bool near_bound = false;
+  const bool twist_in = TwistIn(l.base_twist, c[2], &near_bound);
   const bool flex_in = c[3] >= l.mid_flexion.min && c[3] <= l.mid_flexion.max;
-  const bool mid_in = c[4] >= l.mid_twist.min && c[4] <= l.mid_twist.max;
+  const bool mid_in = TwistIn(l.mid_twist, c[4], &near_bound);
   const bool end_in = EllipseValue(l.end_swing, Eigen::Vector2d(c[5], c[6])) <= 1;
   const LimbJoint want = !swing_in  ? LimbJoint::kBaseSwing
                          : !twist_in ? LimbJoint::kBaseTwist
@@ -106,8 +128,8 @@ void CheckLimitsOf(FuzzReader& in) {
                          : !mid_in   ? LimbJoint::kMidTwist
                          : !end_in   ? LimbJoint::kEndSwing
                                      : LimbJoint::kNone;
-  FUZZ_CHECK(check.joint == want, "CheckLimits names %s, expected %s", ToString(check.joint),
-             ToString(want));
+  FUZZ_CHECK(check.joint == want || near_bound, "CheckLimits names %s, expected %s",
+             ToString(check.joint), ToString(want));
   if (check.ok()) {
     FUZZ_CHECK(check.margin == 0, "margin %.17g without a violation", check.margin);
   } else {

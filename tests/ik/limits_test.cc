@@ -236,10 +236,18 @@ TEST(CheckLimits, TakesTwistRangesAsArcs) {
     // A range 2 pi wide holds every angle.
     r = {-4, 4};
     for (const double v : {3.9, -3.9, 4.5, -4.5, 100.0}) EXPECT_TRUE(check(v).ok()) << v;
-    // Beyond kMaxTwistAngle the range is compared as it is.
+    // Also with bounds far beyond kMaxTwistAngle; an infinite twist is no angle.
+    r = {-1e300, 0.5};
+    EXPECT_TRUE(check(kPi).ok());
+    EXPECT_EQ(TwistInRange(r, kPi), -kPi);
+    r = {1e300, 2e300};
+    EXPECT_TRUE(check(0.0).ok());
+    EXPECT_EQ(check(std::numeric_limits<double>::infinity()).joint, joint);
+    // A narrower range beyond kMaxTwistAngle is compared as it is.
     r = {200, 201};
     EXPECT_TRUE(check(200.5).ok());
     EXPECT_EQ(check(200.5 - 64 * kPi).joint, joint);
+    EXPECT_NEAR(TwistExcess(r, 200.5 - 64 * kPi), 64 * kPi - 0.5, 1e-12);
   }
 }
 

@@ -219,46 +219,52 @@ TEST(ComputeSwivelIntervals, KeepATwistThatRunsAlongItsBound) {
 // -pi/2 was not, and the search with the intervals answered -pi/2 where the
 // plain one answered -1.15. A twist range is now an arc (TwistInRange).
 TEST(ComputeSwivelIntervals, KeepATwistOnItsBoundAtPi) {
-  Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
-  limb.limits = {{1.0471975511965976, 1.9198621771937625},
-                 {-3.1415926535897931, 0.78539816339744828},
-                 {0, 3.9373904727253572},
-                 {-0.52359877559829882, 0.52359877559829882},
-                 {0.52359877559829882, 0.78539816339744828}};
-  LimbGoal goal;
-  goal.position =
-      Eigen::Vector3d(-0.25999999999999995, -3.1840816777831187e-17, -0.30000000000000004);
-  goal.has_orientation = false;
-  goal.for_effector = true;
-  SwivelSearch s = DefaultSearch(limb.kind);
-  s.initial = 1.5707963267948966;
-  s.min = -3.8684709538321371;
-  s.max = 2.6179938779914944;
-  s.step = 0.034906585039886591;
-  s.max_tests = 226;
+  // The 10-minute run on the fix found the same goal with the range's min at
+  // -1e300 (crash-twist-at-pi-whole-range-*), beyond kMaxTwistAngle, which
+  // was then compared as it is: the range now holds every angle.
+  for (const double min : {-kPi, -1e300}) {
+    SCOPED_TRACE(testing::Message() << "base twist min " << min);
+    Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+    limb.limits = {{1.0471975511965976, 1.9198621771937625},
+                   {min, 0.78539816339744828},
+                   {0, 3.9373904727253572},
+                   {-0.52359877559829882, 0.52359877559829882},
+                   {0.52359877559829882, 0.78539816339744828}};
+    LimbGoal goal;
+    goal.position =
+        Eigen::Vector3d(-0.25999999999999995, -3.1840816777831187e-17, -0.30000000000000004);
+    goal.has_orientation = false;
+    goal.for_effector = true;
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.initial = 1.5707963267948966;
+    s.min = -3.8684709538321371;
+    s.max = 2.6179938779914944;
+    s.step = 0.034906585039886591;
+    s.max_tests = 226;
 
-  SwivelIntervalSet set;
-  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
-  int reached = 0;
-  for (int k = 0; k <= 600; ++k) {
-    const double phi = s.min + (s.max - s.min) * k / 600;
-    const LimbSolution sol = Solve(limb, goal, phi);
-    if (sol.ok()) {
-      ++reached;
-      // On the cut, as the alias within the range.
-      EXPECT_GE(sol.config[2], -kPi) << "phi " << phi;
-      EXPECT_NEAR(sol.config[2], -kPi, 1e-14) << "phi " << phi;
-      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    SwivelIntervalSet set;
+    ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+    int reached = 0;
+    for (int k = 0; k <= 600; ++k) {
+      const double phi = s.min + (s.max - s.min) * k / 600;
+      const LimbSolution sol = Solve(limb, goal, phi);
+      if (sol.ok()) {
+        ++reached;
+        // On the cut, as the alias within the range.
+        EXPECT_GE(sol.config[2], -kPi) << "phi " << phi;
+        EXPECT_NEAR(sol.config[2], -kPi, 1e-14) << "phi " << phi;
+        EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+      }
     }
+    EXPECT_GT(reached, 50);
+    const LimbSolution with = SolveWithSearch(limb, goal, s);
+    s.use_limit_intervals = false;
+    const LimbSolution without = SolveWithSearch(limb, goal, s);
+    EXPECT_EQ(with.status, LimbStatus::kReached);
+    EXPECT_EQ(with.status, without.status);
+    EXPECT_EQ(with.swivel, without.swivel);
+    EXPECT_EQ(with.config, without.config);
   }
-  EXPECT_GT(reached, 50);
-  const LimbSolution with = SolveWithSearch(limb, goal, s);
-  s.use_limit_intervals = false;
-  const LimbSolution without = SolveWithSearch(limb, goal, s);
-  EXPECT_EQ(with.status, LimbStatus::kReached);
-  EXPECT_EQ(with.status, without.status);
-  EXPECT_EQ(with.swivel, without.swivel);
-  EXPECT_EQ(with.config, without.config);
 }
 
 // corpus/ik_solve/crash-intervals-base-swing-along-its-bound (the 10-minute
@@ -720,7 +726,8 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerForTwistsAtPi) {
   constexpr int kScan = 200;
   std::mt19937_64 rng(kSeed);
   auto at_pi = [&](double half) {  // a range that ends at -pi or pi, or crosses it
-    switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
+    switch (std::uniform_int_distribution<int>(0, 4)(rng)) {
+      case 4: return Range{Uniform(rng, 0, 1) < 0.5 ? -1e300 : -kPi, Uniform(rng, -3, 3)};
       case 0: return Range{-kPi, -kPi + Uniform(rng, 0.1, 2 * half)};
       case 1: return Range{kPi - Uniform(rng, 0.1, 2 * half), kPi};
       case 2: return Range{kPi - Uniform(rng, 0, half), kPi + Uniform(rng, 0.1, half)};

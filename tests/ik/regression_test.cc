@@ -447,7 +447,9 @@ TEST(CheckLimits, RangeExcessOfFiniteValuesIsFinite) {
     EXPECT_EQ(check.joint, LimbJoint::kMidFlexion);
     EXPECT_TRUE(std::isfinite(check.margin) && check.margin > 0) << check.margin;
   }
-  limits.base_twist = Range{-big, -0.5 * big};
+  // A twist range this far out and narrower than 2 pi is compared as it is
+  // (a wider one would hold every twist: limits.h TwistInRange).
+  limits.base_twist = Range{-big, -big};
   LimbConfig config = LimbConfig::Zero();
   config[2] = big;
   const LimitCheck twist = CheckLimits(limits, config);

@@ -43,15 +43,22 @@ struct LimbLimits {
 // A twist (v2, v4) is an angle, so its range is an arc: v is within it when
 // some v + 2 pi k (k an integer) lies in [min, max]. A range may so cross pi
 // ([170, 190] deg holds -175 deg), a twist of pi is also one of -pi (which
-// side atan2 gives there is rounding), and a range 2 pi wide holds every
-// twist. A value or bound beyond kMaxTwistAngle (16 turns) is compared as it
-// is, so that an alias is never off by more than a few 1e-15 rad.
+// side atan2 gives there is rounding), and a range 2 pi wide or wider holds
+// every finite twist (also [-1e300, 0]). A narrower range with a bound
+// beyond kMaxTwistAngle (16 turns), and a value beyond it, are compared as
+// they are, so that an alias is never off by more than a few 1e-15 rad.
 inline constexpr double kMaxTwistAngle = 100;  // rad
 
 // The twist v as the value within r it is an alias of: v itself when v lies
 // in [min, max] (or when no alias does, or r is invalid), else the alias
 // v + 2 pi k within r nearest to v. Solve returns its twists so.
 double TwistInRange(const Range& r, double v);
+
+// How far the twist v lies outside r around the circle, rad: 0 within it,
+// else the shorter turn to the arc (at most pi); as a plain range where the
+// range is compared as it is; infinite for a NaN or infinite v. CheckLimits'
+// margin for v2 and v4.
+double TwistExcess(const Range& r, double v);
 
 struct LimitCheck {
   LimbJoint joint = LimbJoint::kNone;  // first violated joint, in v0..v6 order
