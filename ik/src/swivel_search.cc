@@ -575,6 +575,50 @@ void PastCap(const Trig& pz, double lo, double hi, SwivelIntervalSet* out) {
 // ---------------------------------------------------------------------------
 // The per-joint valid sets of one goal.
 
+// A twist range taken kTwistSlack narrower, for a test without atan2 of
+// whether a twist of direction (den, num) is surely within it, read as
+// CheckLimits reads the range. On an arc [t0, t0 + w] the turn d = v - t0
+// has sin(d) ~ after0 and sin(w - d) ~ before1 below.
+struct TwistArc {
+  ik_detail::TwistRangeKind kind = ik_detail::TwistRangeKind::kLinear;
+  double t0 = 0, t1 = -1;                 // the narrower bounds
+  double c0 = 1, s0 = 0, c1 = 1, s1 = 0;  // their directions
+  double cm = 1, sm = 0;                  // the direction of the arc's middle
+
+  static TwistArc Of(const Range& r) {
+    TwistArc a;
+    a.kind = ik_detail::KindOf(r);
+    a.t0 = r.min + kTwistSlack;
+    a.t1 = r.max - kTwistSlack;
+    if (a.kind == ik_detail::TwistRangeKind::kArc && a.t1 >= a.t0) {
+      a.c0 = std::cos(a.t0), a.s0 = std::sin(a.t0);
+      a.c1 = std::cos(a.t1), a.s1 = std::sin(a.t1);
+      const double mid = 0.5 * (a.t0 + a.t1);
+      a.cm = std::cos(mid), a.sm = std::sin(mid);
+    }
+    return a;
+  }
+  bool Holds(double den, double num) const {
+    switch (kind) {
+      case ik_detail::TwistRangeKind::kWhole: return true;
+      case ik_detail::TwistRangeKind::kLinear: {
+        const double v = std::atan2(num, den);
+        return v >= t0 && v <= t1;
+      }
+      case ik_detail::TwistRangeKind::kArc: break;
+    }
+    const double w = t1 - t0;
+    if (!(w >= 0)) return false;
+    const double after0 = c0 * num - s0 * den;
+    const double before1 = s1 * den - c1 * num;
+    // Up to pi wide: d in [0, pi] and w - d in [0, pi], and d within pi / 2
+    // of w / 2 (which rules out d = pi for w = 0). Wider: not within the
+    // complement, the open arc from t1 to t0, narrower than pi.
+    if (w <= kPi) return after0 >= 0 && before1 >= 0 && cm * den + sm * num >= 0;
+    return !(after0 < 0 && before1 < 0);
+  }
+};
+
 struct LimitSets {
   SwivelIntervalSet base_swing, base_twist, mid_twist, end_swing;
   // Where sets keep swivels unanalysed (PastCap): the base swing past the
@@ -582,6 +626,29 @@ struct LimitSets {
   // proves the pose out of limits, but not which joint CheckLimits names first.
   SwivelIntervalSet base_kept, end_kept;
   bool mid_flexion_ok = true;
+
+  // The closed forms again, to tell at one swivel whether a joint is surely
+  // within its limit, by more than Solve's rounding (the sets are taken a
+  // hair wider, so that a value on its bound is in them): only then is a
+  // later joint the one CheckLimits names first. Set where analysed.
+  struct Forms {
+    bool base = false;     // base swing and twist (and the flexion) analysed
+    TrigVec base_p;        // the mid direction
+    double base_irx2 = 0, base_iry2 = 0;  // 1 / r^2 of the semi-axes kSwingSlack narrower
+    double base_z_in = 2;  // pz above this: within the narrower circle of rmin
+    Trig base_num, base_den;
+    TwistArc base_arc;
+    bool flexion_in = false;  // Solve's v3, the same at every swivel, within limits
+    bool mid_fixed = false;   // position-only: v4 = its alias of 0 at every swivel
+    bool mid_fixed_in = false;
+    bool mid = false;  // oriented: the mid twist analysed
+    Trig mid_num, mid_den;
+    TwistArc mid_arc;
+  } forms;
+
+  // Whether every joint before `joint` (in v0..v6 order) is surely within
+  // its limit at phi.
+  bool EarlierSurelyWithin(LimbJoint joint, double phi) const;
 
   // The first joint (in CheckLimits' v0..v6 order) that the sets prove
   // violated at phi, or kNone (also when they cannot tell which joint).
@@ -607,6 +674,31 @@ struct LimitSets {
   }
 };
 
+bool LimitSets::EarlierSurelyWithin(LimbJoint joint, double phi) const {
+  const int last = static_cast<int>(joint);
+  if (last <= static_cast<int>(LimbJoint::kBaseSwing)) return true;
+  if (!forms.base) return false;
+  const double cs = std::cos(phi), sn = std::sin(phi);
+  const Eigen::Vector3d q = forms.base_p.a + cs * forms.base_p.b + sn * forms.base_p.c;
+  if (!(q.z() >= forms.base_z_in)) {
+    // Between the circles: G of the narrower ellipse (SwingFn) below 0; not
+    // analysed past kBetaCap.
+    if (!(q.z() > std::cos(kBetaCap))) return false;
+    const double s = std::sqrt(q.x() * q.x() + q.y() * q.y());
+    const double b = std::atan2(s, q.z());
+    const double k = b > 1e-8 ? s / b : 1.0;
+    const double g = q.y() * q.y() * forms.base_irx2 + q.x() * q.x() * forms.base_iry2 - k * k;
+    if (!(g < 0)) return false;
+  }
+  if (last <= static_cast<int>(LimbJoint::kBaseTwist)) return true;
+  if (!forms.base_arc.Holds(forms.base_den.At(cs, sn), forms.base_num.At(cs, sn))) return false;
+  if (last <= static_cast<int>(LimbJoint::kMidFlexion)) return true;
+  if (!forms.flexion_in) return false;
+  if (last <= static_cast<int>(LimbJoint::kMidTwist)) return true;
+  if (forms.mid_fixed) return forms.mid_fixed_in;
+  return forms.mid && forms.mid_arc.Holds(forms.mid_den.At(cs, sn), forms.mid_num.At(cs, sn));
+}
+
 // The frame of eq. 1 is ill-conditioned near the base y axis (u turns by
 // ~1 ulp / h per ulp of n, h the distance of n from the axis); closer than
 // this the sets are not computed (kept whole).
@@ -624,6 +716,8 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   Whole(lo, hi, &sets->base_swing);
   sets->base_twist = sets->mid_twist = sets->end_swing = sets->base_swing;
   sets->base_kept.count = sets->end_kept.count = 0;
+  sets->forms.base = sets->forms.flexion_in = false;
+  sets->forms.mid_fixed = sets->forms.mid_fixed_in = sets->forms.mid = false;
   const LimbLimits& lim = limb.limits;
   const double v3 = at.config[3];
   sets->mid_flexion_ok = v3 >= lim.mid_flexion.min - kPad && v3 <= lim.mid_flexion.max + kPad;
@@ -693,6 +787,21 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   const Trig den2 = Combine(B.Entry(0, 0), 1.0, B.Entry(1, 1), 1.0);
   TwistSet(Combine(num2, cf, den2, -sf), Combine(den2, cf, num2, sf), lim.base_twist, xlo, xhi,
            &sets->base_twist);
+  LimitSets::Forms& forms = sets->forms;
+  forms.base = true;
+  forms.base_p = TrigVec{B.a.col(2), B.b.col(2), B.c.col(2)};
+  const double rx_in = lim.base_swing.rx - kSwingSlack, ry_in = lim.base_swing.ry - kSwingSlack;
+  constexpr double kNoAxis = std::numeric_limits<double>::infinity();
+  forms.base_irx2 = rx_in > 0 ? 1.0 / (rx_in * rx_in) : kNoAxis;
+  forms.base_iry2 = ry_in > 0 ? 1.0 / (ry_in * ry_in) : kNoAxis;
+  // Within the circle of the narrower rmin, by more than pz's rounding
+  // (kSwingZSlack); never for a semi-axis below ~1e-7, whose cosine is 1.
+  const double r_in = std::min(rx_in, ry_in);
+  forms.base_z_in = r_in > 0 && r_in < kBetaCap ? std::cos(r_in) + kSwingZSlack : 2.0;
+  forms.base_num = Combine(num2, cf, den2, -sf);
+  forms.base_den = Combine(den2, cf, num2, sf);
+  forms.base_arc = TwistArc::Of(lim.base_twist);
+  forms.flexion_in = v3 >= lim.mid_flexion.min && v3 <= lim.mid_flexion.max;  // CheckLimits' test
   PastCap(B.Entry(2, 2), xlo, xhi, &sets->base_kept);
   Unite(sets->base_twist, sets->base_kept, &sets->base_twist);
 
@@ -700,6 +809,8 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
     // v4 = v5 = v6 = 0 at every swivel.
     const bool twist_ok = TwistExcess(lim.mid_twist, 0.0) <= kPad;
     if (!twist_ok) sets->mid_twist.count = 0;
+    forms.mid_fixed = true;
+    forms.mid_fixed_in = TwistExcess(lim.mid_twist, 0.0) == 0;  // CheckLimits' test
   } else {
     const Eigen::Matrix3d ry_t =
         Eigen::AngleAxisd(v3, Eigen::Vector3d::UnitY()).toRotationMatrix().transpose();
@@ -711,6 +822,10 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
     TwistSet(Combine(M.Entry(1, 0), 1.0, M.Entry(0, 1), -1.0),
              Combine(M.Entry(0, 0), 1.0, M.Entry(1, 1), 1.0), lim.mid_twist, xlo, xhi,
              &sets->mid_twist);
+    forms.mid = true;
+    forms.mid_num = Combine(M.Entry(1, 0), 1.0, M.Entry(0, 1), -1.0);
+    forms.mid_den = Combine(M.Entry(0, 0), 1.0, M.Entry(1, 1), 1.0);
+    forms.mid_arc = TwistArc::Of(lim.mid_twist);
     PastCap(M.Entry(2, 2), xlo, xhi, &sets->end_kept);
     Unite(sets->mid_twist, sets->end_kept, &sets->mid_twist);
     Unite(sets->mid_twist, sets->base_kept, &sets->mid_twist);
@@ -866,16 +981,21 @@ LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const Swive
   // pose of the first (closest to initial) candidate it blocked.
   const auto status = static_cast<LimbStatus>(ArgMax(tally.by_status));
   if (status == LimbStatus::kJointLimit && unnamed > 0) {
-    // The sets prove a skipped candidate out of limits, but they name the
-    // joint CheckLimits would name first only for the base swing (the first
-    // in order): an earlier joint whose value runs along its bound is in its
-    // set (taken a hair wider) while Solve's rounding may put it a hair
-    // outside, and that joint is named (corpus/ik_solve/crash-twist-at-pi-*).
-    // So they are solved now, as the plain search would have: not tested.
+    // The sets prove a skipped candidate out of limits, but the joint they
+    // name is the one CheckLimits names first only where every earlier joint
+    // is surely within its limit: one whose value runs along its bound is in
+    // its set (taken a hair wider) while Solve's rounding may put it a hair
+    // outside, and then that joint is named (corpus/ik_solve/crash-twist-at-
+    // pi-*). The closed forms tell which; the others are solved now, as the
+    // plain search would have (not tested).
     SwivelLattice again(search);
     for (int index = 0; index < candidates && again.Next(&phi); ++index) {
       const LimbJoint joint = index > 0 ? sets.Classify(phi) : LimbJoint::kNone;
       if (joint == LimbJoint::kNone || joint == LimbJoint::kBaseSwing) continue;
+      if (sets.EarlierSurelyWithin(joint, phi)) {
+        tally.AddJoint(joint, phi, index);
+        continue;
+      }
       const LimbSolution sol = Solve(limb, goal, phi);
       tally.AddJoint(sol.status == LimbStatus::kJointLimit ? sol.joint : joint, phi, index);
     }

@@ -76,6 +76,7 @@ struct ArmCases {
   SwivelSearch search = DefaultSearch(LimbKind::kRightArm);
   std::vector<PoseCase> all;        // any swivel
   std::vector<PoseCase> in_search;  // swivel within [search.min, search.max]
+  std::vector<PoseCase> blocked;    // no swivel of the search within limits
 };
 
 double Uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -108,7 +109,8 @@ ArmCases MakeArmCases() {
   ArmCases cases;
   std::mt19937_64 rng(kSeed);
   while (static_cast<int>(cases.all.size()) < kGoalCount ||
-         static_cast<int>(cases.in_search.size()) < kGoalCount) {
+         static_cast<int>(cases.in_search.size()) < kGoalCount ||
+         static_cast<int>(cases.blocked.size()) < kGoalCount) {
     PoseCase c;
     c.config = RandomConfigWithinLimits(rng, cases.limb.limits);
     const LimbPose pose = ForwardKinematics(cases.limb, c.config);
@@ -119,6 +121,10 @@ ArmCases MakeArmCases() {
     if (c.swivel >= cases.search.min && c.swivel <= cases.search.max &&
         static_cast<int>(cases.in_search.size()) < kGoalCount) {
       cases.in_search.push_back(c);
+    }
+    if (static_cast<int>(cases.blocked.size()) < kGoalCount &&
+        SolveWithSearch(cases.limb, c.goal, cases.search).status == LimbStatus::kJointLimit) {
+      cases.blocked.push_back(c);
     }
   }
   return cases;
@@ -178,6 +184,28 @@ void BM_LimbSearchLimits(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(tests), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_LimbSearchLimits)->ArgName("intervals")->Arg(0)->Arg(1);
+
+// Goals whose every swivel of the search breaks a limit: the search tries all
+// its candidates and names the joint that blocked most. Arg as above.
+void BM_LimbSearchBlocked(benchmark::State& state) {
+  const ArmCases& cases = Cases();
+  SwivelSearch search = cases.search;
+  search.use_limit_intervals = state.range(0) != 0;
+  int64_t blocked = 0, tests = 0;
+  size_t i = 0;
+  for (auto _ : state) {
+    const PoseCase& c = cases.blocked[i++ & (kGoalCount - 1)];
+    LimbSolution s = SearchOnce(cases.limb, c.goal, search);
+    benchmark::DoNotOptimize(s);
+    blocked += s.status == LimbStatus::kJointLimit;
+    tests += s.tests;
+  }
+  state.counters["blocked_rate"] =
+      benchmark::Counter(static_cast<double>(blocked), benchmark::Counter::kAvgIterations);
+  state.counters["tests_per_search"] =
+      benchmark::Counter(static_cast<double>(tests), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_LimbSearchBlocked)->ArgName("intervals")->Arg(0)->Arg(1);
 
 void BM_ForwardKinematics(benchmark::State& state) {
   const ArmCases& cases = Cases();
