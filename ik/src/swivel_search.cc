@@ -744,9 +744,15 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
     fx = f.x;
     fy = f.y;
   }
-  const double len = e.norm();
-  if (!(len > 0)) return;
-  const Eigen::Vector3d n = e / len;
+  // n as Solve forms it, in units of upper + lower: in metres the squares of
+  // a 1e-158 m goal are subnormal, and n came out 1e-10 short of unit, which
+  // put a full-reach mid direction past a tiny swing ellipse's cap
+  // (corpus/ik_solve/crash-intervals-tiny-limb-base-swing-not-unit).
+  e *= 1.0 / (limb.upper + limb.lower);
+  double len = e.norm();
+  if (!(len < 1e150)) len = e.stableNorm();  // the square overflowed (solve.cc kHuge)
+  if (!(len > 0) || !std::isfinite(len)) return;
+  const Eigen::Vector3d n = e * (1.0 / len);
   const double h = std::sqrt(n.x() * n.x() + n.z() * n.z());
   if (!(h > kMinAxisDistance)) return;
   // Eq. 1's frame (solve.cc SwivelBasis).

@@ -796,5 +796,51 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerForTwistsAtPi) {
   EXPECT_GT(scanned_valid, 5000);
 }
 
+// corpus/ik_solve/crash-intervals-tiny-limb-base-swing-not-unit (the
+// 10-minute run on 5b82b16): a right arm of bones 8.8e-159 m at full reach
+// along z, with semi-axes of 8.9e-159 rad. ComputeLimitSets formed the
+// orbit axis n in metres, where the squares of the goal are subnormal: n
+// came out 1e-10 short of unit, so the mid direction's z fell below the
+// cosine of the tiny ellipse's semi-axis, and the base swing set was empty
+// while Solve's swing was 0. The search named base_swing where the plain one
+// named base_twist. Its class: random cases scaled down and up, with the
+// same answer with and without the intervals.
+TEST(SolveWithSearch, IntervalsChangeNoAnswerAtTinyAndHugeScales) {
+  constexpr uint64_t kSeed = 0x7363616cULL;
+  std::mt19937_64 rng(kSeed);
+  int limited = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    SCOPED_TRACE(testing::Message() << "seed " << kSeed << " trial " << trial);
+    RandomCase c = MakeRandomCase(rng);
+    const double scale = trial % 2 == 0 ? 1e-155 : 1e150;
+    c.limb.upper *= scale;
+    c.limb.lower *= scale;
+    c.limb.end_offset *= scale;
+    c.goal.position *= scale;
+    if (trial % 4 == 0) {
+      // At full reach along z, where the swing is 0 at every swivel, within a
+      // base swing ellipse of semi-axes 1e-9 to 1e-6 rad.
+      c.goal.position = Eigen::Vector3d(0, 0, c.limb.upper + c.limb.lower);
+      c.goal.for_effector = false;
+      c.limb.limits.base_swing = {std::pow(10.0, Uniform(rng, -9, -6)),
+                                  std::pow(10.0, Uniform(rng, -9, -6))};
+    }
+    SwivelSearch s = DefaultSearch(c.limb.kind);
+    s.min = Uniform(rng, -kPi, 0);
+    s.max = Uniform(rng, 0, kPi);
+    s.initial = Uniform(rng, s.min, s.max);
+    const LimbSolution with = SolveWithSearch(c.limb, c.goal, s);
+    s.use_limit_intervals = false;
+    const LimbSolution without = SolveWithSearch(c.limb, c.goal, s);
+    SCOPED_TRACE(Describe(c.limb, c.goal, s));
+    ASSERT_EQ(with.status, without.status);
+    EXPECT_EQ(with.swivel, without.swivel);
+    EXPECT_EQ(with.joint, without.joint);
+    if (with.status == LimbStatus::kJointLimit) ++limited;
+  }
+  RecordProperty("limited", std::to_string(limited));
+  EXPECT_GT(limited, 300);
+}
+
 }  // namespace
 }  // namespace reach
