@@ -152,7 +152,10 @@ void CheckTargetSwing(FuzzReader& in) {
   // |target| without the squares' underflow or overflow. TargetSwing's
   // distance is target.norm() within [1e-150, 1e150] and a scaled norm
   // outside: within a few ulps of this one, not bit-identical.
-  const double n = target.stableNorm();
+  // (Eigen's stableNorm gave inf for (1, -1.797e308, 0): scaled by the
+  // largest component here, corpus/ik_swing_twist/crash-oracle-norm-near-dbl-max.)
+  const double biggest = target.cwiseAbs().maxCoeff();
+  const double n = biggest > 0 && IsFinite(target) ? biggest * (target / biggest).norm() : 0.0;
   if (!IsFinite(target) || !(n > 0)) {
     FUZZ_CHECK(!ok && swing == Eigen::Vector2d(7, 7) && d == -7,
                "TargetSwing accepted a target at the base or not finite");
@@ -165,7 +168,8 @@ void CheckTargetSwing(FuzzReader& in) {
       std::isfinite(n) ? std::abs(d - n) <= 1e-15 * n + 4 * std::numeric_limits<double>::denorm_min()
                        : d == n;
   FUZZ_CHECK(IsFinite(swing) && swing.norm() <= kPi * (1 + 1e-15) && same_distance,
-             "swing (%.17g, %.17g) distance %.17g, |target| %.17g", swing.x(), swing.y(), d, n);
+             "swing (%.17g, %.17g) distance %.17g, |target| %.17g: target (%a, %a, %a)",
+             swing.x(), swing.y(), d, n, target.x(), target.y(), target.z());
   if (!std::isfinite(n)) return;  // |target| overflows: the direction is that of target / inf
   // Scaled by the largest component first, so that a tiny target has a
   // direction too.
