@@ -164,46 +164,39 @@ void BM_LimbSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_LimbSolve);
 
-// Arg: 1 uses the limit intervals, 0 steps through the swivel range only.
-void BM_LimbSearchLimits(benchmark::State& state) {
+// Searches the goals in turn; state.range(0) = 1 uses the limit intervals, 0
+// steps through the swivel range only. `rate` counts the answers of status
+// `counted`.
+void SearchGoals(benchmark::State& state, const std::vector<PoseCase>& goals, const char* rate,
+                 LimbStatus counted) {
   const ArmCases& cases = Cases();
   SwivelSearch search = cases.search;
   search.use_limit_intervals = state.range(0) != 0;
-  int64_t reached = 0, tests = 0;
+  int64_t hits = 0, tests = 0;
   size_t i = 0;
   for (auto _ : state) {
-    const PoseCase& c = cases.in_search[i++ & (kGoalCount - 1)];
+    const PoseCase& c = goals[i++ & (kGoalCount - 1)];
     LimbSolution s = SearchOnce(cases.limb, c.goal, search);
     benchmark::DoNotOptimize(s);
-    reached += s.ok();
+    hits += s.status == counted;
     tests += s.tests;
   }
-  state.counters["success_rate"] =
-      benchmark::Counter(static_cast<double>(reached), benchmark::Counter::kAvgIterations);
+  state.counters[rate] =
+      benchmark::Counter(static_cast<double>(hits), benchmark::Counter::kAvgIterations);
   state.counters["tests_per_search"] =
       benchmark::Counter(static_cast<double>(tests), benchmark::Counter::kAvgIterations);
+}
+
+// Goals with a valid swivel within the search range.
+void BM_LimbSearchLimits(benchmark::State& state) {
+  SearchGoals(state, Cases().in_search, "success_rate", LimbStatus::kReached);
 }
 BENCHMARK(BM_LimbSearchLimits)->ArgName("intervals")->Arg(0)->Arg(1);
 
 // Goals whose every swivel of the search breaks a limit: the search tries all
-// its candidates and names the joint that blocked most. Arg as above.
+// its candidates and names the joint that blocked most.
 void BM_LimbSearchBlocked(benchmark::State& state) {
-  const ArmCases& cases = Cases();
-  SwivelSearch search = cases.search;
-  search.use_limit_intervals = state.range(0) != 0;
-  int64_t blocked = 0, tests = 0;
-  size_t i = 0;
-  for (auto _ : state) {
-    const PoseCase& c = cases.blocked[i++ & (kGoalCount - 1)];
-    LimbSolution s = SearchOnce(cases.limb, c.goal, search);
-    benchmark::DoNotOptimize(s);
-    blocked += s.status == LimbStatus::kJointLimit;
-    tests += s.tests;
-  }
-  state.counters["blocked_rate"] =
-      benchmark::Counter(static_cast<double>(blocked), benchmark::Counter::kAvgIterations);
-  state.counters["tests_per_search"] =
-      benchmark::Counter(static_cast<double>(tests), benchmark::Counter::kAvgIterations);
+  SearchGoals(state, Cases().blocked, "blocked_rate", LimbStatus::kJointLimit);
 }
 BENCHMARK(BM_LimbSearchBlocked)->ArgName("intervals")->Arg(0)->Arg(1);
 

@@ -476,6 +476,21 @@ std::string Describe(const Limb& limb, const LimbGoal& goal, const SwivelSearch&
   return text;
 }
 
+// Searches with and without the intervals and expects the same answer
+// (status, swivel, joint); returns the answer with them.
+LimbSolution ExpectSameAnswer(const Limb& limb, const LimbGoal& goal, SwivelSearch s) {
+  s.use_limit_intervals = true;
+  const LimbSolution with = SolveWithSearch(limb, goal, s);
+  s.use_limit_intervals = false;
+  const LimbSolution without = SolveWithSearch(limb, goal, s);
+  SCOPED_TRACE(Describe(limb, goal, s));
+  EXPECT_EQ(with.status, without.status);
+  EXPECT_EQ(with.swivel, without.swivel);
+  EXPECT_EQ(with.joint, without.joint);
+  EXPECT_LE(with.tests, without.tests);
+  return with;
+}
+
 TEST(SwivelIntervals, ContainEverySwivelWithinRandomLimits) {
   constexpr uint64_t kSeed = 0x436f6e73657276ULL;
   constexpr int kScan = 400;
@@ -698,14 +713,7 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerWithinRandomLimits) {
       const double before = own - std::uniform_int_distribution<int>(1, 6)(rng) * s.step;
       if (before >= s.min) s.initial = before;
     }
-    const LimbSolution with = SolveWithSearch(limb, goal, s);
-    s.use_limit_intervals = false;
-    const LimbSolution without = SolveWithSearch(limb, goal, s);
-    SCOPED_TRACE(Describe(limb, goal, s));
-    ASSERT_EQ(with.status, without.status);
-    EXPECT_EQ(with.swivel, without.swivel);
-    EXPECT_EQ(with.joint, without.joint);
-    EXPECT_LE(with.tests, without.tests);
+    const LimbSolution with = ExpectSameAnswer(limb, goal, s);
     if (with.ok()) ++reached;
     if (with.status == LimbStatus::kJointLimit) ++limited;
   }
@@ -718,9 +726,8 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerWithinRandomLimits) {
 // Twists on the cut at pi, where which side atan2 gives is rounding: goals
 // whose v2 is 0 or pi at every swivel (the family of the fuzz case) and goals
 // of random configurations, with twist ranges that end at -pi or pi, or cross
-// it. The search gives the
-// same answer with the intervals as without, and the intervals hold every
-// swivel the plain solve reaches within limits.
+// it. The search gives the same answer with the intervals as without, and
+// the intervals hold every swivel the plain solve reaches within limits.
 TEST(SolveWithSearch, IntervalsChangeNoAnswerForTwistsAtPi) {
   constexpr uint64_t kSeed = 0x63757421ULL;
   constexpr int kScan = 200;
@@ -781,13 +788,7 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerForTwistsAtPi) {
         ASSERT_LE(sol.config[2], limb.limits.base_twist.max);
       }
     }
-    const LimbSolution with = SolveWithSearch(limb, goal, s);
-    s.use_limit_intervals = false;
-    const LimbSolution without = SolveWithSearch(limb, goal, s);
-    ASSERT_EQ(with.status, without.status);
-    EXPECT_EQ(with.swivel, without.swivel);
-    EXPECT_EQ(with.joint, without.joint);
-    if (with.ok()) ++reached;
+    if (ExpectSameAnswer(limb, goal, s).ok()) ++reached;
   }
   RecordProperty("reached", std::to_string(reached));
   RecordProperty("scanned_valid", std::to_string(scanned_valid));
@@ -829,14 +830,7 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerAtTinyAndHugeScales) {
     s.min = Uniform(rng, -kPi, 0);
     s.max = Uniform(rng, 0, kPi);
     s.initial = Uniform(rng, s.min, s.max);
-    const LimbSolution with = SolveWithSearch(c.limb, c.goal, s);
-    s.use_limit_intervals = false;
-    const LimbSolution without = SolveWithSearch(c.limb, c.goal, s);
-    SCOPED_TRACE(Describe(c.limb, c.goal, s));
-    ASSERT_EQ(with.status, without.status);
-    EXPECT_EQ(with.swivel, without.swivel);
-    EXPECT_EQ(with.joint, without.joint);
-    if (with.status == LimbStatus::kJointLimit) ++limited;
+    if (ExpectSameAnswer(c.limb, c.goal, s).status == LimbStatus::kJointLimit) ++limited;
   }
   RecordProperty("limited", std::to_string(limited));
   EXPECT_GT(limited, 300);
