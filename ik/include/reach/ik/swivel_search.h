@@ -58,8 +58,9 @@ using SwivelPredicate = FunctionRef<bool(const LimbSolution&)>;
 // computed and candidates they prove out of limits are skipped: not tested,
 // not shown to the predicate, but still counted against max_tests, so the
 // answer is identical to the plain search. (Skipped candidates are not solved
-// either, unless no candidate is valid: then those not out on the base swing
-// are solved to name their joint as the plain search does.)
+// either, unless no candidate is valid: then those whose joint the sets'
+// closed forms cannot name for sure are solved to name it as the plain
+// search does.)
 //
 // When no candidate is valid: the status that blocked most candidates
 // (skipped ones count as kJointLimit; ties go to kJointLimit over
