@@ -311,7 +311,7 @@ void TwistSet(const Trig& num, const Trig& den, const Range& range, double lo, d
   const bool arc = kind == ik_detail::TwistRangeKind::kArc;
   double t0 = range.min - kTwistSlack;
   double t1 = range.max + kTwistSlack;
-  if (kind == ik_detail::TwistRangeKind::kWhole || (arc && t1 - t0 >= 2.0 * kPi)) {
+  if (kind == ik_detail::TwistRangeKind::kWhole || (arc && t1 - t0 >= kTwoPi)) {
     return Whole(lo, hi, out);
   }
   if (!arc) {
@@ -335,8 +335,8 @@ void TwistSet(const Trig& num, const Trig& den, const Range& range, double lo, d
                const double cs = std::cos(phi), sn = std::sin(phi);
                const double v = std::atan2(num.At(cs, sn), den.At(cs, sn));
                if (!arc) return v >= t0 && v <= t1;
-               double turn = std::fmod(v - t0, 2.0 * kPi);  // from t0, in [0, 2 pi)
-               if (turn < 0) turn += 2.0 * kPi;
+               double turn = std::fmod(v - t0, kTwoPi);  // from t0, in [0, 2 pi)
+               if (turn < 0) turn += kTwoPi;
                return turn <= t1 - t0;
              },
              out);
@@ -813,10 +813,10 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
 
   if (!goal.has_orientation) {
     // v4 = v5 = v6 = 0 at every swivel.
-    const bool twist_ok = TwistExcess(lim.mid_twist, 0.0) <= kPad;
-    if (!twist_ok) sets->mid_twist.count = 0;
+    const double v4_excess = TwistExcess(lim.mid_twist, 0.0);  // CheckLimits' margin
+    if (!(v4_excess <= kPad)) sets->mid_twist.count = 0;
     forms.mid_fixed = true;
-    forms.mid_fixed_in = TwistExcess(lim.mid_twist, 0.0) == 0;  // CheckLimits' test
+    forms.mid_fixed_in = v4_excess == 0;
   } else {
     const Eigen::Matrix3d ry_t =
         Eigen::AngleAxisd(v3, Eigen::Vector3d::UnitY()).toRotationMatrix().transpose();
