@@ -15,6 +15,13 @@ option(REACH_BUILD_BENCH "Build the Google Benchmark suite (tests/bench)" ${PROJ
 option(REACH_BUILD_ENGINE "Build reach::engine (needs Bullet)" ON)
 option(REACH_BUILD_DEMOS "Build the command-line programs in demos/" ON)
 option(REACH_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(REACH_WARNINGS_AS_ERRORS "Treat compiler warnings in the project's own code as errors" OFF)
+option(REACH_BUILD_SCENE "Build reach::scene (needs tinyxml2, assimp)" ${REACH_BUILD_ENGINE})
+# reach::render and the scene commands of `reach` need reach::scene; without
+# it REACH_BUILD_DEMOS builds `reach ik` only.
+if(REACH_BUILD_SCENE AND NOT REACH_BUILD_ENGINE)
+  message(FATAL_ERROR "REACH_BUILD_SCENE needs REACH_BUILD_ENGINE")
+endif()
 
 include(GNUInstallDirs)
 include(cmake/ReachWarnings.cmake)
@@ -30,8 +37,7 @@ add_subdirectory(ik)
 if(REACH_BUILD_ENGINE)
   add_subdirectory(engine)
 endif()
-option(REACH_BUILD_SCENE "Build reach::scene (needs tinyxml2, assimp)" ${REACH_BUILD_ENGINE})
-if(REACH_BUILD_SCENE AND TARGET reach_engine)
+if(REACH_BUILD_SCENE)
   add_subdirectory(scene)
 endif()
 if(REACH_BUILD_DEMOS)

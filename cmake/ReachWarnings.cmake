@@ -2,3 +2,6 @@
 add_library(reach_warnings INTERFACE)
 target_compile_options(reach_warnings INTERFACE
   $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+if(REACH_WARNINGS_AS_ERRORS)
+  target_compile_options(reach_warnings INTERFACE $<BUILD_INTERFACE:-Werror>)
+endif()

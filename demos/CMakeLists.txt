@@ -1,18 +1,20 @@
-# reach::render: headless EGL/OpenGL renderer (demos/render owns its CMake).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+# The `reach` command-line program: `reach ik` always; with reach::scene also
+# reach::render (demos/render), `reach run`, `reach swing-plane` and the
+# figure demos.
+set(REACH_CLI_SOURCES reach/main.cc reach/ik_command.cc reach/ik_csv.cc)
+if(REACH_BUILD_SCENE)
   add_subdirectory(render)
-endif()
-
-# The `reach` command-line program: `reach ik`, and with the scene and render
-# layers `reach run`, `reach swing-plane` and the figure demos.
-file(GLOB REACH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reach/*.cc)
-if(NOT (TARGET reach_scene AND TARGET reach_render))
-  # Without them only `reach ik` is built.
-  list(FILTER REACH_CLI_SOURCES INCLUDE REGEX "/(main|ik_command|ik_csv)\\.cc$")
+  list(APPEND REACH_CLI_SOURCES
+    reach/options.cc
+    reach/run_command.cc
+    reach/scene_view.cc
+    reach/swing_plane_command.cc)
+else()
+  message(STATUS "REACH_BUILD_SCENE is off: `reach` has only its ik command")
 endif()
 add_executable(reach ${REACH_CLI_SOURCES})
 target_link_libraries(reach PRIVATE reach::ik reach_warnings)
-if(TARGET reach_scene AND TARGET reach_render)
+if(REACH_BUILD_SCENE)
   target_link_libraries(reach PRIVATE reach::scene reach::render)
   target_compile_definitions(reach PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              REACH_WITH_RENDER=1)
@@ -20,7 +22,7 @@ endif()
 
 # game_loop: the embedding example (create a world, add a character, set
 # targets, tick, read poses and outcomes).
-if(TARGET reach_engine AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/game_loop/main.cc)
+if(REACH_BUILD_ENGINE)
   add_executable(game_loop game_loop/main.cc)
   target_link_libraries(game_loop PRIVATE reach::engine reach_warnings)
 endif()

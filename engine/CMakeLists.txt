@@ -18,11 +18,16 @@ target_link_libraries(reach_bullet INTERFACE ${_reach_BulletDynamics} ${_reach_B
                       ${_reach_LinearMath})
 
 find_package(Threads REQUIRED)
-file(GLOB REACH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-if(NOT REACH_ENGINE_SOURCES)
-  return()
-endif()
-add_library(reach_engine ${REACH_ENGINE_SOURCES})
+add_library(reach_engine
+  src/character.cc
+  src/collision_fit.cc
+  src/collision_world.cc
+  src/default_character.cc
+  src/pose.cc
+  src/reach.cc
+  src/skeleton.cc
+  src/thread_pool.cc
+  src/world.cc)
 add_library(reach::engine ALIAS reach_engine)
 target_include_directories(reach_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

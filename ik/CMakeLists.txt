@@ -1,6 +1,17 @@
 # reach::ik: Eigen only. Swing-twist math, limb IK, limits, swivel search, behaviors.
-file(GLOB REACH_IK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-add_library(reach_ik ${REACH_IK_SOURCES})
+add_library(reach_ik
+  src/behavior.cc
+  src/limb.cc
+  src/limits.cc
+  src/posture.cc
+  src/predicates.cc
+  src/reach_motion.cc
+  src/solve.cc
+  src/swing_twist.cc
+  src/swivel_search.cc
+  src/triangulation.cc
+  src/two_arm.cc
+  src/weight.cc)
 add_library(reach::ik ALIAS reach_ik)
 set_target_properties(reach_ik PROPERTIES EXPORT_NAME ik OUTPUT_NAME reach_ik
                       POSITION_INDEPENDENT_CODE ON)

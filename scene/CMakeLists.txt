@@ -2,11 +2,19 @@
 find_package(tinyxml2 REQUIRED)
 find_package(assimp REQUIRED)
 
-file(GLOB REACH_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-if(NOT REACH_SCENE_SOURCES)
-  return()
-endif()
-add_library(reach_scene ${REACH_SCENE_SOURCES})
+add_library(reach_scene
+  src/asset_import.cc
+  src/behavior_desc.cc
+  src/export.cc
+  src/gltf_export.cc
+  src/limb_guess.cc
+  src/load_error.cc
+  src/paths.cc
+  src/scene_build.cc
+  src/scene_run.cc
+  src/xml_read.cc
+  src/xml_util.cc
+  src/xml_write.cc)
 add_library(reach::scene ALIAS reach_scene)
 target_include_directories(reach_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

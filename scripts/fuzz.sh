@@ -64,6 +64,7 @@ mkdir -p "$build"
 # to be configured, but only the fuzz targets are built.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DREACH_BUILD_FUZZERS=ON -DREACH_SANITIZE=ON -DREACH_BUILD_TESTS=ON -DREACH_BUILD_BENCH=OFF \
+      -DREACH_WARNINGS_AS_ERRORS=ON \
       -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link > "$build/configure.log" 2>&1 ||
   { cat "$build/configure.log" >&2; exit 1; }
 

@@ -1,15 +1,14 @@
-# One GoogleTest executable per layer; sources are every *_test.cc in its folder.
+# One GoogleTest executable per layer, its sources listed here.
 if(REACH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
 
+  # reach_layer_tests(<layer> SOURCES <file>... LIBS <target>...)
   function(reach_layer_tests layer)
-    file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cc)
-    if(NOT _srcs)
-      return()
-    endif()
-    add_executable(reach_${layer}_tests ${_srcs})
-    target_link_libraries(reach_${layer}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    list(TRANSFORM ARG_SOURCES PREPEND ${layer}/)
+    add_executable(reach_${layer}_tests ${ARG_SOURCES})
+    target_link_libraries(reach_${layer}_tests PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main
                           reach_warnings)
     target_include_directories(reach_${layer}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(reach_${layer}_tests PRIVATE
@@ -18,18 +17,47 @@ if(REACH_BUILD_TESTS)
                          PROPERTIES LABELS ${layer})
   endfunction()
 
-  reach_layer_tests(ik reach::ik)
-  if(TARGET reach_engine)
-    reach_layer_tests(engine reach::engine)
+  reach_layer_tests(ik LIBS reach::ik SOURCES
+    behavior_test.cc
+    limb_test.cc
+    limits_test.cc
+    no_allocation_test.cc
+    posture_test.cc
+    predicates_test.cc
+    reach_motion_test.cc
+    regression_misc_test.cc
+    regression_search_test.cc
+    regression_solve_test.cc
+    regression_test.cc
+    solve_test.cc
+    swing_twist_test.cc
+    swivel_search_test.cc
+    triangulation_test.cc
+    weight_test.cc)
+  if(REACH_BUILD_ENGINE)
+    reach_layer_tests(engine LIBS reach::engine SOURCES
+      allocation_counter_test.cc
+      character_test.cc
+      collision_world_test.cc
+      reach_test.cc
+      skeleton_test.cc
+      thread_pool_test.cc
+      world_test.cc)
   endif()
-  if(TARGET reach_scene)
-    reach_layer_tests(scene reach::scene)
-  endif()
-  if(TARGET reach)
-    add_subdirectory(demos)
-  endif()
-  if(TARGET reach_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  if(REACH_BUILD_SCENE)
+    reach_layer_tests(scene LIBS reach::scene SOURCES
+      asset_import_test.cc
+      export_test.cc
+      gltf_export_test.cc
+      malformed_test.cc
+      resource_scene_test.cc
+      rig_reach_test.cc
+      scene_test.cc
+      scene_xml_test.cc)
     add_subdirectory(render)
+  endif()
+  if(REACH_BUILD_DEMOS)
+    add_subdirectory(demos)
   endif()
 
   # An outside project finds the installed package and links reach::ik.
@@ -52,6 +80,6 @@ endif()
 # libFuzzer targets (clang only): configure a separate build with
 # -DCMAKE_CXX_COMPILER=clang++ -DREACH_BUILD_FUZZERS=ON (scripts/fuzz.sh does).
 option(REACH_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
-if(REACH_BUILD_FUZZERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+if(REACH_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()

@@ -14,10 +14,10 @@ if(REACH_BUILD_TESTS)
   set_tests_properties(MakeEnvironment.MatchesCommittedFile PROPERTIES LABELS tools)
 endif()
 
-# Hardening tools (issue 7): long-running measurements, not unit tests. Each
+# Hardening tools: long-running measurements, not unit tests. Each
 # gets a smoke test (a few ticks, every check on) so that it keeps building
 # and running; the figures come from full runs (README, docs/limits.md).
-if(TARGET reach_engine AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/soak/main.cc)
+if(REACH_BUILD_ENGINE)
   add_executable(reach_soak soak/main.cc)
   target_link_libraries(reach_soak PRIVATE reach::engine reach_warnings)
   if(REACH_BUILD_TESTS)
@@ -28,11 +28,12 @@ if(TARGET reach_engine AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/soak/main.cc)
                          LABELS tools TIMEOUT 300)
   endif()
 endif()
-if(TARGET reach_engine AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/continuity/main.cc)
+if(REACH_BUILD_ENGINE)
   add_executable(reach_continuity continuity/main.cc)
   target_link_libraries(reach_continuity PRIVATE reach::engine reach_warnings)
-  if(TARGET reach_scene)
+  if(REACH_BUILD_SCENE)
     target_link_libraries(reach_continuity PRIVATE reach::scene)
+    target_compile_definitions(reach_continuity PRIVATE REACH_CONTINUITY_SCENES=1)
   endif()
   if(REACH_BUILD_TESTS)
     add_test(NAME ReachContinuity.RunsEveryCaseForAFewTicks

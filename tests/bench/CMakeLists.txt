@@ -22,33 +22,20 @@ else()
   set(_reach_kdl_target reach_kdl)
 endif()
 
-file(GLOB REACH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
-# A benchmark of a layer is built when that layer is: scene_bench needs
-# reach::scene, render_bench reach::render, the engine's reach::engine.
-set(_reach_bench_needs
-    engine_bench reach_engine collision_bench reach_engine
-    scene_bench reach_scene render_bench reach_render)
-list(LENGTH _reach_bench_needs _n)
-math(EXPR _last "${_n} - 1")
-foreach(_i RANGE 0 ${_last} 2)
-  math(EXPR _j "${_i} + 1")
-  list(GET _reach_bench_needs ${_i} _bench)
-  list(GET _reach_bench_needs ${_j} _target)
-  if(NOT TARGET ${_target})
-    list(FILTER REACH_BENCH_SOURCES EXCLUDE REGEX "/${_bench}\\.cc$")
-  endif()
-endforeach()
-if(NOT REACH_BENCH_SOURCES)
-  return()
+# A benchmark of a layer is built when that layer is.
+set(REACH_BENCH_SOURCES behavior_bench.cc limb_bench.cc)
+set(REACH_BENCH_LIBS reach::ik)
+if(REACH_BUILD_ENGINE)
+  list(APPEND REACH_BENCH_SOURCES collision_bench.cc engine_bench.cc)
+  list(APPEND REACH_BENCH_LIBS reach::engine)
+endif()
+if(REACH_BUILD_SCENE)
+  list(APPEND REACH_BENCH_SOURCES render_bench.cc scene_bench.cc)
+  list(APPEND REACH_BENCH_LIBS reach::scene reach::render)
 endif()
 add_executable(reach_bench ${REACH_BENCH_SOURCES})
-target_link_libraries(reach_bench PRIVATE reach::ik ${_reach_kdl_target}
+target_link_libraries(reach_bench PRIVATE ${REACH_BENCH_LIBS} ${_reach_kdl_target}
                       benchmark::benchmark benchmark::benchmark_main reach_warnings)
-foreach(_target reach_engine reach_scene reach_render)
-  if(TARGET ${_target})
-    target_link_libraries(reach_bench PRIVATE ${_target})
-  endif()
-endforeach()
 target_compile_definitions(reach_bench PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Smoke test: every benchmark runs briefly and its self-checks pass (a

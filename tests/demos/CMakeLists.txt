@@ -3,24 +3,27 @@
 # data/ (run_reach.cmake checks exit code, header and the status of each row).
 
 # The command sources without main.cc, so the tests call them directly.
-file(GLOB _reach_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/reach/*.cc)
-list(FILTER _reach_cli_sources EXCLUDE REGEX "/main\\.cc$")
-if(NOT (TARGET reach_scene AND TARGET reach_render))
-  list(FILTER _reach_cli_sources INCLUDE REGEX "/(ik_command|ik_csv)\\.cc$")
+set(_reach_demos_tests ik_command_test.cc ik_csv_test.cc)
+set(_reach_cli_sources ${PROJECT_SOURCE_DIR}/demos/reach/ik_command.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/ik_csv.cc)
+if(REACH_BUILD_SCENE)
+  list(APPEND _reach_demos_tests scene_view_test.cc)
+  list(APPEND _reach_cli_sources
+    ${PROJECT_SOURCE_DIR}/demos/reach/options.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/run_command.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/scene_view.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/swing_plane_command.cc)
 endif()
-file(GLOB _reach_demos_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-if(_reach_demos_tests)
-  add_executable(reach_demos_tests ${_reach_demos_tests} ${_reach_cli_sources})
-  target_include_directories(reach_demos_tests PRIVATE ${PROJECT_SOURCE_DIR}/demos/reach)
-  target_link_libraries(reach_demos_tests PRIVATE reach::ik GTest::gtest GTest::gtest_main
-                        reach_warnings)
-  target_compile_definitions(reach_demos_tests PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(TARGET reach_scene AND TARGET reach_render)
-    target_link_libraries(reach_demos_tests PRIVATE reach::scene reach::render)
-    target_compile_definitions(reach_demos_tests PRIVATE REACH_WITH_RENDER=1)
-  endif()
-  gtest_discover_tests(reach_demos_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
+add_executable(reach_demos_tests ${_reach_demos_tests} ${_reach_cli_sources})
+target_include_directories(reach_demos_tests PRIVATE ${PROJECT_SOURCE_DIR}/demos/reach)
+target_link_libraries(reach_demos_tests PRIVATE reach::ik GTest::gtest GTest::gtest_main
+                      reach_warnings)
+target_compile_definitions(reach_demos_tests PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(REACH_BUILD_SCENE)
+  target_link_libraries(reach_demos_tests PRIVATE reach::scene reach::render)
+  target_compile_definitions(reach_demos_tests PRIVATE REACH_WITH_RENDER=1)
 endif()
+gtest_discover_tests(reach_demos_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
 
 set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
@@ -138,7 +141,7 @@ reach_cli_test(ReachIk.SolvesTheExampleGoals ARGS "ik --limb right-arm"
 
 # The rendering programs (reach::scene and reach::render): each demo runs
 # headless for a few small frames (fast, and under ASan too).
-if(TARGET reach_scene AND TARGET reach_render)
+if(REACH_BUILD_SCENE)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/demo_out)
   set(_fast "--size 96x64 --max-frames 3 --samples 0 --shadow-map 256 --quiet --no-video")
   # Long enough for the first reaches to start (they start at 0.2-0.3 s).
@@ -252,7 +255,7 @@ endif()
 
 # game_loop, the embedding example: it exits 0 only when the last frame has
 # every target reached; it says how to use it and refuses a bad argument.
-if(TARGET game_loop)
+if(REACH_BUILD_ENGINE)
   add_test(NAME GameLoop.ReachesEveryTarget COMMAND game_loop)
   set_tests_properties(GameLoop.ReachesEveryTarget PROPERTIES LABELS demos TIMEOUT 120)
   add_test(NAME GameLoop.HelpSaysHowToUseIt COMMAND game_loop --help)

@@ -6,8 +6,7 @@
 # ASan+UBSan too. Each target gets a ctest test replaying its seed corpus
 # (tests/fuzz/corpus/<name>/, regression inputs included).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(WARNING "REACH_BUILD_FUZZERS needs clang (libFuzzer): tests/fuzz skipped")
-  return()
+  message(FATAL_ERROR "REACH_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
 set(REACH_FUZZ_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
@@ -25,12 +24,13 @@ function(reach_fuzzer name)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_compile_definitions(${target} PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Replays the committed corpus once (-runs=0 runs each input, no mutation).
-  if(EXISTS ${REACH_FUZZ_CORPUS_DIR}/${name})
-    add_test(NAME Fuzz.${name}.ReplaysCorpus
-             COMMAND ${target} -runs=0 -rss_limit_mb=2048 -timeout=10
-                     ${REACH_FUZZ_CORPUS_DIR}/${name})
-    set_tests_properties(Fuzz.${name}.ReplaysCorpus PROPERTIES LABELS fuzz TIMEOUT 300)
+  if(NOT IS_DIRECTORY ${REACH_FUZZ_CORPUS_DIR}/${name})
+    message(FATAL_ERROR "fuzzer ${name} has no seed corpus in ${REACH_FUZZ_CORPUS_DIR}/${name}")
   endif()
+  add_test(NAME Fuzz.${name}.ReplaysCorpus
+           COMMAND ${target} -runs=0 -rss_limit_mb=2048 -timeout=10
+                   ${REACH_FUZZ_CORPUS_DIR}/${name})
+  set_tests_properties(Fuzz.${name}.ReplaysCorpus PROPERTIES LABELS fuzz TIMEOUT 300)
   set_property(GLOBAL APPEND PROPERTY REACH_FUZZERS ${name})
 endfunction()
 
@@ -40,7 +40,7 @@ reach_fuzzer(ik_motion LIBS reach::ik)
 reach_fuzzer(ik_swing_twist LIBS reach::ik)
 
 # `reach ik`'s CSV reader and command, compiled in (demos/reach has no library).
-if(TARGET reach)
+if(REACH_BUILD_DEMOS)
   reach_fuzzer(ik_csv
     SOURCES ${PROJECT_SOURCE_DIR}/demos/reach/ik_csv.cc ${PROJECT_SOURCE_DIR}/demos/reach/ik_command.cc
     INCLUDES ${PROJECT_SOURCE_DIR}/demos/reach
@@ -48,7 +48,7 @@ if(TARGET reach)
 endif()
 
 # The XML scene and behavior loaders, and a short run of what they build.
-if(TARGET reach_scene)
+if(REACH_BUILD_SCENE)
   reach_fuzzer(scene_xml LIBS reach::scene)
   reach_fuzzer(behavior_xml LIBS reach::scene)
 endif()

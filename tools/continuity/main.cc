@@ -50,10 +50,9 @@
 #include "reach/engine/world.h"
 #include "reach/ik/math.h"
 #include "reach/ik/solve.h"
-#if __has_include("reach/scene/scene.h")
+#ifdef REACH_CONTINUITY_SCENES  // set by CMake when reach::scene is built
 #include "reach/scene/load_error.h"
 #include "reach/scene/scene.h"
-#define REACH_CONTINUITY_SCENES 1
 #endif
 
 namespace reach {
