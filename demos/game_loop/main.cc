@@ -31,8 +31,8 @@ using reach::ReachOutcome;
 void PrintFrame(const reach::World& world, Entity hero, int frame, const HandTarget targets[2]) {
   const ReachOutcome* o = reach::GetOutcome(world, hero);
   std::printf("frame %3d  %-15s", frame, reach::ToString(o->status));
-  for (Hand hand : {Hand::kRight, Hand::kLeft}) {
-    const reach::LimbOutcome& arm = o->arms[static_cast<int>(hand)];
+  for (Hand hand : reach::kHands) {
+    const reach::LimbOutcome& arm = o->arms[hand];
     if (!arm.active) continue;
     const Eigen::Vector3d p = reach::GetHandWorld(world, hero, hand)->effector;
     const double to_go = (targets[static_cast<int>(hand)].position_ws - p).norm();
@@ -43,6 +43,14 @@ void PrintFrame(const reach::World& world, Entity hero, int frame, const HandTar
                   static_cast<int>(arm.other.size()), arm.other.data());
   }
   std::printf("  u %.2f  %.1f us\n", o->weight_used, o->seconds * 1e6);
+}
+
+// A target the engine refused (NaN, a non-unit orientation, a stale entity)
+// leaves the hand as it was; a game would log it.
+void SetTarget(reach::World& world, Entity hero, Hand hand, const HandTarget& target) {
+  const reach::TargetStatus status = reach::SetReachTarget(world, hero, hand, target);
+  if (status != reach::TargetStatus::kOk)
+    std::printf("%s hand target refused: %s\n", reach::ToString(hand), reach::ToString(status));
 }
 
 }  // namespace
@@ -86,18 +94,18 @@ int main(int argc, char** argv) {
   // 1. The worlds: entities and components, and the static environment.
   reach::World world;
   reach::CollisionWorld collision;
-  collision.AddBox("table", Eigen::Isometry3d(Eigen::Translation3d(0, 0.36, 0.75)),
-                   Eigen::Vector3d(0.6, 0.36, 0.3));
-  collision.AddBox("floor", Eigen::Isometry3d(Eigen::Translation3d(0, -0.05, 0)),
-                   Eigen::Vector3d(3, 0.05, 3));
+  if (!collision.AddBox("table", Eigen::Isometry3d(Eigen::Translation3d(0, 0.36, 0.75)),
+                        Eigen::Vector3d(0.6, 0.36, 0.3)).ok() ||
+      !collision.AddBox("floor", Eigen::Isometry3d(Eigen::Translation3d(0, -0.05, 0)),
+                        Eigen::Vector3d(3, 0.05, 3)).ok()) {
+    std::fprintf(stderr, "game_loop: the environment was refused\n");
+    return 1;
+  }
 
-  // 2. A character from a skeleton: which joints form the limbs (the default
-  //    character's definition), its relaxed pose, behaviors and body parts.
-  reach::CharacterSetup setup;
-  setup.character = reach::MakeDefaultCharacter();
-  setup.initial_pose = reach::MakeDefaultInitialPose(*setup.character);
-  setup.behaviors = reach::MakeDefaultBehaviors();
-  setup.parts = reach::DefaultBodyParts(setup.character->skeleton());
+  // 2. A character: which joints form the limbs, its relaxed pose (p_init),
+  //    behaviors and body parts; the default character's in one call
+  //    (AddCharacter throws std::invalid_argument for a setup it refuses).
+  const reach::CharacterSetup setup = reach::MakeDefaultCharacterSetup();
   const Entity hero = reach::AddCharacter(world, setup, &collision);
 
   // 3. Targets: the right hand to a point above the table, palm down.
@@ -105,11 +113,11 @@ int main(int argc, char** argv) {
   targets[0].position_ws = Eigen::Vector3d(-0.25, 0.95, 0.38);
   targets[0].orientation_ws = Eigen::Quaterniond(Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitY()));
   targets[0].duration = 0.8;
-  reach::SetReachTarget(world, hero, Hand::kRight, targets[0]);
+  SetTarget(world, hero, Hand::kRight, targets[0]);
   std::printf("right hand -> (%.2f %.2f %.2f)\n", targets[0].position_ws.x(),
               targets[0].position_ws.y(), targets[0].position_ws.z());
 
-  reach::ThreadPool pool(1);  // characters tick on two threads, results as serial
+  reach::ThreadPool pool(2);  // characters tick on two threads, results as serial
   reach::TickOptions options;
   options.dt = 1.0 / 60.0;
   options.collision = &collision;
@@ -120,7 +128,7 @@ int main(int argc, char** argv) {
       // Mid-motion the target moves: the hand replans from where it is.
       targets[0].position_ws = Eigen::Vector3d(-0.35, 1.10, 0.30);
       targets[0].has_orientation = false;
-      reach::SetReachTarget(world, hero, Hand::kRight, targets[0]);
+      SetTarget(world, hero, Hand::kRight, targets[0]);
       std::printf("right hand retargeted -> (%.2f %.2f %.2f)\n", targets[0].position_ws.x(),
                   targets[0].position_ws.y(), targets[0].position_ws.z());
     }
@@ -129,7 +137,7 @@ int main(int argc, char** argv) {
       targets[1].position_ws = Eigen::Vector3d(0.30, 0.95, 0.35);
       targets[1].has_orientation = false;
       targets[1].duration = 0.7;
-      reach::SetReachTarget(world, hero, Hand::kLeft, targets[1]);
+      SetTarget(world, hero, Hand::kLeft, targets[1]);
       std::printf("left hand -> (%.2f %.2f %.2f)\n", targets[1].position_ws.x(),
                   targets[1].position_ws.y(), targets[1].position_ws.z());
     }
@@ -145,8 +153,8 @@ int main(int argc, char** argv) {
 
   const ReachOutcome* last = reach::GetOutcome(world, hero);
   bool arrived = last->status == LimbStatus::kReached;
-  for (int h = 0; h < 2; ++h)
-    if (last->arms[h].active) arrived = arrived && last->arms[h].arrived;
+  for (const reach::LimbOutcome& arm : last->arms)
+    if (arm.active) arrived = arrived && arm.arrived;
   std::printf("%s\n", arrived ? "all targets reached" : "not every target reached");
   return arrived ? 0 : 1;
 }

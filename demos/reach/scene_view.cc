@@ -216,33 +216,33 @@ void SceneView::Observe(const SceneRun& run) {
 void SceneView::DrawHands(SceneRun& run, int character) {
   const Entity e = run.entity(character);
   const CharacterComponent* cc = run.world().Get<CharacterComponent>(e);
-  const ReachComponent* rc = run.world().Get<ReachComponent>(e);
-  if (cc == nullptr || rc == nullptr) return;
+  if (cc == nullptr) return;
   Renderer& r = *renderer_;
   for (int h = 0; h < 2; ++h) {
-    const ReachHand& hand = rc->hands[static_cast<size_t>(h)];
+    const std::optional<HandGoal> hand = GetHandGoal(run.world(), e, static_cast<Hand>(h));
     const std::vector<Eigen::Vector3d>& trail = characters_[static_cast<size_t>(character)].trail[static_cast<size_t>(h)];
     if (options_.trails && trail.size() >= 2) {
       r.DrawPolyline(trail, 0.006, Style(Rgb(kTrailColor)).Shadow(false));
     }
-    if (!hand.active) continue;
+    if (!hand || !hand->active) continue;
     if (options_.targets) {
-      const Eigen::Vector3d target = hand.target.position_ws;
+      const Eigen::Vector3d target = hand->target.position_ws;
       r.DrawCross(target, 0.09, 0.009, Style(Rgb(kHandColor[h])).Lit(false).XRay().Shadow(false));
       r.DrawSphere(target, 0.018, Style(Rgb(kHandColor[h])).XRay().Shadow(false));
       // The planned straight path of the current motion (world space, as
       // the engine plans it).
       path_.clear();
       HandState state;
-      const double t0 = hand.motion.start_time(), t1 = hand.motion.end_time();
-      for (int i = 0; i <= 24; ++i) {
-        if (hand.motion.Evaluate(t0 + (t1 - t0) * i / 24.0, &state) != ReachMotionStatus::kOk) break;
-        path_.push_back(state.position);
+      if (const ReachMotion* motion = GetReachMotion(run.world(), e, static_cast<Hand>(h))) {
+        const double t0 = motion->start_time(), t1 = motion->end_time();
+        for (int i = 0; i <= 24; ++i) {
+          if (motion->Evaluate(t0 + (t1 - t0) * i / 24.0, &state) != ReachMotionStatus::kOk) break;
+          path_.push_back(state.position);
+        }
       }
       if (path_.size() >= 2) r.DrawPolyline(path_, 0.003, Style(Rgb(kPathColor[h])).XRay().Shadow(false));
-      if (hand.goal_valid) {
-        r.DrawSphere(ToWorld(cc->model_to_world, hand.goal_ms), 0.012,
-                     Style(Rgb(kHandColor[h])).Lit(false).Shadow(false));
+      if (hand->valid) {
+        r.DrawSphere(hand->position_ws, 0.012, Style(Rgb(kHandColor[h])).Lit(false).Shadow(false));
       }
     }
     if (options_.orbits) {
@@ -273,19 +273,20 @@ void SceneView::DrawHands(SceneRun& run, int character) {
 void SceneView::DrawContacts(SceneRun& run, int character) {
   const Entity e = run.entity(character);
   const CharacterComponent* cc = run.world().Get<CharacterComponent>(e);
-  const ReachComponent* rc = run.world().Get<ReachComponent>(e);
-  if (cc == nullptr || rc == nullptr || !rc->body.valid()) return;
+  const ReachSettings* settings = GetReachSettings(run.world(), e);
+  const CharacterBodyId body = GetCollisionBody(run.world(), e);
+  if (cc == nullptr || settings == nullptr || !body.valid()) return;
   bones_.resize(cc->pose.model.size());
   for (size_t j = 0; j < bones_.size(); ++j) bones_[j] = cc->pose.model[j].ToIsometry();
   CollisionWorld& collision = run.collision();
-  if (collision.SetBoneTransforms(rc->body, cc->model_to_world.ToIsometry(), bones_) !=
+  if (collision.SetBoneTransforms(body, cc->model_to_world.ToIsometry(), bones_) !=
       CollisionStatus::kOk) {
     return;
   }
   QueryOptions query;
-  query.clearance = rc->settings.clearance;
+  query.clearance = settings->clearance;
   const auto start = std::chrono::steady_clock::now();
-  const CollisionReport report = collision.QueryBody(rc->body, contacts_, query);
+  const CollisionReport report = collision.QueryBody(body, contacts_, query);
   last_query_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (report.status != CollisionStatus::kOk) return;
   for (int i = 0; i < report.contact_count; ++i) {

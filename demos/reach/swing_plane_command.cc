@@ -406,7 +406,7 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
     return kExitFailure;
   }
   const SceneCharacter& sc = scene->characters[static_cast<size_t>(character)];
-  const BodyBehavior& behavior = *sc.setup.behaviors[static_cast<size_t>(hand)];
+  const BodyBehavior& behavior = *sc.setup.behaviors[hand];
   if (!query) {
     // The centroid of the first triangle with no frame key: strictly inside
     // it, so all three keys get a weight.
@@ -428,7 +428,7 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
   SceneRun run(scene);
   const Entity entity = run.entity(character);
   const CharacterComponent* cc = run.world().Get<CharacterComponent>(entity);
-  const ReachComponent* rc = run.world().Get<ReachComponent>(entity);
+  const std::optional<ReachAnchors> anchors = GetReachAnchors(run.world(), entity);
   const LimbAdapter& limb = cc->character->limb(ArmOf(hand));
   const double angle = query->norm();
   const Eigen::Vector3d dir_bs =
@@ -437,9 +437,8 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
                             Eigen::Vector3d::UnitZ())
           : Eigen::Vector3d::UnitZ();
   const double reach_length = limb.limb.upper + limb.limb.lower + limb.limb.end_offset.norm();
-  const Eigen::Vector3d target_ms = rc->init_shoulder_ms[static_cast<size_t>(hand)] * (fraction * reach_length * dir_bs);
   HandTarget target;
-  target.position_ws = cc->model_to_world * target_ms;
+  target.position_ws = anchors->shoulder_ws[hand] * (fraction * reach_length * dir_bs);
   target.has_orientation = false;
   target.animate = false;
   if (SetReachTarget(run.world(), entity, hand, target) != TargetStatus::kOk) {
@@ -447,18 +446,18 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
     return kExitFailure;
   }
   run.Step(1.0 / 30);
-  const ReachHand& rh = rc->hands[static_cast<size_t>(hand)];
-  const ReachOutcome& outcome = rc->outcome;
+  const BehaviorSample& sample = *GetBehaviorSample(run.world(), entity, hand);
+  const ReachOutcome& outcome = *GetOutcome(run.world(), entity);
 
   // The figure.
   Image figure(width, height, 255, 255, 255);
   SwingPlot plot;
   plot.behavior = &behavior;
-  plot.query = rh.sample.swing;  // what the tick evaluated (equals the query up to rounding)
-  plot.keys = rh.sample.keys;
-  plot.weights = rh.sample.weights;
-  std::string behavior_name = sc.behavior_descs[static_cast<size_t>(hand)]
-                                  ? sc.behavior_descs[static_cast<size_t>(hand)]->name
+  plot.query = sample.swing;  // what the tick evaluated (equals the query up to rounding)
+  plot.keys = sample.keys;
+  plot.weights = sample.weights;
+  std::string behavior_name = sc.behavior_descs[hand]
+                                  ? sc.behavior_descs[hand]->name
                                   : std::string("behavior");
   plot.title = "BEHAVIOR " + behavior_name + " (" + ToString(hand) + " ARM): SWING PLANE";
   DrawSwingPlot(plot, 0, 0, height, &figure);
@@ -494,7 +493,7 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
     std::copy_n(render.pixel(0, y), static_cast<size_t>(ro.width) * 3, figure.pixel(height, y));
   }
   const int ts = std::max(1, static_cast<int>(std::lround(height / 480.0)));
-  const LimbOutcome& arm_outcome = outcome.arms[static_cast<size_t>(hand)];
+  const LimbOutcome& arm_outcome = outcome.arms[hand];
   char caption[200];
   std::snprintf(caption, sizeof caption, "POSTURE: P_B BLENDED WITH U = %.2f (F_WEIGHT %.2f)", outcome.weight_used,
                 outcome.weight);
@@ -515,7 +514,7 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
   out << "swing plane of " << behavior_name << " (" << ToString(hand) << " arm of " << sc.name
       << "): query (" << Degrees1(plot.query.x()) << ", " << Degrees1(plot.query.y()) << ") deg in the triangle of keys "
       << plot.keys[0] << ", " << plot.keys[1] << ", " << plot.keys[2] << " with weights " << plot.weights[0] << ", "
-      << plot.weights[1] << ", " << plot.weights[2] << "; arm " << ToString(outcome.arms[static_cast<size_t>(hand)].status)
+      << plot.weights[1] << ", " << plot.weights[2] << "; arm " << ToString(outcome.arms[hand].status)
       << ", u = " << outcome.weight_used << "\nwrote " << out_path << '\n';
   return out.flush() ? kExitOk : kExitFailure;
 }

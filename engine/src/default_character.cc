@@ -286,11 +286,22 @@ std::shared_ptr<const BodyBehavior> MakeDefaultBehavior(
   return behavior;
 }
 
-std::array<std::shared_ptr<const BodyBehavior>, 2> MakeDefaultBehaviors(
+ByHand<std::shared_ptr<const BodyBehavior>> MakeDefaultBehaviors(
     const BehaviorJointNames& names) {
   const std::shared_ptr<const PostureLayout> layout = DefaultBehaviorLayout(names);
-  return {MakeDefaultBehavior(LimbKind::kRightArm, layout, names),
-          MakeDefaultBehavior(LimbKind::kLeftArm, layout, names)};
+  ByHand<std::shared_ptr<const BodyBehavior>> behaviors;
+  behaviors[Hand::kRight] = MakeDefaultBehavior(LimbKind::kRightArm, layout, names);
+  behaviors[Hand::kLeft] = MakeDefaultBehavior(LimbKind::kLeftArm, layout, names);
+  return behaviors;
+}
+
+CharacterSetup MakeDefaultCharacterSetup() {
+  CharacterSetup setup;
+  setup.character = MakeDefaultCharacter();
+  setup.initial_pose = MakeDefaultInitialPose(*setup.character);
+  setup.behaviors = MakeDefaultBehaviors();
+  setup.parts = DefaultBodyParts(setup.character->skeleton());
+  return setup;
 }
 
 }  // namespace reach

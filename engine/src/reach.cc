@@ -9,6 +9,7 @@
 
 #include "reach/ik/assert.h"
 #include "reach/ik/math.h"
+#include "reach_state.h"
 
 namespace reach {
 namespace {
@@ -84,7 +85,11 @@ void RecordSolution(const LimbSolution& s, LimbOutcome* out) {
 
 void SyncBones(const CharacterComponent& cc, ReachComponent& rc, CollisionWorld& collision) {
   for (size_t j = 0; j < rc.bones_ms.size(); ++j) rc.bones_ms[j] = cc.pose.model[j].ToIsometry();
-  collision.SetBoneTransforms(rc.body, cc.model_to_world.ToIsometry(), rc.bones_ms);
+  // The placement is rigid (checked by the tick) and the pose finite (the
+  // tick never writes a non-finite one), so only a removed body can fail.
+  const CollisionStatus status =
+      collision.SetBoneTransforms(rc.body, cc.model_to_world.ToIsometry(), rc.bones_ms);
+  REACH_ASSERT(status == CollisionStatus::kOk, "the character's collision body was removed");
 }
 
 struct LegResult {
@@ -102,8 +107,9 @@ LegResult SolveLegs(const Character& ch, ReachComponent& rc, double max_drift, P
                                           rc.feet_ms[i].orientation, true, false);
     SwivelSearch search = DefaultSearch(leg.kind);
     search.initial = rc.leg_swivel[i];
-    const LimbSolution s = SolveContinuous(leg.limb, goal, search, rc.leg_has_prev[i],
-                                           rc.leg_prev_swivel[i], max_drift, {});
+    const bool has_prev = rc.settings.continuity && rc.leg_has_prev[i];
+    const LimbSolution s =
+        SolveContinuous(leg.limb, goal, search, has_prev, rc.leg_prev_swivel[i], max_drift, {});
     LimbOutcome& lo = out->legs[i];
     lo.active = true;
     RecordSolution(s, &lo);
@@ -185,14 +191,17 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
     if (!TargetSwing(target_bs, &swing, &distance)) continue;  // at the shoulder
     if (rc.behaviors[h]->Evaluate(swing, &hand.cursor, &hand.sample) == BehaviorStatus::kInvalidInput)
       continue;
-    EvaluateWeight(rc.weight, distance, &hand.weight);
+    // A weight function AddCharacter accepted fails only for a non-finite
+    // distance, and then gives u = 0: the initial posture.
+    static_cast<void>(EvaluateWeight(rc.weight, distance, &hand.weight));
     behaving[behaving_count++] = h;
   }
   double u = 0;
   if (behaving_count == 2) {
     // Two-arm control: joints both set are blended, the others copied.
-    MergeArmPostures(rc.hands[1].sample.posture, rc.hands[0].sample.posture,
-                     rc.settings.right_weight, &rc.merged);
+    // right_weight is finite (settings are checked), so the merge succeeds.
+    static_cast<void>(MergeArmPostures(rc.hands[1].sample.posture, rc.hands[0].sample.posture,
+                                       rc.settings.right_weight, &rc.merged));
     u = std::max(rc.hands[0].weight, rc.hands[1].weight);
   } else if (behaving_count == 1) {
     rc.merged = rc.hands[behaving[0]].sample.posture;
@@ -209,7 +218,8 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
     const double uk = behaving_count == 0 ? 0.0 : u * (1.0 - double(k) / double(steps));
     pose.local = rc.init_pose.local;
     if (behaving_count > 0) {
-      InterpBehavior(rc.init_posture, rc.merged, uk, &rc.blended);
+      // uk is within [0, 1] and both postures are on the behaviors' layout.
+      static_cast<void>(InterpBehavior(rc.init_posture, rc.merged, uk, &rc.blended));
       rc.binding->Apply(rc.blended, &pose);
     }
     UpdateModel(sk, &pose);
@@ -243,7 +253,7 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
                         hand.target.has_orientation, true);
     const bool sampled = behaving_count > 0 &&
                          (behaving[0] == h || (behaving_count == 2 && behaving[1] == h));
-    const SwivelSearch& search = sampled ? hand.sample.search : rc.arm_search[h];
+    const SwivelSearch& search = sampled ? hand.sample.search : rc.settings.arm_search[h];
     const std::span<Transform> chain_ms(rc.chain_ms.data(), arm.chain.size());
     const std::span<BonePlacement> placements(rc.placements.data(), arm.chain.size());
     const Eigen::Isometry3d to_world = cc.model_to_world.ToIsometry();
@@ -271,8 +281,9 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
     };
     SwivelPredicate predicate;
     if (use_collision) predicate = collision_free;
-    const LimbSolution s = SolveContinuous(arm.limb, goal, search, hand.has_prev, hand.prev_swivel,
-                                           max_drift, predicate);
+    const bool has_prev = rc.settings.continuity && hand.has_prev;
+    const LimbSolution s =
+        SolveContinuous(arm.limb, goal, search, has_prev, hand.prev_swivel, max_drift, predicate);
     RecordSolution(s, &ao);
     if (s.status != LimbStatus::kCollision) ao.part = ao.other = {};
     if (s.ok()) {
@@ -325,6 +336,20 @@ void ForEachCharacter(World& world, const TickOptions& options, F&& f) {
 
 void Fail(const std::string& message) { throw std::invalid_argument("AddCharacter: " + message); }
 
+// Why settings are out of range, or null when they are within.
+const char* SettingsError(const ReachSettings& st) {
+  if (!IsFinite(st.right_weight)) return "right_weight must be finite";
+  if (st.correction_steps < 1) return "correction_steps must be >= 1";
+  if (!IsFinite(st.swivel_rate) || st.swivel_rate < 0) return "swivel_rate must be finite and >= 0";
+  if (!IsFinite(st.clearance) || st.clearance < 0) return "clearance must be finite and >= 0";
+  double duration = 0;
+  if (FittsDuration(st.fitts, 0, &duration) != ReachMotionStatus::kOk) return "fitts law out of range";
+  for (const SwivelSearch& search : st.arm_search) {
+    if (!IsValid(search)) return "arm_search out of range";
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 const char* ToString(Hand hand) { return hand == Hand::kRight ? "right" : "left"; }
@@ -346,6 +371,7 @@ const char* ToString(TargetStatus status) {
     case TargetStatus::kOk: return "ok";
     case TargetStatus::kStaleEntity: return "stale_entity";
     case TargetStatus::kInvalidTarget: return "invalid_target";
+    case TargetStatus::kInvalidSettings: return "invalid_settings";
   }
   return "unknown";
 }
@@ -357,9 +383,7 @@ Entity AddCharacter(World& world, const CharacterSetup& setup, CollisionWorld* c
   const int n = sk.joint_count();
   if (!IsRigid(setup.model_to_world)) Fail("model_to_world must be finite with a unit rotation");
   const ReachSettings& st = setup.settings;
-  if (!IsFinite(st.right_weight) || st.correction_steps < 1 || !IsFinite(st.swivel_rate) ||
-      st.swivel_rate < 0 || !IsFinite(st.clearance) || st.clearance < 0)
-    Fail("settings out of range");
+  if (const char* why = SettingsError(st)) Fail(std::string("settings: ") + why);
 
   std::shared_ptr<const PostureLayout> layout;
   for (const auto& b : setup.behaviors) {
@@ -402,7 +426,6 @@ Entity AddCharacter(World& world, const CharacterSetup& setup, CollisionWorld* c
   for (int h = 0; h < 2; ++h) {
     const LimbAdapter& arm = ch.limb(ArmOf(static_cast<Hand>(h)));
     rc.init_shoulder_ms[h] = LimbBaseFrame(arm, cc.pose);
-    rc.arm_search[h] = DefaultSearch(arm.kind);
     if (rc.behaviors[h]) rc.hands[h].sample = rc.behaviors[h]->MakeSample();
     rc.arm_joints[h].assign(n, 0);
     for (int j = 0; j < n; ++j) rc.arm_joints[h][j] = sk.IsAncestor(arm.base, j) ? 1 : 0;
@@ -450,8 +473,10 @@ Entity AddCharacter(World& world, const CharacterSetup& setup, CollisionWorld* c
 bool RemoveCharacter(World& world, Entity entity, CollisionWorld* collision) {
   if (!world.Alive(entity)) return false;
   if (const ReachComponent* rc = world.Get<ReachComponent>(entity);
-      rc != nullptr && collision != nullptr && rc->body.valid())
-    collision->RemoveBody(rc->body);
+      rc != nullptr && collision != nullptr && rc->body.valid()) {
+    // kUnknownId: the game removed the body already; the character goes all the same.
+    static_cast<void>(collision->RemoveBody(rc->body));
+  }
   return world.Destroy(entity);
 }
 
@@ -460,7 +485,7 @@ TargetStatus SetReachTarget(World& world, Entity entity, Hand hand, const HandTa
   const CharacterComponent* cc = world.Get<CharacterComponent>(entity);
   if (rc == nullptr || cc == nullptr) return TargetStatus::kStaleEntity;
   if (!ValidTarget(target)) return TargetStatus::kInvalidTarget;
-  ReachHand& h = rc->hands[static_cast<int>(hand)];
+  ReachHand& h = rc->hands[hand];
   if (target.animate) {
     const LimbEnd now = ReadLimbEnd(cc->character->limb(ArmOf(hand)), cc->pose);
     const Vector3d from_ws = cc->model_to_world * now.effector;
@@ -491,12 +516,85 @@ TargetStatus ClearReachTarget(World& world, Entity entity, Hand hand) {
   ReachComponent* rc = world.Get<ReachComponent>(entity);
   if (rc == nullptr || world.Get<CharacterComponent>(entity) == nullptr)
     return TargetStatus::kStaleEntity;
-  ReachHand& h = rc->hands[static_cast<int>(hand)];
+  ReachHand& h = rc->hands[hand];
   h.active = false;
   h.moving = false;
   h.goal_valid = false;
   h.has_prev = false;
   return TargetStatus::kOk;
+}
+
+TargetStatus SetReachSettings(World& world, Entity entity, const ReachSettings& settings) {
+  ReachComponent* rc = world.Get<ReachComponent>(entity);
+  if (rc == nullptr || world.Get<CharacterComponent>(entity) == nullptr)
+    return TargetStatus::kStaleEntity;
+  if (SettingsError(settings) != nullptr) return TargetStatus::kInvalidSettings;
+  rc->settings = settings;
+  return TargetStatus::kOk;
+}
+
+const ReachSettings* GetReachSettings(const World& world, Entity entity) {
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  return rc == nullptr ? nullptr : &rc->settings;
+}
+
+std::optional<HandGoal> GetHandGoal(const World& world, Entity entity, Hand hand) {
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(entity);
+  if (rc == nullptr || cc == nullptr) return std::nullopt;
+  const ReachHand& h = rc->hands[hand];
+  HandGoal g;
+  g.active = h.active;
+  g.target = h.target;
+  g.moving = h.moving;
+  g.valid = h.active && h.goal_valid;
+  g.position_ws = cc->model_to_world * h.goal_ms;
+  g.orientation_ws = (cc->model_to_world.rotation * h.goal_orientation_ms).normalized();
+  return g;
+}
+
+const ReachMotion* GetReachMotion(const World& world, Entity entity, Hand hand) {
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  if (rc == nullptr || !rc->hands[hand].active || !rc->hands[hand].moving) return nullptr;
+  return &rc->hands[hand].motion;
+}
+
+const BehaviorSample* GetBehaviorSample(const World& world, Entity entity, Hand hand) {
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  if (rc == nullptr || !rc->behaviors[hand]) return nullptr;
+  return &rc->hands[hand].sample;
+}
+
+double GetReachTime(const World& world, Entity entity) {
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  return rc == nullptr ? 0.0 : rc->time;
+}
+
+std::optional<ReachAnchors> GetReachAnchors(const World& world, Entity entity) {
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(entity);
+  if (rc == nullptr || cc == nullptr) return std::nullopt;
+  ReachAnchors a;
+  for (const Hand h : kHands) a.shoulder_ws[h] = cc->model_to_world * rc->init_shoulder_ms[h];
+  for (int i = 0; i < 2; ++i) {
+    const LimbEnd& f = rc->feet_ms[i];
+    LimbEnd& out = a.feet_ws[i];
+    out.mid = cc->model_to_world * f.mid;
+    out.end = cc->model_to_world * f.end;
+    out.effector = cc->model_to_world * f.effector;
+    out.orientation = (cc->model_to_world.rotation * f.orientation).normalized();
+  }
+  return a;
+}
+
+const Pose* GetInitialPose(const World& world, Entity entity) {
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  return rc == nullptr ? nullptr : &rc->init_pose;
+}
+
+CharacterBodyId GetCollisionBody(const World& world, Entity entity) {
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  return rc == nullptr ? CharacterBodyId{} : rc->body;
 }
 
 const Pose* GetPose(const World& world, Entity entity) {

@@ -6,10 +6,10 @@
 
 namespace reach {
 
-ThreadPool::ThreadPool(int workers) {
-  REACH_ASSERT(workers >= 0, "ThreadPool: negative worker count");
-  threads_.reserve(workers);
-  for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { WorkerLoop(); });
+ThreadPool::ThreadPool(int threads) {
+  REACH_ASSERT(threads >= 1, "ThreadPool: needs at least one thread (the caller's)");
+  threads_.reserve(threads - 1);
+  for (int i = 1; i < threads; ++i) threads_.emplace_back([this] { WorkerLoop(); });
 }
 
 ThreadPool::~ThreadPool() {

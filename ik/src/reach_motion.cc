@@ -166,7 +166,7 @@ ReachMotionStatus ReachMotion::Retarget(double time, const Eigen::Vector3d& to_p
     return ReachMotionStatus::kInvalidInput;
   }
   HandState from;
-  Evaluate(time, &from);
+  if (Evaluate(time, &from) != ReachMotionStatus::kOk) return ReachMotionStatus::kInvalidInput;
   if (!IsRepresentableMotion(time, duration, from, to_position - from.position)) {
     return ReachMotionStatus::kInvalidInput;
   }
@@ -179,7 +179,7 @@ ReachMotionStatus ReachMotion::Retarget(double time, const Eigen::Vector3d& to_p
                                         const FittsLaw& law) {
   if (!std::isfinite(time) || !IsFinite(to_position)) return ReachMotionStatus::kInvalidInput;
   HandState from;
-  Evaluate(time, &from);
+  if (Evaluate(time, &from) != ReachMotionStatus::kOk) return ReachMotionStatus::kInvalidInput;
   double duration = 0;
   if (FittsDuration(law, (to_position - from.position).norm(), &duration) !=
       ReachMotionStatus::kOk) {

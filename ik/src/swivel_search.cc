@@ -48,15 +48,6 @@ namespace {
 // ---------------------------------------------------------------------------
 // Search parameters and the candidate lattice.
 
-// Ends beyond kMaxSearchSwivel are refused: past it the ulp of phi outgrows
-// the intervals' pad, and near DBL_MAX a midpoint overflows.
-bool ValidSearch(const SwivelSearch& s) {
-  return IsFinite(s.initial) && IsFinite(s.min) && IsFinite(s.max) && IsFinite(s.step) &&
-         IsFinite(s.growth) && s.min <= s.max && s.step > 0 && s.growth >= 0 &&
-         s.max_tests >= 1 && s.initial >= s.min && s.initial <= s.max &&
-         std::abs(s.min) <= kMaxSearchSwivel && std::abs(s.max) <= kMaxSearchSwivel;
-}
-
 // The candidates in the order the paper tries them: initial, then
 // initial + d_k and initial - d_k for k = 1, 2, ... with
 // d_k = k step + growth k (k - 1) / 2 (the increment grows by `growth` after
@@ -916,6 +907,15 @@ bool SwivelIntervalSet::Contains(double phi) const {
   return false;
 }
 
+// Ends beyond kMaxSearchSwivel are refused: past it the ulp of phi outgrows
+// the intervals' pad, and near DBL_MAX a midpoint overflows.
+bool IsValid(const SwivelSearch& s) {
+  return IsFinite(s.initial) && IsFinite(s.min) && IsFinite(s.max) && IsFinite(s.step) &&
+         IsFinite(s.growth) && s.min <= s.max && s.step > 0 && s.growth >= 0 &&
+         s.max_tests >= 1 && s.initial >= s.min && s.initial <= s.max &&
+         std::abs(s.min) <= kMaxSearchSwivel && std::abs(s.max) <= kMaxSearchSwivel;
+}
+
 SwivelSearch DefaultSearch(LimbKind kind) {
   SwivelSearch s;  // the paper's arm values: 30 deg within -15..130 deg
   if (kind == LimbKind::kRightLeg || kind == LimbKind::kLeftLeg) {
@@ -933,7 +933,7 @@ SwivelSearch DefaultSearch(LimbKind kind) {
 LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const SwivelSearch& search,
                              SwivelPredicate predicate) {
   LimbSolution result;
-  if (!ValidSearch(search)) {
+  if (!IsValid(search)) {
     result.status = LimbStatus::kInvalidInput;
     result.tests = 0;
     return result;
@@ -1026,7 +1026,7 @@ LimbStatus ComputeSwivelIntervals(const Limb& limb, const LimbGoal& goal,
                                   const SwivelSearch& search, SwivelIntervalSet* out) {
   REACH_ASSERT(out != nullptr, "ComputeSwivelIntervals needs an output set");
   out->count = 0;
-  if (!ValidSearch(search)) return LimbStatus::kInvalidInput;
+  if (!IsValid(search)) return LimbStatus::kInvalidInput;
   const LimbSolution sol = Solve(limb, goal, search.initial);
   if (sol.status != LimbStatus::kReached && sol.status != LimbStatus::kJointLimit) {
     return sol.status;

@@ -22,7 +22,8 @@ int Severity(BehaviorStatus s) {
 PostureStatus MergeArmPostures(const Posture& left, const Posture& right, double right_weight,
                                Posture* out) {
   if (!std::isfinite(right_weight)) {
-    Lerp(left, right, kAmbidextrous, out);
+    // Still a posture the caller can use; what it learns is the bad weight.
+    static_cast<void>(Lerp(left, right, kAmbidextrous, out));
     return PostureStatus::kInvalidInput;
   }
   return Lerp(left, right, right_weight, out);

@@ -148,19 +148,20 @@ FrameReport ReportFrame(const World& world, Entity entity, int character, double
   FrameReport r;
   r.time = time;
   r.character = character;
-  const ReachComponent* rc = world.Get<ReachComponent>(entity);
   const CharacterComponent* cc = world.Get<CharacterComponent>(entity);
-  if (rc == nullptr || cc == nullptr) return r;
-  const ReachOutcome& o = rc->outcome;
-  for (int h = 0; h < 2; ++h) {
-    HandReport& hr = r.hands[static_cast<size_t>(h)];
-    const ReachHand& hand = rc->hands[static_cast<size_t>(h)];
-    const LimbOutcome& arm = o.arms[static_cast<size_t>(h)];
-    hr.active = hand.active;
-    hr.goal_ws = cc->model_to_world * hand.goal_ms;
-    const std::optional<LimbEnd> end = GetHandWorld(world, entity, static_cast<Hand>(h));
+  const ReachOutcome* outcome = GetOutcome(world, entity);
+  const std::optional<ReachAnchors> anchors = GetReachAnchors(world, entity);
+  if (cc == nullptr || outcome == nullptr || !anchors) return r;
+  const ReachOutcome& o = *outcome;
+  for (const Hand h : kHands) {
+    HandReport& hr = r.hands[h];
+    const HandGoal goal = GetHandGoal(world, entity, h).value_or(HandGoal{});
+    const LimbOutcome& arm = o.arms[h];
+    hr.active = goal.active;
+    hr.goal_ws = goal.position_ws;
+    const std::optional<LimbEnd> end = GetHandWorld(world, entity, h);
     if (end) hr.achieved_ws = end->effector;
-    hr.error = hand.active && hand.goal_valid ? (hr.goal_ws - hr.achieved_ws).norm() : 0.0;
+    hr.error = goal.valid ? (hr.goal_ws - hr.achieved_ws).norm() : 0.0;
     hr.status = arm.status;
     hr.swivel = arm.swivel;
     hr.tests = arm.tests;
@@ -169,7 +170,8 @@ FrameReport ReportFrame(const World& world, Entity entity, int character, double
   for (int leg = 0; leg < 2; ++leg) {
     const LimbKind kind = leg == 0 ? LimbKind::kRightLeg : LimbKind::kLeftLeg;
     const LimbEnd now = ReadLimbEnd(cc->character->limb(kind), cc->pose);
-    r.feet_error = std::max(r.feet_error, (now.effector - rc->feet_ms[static_cast<size_t>(leg)].effector).norm());
+    const Eigen::Vector3d now_ws = cc->model_to_world * now.effector;
+    r.feet_error = std::max(r.feet_error, (now_ws - anchors->feet_ws[static_cast<size_t>(leg)].effector).norm());
   }
   r.status = o.status;
   r.stage = o.stage;

@@ -424,7 +424,7 @@ class Builder {
     // The union of the behaviors' joints, resolved: one layout for both hands.
     std::vector<JointSpec> specs;
     std::map<std::string, std::pair<JointType, SourceLocation>> types;
-    std::array<std::optional<BehaviorDesc>, 2> descs;
+    ByHand<std::optional<BehaviorDesc>> descs;
     std::array<SourceLocation, 2> ref_where;
     // Right first, so that the layout does not depend on the order in the file.
     std::vector<const BehaviorRefDesc*> refs;
@@ -470,8 +470,8 @@ class Builder {
                                it->second.second.file + ":" + std::to_string(it->second.second.line) + ")");
         }
       }
-      const int hand = r->arm == LimbKind::kRightArm ? 0 : 1;
-      descs[static_cast<size_t>(hand)] = std::move(b);
+      const Hand hand = r->arm == LimbKind::kRightArm ? Hand::kRight : Hand::kLeft;
+      descs[hand] = std::move(b);
       ref_where[static_cast<size_t>(hand)] = r->where;
     }
     std::string error;
@@ -486,7 +486,7 @@ class Builder {
     for (int hand = 0; hand < 2; ++hand) {
       const std::optional<BehaviorDesc>& b = descs[static_cast<size_t>(hand)];
       if (!b) continue;
-      sc->setup.behaviors[static_cast<size_t>(hand)] = BuildBehavior(*b, ch, sc->roles, layout);
+      sc->setup.behaviors[hand] = BuildBehavior(*b, ch, sc->roles, layout);
       // One f_weight per character; a defaults to the right arm's extension
       // (as the engine's), so mirrored behaviors agree on it.
       const WeightFunction w = BuildWeight(b->weight, ch, LimbKind::kRightArm);
@@ -572,7 +572,8 @@ class Builder {
         const auto key = std::pair{s.character, static_cast<int>(s.hand)};
         const auto it = last_target.find(key);
         const double distance = it == last_target.end() ? 1.0 : (it->second - s.target.position_ws).norm();
-        FittsDuration(ch.setup.settings.fitts, distance, &duration);
+        // The character's law is checked above; a failure leaves 0 (no motion).
+        static_cast<void>(FittsDuration(ch.setup.settings.fitts, distance, &duration));
       }
       last_target[{s.character, static_cast<int>(s.hand)}] = s.target.position_ws;
       end = std::max(end, t.start + duration + t.hold.value_or(0.5));

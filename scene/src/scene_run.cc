@@ -56,11 +56,14 @@ void SceneRun::IssueTasks() {
         const std::optional<LimbEnd> hand = GetHandWorld(world_, e, t.hand);
         const double distance = hand ? (hand->effector - t.target.position_ws).norm() : 0.0;
         const CharacterSetup& setup = scene_->characters[static_cast<size_t>(t.character)].setup;
-        FittsDuration(setup.settings.fitts, distance, &duration);
+        // The law was checked at load; on failure the hold starts at once.
+        if (FittsDuration(setup.settings.fitts, distance, &duration) != ReachMotionStatus::kOk)
+          duration = 0;
       }
       held.release = t.start + duration + *t.hold;
     }
-    SetReachTarget(world_, e, t.hand, t.target);
+    // The loader checked the target; a stale entity cannot be (the run owns them).
+    if (SetReachTarget(world_, e, t.hand, t.target) != TargetStatus::kOk) held.release = -1;
   }
 }
 
@@ -71,8 +74,8 @@ void SceneRun::Step(double dt, ThreadPool* pool) {
     if (h.returning) {
       // Back at p_init's hand: the arm's posture is p_init's, let it go.
       const ReachOutcome* o = GetOutcome(world_, e);
-      if (o != nullptr && o->arms[h.hand == Hand::kRight ? 0 : 1].arrived) {
-        ClearReachTarget(world_, e, h.hand);
+      if (o != nullptr && o->arms[h.hand].arrived) {
+        static_cast<void>(ClearReachTarget(world_, e, h.hand));  // the run owns e: never stale
         h.returning = false;
       }
       continue;
@@ -83,20 +86,18 @@ void SceneRun::Step(double dt, ThreadPool* pool) {
     // clear at once: clearing snaps the body from the reach posture to p_init
     // in one tick.
     const CharacterComponent* cc = world_.Get<CharacterComponent>(e);
-    const ReachComponent* rc = world_.Get<ReachComponent>(e);
-    if (cc == nullptr || rc == nullptr) {
-      ClearReachTarget(world_, e, h.hand);
-      continue;
-    }
-    const LimbEnd rest = ReadLimbEnd(cc->character->limb(ArmOf(h.hand)), rc->init_pose);
+    const Pose* init = GetInitialPose(world_, e);
     HandTarget back;
-    back.position_ws = cc->model_to_world * rest.effector;
-    back.orientation_ws = (cc->model_to_world.rotation * rest.orientation).normalized();
-    back.duration = 0;
-    if (SetReachTarget(world_, e, h.hand, back) == TargetStatus::kOk)
+    if (cc != nullptr && init != nullptr) {
+      const LimbEnd rest = ReadLimbEnd(cc->character->limb(ArmOf(h.hand)), *init);
+      back.position_ws = cc->model_to_world * rest.effector;
+      back.orientation_ws = (cc->model_to_world.rotation * rest.orientation).normalized();
+      back.duration = 0;
+    }
+    if (cc != nullptr && init != nullptr && SetReachTarget(world_, e, h.hand, back) == TargetStatus::kOk)
       h.returning = true;
     else
-      ClearReachTarget(world_, e, h.hand);
+      static_cast<void>(ClearReachTarget(world_, e, h.hand));
   }
   TickOptions options;
   options.dt = dt;

@@ -77,7 +77,8 @@ Setup MakeSetup(int n) {
   const auto layout = BodyLayout();
   Setup s{BodyBehavior(ellipse, RandomPosture(layout, rng)), {}, {}};
   while (s.behavior.KeyCount() < kFrameVertexCount + n) {
-    s.behavior.AddKey(RandomSwingInEllipse(rng, ellipse), RandomPosture(layout, rng));
+    // A random swing may land on a key already there (kDuplicate): fewer keys.
+    static_cast<void>(s.behavior.AddKey(RandomSwingInEllipse(rng, ellipse), RandomPosture(layout, rng)));
   }
   for (int i = 0; i < kQueryCount; ++i) {
     const double t = 2.0 * kPi * i / kQueryCount;
@@ -115,7 +116,7 @@ void Run(benchmark::State& state, bool coherent) {
   size_t i = 0;
   int64_t steps = 0;
   for (auto _ : state) {
-    Evaluate(setup.behavior, queries[i], &cursor, &sample);
+    benchmark::DoNotOptimize(Evaluate(setup.behavior, queries[i], &cursor, &sample));
     benchmark::DoNotOptimize(sample.posture.values().data());
     benchmark::ClobberMemory();
     steps += sample.steps;
@@ -144,7 +145,7 @@ void BM_PostureBlend3(benchmark::State& state) {
   Posture out(layout);
   const Eigen::Vector3d w(0.2, 0.3, 0.5);
   for (auto _ : state) {
-    Blend(a, b, c, w, &out);
+    benchmark::DoNotOptimize(Blend(a, b, c, w, &out));
     benchmark::DoNotOptimize(out.values().data());
     benchmark::ClobberMemory();
   }

@@ -141,8 +141,8 @@ struct Scene {
   // Keeps the placements whose capsule and hull queries agree on `want_free`.
   void Classify(const std::vector<Isometry3d>& body, const std::vector<ArmPlacement>& all,
                 bool want_free, std::vector<ArmPlacement>* keep) {
-    world.SetBoneTransforms(capsules, body);
-    world.SetBoneTransforms(hulls, body);
+    ok = ok && world.SetBoneTransforms(capsules, body) == CollisionStatus::kOk &&
+         world.SetBoneTransforms(hulls, body) == CollisionStatus::kOk;
     std::array<Contact, 1> out;
     for (const ArmPlacement& a : all) {
       const bool c = world.QueryParts(capsules, a, out).free();
@@ -183,7 +183,11 @@ void BM_LimbQuery(benchmark::State& state, Placements which, bool hull) {
   const std::vector<ArmPlacement>& arms =
       which == kFree ? s.free : which == kIntoTable ? s.into_table : s.into_chest;
   const CharacterBodyId body = hull ? s.hulls : s.capsules;
-  s.world.SetBoneTransforms(body, which == kIntoTable ? s.leaning : s.upright);
+  if (s.world.SetBoneTransforms(body, which == kIntoTable ? s.leaning : s.upright) !=
+      CollisionStatus::kOk) {
+    state.SkipWithError("the body's bones were refused");
+    return;
+  }
   const Mode mode = static_cast<Mode>(state.range(0));
   QueryOptions options;
   options.first_contact_only = mode == kPredicate;
@@ -214,7 +218,10 @@ void BM_BodyQuery(benchmark::State& state, bool hull) {
     return;
   }
   const CharacterBodyId body = hull ? s.hulls : s.capsules;
-  s.world.SetBoneTransforms(body, s.upright);
+  if (s.world.SetBoneTransforms(body, s.upright) != CollisionStatus::kOk) {
+    state.SkipWithError("the body's bones were refused");
+    return;
+  }
   std::array<Contact, 16> out;
   std::vector<double> ns;
   ns.reserve(1 << 20);

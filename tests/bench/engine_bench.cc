@@ -77,14 +77,14 @@ LimbConfig RandomConfig(const LimbLimits& l, std::mt19937_64& rng) {
 // Right-hand goals relative to a character's initial shoulder, in its model space.
 std::vector<HandTarget> MakeGoals(const World& world, Entity e) {
   const CharacterComponent* cc = world.Get<CharacterComponent>(e);
-  const ReachComponent* rc = world.Get<ReachComponent>(e);
+  const Transform shoulder = cc->model_to_world.Inverse() * GetReachAnchors(world, e)->shoulder_ws[Hand::kRight];
   const LimbAdapter& arm = cc->character->limb(LimbKind::kRightArm);
   std::mt19937_64 rng(kSeed);
   std::vector<HandTarget> goals(kGoalCount);
   for (HandTarget& t : goals) {
     const LimbPose fk = ForwardKinematics(arm.limb, RandomConfig(arm.limb.limits, rng));
-    t.position_ws = rc->init_shoulder_ms[0] * fk.effector;
-    t.orientation_ws = (rc->init_shoulder_ms[0].rotation * fk.end_rotation).normalized();
+    t.position_ws = shoulder * fk.effector;
+    t.orientation_ws = (shoulder.rotation * fk.end_rotation).normalized();
     t.animate = false;
   }
   return goals;
@@ -123,7 +123,7 @@ void RunOneCharacter(benchmark::State& state, CollisionWorld* collision) {
   const std::vector<HandTarget> goals = MakeGoals(world, e);
   if (collision != nullptr) {
     std::vector<Contact> contacts(4);
-    if (!collision->QueryBody(world.Get<ReachComponent>(e)->body, contacts).free()) {
+    if (!collision->QueryBody(GetCollisionBody(world, e), contacts).free()) {
       state.SkipWithError("the initial pose collides");
       return;
     }
@@ -134,7 +134,10 @@ void RunOneCharacter(benchmark::State& state, CollisionWorld* collision) {
   size_t i = 0, reached = 0, ticks = 0, queries = 0;
   const ReachOutcome* outcome = GetOutcome(world, e);
   for (auto _ : state) {
-    SetReachTarget(world, e, Hand::kRight, goals[i++ & (kGoalCount - 1)]);
+    if (SetReachTarget(world, e, Hand::kRight, goals[i++ & (kGoalCount - 1)]) != TargetStatus::kOk) {
+      state.SkipWithError("a goal was refused");
+      return;
+    }
     const Clock::time_point start = Clock::now();
     TickOnce(world, options);
     clock.Add(std::chrono::duration<double>(Clock::now() - start).count());
@@ -179,16 +182,21 @@ void BM_ReachTick1000(benchmark::State& state) {
     placements.push_back(s.model_to_world);
   }
   const std::vector<HandTarget> goals = MakeGoals(world, characters[0]);
-  ThreadPool pool(threads - 1);
+  ThreadPool pool(threads);
   TickOptions options;
   options.pool = threads > 1 ? &pool : nullptr;
   options.grain = 16;
   Percentiles clock;
   size_t i = 0, reached = 0, total = 0;
   for (auto _ : state) {
-    for (size_t k = 0; k < characters.size(); ++k)
-      SetReachTarget(world, characters[k], Hand::kRight,
-                     Placed(goals[(i + 7 * k) & (kGoalCount - 1)], placements[k]));
+    for (size_t k = 0; k < characters.size(); ++k) {
+      if (SetReachTarget(world, characters[k], Hand::kRight,
+                         Placed(goals[(i + 7 * k) & (kGoalCount - 1)], placements[k])) !=
+          TargetStatus::kOk) {
+        state.SkipWithError("a goal was refused");
+        return;
+      }
+    }
     ++i;
     const Clock::time_point start = Clock::now();
     TickOnce(world, options);

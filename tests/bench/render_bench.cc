@@ -86,11 +86,12 @@ const Recording& DefaultRecording() {
       for (size_t c = 0; c < frame.size(); ++c) {
         const Entity e = run.entity(static_cast<int>(c));
         const CharacterComponent* character = run.world().Get<CharacterComponent>(e);
-        const ReachComponent* reach = run.world().Get<ReachComponent>(e);
         if (character != nullptr) frame[c].model = character->pose.model;
-        for (int h = 0; h < 2 && reach != nullptr; ++h) {
-          frame[c].active[h] = reach->hands[h].active;
-          frame[c].target[h] = reach->hands[h].target.position_ws;
+        for (const Hand h : kHands) {
+          const std::optional<HandGoal> goal = GetHandGoal(run.world(), e, h);
+          if (!goal) continue;
+          frame[c].active[static_cast<size_t>(h)] = goal->active;
+          frame[c].target[static_cast<size_t>(h)] = goal->target.position_ws;
         }
       }
       r.frames.push_back(std::move(frame));

@@ -149,14 +149,14 @@ TEST(SceneView, TargetOverlayIsDrawnAtTheTarget) {
   SceneView plain(renderer.get(), *scene, NoOverlays());
   SceneRun run(scene);
   for (int i = 0; i < 12; ++i) run.Step(1.0 / 30);  // the first task started at 0.2 s
-  const ReachComponent* rc = run.world().Get<ReachComponent>(run.entity(0));
-  ASSERT_TRUE(rc->hands[0].active);
+  const std::optional<HandGoal> goal = GetHandGoal(run.world(), run.entity(0), Hand::kRight);
+  ASSERT_TRUE(goal && goal->active);
   const Camera camera = SceneCamera(*scene);
   Image a, b;
   with_target.Render(run, camera, &a);
   plain.Render(run, camera, &b);
   const std::optional<Eigen::Vector3d> px =
-      ProjectToPixel(camera, kWidth, kHeight, rc->hands[0].target.position_ws);
+      ProjectToPixel(camera, kWidth, kHeight, goal->target.position_ws);
   ASSERT_TRUE(px.has_value());
   const std::vector<bool> mask = DiffMask(a, b, 24);
   int near = 0;

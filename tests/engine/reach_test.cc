@@ -85,14 +85,14 @@ TEST(ReachTick, ReachesRandomTargetsWithFeetPlantedOnBothRigs) {
         Tick(world, TickOptions{});
         const ReachOutcome* o = GetOutcome(world, e);
         ASSERT_EQ(o->status, LimbStatus::kReached)
-            << ToString(o->stage) << " " << ToString(o->arms[static_cast<int>(hand)].joint);
-        EXPECT_TRUE(o->arms[static_cast<int>(hand)].arrived);
+            << ToString(o->stage) << " " << ToString(o->arms[hand].joint);
+        EXPECT_TRUE(o->arms[hand].arrived);
         EXPECT_EQ(o->collision_queries, 0);
         ExpectWholeBodyReach(world, e, hand, goal);
         max_pelvis_move = std::max(max_pelvis_move, (cc->pose.model[pelvis].translation - pelvis_init).norm());
         max_weight = std::max(max_weight, o->weight_used);
       }
-      ClearReachTarget(world, e, hand);
+      EXPECT_EQ(ClearReachTarget(world, e, hand), TargetStatus::kOk);
     }
     // The behavior moved the body (so the leg IK had work to do).
     EXPECT_GT(max_pelvis_move, 0.03) << rig.name;
@@ -120,7 +120,7 @@ TEST(ReachTickCollision, ReachesOfficeTargetsFreeOfContactsOnBothRigs) {
       EXPECT_GT(o->collision_queries, 0);
       ExpectWholeBodyReach(world, e, hand, goal);
       ExpectNoContacts(collision, world, e);
-      ClearReachTarget(world, e, hand);
+      EXPECT_EQ(ClearReachTarget(world, e, hand), TargetStatus::kOk);
     }
     RemoveCharacter(world, e, &collision);
   }
@@ -131,13 +131,15 @@ TEST(ReachOutcome, UnreachableTargetSaysHowFarAndHoldsTheArm) {
   const Entity e = AddCharacter(world, DefaultRig().setup);
   std::mt19937_64 rng(4);
   const Goal near = RandomGoal(world, e, Hand::kRight, rng);
-  SetReachTarget(world, e, Hand::kRight, Target(near));
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, Target(near)), TargetStatus::kOk);
   Tick(world, TickOptions{});
   ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
-  const LimbConfig before = world.Get<ReachComponent>(e)->hands[0].prev_config;
+  const CharacterComponent* reached = world.Get<CharacterComponent>(e);
+  const LimbConfig before = ReadLimbConfig(*reached->character,
+                                           reached->character->limb(LimbKind::kRightArm), reached->pose);
 
   HandTarget far = Target({Vector3d(-2.5, 1.4, 0.5), Quaterniond::Identity()});
-  SetReachTarget(world, e, Hand::kRight, far);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, far), TargetStatus::kOk);
   Tick(world, TickOptions{});
   const ReachOutcome* o = GetOutcome(world, e);
   EXPECT_EQ(o->status, LimbStatus::kUnreachableFar);
@@ -153,15 +155,15 @@ TEST(ReachOutcome, UnreachableTargetSaysHowFarAndHoldsTheArm) {
 
 TEST(ReachOutcome, TargetInsideAnObstacleIsBlockedAndNamesThePair) {
   CollisionWorld collision;
-  collision.AddBox("crate", Eigen::Isometry3d(Eigen::Translation3d(-0.30, 1.20, 0.40)),
-                   Vector3d(0.12, 0.12, 0.08));
+  ASSERT_TRUE(collision.AddBox("crate", Eigen::Isometry3d(Eigen::Translation3d(-0.30, 1.20, 0.40)),
+                   Vector3d(0.12, 0.12, 0.08)).ok());
   World world;
   const Entity e = AddCharacter(world, DefaultRig().setup, &collision);
   HandTarget t;
   t.position_ws = Vector3d(-0.30, 1.20, 0.40);  // the crate's centre, within reach
   t.has_orientation = false;
   t.animate = false;
-  SetReachTarget(world, e, Hand::kRight, t);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
   TickOptions options;
   options.collision = &collision;
   Tick(world, options);
@@ -196,9 +198,11 @@ TEST(ReachOutcome, PreviousSwivelTestsCountAgainstTheSearchBound) {
   const CharacterComponent* cc = world.Get<CharacterComponent>(e);
   const LimbEnd arm = ReadLimbEnd(cc->character->limb(LimbKind::kRightArm), cc->pose);
   ASSERT_TRUE(collision.AddSphere("ball", cc->model_to_world * arm.mid, 0.03).ok());
-  SwivelSearch& search = world.Get<ReachComponent>(e)->arm_search[0];
+  ReachSettings settings = *GetReachSettings(world, e);
+  SwivelSearch& search = settings.arm_search[Hand::kRight];
   search.max_tests = 3;
   search.use_limit_intervals = false;  // every candidate is tested
+  ASSERT_EQ(SetReachSettings(world, e, settings), TargetStatus::kOk);
   Tick(world, options);
   const ReachOutcome* o = GetOutcome(world, e);
   EXPECT_EQ(o->status, LimbStatus::kCollision);
@@ -207,6 +211,7 @@ TEST(ReachOutcome, PreviousSwivelTestsCountAgainstTheSearchBound) {
   EXPECT_LE(o->arms[0].tests, 3) << "swivel " << o->arms[0].swivel;
   // With the default bound the search gets around the ball, within it.
   search.max_tests = 80;
+  ASSERT_EQ(SetReachSettings(world, e, settings), TargetStatus::kOk);
   Tick(world, options);
   EXPECT_EQ(o->status, LimbStatus::kReached)
       << ToString(o->status) << " " << o->arms[0].part << " - " << o->arms[0].other << " after "
@@ -218,13 +223,13 @@ TEST(ReachOutcome, PreviousSwivelTestsCountAgainstTheSearchBound) {
 TEST(ReachOutcome, WristBentBackIsAJointLimitOfTheEndSwing) {
   World world;
   const Entity e = AddCharacter(world, DefaultRig().setup);
-  const Transform shoulder = world.Get<ReachComponent>(e)->init_shoulder_ms[0];
+  const Transform shoulder = GetReachAnchors(world, e)->shoulder_ws[Hand::kRight];
   // In front (shoulder frame x forward, z right), the hand pointing back at the shoulder.
   HandTarget t;
   t.position_ws = shoulder * Vector3d(0.4, 0, 0.2);
   t.orientation_ws = shoulder.rotation * Quaterniond(Eigen::AngleAxisd(kPi, Vector3d::UnitY()));
   t.animate = false;
-  SetReachTarget(world, e, Hand::kRight, t);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
   Tick(world, TickOptions{});
   const ReachOutcome* o = GetOutcome(world, e);
   EXPECT_EQ(o->status, LimbStatus::kJointLimit);
@@ -279,7 +284,7 @@ TEST(ReachWorld, StaleCharacterIdsAreRejected) {
   World world;
   const RigSetup rig = DefaultRig();
   const Entity first = AddCharacter(world, rig.setup, &collision);
-  const CharacterBodyId body = world.Get<ReachComponent>(first)->body;
+  const CharacterBodyId body = GetCollisionBody(world, first);
   ASSERT_TRUE(RemoveCharacter(world, first, &collision));
   EXPECT_EQ(collision.PartCount(body), 0);  // its collision body went with it
   EXPECT_FALSE(RemoveCharacter(world, first, &collision));
@@ -332,7 +337,7 @@ TEST(ReachMotion, BodyFollowsTheHandWithoutAJolt) {
   t.position_ws = Vector3d(-0.30, 0.75, 0.45);  // low in front: the body bends a lot
   t.has_orientation = false;
   t.duration = 0.8;
-  SetReachTarget(world, e, Hand::kRight, t);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
   Vector3d prev_pelvis = cc->pose.model[pelvis].translation, prev_head = cc->pose.model[head].translation;
   const Vector3d start_head = prev_head;
   for (int k = 0; k < 60; ++k) {
@@ -354,7 +359,7 @@ TEST(ReachMotion, RetargetMidMotionReplansWithoutAJump) {
   t.position_ws = Vector3d(-0.35, 1.25, 0.35);
   t.has_orientation = false;
   t.duration = 0.6;
-  SetReachTarget(world, e, Hand::kRight, t);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
   std::vector<Vector3d> path = {GetHandWorld(world, e, Hand::kRight)->effector};
   for (int k = 0; k < 60; ++k) {
     if (k == 15) {
@@ -392,8 +397,8 @@ TEST(ReachTwoArms, BothHandsReachTheirGoals) {
       SCOPED_TRACE(std::string(rig.name) + " seed 6 pair " + std::to_string(i));
       const Goal right = RandomGoal(world, e, Hand::kRight, rng, kTwoArmFlexion);
       const Goal left = RandomGoal(world, e, Hand::kLeft, rng, kTwoArmFlexion);
-      SetReachTarget(world, e, Hand::kRight, Target(right));
-      SetReachTarget(world, e, Hand::kLeft, Target(left));
+      EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, Target(right)), TargetStatus::kOk);
+      EXPECT_EQ(SetReachTarget(world, e, Hand::kLeft, Target(left)), TargetStatus::kOk);
       Tick(world, TickOptions{});
       const ReachOutcome* o = GetOutcome(world, e);
       ASSERT_EQ(o->status, LimbStatus::kReached) << ToString(o->stage);
@@ -417,7 +422,7 @@ TEST(ReachTick, ElbowMovesContinuouslyAlongASmoothPath) {
     t.position_ws = Vector3d(-0.25 + 0.12 * std::cos(a), 1.25 + 0.12 * std::sin(a), 0.38);
     t.has_orientation = false;
     t.animate = false;
-    SetReachTarget(world, e, Hand::kRight, t);
+    EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
     Tick(world, TickOptions{});
     const ReachOutcome* o = GetOutcome(world, e);
     ASSERT_EQ(o->status, LimbStatus::kReached) << k;
@@ -437,7 +442,7 @@ TEST(ReachTickCollision, BodyCollisionLowersTheBehaviorWeight) {
   t.position_ws = Vector3d(-0.25, 0.70, 0.40);
   t.has_orientation = false;
   t.animate = false;
-  SetReachTarget(world, e, Hand::kRight, t);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
   TickOptions options;
   options.collision = &collision;
   Tick(world, options);
@@ -449,9 +454,9 @@ TEST(ReachTickCollision, BodyCollisionLowersTheBehaviorWeight) {
   const CharacterComponent* cc = world.Get<CharacterComponent>(e);
   const int head = cc->character->skeleton().Find("head");
   const Vector3d leaned = cc->pose.model[head] * Vector3d(0, 0.08, 0.01);
-  const Vector3d upright = world.Get<ReachComponent>(e)->init_pose.model[head] * Vector3d(0, 0.08, 0.01);
+  const Vector3d upright = GetInitialPose(world, e)->model[head] * Vector3d(0, 0.08, 0.01);
   ASSERT_GT((leaned - upright).norm(), 0.2);
-  collision.AddBox("block", Eigen::Isometry3d(Eigen::Translation3d(leaned)), Vector3d(0.03, 0.03, 0.03));
+  ASSERT_TRUE(collision.AddBox("block", Eigen::Isometry3d(Eigen::Translation3d(leaned)), Vector3d(0.03, 0.03, 0.03)).ok());
   Tick(world, options);
   EXPECT_GT(o->corrections, 0);
   EXPECT_LT(o->weight_used, o->weight);
@@ -461,7 +466,7 @@ TEST(ReachTickCollision, BodyCollisionLowersTheBehaviorWeight) {
   EXPECT_EQ(o->stage, ReachStage::kRightArm);
   // A little higher the reduced lean is enough, and nothing touches.
   t.position_ws.y() = 0.95;
-  SetReachTarget(world, e, Hand::kRight, t);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
   Tick(world, options);
   EXPECT_GT(o->corrections, 0);
   EXPECT_LT(o->weight_used, o->weight);
@@ -474,12 +479,12 @@ TEST(ReachTickCollision, BodyBlockedEvenUprightNamesThePair) {
   World world;
   const Entity e = AddCharacter(world, DefaultRig().setup, &collision);
   // A post through the chest: no u is free of it.
-  collision.AddCapsule("post", Eigen::Isometry3d(Eigen::AngleAxisd(kPi / 2, Vector3d::UnitX())), 0.05, 2.0);
+  ASSERT_TRUE(collision.AddCapsule("post", Eigen::Isometry3d(Eigen::AngleAxisd(kPi / 2, Vector3d::UnitX())), 0.05, 2.0).ok());
   HandTarget t;
   t.position_ws = Vector3d(-0.35, 1.2, 0.35);
   t.has_orientation = false;
   t.animate = false;
-  SetReachTarget(world, e, Hand::kRight, t);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
   TickOptions options;
   options.collision = &collision;
   Tick(world, options);
@@ -497,7 +502,7 @@ TEST(ReachTick, AllocatesNothing) {
   World world;
   std::vector<Entity> characters;
   for (const RigSetup& rig : {DefaultRig(), TestRigSetup()}) characters.push_back(AddCharacter(world, rig.setup, &collision));
-  ThreadPool pool(1);
+  ThreadPool pool(2);
   TickOptions options;
   options.collision = &collision;
   std::mt19937_64 rng(8);
@@ -510,9 +515,15 @@ TEST(ReachTick, AllocatesNothing) {
     if (k % 10 == 0) {
       const Goal& g = goals[(k / 10) % goals.size()];
       for (Entity e : characters) {
-        SetReachTarget(world, e, (k / 10) % 4 == 3 ? Hand::kLeft : Hand::kRight, Target(g, true));
-        if (k % 30 == 0) SetReachTarget(world, e, Hand::kLeft, Target(goals[(k / 10 + 1) % goals.size()], true));
-        if (k % 70 == 0) ClearReachTarget(world, e, Hand::kLeft);
+        const Hand hand = (k / 10) % 4 == 3 ? Hand::kLeft : Hand::kRight;
+        EXPECT_EQ(SetReachTarget(world, e, hand, Target(g, true)), TargetStatus::kOk);
+        if (k % 30 == 0) {
+          const Goal& left = goals[(k / 10 + 1) % goals.size()];
+          EXPECT_EQ(SetReachTarget(world, e, Hand::kLeft, Target(left, true)), TargetStatus::kOk);
+        }
+        if (k % 70 == 0) {
+          EXPECT_EQ(ClearReachTarget(world, e, Hand::kLeft), TargetStatus::kOk);
+        }
       }
     }
     options.pool = k % 2 == 0 ? &pool : nullptr;
@@ -533,7 +544,7 @@ uint64_t RunTenCharacterScene(int workers, uint64_t seed) {
     s.model_to_world.translation += Vector3d(0.04 * (i % 5) - 0.08, 0, 0.03 * (i / 5));
     characters.push_back(AddCharacter(world, s, &collision));
   }
-  ThreadPool pool(workers);
+  ThreadPool pool(workers + 1);
   TickOptions options;
   options.collision = &collision;
   options.pool = workers > 0 ? &pool : nullptr;
@@ -545,8 +556,11 @@ uint64_t RunTenCharacterScene(int workers, uint64_t seed) {
         const Hand hand = (tick / 40 + i) % 4 == 3 ? Hand::kLeft : Hand::kRight;
         HandTarget t = Target(RandomGoal(world, characters[i], hand, rng), true);
         t.duration = 0.3 + 0.02 * double(i);
-        SetReachTarget(world, characters[i], hand, t);
-        if ((tick / 40 + i) % 5 == 0) ClearReachTarget(world, characters[i], hand == Hand::kLeft ? Hand::kRight : Hand::kLeft);
+        EXPECT_EQ(SetReachTarget(world, characters[i], hand, t), TargetStatus::kOk);
+        if ((tick / 40 + i) % 5 == 0) {
+          const Hand second = hand == Hand::kLeft ? Hand::kRight : Hand::kLeft;
+          EXPECT_EQ(ClearReachTarget(world, characters[i], second), TargetStatus::kOk);
+        }
       }
     }
     Tick(world, options);

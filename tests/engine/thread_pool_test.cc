@@ -9,9 +9,9 @@ namespace reach {
 namespace {
 
 TEST(ThreadPool, RunsEveryIndexExactlyOnce) {
-  for (int workers : {0, 1, 3}) {
-    ThreadPool pool(workers);
-    EXPECT_EQ(pool.thread_count(), workers + 1);
+  for (int threads : {1, 2, 4}) {
+    ThreadPool pool(threads);
+    EXPECT_EQ(pool.thread_count(), threads);
     for (int n : {0, 1, 2, 7, 100, 1000}) {
       for (int grain : {1, 3, 64}) {
         std::vector<std::atomic<int>> hits(n);
@@ -20,14 +20,14 @@ TEST(ThreadPool, RunsEveryIndexExactlyOnce) {
           for (int i = begin; i < end; ++i) hits[i].fetch_add(1);
         });
         for (int i = 0; i < n; ++i)
-          ASSERT_EQ(hits[i].load(), 1) << "workers " << workers << " n " << n << " grain " << grain;
+          ASSERT_EQ(hits[i].load(), 1) << "threads " << threads << " n " << n << " grain " << grain;
       }
     }
   }
 }
 
 TEST(ThreadPool, ManyJobsInARowGiveTheSerialResult) {
-  ThreadPool pool(2);
+  ThreadPool pool(3);
   std::vector<double> parallel(257, 0.0), serial(257, 0.0);
   for (int job = 0; job < 500; ++job) {
     auto step = [&](std::vector<double>& v, int begin, int end) {

@@ -116,7 +116,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     FUZZ_CHECK(false, "BuildScene threw %s (not a LoadError): %s", typeid(e).name(), e.what());
   }
   const Hand hand = desc.arm == LimbKind::kRightArm ? Hand::kRight : Hand::kLeft;
-  const auto& behavior = scene->characters[0].setup.behaviors[static_cast<size_t>(hand)];
+  const auto& behavior = scene->characters[0].setup.behaviors[hand];
   FUZZ_CHECK(behavior != nullptr, "the built scene lost the behavior");
   CheckBehavior(*behavior);
   RunScene(scene, 12);

@@ -237,7 +237,8 @@ void CheckEvaluate(const BodyBehavior& b, const Eigen::Vector2d& s, BehaviorCurs
   // (weight 1e-66 > 0) and the other leave it unset (weight exactly 0): the
   // renormalization is discontinuous there by design
   // (BodyBehavior.RenormalizesMaskedJointsOverTheKeysThatSetThem).
-  b.Evaluate(s, nullptr, fresh);
+  // The cursor-free evaluation of the same swing, for comparison.
+  static_cast<void>(b.Evaluate(s, nullptr, fresh));
   auto setting_weight = [&](const BehaviorSample& x, int j) {
     double w = 0;
     for (int k = 0; k < 3; ++k) {

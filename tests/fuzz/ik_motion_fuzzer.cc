@@ -191,7 +191,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const FittsLaw law = ReadLaw(in);
         const double duration = in.Any(0, 2);
         HandState old;
-        m.Evaluate(t, &old);
+        static_cast<void>(m.Evaluate(t, &old));  // the state before, for the continuity check
         const ReachMotionStatus st =
             with_law ? m.Retarget(t, to, qt, law) : m.Retarget(t, to, qt, duration);
         FUZZ_TRACE("Retarget(%a, to (%a %a %a) q (%a %a %a %a), %s %a %a %a %a) = %s\n", t,

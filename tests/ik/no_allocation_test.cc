@@ -90,7 +90,7 @@ TEST(NoAllocation, SolveAndSearchAllocateNothing) {
       LimbSolution a = Solve(limb, goal, swivel);
       LimbSolution b = SolveWithSearch(limb, goal, search, predicate);
       LimbSolution c = SolveWithSearch(limb, goal, plain);
-      ComputeSwivelIntervals(limb, goal, search, &intervals);
+      static_cast<void>(ComputeSwivelIntervals(limb, goal, search, &intervals));
       goal.has_orientation = false;
       LimbSolution d = SolveWithSearch(limb, goal, search);
       goal.position *= 5.0;  // unreachable, closest pose
@@ -124,7 +124,7 @@ TEST(NoAllocation, BehaviorEvaluateAndBlendsAllocateNothing) {
     key.SetHinge(3, 0.5 * unit(rng));
     const Eigen::Vector2d s(limits.base_swing.rx * 0.9 * unit(rng),
                             limits.base_swing.ry * 0.9 * unit(rng));
-    behavior.AddKey(s, key, SwivelParams{Deg(30), Deg(-10), Deg(120)});
+    static_cast<void>(behavior.AddKey(s, key, SwivelParams{Deg(30), Deg(-10), Deg(120)}));
   }
   BehaviorSample sample = behavior.MakeSample();
   BehaviorSample left = behavior.MakeSample();
@@ -133,23 +133,25 @@ TEST(NoAllocation, BehaviorEvaluateAndBlendsAllocateNothing) {
   WeightFunction weight;  // the paper's quadratic
   BehaviorCursor cursor;
   ReachMotion motion;
-  motion.Start(0.0, Eigen::Vector3d(0.1, -0.4, 0.2), Eigen::Quaterniond::Identity(),
-               Eigen::Vector3d(0.4, 0.1, 0.3), Eigen::Quaterniond(0.9, 0.1, 0.3, 0.2).normalized(),
-               0.8);
+  ASSERT_EQ(motion.Start(0.0, Eigen::Vector3d(0.1, -0.4, 0.2), Eigen::Quaterniond::Identity(),
+                         Eigen::Vector3d(0.4, 0.1, 0.3),
+                         Eigen::Quaterniond(0.9, 0.1, 0.3, 0.2).normalized(), 0.8),
+            ReachMotionStatus::kOk);
 
   AllocationCounter counter;
   for (int i = 0; i < 1000; ++i) {
     const Eigen::Vector2d s(std::sin(0.01 * i), 0.7 * std::cos(0.013 * i));
-    behavior.Evaluate(s, &cursor, &sample);
-    behavior.Evaluate(-s, nullptr, &left);
+    static_cast<void>(behavior.Evaluate(s, &cursor, &sample));
+    static_cast<void>(behavior.Evaluate(-s, nullptr, &left));
     double u = 0;
-    EvaluateWeight(weight, 0.001 * i, &u);
-    InterpBehavior(neutral, sample.posture, u, &blended);
-    MergeArmPostures(left.posture, sample.posture, 0.6, &merged);
+    static_cast<void>(EvaluateWeight(weight, 0.001 * i, &u));
+    static_cast<void>(InterpBehavior(neutral, sample.posture, u, &blended));
+    static_cast<void>(MergeArmPostures(left.posture, sample.posture, 0.6, &merged));
     HandState hand;
-    motion.Evaluate(0.001 * i, &hand);
+    static_cast<void>(motion.Evaluate(0.001 * i, &hand));
     if (i == 500) {
-      motion.Retarget(0.5, Eigen::Vector3d(0.2, 0.2, 0.4), Eigen::Quaterniond::Identity(), 0.6);
+      static_cast<void>(
+          motion.Retarget(0.5, Eigen::Vector3d(0.2, 0.2, 0.4), Eigen::Quaterniond::Identity(), 0.6));
     }
   }
   EXPECT_EQ(counter.count(), 0);

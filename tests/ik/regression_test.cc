@@ -307,7 +307,7 @@ TEST(ReachMotion, RefusesMotionsThatDoublesCannotHold) {
   ASSERT_EQ(m.Start(0.0, from, q, to, q, 1e-100), ReachMotionStatus::kOk);
   for (const double t : {0.0, 2.5e-101, 5e-101, 1.0}) {
     HandState s;
-    m.Evaluate(t, &s);
+    static_cast<void>(m.Evaluate(t, &s));
     EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration)) << t;
   }
 }
@@ -413,7 +413,7 @@ TEST(SwingTriangulation, LocateWeightsRebuildQueriesAlongSliverTriangles) {
     const double step = ulps(rng) * std::numeric_limits<double>::epsilon();
     const Eigen::Vector2d twin = base + Eigen::Vector2d(step, trial % 4 == 0 ? step : 0.0);
     ASSERT_EQ(t.Insert(twin).status, TriangulationStatus::kOk);
-    for (int k = 0; k < 3; ++k) t.Insert(Eigen::Vector2d(1.5 * u(rng), 1.5 * u(rng)));
+    for (int k = 0; k < 3; ++k) static_cast<void>(t.Insert(Eigen::Vector2d(1.5 * u(rng), 1.5 * u(rng))));
     for (VertexId far = 0; far < t.VertexIdEnd(); ++far) {
       if (!t.IsAlive(far)) continue;
       for (const Eigen::Vector2d& from : {base, twin}) {
@@ -479,7 +479,7 @@ TEST(ReachMotion, RefusesDurationsWhoseSquareOverflows) {
   ASSERT_EQ(m.Start(0, from, q, to, q, kMaxDuration), ReachMotionStatus::kOk);
   for (const double t : {0.0, 0.5 * kMaxDuration}) {
     HandState s;
-    m.Evaluate(t, &s);
+    static_cast<void>(m.Evaluate(t, &s));
     EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration)) << t;
   }
   EXPECT_EQ(m.Retarget(1.0, from, q, 1e200), ReachMotionStatus::kInvalidInput);
@@ -502,14 +502,14 @@ TEST(ReachMotion, RetargetCarryingAHugeTurnStaysFinite) {
   ASSERT_EQ(m.Start(t0, p, from, p, id, duration), ReachMotionStatus::kOk);
   const double t = t0 + 0.5 * duration;
   HandState old;
-  m.Evaluate(t, &old);
+  static_cast<void>(m.Evaluate(t, &old));
   ASSERT_TRUE(IsFinite(old.angular_velocity));
   ASSERT_GT(old.angular_velocity.norm(), 1e100);
   const Eigen::Quaterniond half = Eigen::Quaterniond(-0.5, -0.5, -0.5, -0.5);
   ASSERT_EQ(m.Retarget(t, Eigen::Vector3d(-0.7, -0.7, -0.7), half, 0.64), ReachMotionStatus::kOk);
   for (const double u : {0.0, 0.1, 0.25, 0.5, 0.9}) {
     HandState s;
-    m.Evaluate(t + u * 0.64, &s);
+    static_cast<void>(m.Evaluate(t + u * 0.64, &s));
     EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration) &&
                 IsFinite(s.orientation.coeffs()) && IsFinite(s.angular_velocity))
         << "tau " << u;
@@ -519,7 +519,7 @@ TEST(ReachMotion, RetargetCarryingAHugeTurnStaysFinite) {
   // path alone over T^2 is finite, so this was kOk and the motion NaN).
   ASSERT_EQ(m.Start(0, Eigen::Vector3d::Zero(), id, Eigen::Vector3d(0.5, 0, 0), id, 1e-119),
             ReachMotionStatus::kOk);
-  m.Evaluate(0.2e-119, &old);
+  static_cast<void>(m.Evaluate(0.2e-119, &old));
   ASSERT_GT(old.acceleration.norm(), 1e238);
   EXPECT_EQ(m.Retarget(0.2e-119, Eigen::Vector3d(0.5, 0, 0), id, 1e40),
             ReachMotionStatus::kInvalidInput);

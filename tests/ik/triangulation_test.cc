@@ -447,7 +447,7 @@ TEST(SwingTriangulationLocate, RefusesPointsOutsideTheFrame) {
 
 TEST(SwingTriangulationLocate, AcceptsMissingAndStaleHints) {
   SwingTriangulation tri(kHalfX, kHalfY);
-  for (int k = 0; k < 20; ++k) tri.Insert(Vec(-2 + 0.2 * k, std::sin(k)));
+  for (int k = 0; k < 20; ++k) static_cast<void>(tri.Insert(Vec(-2 + 0.2 * k, std::sin(k))));
   int hint = -7;
   EXPECT_TRUE(LocatesCorrectly(tri, Vec(0.3, 0.4), &hint));
   hint = 1 << 20;
@@ -464,8 +464,8 @@ TEST(SwingTriangulationLocate, FindsTheContainingTriangleForRandomQueries) {
   const uint64_t seed = 8;
   std::mt19937_64 rng(seed);
   SwingTriangulation tri(kHalfX, kHalfY);
-  for (int k = 0; k < 40; ++k) tri.Insert(GridPoint(rng));
-  for (int k = 0; k < 40; ++k) tri.Insert(RandomPoint(rng));
+  for (int k = 0; k < 40; ++k) static_cast<void>(tri.Insert(GridPoint(rng)));
+  for (int k = 0; k < 40; ++k) static_cast<void>(tri.Insert(RandomPoint(rng)));
   ASSERT_TRUE(IsValid(tri));
   std::uniform_int_distribution<int> kind(0, 5);
   std::uniform_int_distribution<int> which(0, 2);
@@ -496,7 +496,8 @@ TEST(SwingTriangulationLocate, TerminatesOnDegenerateGrids) {
   std::mt19937_64 rng(seed);
   SwingTriangulation tri(kHalfX, kHalfY);
   for (int i = -9; i <= 9; ++i) {
-    for (int j = -7; j <= 7; ++j) tri.Insert(Vec(i / 4.0, j / 4.0));
+    for (int j = -7; j <= 7; ++j)
+      ASSERT_EQ(tri.Insert(Vec(i / 4.0, j / 4.0)).status, TriangulationStatus::kOk);
   }
   int hint = 0;
   int max_steps = 0;
@@ -516,7 +517,7 @@ TEST(SwingTriangulationLocate, TerminatesOnDegenerateGrids) {
 double AverageRandomWalkSteps(int n, uint64_t seed) {
   std::mt19937_64 rng(seed);
   SwingTriangulation tri(kHalfX, kHalfY);
-  for (int k = 0; k < n; ++k) tri.Insert(RandomPoint(rng));
+  for (int k = 0; k < n; ++k) static_cast<void>(tri.Insert(RandomPoint(rng)));
   int hint = 0;
   long total = 0;
   const int queries = 4000;
@@ -537,7 +538,7 @@ TEST(SwingTriangulationLocate, CoherentQueriesTakeFewSteps) {
   const uint64_t seed = 31;
   std::mt19937_64 rng(seed);
   SwingTriangulation tri(kHalfX, kHalfY);
-  for (int k = 0; k < 100; ++k) tri.Insert(RandomPoint(rng));
+  for (int k = 0; k < 100; ++k) static_cast<void>(tri.Insert(RandomPoint(rng)));
   // A swing moving smoothly, as a reaching hand's target does frame to frame.
   int hint = 0;
   long total = 0;

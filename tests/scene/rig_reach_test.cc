@@ -132,7 +132,7 @@ TEST(RigReach, BcnEpilepticReachesRandomGoalsFreeOfContactsInTheOffice) {
           << ToString(o->status) << " at " << ToString(o->stage);
     }
     testing::ExpectNoContacts(collision, world, e);
-    ClearReachTarget(world, e, hand);
+    EXPECT_EQ(ClearReachTarget(world, e, hand), TargetStatus::kOk);
   }
   std::printf("BCN in the office: %d of %d random goals reached\n", reached, tries);
   EXPECT_GE(reached, tries * 3 / 4);

@@ -65,11 +65,11 @@ TEST(LoadScene, FallbackReplacesAMissingAssetWithTheBuiltInCharacter) {
 // again evaluates as the original, in either angle unit.
 TEST(DescribeBehavior, EngineDefaultBehaviorSurvivesTheXmlRoundTrip) {
   const std::shared_ptr<const Character> character = MakeDefaultCharacter();
-  const std::array<std::shared_ptr<const BodyBehavior>, 2> engine = MakeDefaultBehaviors();
+  const ByHand<std::shared_ptr<const BodyBehavior>> engine = MakeDefaultBehaviors();
   for (const AngleUnit unit : {AngleUnit::kDegrees, AngleUnit::kRadians}) {
     for (int hand = 0; hand < 2; ++hand) {
       SCOPED_TRACE(std::string(ToString(unit)) + " hand " + std::to_string(hand));
-      const BodyBehavior& reference = *engine[static_cast<size_t>(hand)];
+      const BodyBehavior& reference = *engine[hand];
       const LimbKind arm = hand == 0 ? LimbKind::kRightArm : LimbKind::kLeftArm;
       const BehaviorDesc desc = DescribeBehavior(reference, arm, unit);
       const std::string text = WriteBehavior(desc);
@@ -88,8 +88,8 @@ TEST(DescribeBehavior, EngineDefaultBehaviorSurvivesTheXmlRoundTrip) {
       for (int trial = 0; trial < 300; ++trial) {
         SCOPED_TRACE("seed 7 trial " + std::to_string(trial));
         const Eigen::Vector2d swing(sx(rng), sy(rng));
-        rebuilt->Evaluate(swing, nullptr, &sa);
-        reference.Evaluate(swing, nullptr, &sb);
+        static_cast<void>(rebuilt->Evaluate(swing, nullptr, &sa));
+        static_cast<void>(reference.Evaluate(swing, nullptr, &sb));
         ASSERT_EQ(sa.posture.mask(), sb.posture.mask());
         EXPECT_LT((sa.posture.values() - sb.posture.values()).lpNorm<Eigen::Infinity>(), 1e-12);
         EXPECT_NEAR(sa.search.initial, sb.search.initial, 1e-12);
@@ -103,7 +103,7 @@ TEST(DescribeBehavior, EngineDefaultBehaviorSurvivesTheXmlRoundTrip) {
 TEST(BuildBehavior, NormalBehaviorFileHasTheEngineDefaultKeySwings) {
   const Scene s = LoadScene(kScenes + "/figure11.xml");
   const BodyBehavior& fromfile = *s.characters[0].setup.behaviors[0];
-  const std::array<std::shared_ptr<const BodyBehavior>, 2> engine = MakeDefaultBehaviors();
+  const ByHand<std::shared_ptr<const BodyBehavior>> engine = MakeDefaultBehaviors();
   const BodyBehavior& reference = *engine[0];
   ASSERT_EQ(fromfile.KeyCount(), reference.KeyCount());
   const std::vector<KeyId> a = fromfile.Keys(), b = reference.Keys();

@@ -55,11 +55,10 @@ struct Goal {
 inline Goal RandomGoal(const World& world, Entity e, Hand hand, std::mt19937_64& rng,
                        double min_flexion = Deg(30)) {
   const CharacterComponent* cc = world.Get<CharacterComponent>(e);
-  const ReachComponent* rc = world.Get<ReachComponent>(e);
   const LimbAdapter& arm = cc->character->limb(ArmOf(hand));
   const LimbPose fk =
       ForwardKinematics(arm.limb, RandomGoalConfig(arm.limb.limits, rng, min_flexion));
-  const Transform shoulder_ws = cc->model_to_world * rc->init_shoulder_ms[static_cast<int>(hand)];
+  const Transform shoulder_ws = GetReachAnchors(world, e)->shoulder_ws[hand];
   return {shoulder_ws * fk.effector, (shoulder_ws.rotation * fk.end_rotation).normalized()};
 }
 
@@ -75,8 +74,9 @@ inline HandTarget Target(const Goal& g, bool animate = false) {
 // both feet where p_init had them, every limb within its limits.
 inline void ExpectWholeBodyReach(const World& world, Entity e, Hand hand, const Goal& goal) {
   const CharacterComponent* cc = world.Get<CharacterComponent>(e);
-  const ReachComponent* rc = world.Get<ReachComponent>(e);
+  const std::optional<ReachAnchors> anchors = GetReachAnchors(world, e);
   ASSERT_NE(cc, nullptr);
+  ASSERT_TRUE(anchors.has_value());
   const std::optional<LimbEnd> h = GetHandWorld(world, e, hand);
   ASSERT_TRUE(h.has_value());
   EXPECT_LE((h->effector - goal.position_ws).norm(), 1e-6) << ToString(hand);
@@ -85,9 +85,11 @@ inline void ExpectWholeBodyReach(const World& world, Entity e, Hand hand, const 
   for (int i = 0; i < 2; ++i) {
     const LimbAdapter& leg = ch.limb(i == 0 ? LimbKind::kRightLeg : LimbKind::kLeftLeg);
     const LimbEnd foot = ReadLimbEnd(leg, cc->pose);
-    EXPECT_LE((foot.end - rc->feet_ms[i].end).norm(), 1e-6) << ToString(leg.kind);
-    EXPECT_LE((foot.effector - rc->feet_ms[i].effector).norm(), 1e-6) << ToString(leg.kind);
-    EXPECT_LE(Angle(foot.orientation, rc->feet_ms[i].orientation), 1e-6) << ToString(leg.kind);
+    const LimbEnd& anchor = anchors->feet_ws[i];
+    const Transform& m2w = cc->model_to_world;
+    EXPECT_LE((m2w * foot.end - anchor.end).norm(), 1e-6) << ToString(leg.kind);
+    EXPECT_LE((m2w * foot.effector - anchor.effector).norm(), 1e-6) << ToString(leg.kind);
+    EXPECT_LE(Angle(m2w.rotation * foot.orientation, anchor.orientation), 1e-6) << ToString(leg.kind);
   }
   for (LimbKind kind :
        {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg, LimbKind::kLeftLeg}) {
@@ -102,9 +104,8 @@ inline void ExpectWholeBodyReach(const World& world, Entity e, Hand hand, const 
 // No contact between body parts (the filter's allowed pairs aside) and none
 // with the environment, by the collision world's own full-body query.
 inline void ExpectNoContacts(const CollisionWorld& collision, const World& world, Entity e) {
-  const ReachComponent* rc = world.Get<ReachComponent>(e);
   std::vector<Contact> contacts(8);
-  const CollisionReport r = collision.QueryBody(rc->body, contacts);
+  const CollisionReport r = collision.QueryBody(GetCollisionBody(world, e), contacts);
   ASSERT_EQ(r.status, CollisionStatus::kOk);
   EXPECT_FALSE(r.collides) << (r.contact_count > 0 ? std::string(contacts[0].part) + " - " +
                                                           std::string(contacts[0].other)

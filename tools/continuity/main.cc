@@ -154,7 +154,11 @@ class Tracker {
 
   void Observe(const World& world, Entity e, const CollisionWorld* collision, int tick) {
     const CharacterComponent* cc = world.Get<CharacterComponent>(e);
-    const ReachComponent* rc = world.Get<ReachComponent>(e);
+    const ReachOutcome& o = *GetOutcome(world, e);
+    const ReachSettings& settings = *GetReachSettings(world, e);
+    const ReachAnchors anchors = *GetReachAnchors(world, e);
+    const CharacterBodyId body = GetCollisionBody(world, e);
+    const Transform world_to_model = cc->model_to_world.Inverse();
     const Character& ch = *cc->character;
     ++r_->ticks;
     for (const Transform& t : cc->pose.local) {
@@ -176,7 +180,6 @@ class Tracker {
     prev_.resize(cc->pose.local.size());
     for (size_t j = 0; j < prev_.size(); ++j) prev_[j] = cc->pose.local[j].rotation;
 
-    const ReachOutcome& o = rc->outcome;
     for (int h = 0; h < 2; ++h) {
       const LimbOutcome& a = o.arms[static_cast<size_t>(h)];
       if (!a.active) {
@@ -188,14 +191,15 @@ class Tracker {
       if (!a.ok()) continue;  // the arm holds its last pose
       ++r_->reached_ticks;
       if (has_arm_[h]) {
-        const ReachHand& hand = rc->hands[static_cast<size_t>(h)];
+        const HandGoal hand = *GetHandGoal(world, e, static_cast<Hand>(h));
         const LimbAdapter& arm = ch.limb(ArmOf(static_cast<Hand>(h)));
-        const LimbGoal goal = LimbGoalInFrame(LimbBaseFrame(arm, cc->pose), hand.goal_ms,
-                                              hand.goal_orientation_ms,
-                                              hand.target.has_orientation, true);
+        const LimbGoal goal = LimbGoalInFrame(
+            LimbBaseFrame(arm, cc->pose), world_to_model * hand.position_ws,
+            (world_to_model.rotation * hand.orientation_ws).normalized(),
+            hand.target.has_orientation, true);
         Consider(h == 0 ? "right elbow" : "left elbow", arm_swivel_[h], a.swivel, tick, [&](int* kind) {
           return WhyNotKept(ch, arm, goal, arm_swivel_[h], cc->pose, cc->model_to_world, collision,
-                            rc->body, rc->settings.self_collision, kind);
+                            body, settings.self_collision, kind);
         });
       }
       arm_swivel_[h] = a.swivel;
@@ -206,12 +210,13 @@ class Tracker {
       if (!leg.ok()) continue;
       if (has_leg_[l]) {
         const LimbAdapter& limb = ch.limb(l == 0 ? LimbKind::kRightLeg : LimbKind::kLeftLeg);
-        const LimbEnd& foot = rc->feet_ms[static_cast<size_t>(l)];
-        const LimbGoal goal = LimbGoalInFrame(LimbBaseFrame(limb, cc->pose), foot.end,
-                                              foot.orientation, true, false);
+        const LimbEnd& foot = anchors.feet_ws[static_cast<size_t>(l)];
+        const LimbGoal goal = LimbGoalInFrame(
+            LimbBaseFrame(limb, cc->pose), world_to_model * foot.end,
+            (world_to_model.rotation * foot.orientation).normalized(), true, false);
         Consider(l == 0 ? "right knee" : "left knee", leg_swivel_[l], leg.swivel, tick, [&](int* kind) {
           return WhyNotKept(ch, limb, goal, leg_swivel_[l], cc->pose, cc->model_to_world, nullptr,
-                            rc->body, false, kind);
+                            body, false, kind);
         });
       }
       leg_swivel_[l] = leg.swivel;
@@ -241,20 +246,21 @@ class Tracker {
   std::array<bool, 2> has_arm_{}, has_leg_{};
 };
 
-// Mode off, before each tick: the paper's search from the preferred swivel.
-void ForgetSwivels(World& world, Entity e) {
-  ReachComponent* rc = world.Get<ReachComponent>(e);
-  for (ReachHand& h : rc->hands) h.has_prev = false;
-  rc->leg_has_prev = {false, false};
-}
-
-// Mode keep, once: no rate limit on the return to the preferred swivel.
+// Off: the paper's search from the preferred swivel every tick; keep: no
+// rate limit on the return to the preferred swivel.
 void Configure(World& world, Entity e, Mode mode) {
-  if (mode == Mode::kKeep) world.Get<ReachComponent>(e)->settings.swivel_rate = 1e9;
+  ReachSettings settings = *GetReachSettings(world, e);
+  if (mode == Mode::kOff) settings.continuity = false;
+  if (mode == Mode::kKeep) settings.swivel_rate = 1e9;
+  if (SetReachSettings(world, e, settings) != TargetStatus::kOk) std::abort();
 }
 
-void BeforeTick(World& world, Entity e, Mode mode) {
-  if (mode == Mode::kOff) ForgetSwivels(world, e);
+// A target the tool made and the engine refused is a bug in the tool.
+void SetTarget(World& world, Entity e, Hand hand, const HandTarget& target) {
+  if (SetReachTarget(world, e, hand, target) != TargetStatus::kOk) {
+    std::fprintf(stderr, "reach_continuity: a target was refused\n");
+    std::exit(1);
+  }
 }
 
 // --- The cases -------------------------------------------------------------
@@ -277,15 +283,17 @@ std::unique_ptr<Stage> MakeStage() {
   setup.initial_pose = MakeDefaultInitialPose(*ch);
   setup.behaviors = MakeDefaultBehaviors();
   setup.parts = DefaultBodyParts(ch->skeleton());
-  s->collision.AddBox("table", Eigen::Isometry3d(Eigen::Translation3d(0, 0.72, 0.55)),
-                      Vector3d(0.5, 0.03, 0.25));
-  s->collision.AddBox("shelf-board", Eigen::Isometry3d(Eigen::Translation3d(-0.65, 1.25, 0.25)),
-                      Vector3d(0.2, 0.015, 0.2));
-  s->collision.AddBox("shelf-side", Eigen::Isometry3d(Eigen::Translation3d(-0.85, 1.2, 0.25)),
-                      Vector3d(0.015, 0.5, 0.2));
+  const bool added =
+      s->collision.AddBox("table", Eigen::Isometry3d(Eigen::Translation3d(0, 0.72, 0.55)),
+                          Vector3d(0.5, 0.03, 0.25)).ok() &&
+      s->collision.AddBox("shelf-board", Eigen::Isometry3d(Eigen::Translation3d(-0.65, 1.25, 0.25)),
+                          Vector3d(0.2, 0.015, 0.2)).ok() &&
+      s->collision.AddBox("shelf-side", Eigen::Isometry3d(Eigen::Translation3d(-0.85, 1.2, 0.25)),
+                          Vector3d(0.015, 0.5, 0.2)).ok();
+  if (!added) std::abort();
   s->entity = AddCharacter(s->world, setup, &s->collision);
-  const ReachComponent* rc = s->world.Get<ReachComponent>(s->entity);
-  for (int h = 0; h < 2; ++h) s->shoulder_ws[h] = rc->init_shoulder_ms[static_cast<size_t>(h)].translation;
+  const ReachAnchors anchors = *GetReachAnchors(s->world, s->entity);
+  for (const Hand h : kHands) s->shoulder_ws[static_cast<size_t>(h)] = anchors.shoulder_ws[h].translation;
   const Limb& arm = ch->limb(LimbKind::kRightArm).limb;
   s->arm_length = arm.upper + arm.lower + arm.end_offset.norm();
   return s;
@@ -322,15 +330,13 @@ void DefaultReaches(Mode mode, const Options& opt, Result* r) {
     HandTarget target;
     target.position_ws = t.p;
     target.has_orientation = false;
-    SetReachTarget(s->world, s->entity, t.hand, target);
-    const ReachComponent* rc = s->world.Get<ReachComponent>(s->entity);
+    SetTarget(s->world, s->entity, t.hand, target);
     int hold = -1;
     for (int k = 0; k < 600 && hold < static_cast<int>(0.5 / opt.dt) && More(opt, tick);
          ++k, ++tick) {
-      BeforeTick(s->world, s->entity, mode);
       Tick(s->world, to);
       tracker.Observe(s->world, s->entity, &s->collision, tick);
-      if (!rc->hands[static_cast<size_t>(t.hand)].moving) ++hold;
+      if (!GetHandGoal(s->world, s->entity, t.hand)->moving) ++hold;
     }
   }
 }
@@ -354,8 +360,7 @@ void Sweep(Mode mode, const Options& opt, Result* r, Hand hand, int ticks,
     target.has_orientation = orientation.has_value();
     if (orientation) target.orientation_ws = *orientation;
     target.animate = false;
-    SetReachTarget(s->world, s->entity, hand, target);
-    BeforeTick(s->world, s->entity, mode);
+    SetTarget(s->world, s->entity, hand, target);
     Tick(s->world, to);
     tracker.Observe(s->world, s->entity, &s->collision, tick);
   }
@@ -426,7 +431,6 @@ Case SceneCase(const std::string& file) {
     Configure(run.world(), run.entity(0), mode);
     Tracker tracker(opt, r);
     for (int tick = 0; !run.done() && tick < 100000 && More(opt, tick); ++tick) {
-      BeforeTick(run.world(), run.entity(0), mode);
       run.Step(opt.dt);
       tracker.Observe(run.world(), run.entity(0), &run.collision(), tick);
     }

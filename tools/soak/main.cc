@@ -185,10 +185,13 @@ Quaterniond RandomOrientation(std::mt19937_64& rng) {
 void AddObstacles(CollisionWorld* cw, const Transform& p, int c) {
   const std::string tag = std::to_string(c);
   Eigen::Isometry3d table = p.ToIsometry() * Eigen::Translation3d(0, 0.72, 0.55);
-  cw->AddBox("table" + tag, table, Vector3d(0.5, 0.03, 0.25));
   Eigen::Isometry3d wall = p.ToIsometry() * Eigen::Translation3d(-0.8, 1.2, 0.2);
-  cw->AddBox("wall" + tag, wall, Vector3d(0.05, 1.2, 0.8));
-  cw->AddSphere("ball" + tag, p * Vector3d(0.35, 1.3, 0.45), 0.1);
+  if (!cw->AddBox("table" + tag, table, Vector3d(0.5, 0.03, 0.25)).ok() ||
+      !cw->AddBox("wall" + tag, wall, Vector3d(0.05, 1.2, 0.8)).ok() ||
+      !cw->AddSphere("ball" + tag, p * Vector3d(0.35, 1.3, 0.45), 0.1).ok()) {
+    std::fprintf(stderr, "reach_soak: an obstacle was refused\n");
+    std::exit(1);
+  }
 }
 
 // A new target of a random kind for one hand of character `c`.
@@ -243,11 +246,11 @@ void Retarget(World& world, Soaked& s, Hand hand, double arm_length, std::mt1993
         target.has_orientation = true;
         target.orientation_ws = Quaterniond(2, 0, 0, 0);
       }
-      const ReachHand before = world.Get<ReachComponent>(s.entity)->hands[static_cast<size_t>(h)];
+      const HandGoal before = *GetHandGoal(world, s.entity, hand);
       if (SetReachTarget(world, s.entity, hand, target) != TargetStatus::kInvalidTarget) {
         Fail(t, tick, c, "invalid target accepted", which);
       }
-      const ReachHand& after = world.Get<ReachComponent>(s.entity)->hands[static_cast<size_t>(h)];
+      const HandGoal after = *GetHandGoal(world, s.entity, hand);
       if (after.active != before.active || after.target.position_ws != before.target.position_ws) {
         Fail(t, tick, c, "a refused target changed the hand");
       }
@@ -263,8 +266,7 @@ void Retarget(World& world, Soaked& s, Hand hand, double arm_length, std::mt1993
 void Check(const World& world, const Soaked& s, double arm_length, Tally* t, long long tick, int c) {
   const Pose* pose = GetPose(world, s.entity);
   const ReachOutcome* o = GetOutcome(world, s.entity);
-  const ReachComponent* rc = world.Get<ReachComponent>(s.entity);
-  if (pose == nullptr || o == nullptr || rc == nullptr) {
+  if (pose == nullptr || o == nullptr) {
     Fail(t, tick, c, "stale entity");
     return;
   }
@@ -282,7 +284,7 @@ void Check(const World& world, const Soaked& s, double arm_length, Tally* t, lon
   bool all_ok = o->legs[0].ok() && o->legs[1].ok();
   for (int h = 0; h < 2; ++h) {
     const LimbOutcome& a = o->arms[static_cast<size_t>(h)];
-    const ReachHand& hand = rc->hands[static_cast<size_t>(h)];
+    const HandGoal hand = *GetHandGoal(world, s.entity, static_cast<Hand>(h));
     if (a.active != hand.active) Fail(t, tick, c, "outcome and hand disagree on active");
     if (!a.active) continue;
     all_ok = all_ok && a.ok();
@@ -293,14 +295,12 @@ void Check(const World& world, const Soaked& s, double arm_length, Tally* t, lon
       Fail(t, tick, c, "no hand");
       continue;
     }
-    const Transform& m2w = world.Get<CharacterComponent>(s.entity)->model_to_world;
-    const Vector3d goal_ws = m2w * hand.goal_ms;
+    const Vector3d goal_ws = hand.position_ws;
     if (a.ok()) {
       const double err = (end->effector - goal_ws).norm();
       if (!(err <= 1e-6)) Fail(t, tick, c, "reached but the palm is off the goal by (m)", err);
       if (hand.target.has_orientation) {
-        const double angle =
-            AngleBetween(end->orientation, (m2w.rotation * hand.goal_orientation_ms).normalized());
+        const double angle = AngleBetween(end->orientation, hand.orientation_ws);
         if (!(angle <= 1e-6)) Fail(t, tick, c, "reached but the hand is turned off the goal by (rad)", angle);
       }
     }
@@ -331,7 +331,7 @@ int Run(const Options& opt) {
   World world;
   CollisionWorld collision;
   std::unique_ptr<ThreadPool> pool;
-  if (opt.threads > 1) pool = std::make_unique<ThreadPool>(opt.threads - 1);
+  if (opt.threads > 1) pool = std::make_unique<ThreadPool>(opt.threads);
 
   std::shared_ptr<const Character> character = MakeDefaultCharacter();
   CharacterSetup setup;
@@ -350,11 +350,8 @@ int Run(const Options& opt) {
     setup.model_to_world = s.placement;
     if (opt.collision) AddObstacles(&collision, s.placement, c);
     s.entity = AddCharacter(world, setup, opt.collision ? &collision : nullptr);
-    const ReachComponent* rc = world.Get<ReachComponent>(s.entity);
-    for (int h = 0; h < 2; ++h) {
-      s.shoulder_ws[static_cast<size_t>(h)] =
-          s.placement * rc->init_shoulder_ms[static_cast<size_t>(h)].translation;
-    }
+    const ReachAnchors anchors = *GetReachAnchors(world, s.entity);
+    for (const Hand h : kHands) s.shoulder_ws[static_cast<size_t>(h)] = anchors.shoulder_ws[h].translation;
     soaked.push_back(s);
   }
 

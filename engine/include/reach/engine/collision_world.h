@@ -40,7 +40,7 @@
 
 namespace reach {
 
-enum class CollisionStatus : uint8_t {
+enum class [[nodiscard]] CollisionStatus : uint8_t {
   kOk,
   kInvalidInput,     // NaN/Inf, non-rigid transform, non-positive size, bad option
   kEmptyMesh,        // no vertices, no triangles, or only degenerate triangles
@@ -209,7 +209,7 @@ struct Contact {
 };
 // The names stay valid while the obstacle or body they name exists.
 
-struct CollisionReport {
+struct [[nodiscard]] CollisionReport {
   CollisionStatus status = CollisionStatus::kOk;
   bool collides = false;   // some pair is in contact (only with status kOk)
   int contact_count = 0;   // contacts written to `out`
@@ -226,7 +226,7 @@ struct BonePlacement {
   Eigen::Isometry3d bone_ws = Eigen::Isometry3d::Identity();
 };
 
-struct AddObstacleResult {
+struct [[nodiscard]] AddObstacleResult {
   CollisionStatus status = CollisionStatus::kInvalidInput;
   ObstacleId id;
   int triangles = 0;             // triangles kept (meshes)
@@ -234,7 +234,7 @@ struct AddObstacleResult {
   bool ok() const { return status == CollisionStatus::kOk; }
 };
 
-struct AddBodyResult {
+struct [[nodiscard]] AddBodyResult {
   CollisionStatus status = CollisionStatus::kInvalidInput;
   CharacterBodyId id;
   int tested_pairs = 0;  // self pairs the filter leaves to test

@@ -17,6 +17,7 @@
 #include "reach/engine/character.h"
 #include "reach/engine/collision_world.h"
 #include "reach/engine/pose.h"
+#include "reach/engine/reach.h"
 #include "reach/engine/skeleton.h"
 #include "reach/ik/behavior.h"
 #include "reach/ik/posture.h"
@@ -64,7 +65,12 @@ std::shared_ptr<const BodyBehavior> MakeDefaultBehavior(
 
 // Both, by Hand (right, left), on one shared layout (two-arm control merges
 // postures of one layout).
-std::array<std::shared_ptr<const BodyBehavior>, 2> MakeDefaultBehaviors(
+ByHand<std::shared_ptr<const BodyBehavior>> MakeDefaultBehaviors(
     const BehaviorJointNames& names = {});
+
+// Everything AddCharacter needs for the default character: the character,
+// MakeDefaultInitialPose as p_init, MakeDefaultBehaviors and DefaultBodyParts,
+// standing at the origin.
+CharacterSetup MakeDefaultCharacterSetup();
 
 }  // namespace reach

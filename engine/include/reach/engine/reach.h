@@ -60,6 +60,15 @@ const char* ToString(Hand hand);  // "right", "left"
 inline LimbKind ArmOf(Hand hand) {
   return hand == Hand::kRight ? LimbKind::kRightArm : LimbKind::kLeftArm;
 }
+inline constexpr Hand kHands[2] = {Hand::kRight, Hand::kLeft};
+
+// Two values, one per hand, indexed by Hand (or 0 = right, 1 = left).
+template <typename T>
+struct ByHand : std::array<T, 2> {
+  using std::array<T, 2>::operator[];
+  T& operator[](Hand hand) { return (*this)[static_cast<size_t>(hand)]; }
+  const T& operator[](Hand hand) const { return (*this)[static_cast<size_t>(hand)]; }
+};
 
 struct HandTarget {
   Eigen::Vector3d position_ws = Eigen::Vector3d::Zero();  // effector (palm centre) goal, world, m
@@ -83,6 +92,13 @@ struct ReachSettings {
   double clearance = 0;  // m: nearer than this counts as contact
   // The arm search, and the body's correction, also test the body's own parts.
   bool self_collision = true;
+  // Each tick starts from the last one: a valid swivel is kept (drifting at
+  // swivel_rate), a search starts from it. false: the paper's one-shot
+  // search from the preferred swivel every tick, with no memory.
+  bool continuity = true;
+  // The swivel search of an arm whose hand has no behavior (with one, the
+  // behavior's sample gives it: the extended behaviors).
+  ByHand<SwivelSearch> arm_search;
 };
 
 // Which part of the tick an outcome is about.
@@ -109,7 +125,8 @@ struct ReachOutcome {
   // right leg, left leg).
   LimbStatus status = LimbStatus::kInvalidInput;
   ReachStage stage = ReachStage::kNone;  // where that failure is
-  std::array<LimbOutcome, 2> arms;       // by Hand
+  ByHand<LimbOutcome> arms;
+
   std::array<LimbOutcome, 2> legs;       // right, left
   double weight = 0;       // u = f_weight(d) of the goals
   double weight_used = 0;  // u after the collision correction
@@ -130,55 +147,10 @@ struct CharacterComponent {
   Pose pose;                 // the current pose (model space), written by the tick
 };
 
-// Per-hand state of a ReachComponent.
-struct ReachHand {
-  bool active = false;
-  HandTarget target;
-  ReachMotion motion;
-  bool moving = false;  // following `motion` (otherwise the goal is the target)
-  // Goal of this tick (model space), from the motion or the target.
-  Eigen::Vector3d goal_ms = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond goal_orientation_ms = Eigen::Quaterniond::Identity();
-  bool goal_valid = false;
-  BehaviorCursor cursor;
-  BehaviorSample sample;  // sized at setup
-  double weight = 0;      // f_weight(d) this tick
-  bool has_prev = false;  // the arm reached last time: prev_config/prev_swivel hold
-  LimbConfig prev_config = LimbConfig::Zero();
-  double prev_swivel = 0;
-};
-
-struct ReachComponent {
-  // Setup (AddCharacter).
-  std::shared_ptr<const PostureBinding> binding;        // null: no body behavior
-  std::array<std::shared_ptr<const BodyBehavior>, 2> behaviors;  // by Hand; may be null
-  ReachSettings settings;
-  WeightFunction weight;
-  CharacterBodyId body;                 // in the collision world (invalid: none)
-  Pose init_pose;                       // p_init as a pose
-  Posture init_posture;                 // p_init on the behaviors' layout
-  std::array<Transform, 2> init_shoulder_ms;  // arms' base frames in p_init (swing, distance)
-  std::array<LimbEnd, 2> feet_ms;       // legs' ends in p_init: what the leg IK holds
-  std::array<double, 2> leg_swivel{};   // preferred knee swivels
-  std::array<double, 2> leg_prev_swivel{};
-  std::array<bool, 2> leg_has_prev{};
-  std::array<SwivelSearch, 2> arm_search;  // by Hand: the search without a behavior sample
-  std::array<std::vector<uint8_t>, 2> arm_joints;  // by Hand: joint is in the arm (base and below)
-  std::vector<int> part_bones;          // collision part -> bone
-
-  // Runtime.
-  double time = 0;  // s, advanced by the motion system
-  std::array<ReachHand, 2> hands;
-  ReachOutcome outcome;
-
-  // Scratch, sized at setup.
-  Posture merged;  // p_B
-  Posture blended; // p_bh
-  std::vector<Eigen::Isometry3d> bones_ms;
-  std::vector<Contact> contacts;
-  std::vector<Transform> chain_ms;
-  std::vector<BonePlacement> placements;
-};
+// The reach state of a character: setup derived from its CharacterSetup,
+// each hand's target, motion and memory of the last tick, scratch. Opaque:
+// games set and read it through the functions below.
+struct ReachComponent;
 
 // --- Setup (allocates; throws std::invalid_argument on bad setup) ---
 
@@ -187,9 +159,8 @@ struct CharacterSetup {
   Transform model_to_world;
   // p_init (its model transforms need not be current); the rest pose when absent.
   std::optional<Pose> initial_pose;
-  // Behaviors by Hand, sharing one posture layout; null: that hand moves
-  // only its arm.
-  std::array<std::shared_ptr<const BodyBehavior>, 2> behaviors;
+  // Behaviors, sharing one posture layout; null: that hand moves only its arm.
+  ByHand<std::shared_ptr<const BodyBehavior>> behaviors;
   ReachSettings settings;
   // f_weight; when absent, the paper's quadratic (k = 0.8) with a = the
   // right arm's full extension to the palm (upper + lower + |end offset|).
@@ -208,12 +179,14 @@ bool RemoveCharacter(World& world, Entity entity, CollisionWorld* collision = nu
 
 // --- Targets (allocate nothing) ---
 
-enum class TargetStatus : uint8_t {
+enum class [[nodiscard]] TargetStatus : uint8_t {
   kOk,
-  kStaleEntity,    // not a live character with a ReachComponent
-  kInvalidTarget,  // NaN/Inf, non-unit orientation; the previous target stays
+  kStaleEntity,      // not a live character with a ReachComponent
+  kInvalidTarget,    // NaN/Inf, non-unit orientation; the previous target stays
+  kInvalidSettings,  // a setting out of its range; the previous settings stay
 };
-const char* ToString(TargetStatus status);  // "ok", "stale_entity", "invalid_target"
+// "ok", "stale_entity", "invalid_target", "invalid_settings".
+const char* ToString(TargetStatus status);
 
 // Sets (or replaces) a hand's target. With `animate`, a hand at rest starts a
 // motion from where it is now; a moving hand replans from its current state
@@ -221,6 +194,9 @@ const char* ToString(TargetStatus status);  // "ok", "stale_entity", "invalid_ta
 TargetStatus SetReachTarget(World& world, Entity entity, Hand hand, const HandTarget& target);
 // The hand stops reaching: its arm goes back to the body posture.
 TargetStatus ClearReachTarget(World& world, Entity entity, Hand hand);
+// Replaces the settings (the ranges are AddCharacter's); they apply from the
+// next tick.
+TargetStatus SetReachSettings(World& world, Entity entity, const ReachSettings& settings);
 
 // --- Reading results ---
 
@@ -228,6 +204,43 @@ const Pose* GetPose(const World& world, Entity entity);             // null when
 const ReachOutcome* GetOutcome(const World& world, Entity entity);  // null when stale
 // The hand's effector and canonical orientation in the world, current pose.
 std::optional<LimbEnd> GetHandWorld(const World& world, Entity entity, Hand hand);
+const ReachSettings* GetReachSettings(const World& world, Entity entity);  // null when stale
+
+// A hand's target and the goal the reach solves for this tick.
+struct HandGoal {
+  bool active = false;  // the hand has a target
+  HandTarget target;    // the target last set
+  bool moving = false;  // the goal follows the reach motion toward the target
+  // This tick's goal (on the motion, or the target itself), world; valid once
+  // a tick has evaluated it and when finite.
+  bool valid = false;
+  Eigen::Vector3d position_ws = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation_ws = Eigen::Quaterniond::Identity();
+};
+std::optional<HandGoal> GetHandGoal(const World& world, Entity entity, Hand hand);
+// The reach motion the hand follows (world space, on the character's clock
+// GetReachTime), to draw or inspect its planned path; null when the hand is
+// not moving or the entity is stale.
+const ReachMotion* GetReachMotion(const World& world, Entity entity, Hand hand);
+// What the hand's behavior gave in the last tick: the goal's swing, the
+// triangle's keys, their barycentric weights and the blended posture (paper
+// "Body Control"); null when the hand has no behavior or the entity is stale.
+const BehaviorSample* GetBehaviorSample(const World& world, Entity entity, Hand hand);
+// The character's reach clock, s: advanced by dt every tick.
+double GetReachTime(const World& world, Entity entity);
+
+// What the reach holds fixed, taken from p_init at setup, in the world at
+// the character's current placement.
+struct ReachAnchors {
+  // The arms' base (shoulder) frames in p_init: the frame of the swing and
+  // distance that select the behavior posture (paper "Overall Method").
+  ByHand<Transform> shoulder_ws;
+  std::array<LimbEnd, 2> feet_ws;  // the legs' ends (right, left): what the leg IK holds
+};
+std::optional<ReachAnchors> GetReachAnchors(const World& world, Entity entity);
+const Pose* GetInitialPose(const World& world, Entity entity);  // p_init; null when stale
+// The character's body in the collision world; invalid when it has none or is stale.
+CharacterBodyId GetCollisionBody(const World& world, Entity entity);
 
 // --- Systems, run by Tick in this order ---
 

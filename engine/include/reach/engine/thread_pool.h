@@ -19,8 +19,9 @@ namespace reach {
 
 class ThreadPool {
  public:
-  // `workers` extra threads besides the caller (0: ParallelFor runs serially).
-  explicit ThreadPool(int workers);
+  // A ParallelFor runs on `threads` threads (>= 1): the caller's and
+  // threads - 1 workers (1: serially, on the caller's).
+  explicit ThreadPool(int threads);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;

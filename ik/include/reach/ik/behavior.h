@@ -51,7 +51,7 @@ struct SwivelParams {
   double max = Deg(130);
 };
 
-enum class BehaviorEditStatus : uint8_t {
+enum class [[nodiscard]] BehaviorEditStatus : uint8_t {
   kOk,
   kDuplicate,       // another key has exactly this swing
   kOutsideFrame,    // the swing is not strictly inside the frame
@@ -64,12 +64,12 @@ enum class BehaviorEditStatus : uint8_t {
 };
 const char* ToString(BehaviorEditStatus status);  // "ok", "duplicate", ...
 
-struct AddKeyResult {
+struct [[nodiscard]] AddKeyResult {
   BehaviorEditStatus status = BehaviorEditStatus::kInvalidInput;
   KeyId key = kNoKey;  // kOk: the new key; kDuplicate: the key already there
 };
 
-enum class BehaviorStatus : uint8_t {
+enum class [[nodiscard]] BehaviorStatus : uint8_t {
   kOk,
   kClamped,       // s was outside the frame: evaluated at the nearest point of the frame
   kInvalidInput,  // s was NaN/Inf: the result is the neutral posture and default search

@@ -29,7 +29,7 @@ enum class JointType : uint8_t {
 const char* ToString(JointType type);  // "root_translation", "ball", "euler2", "hinge"
 int ValueCount(JointType type);        // 3, 3, 2, 1
 
-enum class PostureStatus : uint8_t {
+enum class [[nodiscard]] PostureStatus : uint8_t {
   kOk,
   kInvalidInput,  // non-finite parameter or weights summing to zero
 };

@@ -15,7 +15,7 @@
 
 namespace reach {
 
-enum class ReachMotionStatus : uint8_t {
+enum class [[nodiscard]] ReachMotionStatus : uint8_t {
   kOk,
   // NaN/Inf, non-unit quaternion, non-positive duration, bad law, or a motion
   // doubles cannot hold (IsRepresentableMotion): a duration outside

@@ -11,7 +11,7 @@
 
 namespace reach {
 
-enum class LimbStatus : uint8_t {
+enum class [[nodiscard]] LimbStatus : uint8_t {
   kReached,          // config places the limb exactly on the goal, within limits
   kUnreachableFar,   // |e| > upper + lower; margin = |e| - (upper + lower), m
   kUnreachableNear,  // |e| < |upper - lower|; margin = |upper - lower| - |e|, m
@@ -57,7 +57,7 @@ struct SolveOptions {
   bool closest_if_unreachable = false;
 };
 
-struct LimbSolution {
+struct [[nodiscard]] LimbSolution {
   LimbStatus status = LimbStatus::kInvalidInput;
   // Always finite. Meaningful for kReached, kJointLimit and kCollision (the
   // pose that was tested), and for unreachable goals in closest-pose mode;

@@ -32,7 +32,7 @@ struct SwingTwist {
 // axis (and so the split between swing and twist) is ill-conditioned there.
 inline constexpr double kSwingSingularityMargin = 1e-6;
 
-struct SwingTwistResult {
+struct [[nodiscard]] SwingTwistResult {
   SwingTwist value;          // always finite
   bool near_singularity = false;  // swing angle within kSwingSingularityMargin of pi
 };

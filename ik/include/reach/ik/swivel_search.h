@@ -38,6 +38,11 @@ struct SwivelSearch {
 // (90 deg, the knee forward on both legs, within 30..150 deg).
 SwivelSearch DefaultSearch(LimbKind kind);
 
+// The parameters SolveWithSearch accepts: finite, min <= max within
+// kMaxSearchSwivel, initial within [min, max], step > 0, growth >= 0,
+// max_tests >= 1.
+bool IsValid(const SwivelSearch& search);
+
 // Extra validity test (collision-free, ...) for a pose that reaches the goal
 // within limits. Returns true when valid. Called at most max_tests times.
 using SwivelPredicate = FunctionRef<bool(const LimbSolution&)>;

@@ -37,7 +37,7 @@ inline constexpr int kFrameVertexCount = 4;
 // (predicates.h), and a swing of 1e-70 rad means nothing.
 inline constexpr double kMinCoordinate = 1e-70;
 
-enum class TriangulationStatus : uint8_t {
+enum class [[nodiscard]] TriangulationStatus : uint8_t {
   kOk,
   kDuplicate,      // the point coincides exactly with an existing vertex
   kOutsideFrame,   // Insert/Move: not strictly inside the frame; Locate: outside the closed frame
@@ -47,14 +47,14 @@ enum class TriangulationStatus : uint8_t {
 };
 const char* ToString(TriangulationStatus status);
 
-struct InsertResult {
+struct [[nodiscard]] InsertResult {
   TriangulationStatus status = TriangulationStatus::kInvalidInput;
   // kOk: the new vertex. kDuplicate: the existing vertex at that point.
   // Otherwise kNoVertex.
   VertexId vertex = kNoVertex;
 };
 
-struct LocateResult {
+struct [[nodiscard]] LocateResult {
   TriangulationStatus status = TriangulationStatus::kInvalidInput;  // kOk, kOutsideFrame, kInvalidInput
   // The rest is meaningful only for kOk.
   int triangle = -1;  // index of a triangle containing p (closed: edges and vertices count)

@@ -28,7 +28,7 @@ struct WeightFunction {
   std::function<double(double d)> custom;
 };
 
-enum class WeightStatus : uint8_t {
+enum class [[nodiscard]] WeightStatus : uint8_t {
   kOk,
   kInvalidInput,   // d is NaN/Inf, or the parameters are out of range, or custom is empty
   kInvalidOutput,  // custom returned NaN/Inf

@@ -72,7 +72,7 @@ struct HandReport {
 struct FrameReport {
   double time = 0;  // s, after the tick
   int character = 0;
-  std::array<HandReport, 2> hands;  // by Hand
+  ByHand<HandReport> hands;
   double feet_error = 0;  // m: the larger distance of a foot from where p_init had it
   LimbStatus status = LimbStatus::kInvalidInput;
   ReachStage stage = ReachStage::kNone;

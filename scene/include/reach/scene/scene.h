@@ -43,7 +43,7 @@ struct SceneCharacter {
   // The asset's animation (BVH motion), frames of local transforms.
   std::vector<std::vector<Transform>> frames;
   double frame_time = 0;
-  std::array<std::optional<BehaviorDesc>, 2> behavior_descs;  // by Hand, as used (mirrored)
+  ByHand<std::optional<BehaviorDesc>> behavior_descs;  // as used (mirrored)
 };
 
 struct SceneObstacle {
