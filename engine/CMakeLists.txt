@@ -25,6 +25,10 @@ add_library(reach_engine
   src/default_character.cc
   src/pose.cc
   src/reach.cc
+  src/reach_arm.cc
+  src/reach_goal.cc
+  src/reach_plan.cc
+  src/reach_tick.cc
   src/skeleton.cc
   src/thread_pool.cc
   src/world.cc)

@@ -8,7 +8,9 @@ add_library(reach_ik
   src/reach_motion.cc
   src/solve.cc
   src/swing_twist.cc
+  src/swivel_plan.cc
   src/swivel_search.cc
+  src/tracking.cc
   src/triangulation.cc
   src/two_arm.cc
   src/weight.cc)

@@ -31,7 +31,9 @@ if(REACH_BUILD_TESTS)
     regression_test.cc
     solve_test.cc
     swing_twist_test.cc
+    swivel_plan_test.cc
     swivel_search_test.cc
+    tracking_test.cc
     triangulation_test.cc
     weight_test.cc)
   if(REACH_BUILD_ENGINE)

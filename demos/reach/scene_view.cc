@@ -58,6 +58,7 @@ const char* ShortStatus(LimbStatus status) {
     case LimbStatus::kDegenerate: return "degenerate";
     case LimbStatus::kJointLimit: return "joint limit";
     case LimbStatus::kCollision: return "collision";
+    case LimbStatus::kCatchingUp: return "catching up";
     case LimbStatus::kInvalidInput: return "invalid";
   }
   return "?";

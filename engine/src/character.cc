@@ -242,9 +242,14 @@ void ApplyLimbConfig(const Character& character, const LimbAdapter& limb,
 
 void LimbChainModel(const Character& character, const LimbAdapter& limb, const LimbConfig& config,
                     const Pose& pose, std::span<Transform> out) {
+  LimbChainModel(character, limb, config, pose.model[limb.frame_parent], out);
+}
+
+void LimbChainModel(const Character& character, const LimbAdapter& limb, const LimbConfig& config,
+                    const Transform& frame_parent_ms, std::span<Transform> out) {
   REACH_ASSERT(out.size() == limb.chain.size(), "LimbChainModel: one transform per chain joint");
   const ConfigQuats q(config);
-  Transform parent = pose.model[limb.frame_parent];
+  Transform parent = frame_parent_ms;
   for (size_t k = 0; k < limb.chain.size(); ++k) {
     const int j = limb.chain[k];
     // Chain joints are parents of each other, base first.

@@ -1,6 +1,6 @@
 // The state behind the reach API (reach.h): what AddCharacter derives from
-// the setup, each hand's target and motion, the memory of the last tick and
-// the tick's scratch. Only engine/src reads or writes it.
+// the setup, each hand's target, motion and memory of the last tick, and the
+// tick's scratch. Only engine/src reads or writes it.
 #pragma once
 
 #include <array>
@@ -11,25 +11,100 @@
 #include <Eigen/Geometry>
 
 #include "reach/engine/reach.h"
+#include "reach/ik/swivel_plan.h"
 
 namespace reach {
+
+// Where a hand's goal comes from.
+enum class HandMode : uint8_t {
+  kDirect,  // the target itself (HandTarget::animate false)
+  kMotion,  // a reach motion toward the target
+  kTrack,   // the tracker following a target set every frame
+};
+
+// One target position the game set for a tracked hand, world.
+struct TrackSample {
+  double time = 0;  // the character's reach clock when it was set
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+// The look-ahead of a hand's current motion (reach_plan.cc).
+struct HandPlan {
+  bool needed = false;  // a motion started: plan at the next tick
+  bool valid = false;
+  int misses = 0;       // ticks in a row the planned swivel was not taken
+  SwivelPlan plan;
+  // Per sample: the goal (model space; the orientation of an oriented
+  // target, the wrist of a position-only one), and the model transform of
+  // the arm's frame parent in the predicted body posture.
+  bool oriented = false;
+  std::array<Eigen::Vector3d, kMaxPlanSamples> goal_ms{};
+  std::array<Eigen::Quaterniond, kMaxPlanSamples> orientation_ms{};
+  std::array<Eigen::Vector3d, kMaxPlanSamples> wrist{};
+  std::array<Transform, kMaxPlanSamples> frame_parent_ms{};
+};
 
 // Per-hand state of a ReachComponent.
 struct ReachHand {
   bool active = false;
   HandTarget target;
+  HandMode mode = HandMode::kDirect;
+  // A direct target set this frame where the hand was not going: the hand
+  // goes there at once, and its elbow may jump with it.
+  bool fresh = false;
+
+  // kMotion: the motion on the hand's own clock, which runs at `speed` times
+  // the reach clock (below 1 while the plan slows the hand).
   ReachMotion motion;
-  bool moving = false;  // following `motion` (otherwise the goal is the target)
-  // Goal of this tick (model space), from the motion or the target.
+  bool moving = false;      // the motion has not ended
+  double motion_time = 0;   // s
+  double speed = 1;         // this tick's
+  HandPlan plan;
+  // A position-only target relaxes the wrist from its values when the
+  // target was set (v4, v5, v6) to the neutral wrist: with the motion's
+  // bell-shaped progress, or (direct and tracked targets) at
+  // ReachSettings::orientation_blend_rate.
+  Eigen::Vector3d wrist_from = Eigen::Vector3d::Zero();
+  double wrist_relaxed = 0;  // 0..1, direct and tracked targets
+
+  // kTrack: the follower and the last targets set (newest first).
+  HandTracker tracker;
+  std::array<TrackSample, 3> samples{};
+  int sample_count = 0;
+
+  // This tick's goal, world (position, velocity, acceleration, orientation,
+  // angular velocity), the wrist of a position-only goal, and the goal in
+  // model space.
+  HandState goal_ws;
+  Eigen::Vector3d goal_wrist = Eigen::Vector3d::Zero();
+  bool goal_valid = false;
   Eigen::Vector3d goal_ms = Eigen::Vector3d::Zero();
   Eigen::Quaterniond goal_orientation_ms = Eigen::Quaterniond::Identity();
-  bool goal_valid = false;
+
   BehaviorCursor cursor;
   BehaviorSample sample;  // sized at setup
   double weight = 0;      // f_weight(d) this tick
-  bool has_prev = false;  // the arm reached last time: prev_config/prev_swivel hold
+
+  // The arm as the last tick left it (model space): has_prev once the arm
+  // has been solved or seeded from the pose.
+  bool has_prev = false;
   LimbConfig prev_config = LimbConfig::Zero();
   double prev_swivel = 0;
+  double prev_weight = 1;  // the orientation weight it took (soft orientation)
+  Eigen::Vector3d prev_mid_ms = Eigen::Vector3d::Zero();
+  Eigen::Vector3d prev_goal_ws = Eigen::Vector3d::Zero();  // the last tick's goal
+  // The hand's state as achieved, world: what a new motion starts from.
+  HandState achieved_ws;
+  // The hand is behind its goal (held back, out of reach, blocked) and
+  // catches up with it through `catch_up`.
+  bool lagging = false;
+  HandTracker catch_up;
+
+  // ClearReachTarget: the arm blends back to the body posture.
+  bool releasing = false;
+  double release_elapsed = 0;  // s
+  LimbConfig release_from = LimbConfig::Zero();
 };
 
 struct ReachComponent {
@@ -43,7 +118,7 @@ struct ReachComponent {
   Posture init_posture;  // p_init on the behaviors' layout
   ByHand<Transform> init_shoulder_ms;  // arms' base frames in p_init (swing, distance)
   std::array<LimbEnd, 2> feet_ms;      // legs' ends in p_init: what the leg IK holds
-  std::array<double, 2> leg_swivel{};  // preferred knee swivels
+  std::array<double, 2> leg_swivel{};  // preferred knee swivels: p_init's own
   std::array<double, 2> leg_prev_swivel{};
   std::array<bool, 2> leg_has_prev{};
   ByHand<std::vector<uint8_t>> arm_joints;  // joint is in the arm (base and below)
@@ -53,6 +128,8 @@ struct ReachComponent {
   double time = 0;  // s, advanced by the motion system
   ByHand<ReachHand> hands;
   ReachOutcome outcome;
+  double last_u = 0;            // u of the last tick, after the correction
+  bool last_corrected = false;  // and it was below f_weight(d)
 
   // Scratch, sized at setup.
   Posture merged;   // p_B
@@ -61,6 +138,11 @@ struct ReachComponent {
   std::vector<Contact> contacts;
   std::vector<Transform> chain_ms;
   std::vector<BonePlacement> placements;
+  // The plan's: a predicted body posture, the behavior at a future goal.
+  Pose plan_pose;
+  BehaviorSample plan_sample;
+  Posture plan_merged, plan_blended;
+  std::unique_ptr<SwivelPlanScratch> plan_scratch;
 };
 
 }  // namespace reach

@@ -4,28 +4,13 @@
 #include <cmath>
 
 #include "reach/ik/math.h"
+#include "rotation_vector.h"
 
 namespace reach {
 namespace {
 
-// Rotation of angle |r| about r / |r|, exact for small |r| (series).
-Eigen::Quaterniond Exp(const Eigen::Vector3d& r) {
-  const double angle = r.norm();
-  const double half = 0.5 * angle;
-  const double k = angle < 1e-6 ? 0.5 - angle * angle / 48.0 : std::sin(half) / angle;
-  return Eigen::Quaterniond(std::cos(half), k * r.x(), k * r.y(), k * r.z());
-}
-
-// Inverse of Exp along the shortest arc: angle in [0, pi].
-Eigen::Vector3d Log(const Eigen::Quaterniond& q) {
-  const double sign = q.w() < 0 ? -1.0 : 1.0;
-  const double w = sign * q.w();
-  const Eigen::Vector3d v = sign * q.vec();
-  const double s = v.norm();
-  const double angle = 2.0 * std::atan2(s, w);
-  const double k = s < 1e-9 ? 2.0 / w : angle / s;
-  return k * v;
-}
+using ik_detail::Exp;
+using ik_detail::Log;
 
 // Right Jacobian of Exp: d/dt Exp(r) = Exp(r) [J_r(r) r']^ (body angular velocity).
 Eigen::Vector3d RightJacobianTimes(const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
@@ -156,6 +141,34 @@ ReachMotionStatus ReachMotion::Start(double start_time, const Eigen::Vector3d& f
   }
   return Start(start_time, from_position, from_orientation, to_position, to_orientation,
                duration);
+}
+
+ReachMotionStatus ReachMotion::StartFrom(double start_time, const HandState& from,
+                                         const Eigen::Vector3d& to_position,
+                                         const Eigen::Quaterniond& to_orientation,
+                                         double duration) {
+  if (!std::isfinite(start_time) || !std::isfinite(duration) || duration <= 0 ||
+      !ValidTarget(from.position, from.orientation) || !IsFinite(from.velocity) ||
+      !IsFinite(from.acceleration) || !IsFinite(from.angular_velocity) ||
+      !ValidTarget(to_position, to_orientation) ||
+      !IsRepresentableMotion(start_time, duration, from, to_position - from.position)) {
+    return ReachMotionStatus::kInvalidInput;
+  }
+  Set(start_time, from, to_position, to_orientation, duration);
+  return ReachMotionStatus::kOk;
+}
+
+ReachMotionStatus ReachMotion::StartFrom(double start_time, const HandState& from,
+                                         const Eigen::Vector3d& to_position,
+                                         const Eigen::Quaterniond& to_orientation,
+                                         const FittsLaw& law) {
+  if (!IsFinite(from.position) || !IsFinite(to_position)) return ReachMotionStatus::kInvalidInput;
+  double duration = 0;
+  if (FittsDuration(law, (to_position - from.position).norm(), &duration) !=
+      ReachMotionStatus::kOk) {
+    return ReachMotionStatus::kInvalidInput;
+  }
+  return StartFrom(start_time, from, to_position, to_orientation, duration);
 }
 
 ReachMotionStatus ReachMotion::Retarget(double time, const Eigen::Vector3d& to_position,

@@ -288,6 +288,7 @@ const char* ToString(LimbStatus status) {
     case LimbStatus::kDegenerate: return "degenerate";
     case LimbStatus::kJointLimit: return "joint_limit";
     case LimbStatus::kCollision: return "collision";
+    case LimbStatus::kCatchingUp: return "catching_up";
     case LimbStatus::kInvalidInput: return "invalid_input";
   }
   return "unknown";
@@ -451,6 +452,70 @@ bool Swivel(const Limb& limb, const Eigen::Vector3d& end, const Eigen::Vector3d&
 }
 
 }  // namespace
+
+Limb LimbWithWrist(const Limb& limb, const Eigen::Vector3d& wrist) {
+  Limb turned = limb;
+  turned.end_offset = TwistQuat(wrist.x()) * (SwingQuat(Eigen::Vector2d(wrist.y(), wrist.z())) *
+                                              limb.end_offset);
+  return turned;
+}
+
+LimbSolution SolveWithWrist(const Limb& limb, const LimbGoal& goal, const Eigen::Vector3d& wrist,
+                            double swivel, const SolveOptions& options) {
+  if (!IsFinite(wrist)) return Fail(LimbStatus::kInvalidInput);
+  LimbGoal position_only = goal;
+  position_only.has_orientation = false;
+  position_only.for_effector = true;
+  SolveOptions unchecked = options;
+  unchecked.check_limits = false;
+  LimbSolution sol = Solve(LimbWithWrist(limb, wrist), position_only, swivel, unchecked);
+  if (sol.status == LimbStatus::kInvalidInput || sol.status == LimbStatus::kDegenerate) return sol;
+  if (sol.status != LimbStatus::kReached && !options.closest_if_unreachable) return sol;
+  sol.config[4] = TwistInRange(limb.limits.mid_twist, wrist.x());
+  sol.config[5] = wrist.y();
+  sol.config[6] = wrist.z();
+  if (sol.status == LimbStatus::kReached && options.check_limits) {
+    if (!ValidLimits(limb.limits)) return Fail(LimbStatus::kInvalidInput);
+    const LimitCheck check = CheckLimits(limb.limits, sol.config);
+    if (!check.ok()) {
+      sol.status = LimbStatus::kJointLimit;
+      sol.joint = check.joint;
+      sol.margin = check.margin;
+    }
+  }
+  return sol;
+}
+
+LimbSolution SolveBlended(const Limb& limb, const LimbGoal& goal, double weight, double swivel,
+                          const SolveOptions& options) {
+  if (!(weight >= 0 && weight <= 1) || !goal.has_orientation) {
+    LimbSolution bad;
+    bad.status = LimbStatus::kInvalidInput;
+    return bad;
+  }
+  LimbGoal position_only = goal;
+  position_only.has_orientation = false;
+  position_only.for_effector = true;
+  LimbSolution neutral = Solve(limb, position_only, swivel, options);
+  if (weight == 0 || (neutral.status != LimbStatus::kReached &&
+                      neutral.status != LimbStatus::kJointLimit &&
+                      !options.closest_if_unreachable)) {
+    return neutral;
+  }
+  if (!IsUnit(goal.orientation)) return Fail(LimbStatus::kInvalidInput);
+  const LimbPose fk = ForwardKinematics(limb, neutral.config);
+  LimbGoal oriented = goal;
+  oriented.for_effector = true;
+  oriented.orientation = fk.end_rotation.slerp(weight, goal.orientation.normalized()).normalized();
+  // The oriented solve's swivel is about the base-end joint axis: the one
+  // whose elbow is nearest the neutral solution's.
+  const Eigen::Vector3d end = goal.position - oriented.orientation * limb.end_offset;
+  double phi = swivel;
+  if (!SwivelFromMid(limb, end, fk.mid, &phi)) phi = swivel;
+  LimbSolution sol = Solve(limb, oriented, phi, options);
+  sol.swivel = swivel;
+  return sol;
+}
 
 bool SwivelFromMid(const Limb& limb, const Eigen::Vector3d& end, const Eigen::Vector3d& mid,
                    double* swivel) {

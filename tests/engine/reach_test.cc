@@ -126,37 +126,59 @@ TEST(ReachTickCollision, ReachesOfficeTargetsFreeOfContactsOnBothRigs) {
   }
 }
 
-TEST(ReachOutcome, UnreachableTargetSaysHowFarAndHoldsTheArm) {
+// A goal out of reach: the arm stretches toward it (the closest pose) and
+// the outcome says how far it is.
+TEST(ReachOutcome, UnreachableTargetSaysHowFarAndStretchesTowardIt) {
   World world;
   const Entity e = AddCharacter(world, DefaultRig().setup);
   std::mt19937_64 rng(4);
   const Goal near = RandomGoal(world, e, Hand::kRight, rng);
-  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, Target(near)), TargetStatus::kOk);
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, Target(near)), TargetStatus::kOk);
   Tick(world, TickOptions{});
   ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
-  const CharacterComponent* reached = world.Get<CharacterComponent>(e);
-  const LimbConfig before = ReadLimbConfig(*reached->character,
-                                           reached->character->limb(LimbKind::kRightArm), reached->pose);
+  const Vector3d far_goal(-2.5, 1.4, 0.5);
+  const double before = (GetHandWorld(world, e, Hand::kRight)->effector - far_goal).norm();
 
-  HandTarget far = Target({Vector3d(-2.5, 1.4, 0.5), Quaterniond::Identity()});
-  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, far), TargetStatus::kOk);
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, Target({far_goal, Quaterniond::Identity()})),
+            TargetStatus::kOk);
   Tick(world, TickOptions{});
   const ReachOutcome* o = GetOutcome(world, e);
   EXPECT_EQ(o->status, LimbStatus::kUnreachableFar);
   EXPECT_EQ(o->stage, ReachStage::kRightArm);
   EXPECT_GT(o->arms[0].margin, 1.0);  // m out of reach
-  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
-  const LimbAdapter& arm = cc->character->limb(LimbKind::kRightArm);
-  EXPECT_LT((ReadLimbConfig(*cc->character, arm, cc->pose) - before).cwiseAbs().maxCoeff(), 1e-9);
+  const double after = (GetHandWorld(world, e, Hand::kRight)->effector - far_goal).norm();
+  EXPECT_NEAR(o->arms[0].distance, after, 1e-9);
+  EXPECT_LT(after, before - 0.1);  // the hand went toward it
   // The feet hold whatever the arm does.
   EXPECT_EQ(o->legs[0].status, LimbStatus::kReached);
   EXPECT_EQ(o->legs[1].status, LimbStatus::kReached);
 }
 
+// Without the closest pose, a failed arm keeps its configuration (the paper's rule).
+TEST(ReachOutcome, WithoutTheClosestPoseAFailedArmKeepsItsConfiguration) {
+  RigSetup rig = DefaultRig();
+  rig.setup.settings.closest_pose = false;
+  World world;
+  const Entity e = AddCharacter(world, rig.setup);
+  std::mt19937_64 rng(4);
+  const Goal near = RandomGoal(world, e, Hand::kRight, rng);
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, Target(near)), TargetStatus::kOk);
+  Tick(world, TickOptions{});
+  ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const LimbAdapter& arm = cc->character->limb(LimbKind::kRightArm);
+  const LimbConfig before = ReadLimbConfig(*cc->character, arm, cc->pose);
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, Target({Vector3d(-2.5, 1.4, 0.5), Quaterniond::Identity()})),
+            TargetStatus::kOk);
+  Tick(world, TickOptions{});
+  EXPECT_EQ(GetOutcome(world, e)->status, LimbStatus::kUnreachableFar);
+  EXPECT_LT((ReadLimbConfig(*cc->character, arm, cc->pose) - before).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST(ReachOutcome, TargetInsideAnObstacleIsBlockedAndNamesThePair) {
   CollisionWorld collision;
   ASSERT_TRUE(collision.AddBox("crate", Eigen::Isometry3d(Eigen::Translation3d(-0.30, 1.20, 0.40)),
-                   Vector3d(0.12, 0.12, 0.08)).ok());
+                               Vector3d(0.12, 0.12, 0.08)).ok());
   World world;
   const Entity e = AddCharacter(world, DefaultRig().setup, &collision);
   HandTarget t;
@@ -174,14 +196,25 @@ TEST(ReachOutcome, TargetInsideAnObstacleIsBlockedAndNamesThePair) {
   const std::string part(o->arms[0].part);
   EXPECT_TRUE(part == "hand_r" || part == "lowerarm_r" || part == "upperarm_r") << part;
   EXPECT_GT(o->arms[0].tests, 1);  // the search tried other swivels first
-  // Without the collision world the same goal is reached.
-  Tick(world, TickOptions{});
+  EXPECT_GT(o->arms[0].distance, 0.05);  // held back, outside the crate
+  ExpectNoContacts(collision, world, e);
+  // Without the collision world the hand catches up with its goal: no jump,
+  // at most the follower's closing speed a tick.
+  Vector3d last = GetHandWorld(world, e, Hand::kRight)->effector;
+  int ticks = 0;
+  for (; ticks < 120 && GetOutcome(world, e)->status != LimbStatus::kReached; ++ticks) {
+    Tick(world, TickOptions{});
+    const Vector3d now = GetHandWorld(world, e, Hand::kRight)->effector;
+    EXPECT_LE((now - last).norm(), 0.01) << ticks;
+    last = now;
+  }
   EXPECT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
+  EXPECT_GT(ticks, 1);
 }
 
-// Keeping the previous swivel costs validity tests too: they count against
-// the search's bound, so a tick never spends more than search.max_tests.
-TEST(ReachOutcome, PreviousSwivelTestsCountAgainstTheSearchBound) {
+// Every search of a tick counts against the search's bound: an arm never
+// spends more than max_tests validity tests a tick.
+TEST(ReachOutcome, TheWholeTickKeepsWithinTheSearchBound) {
   CollisionWorld collision;
   RigSetup rig = DefaultRig();
   rig.setup.behaviors = {};  // the hand's own search: arm_search
@@ -194,7 +227,7 @@ TEST(ReachOutcome, PreviousSwivelTestsCountAgainstTheSearchBound) {
   options.collision = &collision;
   Tick(world, options);
   ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
-  // A ball where the elbow is: the old swivel and its neighbours collide.
+  // A ball where the elbow is: the arm is in contact where it was.
   const CharacterComponent* cc = world.Get<CharacterComponent>(e);
   const LimbEnd arm = ReadLimbEnd(cc->character->limb(LimbKind::kRightArm), cc->pose);
   ASSERT_TRUE(collision.AddSphere("ball", cc->model_to_world * arm.mid, 0.03).ok());
@@ -205,37 +238,86 @@ TEST(ReachOutcome, PreviousSwivelTestsCountAgainstTheSearchBound) {
   ASSERT_EQ(SetReachSettings(world, e, settings), TargetStatus::kOk);
   Tick(world, options);
   const ReachOutcome* o = GetOutcome(world, e);
-  EXPECT_EQ(o->status, LimbStatus::kCollision);
-  EXPECT_EQ(o->arms[0].other, "ball");
+  EXPECT_NE(o->status, LimbStatus::kReached);
   EXPECT_GE(o->arms[0].tests, 1);
   EXPECT_LE(o->arms[0].tests, 3) << "swivel " << o->arms[0].swivel;
-  // With the default bound the search gets around the ball, within it.
-  search.max_tests = 80;
-  ASSERT_EQ(SetReachSettings(world, e, settings), TargetStatus::kOk);
+}
+
+// Something moved into the arm: it leaves that pose at once for a free one
+// (the only jump continuity allows), and says so.
+TEST(ReachOutcome, AnObstacleMovedIntoTheArmIsLeftAtOnce) {
+  CollisionWorld collision;
+  RigSetup rig = DefaultRig();
+  rig.setup.behaviors = {};
+  World world;
+  const Entity e = AddCharacter(world, rig.setup, &collision);
+  std::mt19937_64 rng(6);
+  const Goal goal = RandomGoal(world, e, Hand::kRight, rng);
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, Target(goal)), TargetStatus::kOk);
+  TickOptions options;
+  options.collision = &collision;
   Tick(world, options);
+  ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const LimbEnd arm = ReadLimbEnd(cc->character->limb(LimbKind::kRightArm), cc->pose);
+  ASSERT_TRUE(collision.AddSphere("ball", cc->model_to_world * arm.mid, 0.03).ok());
+  Tick(world, options);
+  const ReachOutcome* o = GetOutcome(world, e);
   EXPECT_EQ(o->status, LimbStatus::kReached)
       << ToString(o->status) << " " << o->arms[0].part << " - " << o->arms[0].other << " after "
       << o->arms[0].tests << " tests";
+  EXPECT_TRUE(o->arms[0].escaped);
   EXPECT_LE(o->arms[0].tests, 80);
   ExpectWholeBodyReach(world, e, Hand::kRight, goal);
+  ExpectNoContacts(collision, world, e);
+  Tick(world, options);  // free now: no more jumps
+  EXPECT_FALSE(o->arms[0].escaped);
 }
 
-TEST(ReachOutcome, WristBentBackIsAJointLimitOfTheEndSwing) {
-  World world;
-  const Entity e = AddCharacter(world, DefaultRig().setup);
+// In front of the shoulder (its frame: x forward, z right), the hand
+// pointing back at the shoulder: no wrist bends that far.
+HandTarget WristBentBack(const World& world, Entity e) {
   const Transform shoulder = GetReachAnchors(world, e)->shoulder_ws[Hand::kRight];
-  // In front (shoulder frame x forward, z right), the hand pointing back at the shoulder.
   HandTarget t;
   t.position_ws = shoulder * Vector3d(0.4, 0, 0.2);
   t.orientation_ws = shoulder.rotation * Quaterniond(Eigen::AngleAxisd(kPi, Vector3d::UnitY()));
   t.animate = false;
-  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
+  return t;
+}
+
+// The paper's rule (soft orientation off): the arm fails with the limit.
+TEST(ReachOutcome, WristBentBackIsAJointLimitOfTheEndSwing) {
+  RigSetup rig = DefaultRig();
+  rig.setup.settings.soft_orientation = false;
+  World world;
+  const Entity e = AddCharacter(world, rig.setup);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, WristBentBack(world, e)), TargetStatus::kOk);
   Tick(world, TickOptions{});
   const ReachOutcome* o = GetOutcome(world, e);
   EXPECT_EQ(o->status, LimbStatus::kJointLimit);
   EXPECT_EQ(o->stage, ReachStage::kRightArm);
   EXPECT_EQ(o->arms[0].joint, LimbJoint::kEndSwing);
   EXPECT_GT(o->arms[0].margin, 0.5);
+}
+
+// The engine's default: the position is reached, the orientation gives way
+// to what the wrist allows, and the outcome says by how much.
+TEST(ReachOutcome, AWristThatCannotBendThatFarReachesThePositionAndSaysHowFarOff) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup);
+  const HandTarget t = WristBentBack(world, e);
+  EXPECT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
+  Tick(world, TickOptions{});
+  const ReachOutcome* o = GetOutcome(world, e);
+  ASSERT_EQ(o->status, LimbStatus::kReached) << ToString(o->status);
+  const LimbEnd hand = *GetHandWorld(world, e, Hand::kRight);
+  EXPECT_LE((hand.effector - t.position_ws).norm(), 1e-9);
+  EXPECT_GT(o->arms[0].orientation_error, 0.5);
+  EXPECT_NEAR(Angle(hand.orientation, t.orientation_ws), o->arms[0].orientation_error, 1e-9);
+  // Every joint within its limits.
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const LimbAdapter& arm = cc->character->limb(LimbKind::kRightArm);
+  EXPECT_TRUE(CheckLimits(arm.limb.limits, ReadLimbConfig(*cc->character, arm, cc->pose)).ok());
 }
 
 TEST(ReachOutcome, InvalidTargetsAreRejectedAndTheOldTargetStays) {

@@ -892,5 +892,164 @@ TEST(SwivelFromMid, InvertsEquation1AndRefusesDegenerateFrames) {
   EXPECT_FALSE(SwivelOf(limb, LimbConfig::Zero(), &phi));
 }
 
+// ---------------------------------------------------------------------------
+// SolveBlended: between position-only (weight 0) and oriented (weight 1).
+
+TEST(SolveBlended, PlacesTheEffectorExactlyAtEveryWeight) {
+  std::mt19937_64 rng(71);
+  Limb limb = TestLimb(LimbKind::kRightArm);
+  limb.end_offset = Eigen::Vector3d(0.01, -0.02, 0.08);
+  int checked = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const LimbPose p = ForwardKinematics(limb, RandomConfig(rng, limb.limits, Deg(20)));
+    LimbGoal goal = GoalOf(p, true);
+    const double weight = std::uniform_real_distribution<double>(0, 1)(rng);
+    const double swivel = RandomIn(rng, Deg(-15), Deg(130));
+    const LimbSolution s = SolveBlended(limb, goal, weight, swivel, {.check_limits = false});
+    if (s.status != LimbStatus::kReached) continue;  // the blend's wrist point out of reach
+    ++checked;
+    ExpectAllFinite(s, "seed 71 case " + std::to_string(i));
+    EXPECT_EQ(s.swivel, swivel);
+    const LimbPose q = ForwardKinematics(limb, s.config);
+    EXPECT_LE((q.effector - goal.position).norm(), 1e-12) << "seed 71 case " << i;
+    // The orientation is on the arc from the neutral wrist to the goal's, at `weight`.
+    goal.has_orientation = false;
+    const LimbSolution neutral = Solve(limb, goal, swivel, {.check_limits = false});
+    const Eigen::Quaterniond q0 = ForwardKinematics(limb, neutral.config).end_rotation;
+    const double arc = q0.angularDistance(p.end_rotation);
+    EXPECT_NEAR(q.end_rotation.angularDistance(p.end_rotation), (1 - weight) * arc, 1e-9)
+        << "seed 71 case " << i;
+    EXPECT_NEAR(q.end_rotation.angularDistance(q0), weight * arc, 1e-9) << "seed 71 case " << i;
+  }
+  EXPECT_GT(checked, 2500);
+}
+
+TEST(SolveBlended, WeightZeroIsThePositionOnlySolve) {
+  std::mt19937_64 rng(72);
+  Limb limb = TestLimb(LimbKind::kLeftArm);
+  limb.end_offset = Eigen::Vector3d(0, 0.02, 0.09);
+  for (int i = 0; i < 500; ++i) {
+    const LimbPose p = ForwardKinematics(limb, RandomConfig(rng, limb.limits, Deg(20)));
+    LimbGoal goal = GoalOf(p, true);
+    const double swivel = RandomIn(rng, Deg(-15), Deg(130));
+    const LimbSolution blended = SolveBlended(limb, goal, 0.0, swivel);
+    goal.has_orientation = false;
+    const LimbSolution plain = Solve(limb, goal, swivel);
+    ASSERT_EQ(blended.status, plain.status) << "seed 72 case " << i;
+    EXPECT_EQ(blended.config, plain.config) << "seed 72 case " << i;
+  }
+}
+
+// A small change of the weight moves the arm a little: no jump from the
+// position-only solve to the blended one, nor anywhere along the weight.
+TEST(SolveBlended, IsContinuousInTheWeight) {
+  std::mt19937_64 rng(73);
+  Limb limb = TestLimb(LimbKind::kRightArm);
+  limb.end_offset = Eigen::Vector3d(0.0, -0.02, 0.08);
+  for (int i = 0; i < 200; ++i) {
+    const LimbPose p = ForwardKinematics(limb, RandomConfig(rng, limb.limits, Deg(30)));
+    const LimbGoal goal = GoalOf(p, true);
+    const double swivel = RandomIn(rng, Deg(0), Deg(100));
+    LimbPose last;
+    bool have_last = false;
+    for (int k = 0; k <= 100; ++k) {
+      const LimbSolution s = SolveBlended(limb, goal, k / 100.0, swivel, {.check_limits = false});
+      if (s.status != LimbStatus::kReached) {
+        have_last = false;
+        continue;
+      }
+      // Joint rotations, not values: a twist may come back as its 2 pi alias.
+      const LimbPose now = ForwardKinematics(limb, s.config);
+      if (have_last) {
+        const double turn = std::max({now.base_rotation.angularDistance(last.base_rotation),
+                                      now.mid_rotation.angularDistance(last.mid_rotation),
+                                      now.end_rotation.angularDistance(last.end_rotation)});
+        EXPECT_LT(turn, Deg(6)) << "seed 73 case " << i << " weight " << k / 100.0;
+      }
+      last = now;
+      have_last = true;
+    }
+  }
+}
+
+TEST(SolveBlended, RefusesABadWeightOrAGoalWithoutOrientation) {
+  const Limb limb = TestLimb(LimbKind::kRightArm);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0.1, -0.2, 0.35);
+  for (const double w : {-0.1, 1.1, kNaN, kInf}) {
+    EXPECT_EQ(SolveBlended(limb, goal, w, Deg(30)).status, LimbStatus::kInvalidInput) << w;
+  }
+  goal.has_orientation = false;
+  EXPECT_EQ(SolveBlended(limb, goal, 0.5, Deg(30)).status, LimbStatus::kInvalidInput);
+  goal.has_orientation = true;
+  goal.orientation = Eigen::Quaterniond(2, 0, 0, 0);
+  const LimbSolution s = SolveBlended(limb, goal, 0.5, Deg(30));
+  EXPECT_EQ(s.status, LimbStatus::kInvalidInput);
+  ExpectAllFinite(s, "non-unit orientation");
+}
+
+
+// ---------------------------------------------------------------------------
+// SolveWithWrist: position-only goals with the wrist held at given values.
+
+TEST(SolveWithWrist, RoundTripsRandomPosesWithTheirWrists) {
+  std::mt19937_64 rng(74);
+  for (LimbKind kind : kKinds) {
+    Limb limb = TestLimb(kind);
+    limb.end_offset = Eigen::Vector3d(0.015, -0.01, 0.085);
+    for (int i = 0; i < 2000; ++i) {
+      const LimbConfig c = RandomConfig(rng, limb.limits, Deg(15));
+      const LimbPose p = ForwardKinematics(limb, c);
+      const Eigen::Vector3d wrist(c[4], c[5], c[6]);
+      double swivel = 0;
+      ASSERT_TRUE(SwivelFromMid(LimbWithWrist(limb, wrist), p.effector, p.mid, &swivel));
+      LimbGoal goal;
+      goal.position = p.effector;
+      goal.has_orientation = false;
+      const LimbSolution s = SolveWithWrist(limb, goal, wrist, swivel);
+      ASSERT_EQ(s.status, LimbStatus::kReached) << ToString(kind) << " seed 74 case " << i;
+      const LimbPose q = ForwardKinematics(limb, s.config);
+      EXPECT_LE((q.effector - p.effector).norm(), 1e-12) << ToString(kind) << " seed 74 case " << i;
+      EXPECT_LE((q.mid - p.mid).norm(), 1e-9) << ToString(kind) << " seed 74 case " << i;
+      EXPECT_LE(q.end_rotation.angularDistance(p.end_rotation), 1e-9)
+          << ToString(kind) << " seed 74 case " << i;
+      EXPECT_EQ(s.config.tail<3>(), c.tail<3>());
+    }
+  }
+}
+
+TEST(SolveWithWrist, ZeroWristIsThePositionOnlySolve) {
+  std::mt19937_64 rng(75);
+  Limb limb = TestLimb(LimbKind::kRightArm);
+  limb.end_offset = Eigen::Vector3d(0, -0.02, 0.09);
+  for (int i = 0; i < 500; ++i) {
+    const LimbPose p = ForwardKinematics(limb, RandomConfig(rng, limb.limits, Deg(20)));
+    LimbGoal goal;
+    goal.position = p.effector;
+    goal.has_orientation = false;
+    goal.for_effector = true;
+    const double swivel = RandomIn(rng, Deg(-15), Deg(130));
+    const LimbSolution a = SolveWithWrist(limb, goal, Eigen::Vector3d::Zero(), swivel);
+    const LimbSolution b = Solve(limb, goal, swivel);
+    ASSERT_EQ(a.status, b.status) << "seed 75 case " << i;
+    EXPECT_EQ(a.config, b.config) << "seed 75 case " << i;
+  }
+}
+
+TEST(SolveWithWrist, ChecksTheWristsLimitsAndRefusesNaN) {
+  Limb limb = TestLimb(LimbKind::kRightArm);
+  limb.end_offset = Eigen::Vector3d(0, 0, 0.08);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0.15, -0.2, 0.35);
+  goal.has_orientation = false;
+  const Eigen::Vector3d bent(0, 1.5 * limb.limits.end_swing.rx, 0);
+  const LimbSolution s = SolveWithWrist(limb, goal, bent, Deg(30));
+  EXPECT_EQ(s.status, LimbStatus::kJointLimit);
+  EXPECT_EQ(s.joint, LimbJoint::kEndSwing);
+  EXPECT_LE((ForwardKinematics(limb, s.config).effector - goal.position).norm(), 1e-12);
+  const LimbSolution bad = SolveWithWrist(limb, goal, Eigen::Vector3d(kNaN, 0, 0), Deg(30));
+  EXPECT_EQ(bad.status, LimbStatus::kInvalidInput);
+  ExpectAllFinite(bad, "NaN wrist");
+}
 }  // namespace
 }  // namespace reach

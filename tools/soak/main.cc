@@ -300,8 +300,11 @@ void Check(const World& world, const Soaked& s, double arm_length, Tally* t, lon
       const double err = (end->effector - goal_ws).norm();
       if (!(err <= 1e-6)) Fail(t, tick, c, "reached but the palm is off the goal by (m)", err);
       if (hand.target.has_orientation) {
+        // The orientation may give way (soft orientation): by what the outcome says.
         const double angle = AngleBetween(end->orientation, hand.orientation_ws);
-        if (!(angle <= 1e-6)) Fail(t, tick, c, "reached but the hand is turned off the goal by (rad)", angle);
+        if (!(std::abs(angle - a.orientation_error) <= 1e-6))
+          Fail(t, tick, c, "reached, the hand turned off the goal by other than its orientation error (rad)",
+               angle - a.orientation_error);
       }
     }
     if (a.status == LimbStatus::kUnreachableFar) {

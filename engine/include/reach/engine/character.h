@@ -138,6 +138,9 @@ void ApplyLimbConfig(const Character& character, const LimbAdapter& limb,
 // REACH_ASSERT: out has limb.chain.size() entries.
 void LimbChainModel(const Character& character, const LimbAdapter& limb, const LimbConfig& config,
                     const Pose& pose, std::span<Transform> out);
+// The same from the frame parent's model transform alone (a predicted pose).
+void LimbChainModel(const Character& character, const LimbAdapter& limb, const LimbConfig& config,
+                    const Transform& frame_parent_ms, std::span<Transform> out);
 
 // The limb's configuration in `pose` (the inverse of ApplyLimbConfig, up to
 // the canonical model: a mid rotation that is not a pure flexion and twist is

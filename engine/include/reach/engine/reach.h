@@ -50,6 +50,7 @@
 #include "reach/ik/reach_motion.h"
 #include "reach/ik/solve.h"
 #include "reach/ik/swivel_search.h"
+#include "reach/ik/tracking.h"
 #include "reach/ik/two_arm.h"
 #include "reach/ik/weight.h"
 
@@ -79,6 +80,16 @@ struct HandTarget {
   bool has_orientation = true;  // false: position only (neutral wrist)
   bool animate = true;          // reach there along a motion; false: go there this tick
   double duration = 0;          // the motion's time, s; <= 0: from ReachSettings::fitts
+  // The target moves: set it again every frame (an object the hand follows).
+  // The hand intercepts it and follows it (HandTracker, ReachSettings::
+  // tracking) instead of starting a motion per call; `animate` and
+  // `duration` are not used.
+  bool track = false;
+  // The tracked target's velocity, world, m/s, fed forward so that it is
+  // intercepted rather than chased; without it the velocity is estimated
+  // from the positions set frame by frame.
+  bool has_velocity = false;
+  Eigen::Vector3d velocity_ws = Eigen::Vector3d::Zero();
 };
 
 struct ReachSettings {
@@ -99,6 +110,30 @@ struct ReachSettings {
   // The swivel search of an arm whose hand has no behavior (with one, the
   // behavior's sample gives it: the extended behaviors).
   ByHand<SwivelSearch> arm_search;
+  // When a reach starts, look ahead along its motion for a swivel path that
+  // stays valid at swivel_rate, slowing the hand where none exists at its
+  // own speed (SwivelPlan). false: each tick only looks at itself.
+  bool plan_ahead = true;
+  // An oriented goal the wrist cannot meet at any swivel is reached in
+  // position with the orientation nearest the one asked on the way from the
+  // neutral wrist (LimbOutcome::orientation_error). false: the arm fails
+  // with kJointLimit (the paper's rule).
+  bool soft_orientation = true;
+  // The hand's orientation goal blends in or out at most this fast when it
+  // is not carried by a motion (a direct or tracked target, a softened
+  // orientation coming back), in weight per second (1: all of it), > 0.
+  double orientation_blend_rate = 4;
+  // A goal the arm cannot take (out of reach, blocked) is followed to the
+  // closest pose it can take (arm stretched toward far goals, hand held back
+  // along its path before an obstacle) and the hand catches up with its goal
+  // afterwards (catch_up). false: the arm keeps its last configuration.
+  bool closest_pose = true;
+  TrackingParams catch_up{.frequency = 10, .max_acceleration = 8, .max_approach_speed = 0.5};
+  // Tracked targets (HandTarget::track).
+  TrackingParams tracking{.frequency = 12, .max_acceleration = 25, .max_approach_speed = 2};
+  // ClearReachTarget: the arm blends back to the body posture over this
+  // long, s, >= 0 (0: at once).
+  double release_time = 0.4;
 };
 
 // Which part of the tick an outcome is about.
@@ -116,6 +151,19 @@ struct LimbOutcome {
   // obstacle or another part). Views of names the collision world owns.
   std::string_view part, other;
   bool arrived = false;  // arms: reached, with the motion at its end
+  // Arms: how far the effector is from this tick's goal, m (0 when reached),
+  // and the hand's orientation from the one asked, rad (soft orientation).
+  double distance = 0;
+  double orientation_error = 0;
+  // Arms: the reach motion's speed this tick as a fraction of its own (< 1:
+  // slowed for the elbow to get across, SwivelPlan), and whether the swivel
+  // follows a look-ahead plan.
+  double speed = 1;
+  bool planned = false;
+  // Arms: the arm was no longer free where it was (an obstacle or the body
+  // moved into it) and left that pose at once for a free one: the one jump
+  // continuity allows, as nothing outranks not passing through the world.
+  bool escaped = false;
   bool ok() const { return status == LimbStatus::kReached; }
 };
 

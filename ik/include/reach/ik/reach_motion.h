@@ -99,6 +99,19 @@ class ReachMotion {
                           const Eigen::Vector3d& to_position,
                           const Eigen::Quaterniond& to_orientation, const FittsLaw& law);
 
+  // A motion from the full state `from` (position, velocity, acceleration,
+  // orientation, angular velocity: a hand already moving, slowed or
+  // tracking) at `start_time` to rest on the target, continuous in position,
+  // velocity and acceleration (orientation and angular velocity). On bad
+  // input the motion is left unchanged.
+  ReachMotionStatus StartFrom(double start_time, const HandState& from,
+                              const Eigen::Vector3d& to_position,
+                              const Eigen::Quaterniond& to_orientation, double duration);
+  // Same, with the duration from the distance by `law`.
+  ReachMotionStatus StartFrom(double start_time, const HandState& from,
+                              const Eigen::Vector3d& to_position,
+                              const Eigen::Quaterniond& to_orientation, const FittsLaw& law);
+
   // A new motion starting at `time` from this motion's state at `time`
   // (clamped as Evaluate does) to a new target. On bad input the motion is
   // left unchanged.

@@ -18,6 +18,10 @@ enum class [[nodiscard]] LimbStatus : uint8_t {
   kDegenerate,       // goal at the base, or on the base y axis (no swivel frame)
   kJointLimit,       // config reaches the goal but violates `joint` by `margin`
   kCollision,        // config reaches the goal but the validity predicate refused it
+  // Not from the solver: a reaching hand (reach::engine) that could take its
+  // goal but is still on its way back to it after being held back, as it
+  // may move only so far a tick (DESIGN.md "Over time").
+  kCatchingUp,
   kInvalidInput,     // NaN/Inf, non-unit quaternion, non-positive length, bad range
                      // (or upper + lower outside [1e-300, 1e300] m, which overflows,
                      // or a bone or end offset 1e12 times longer than a bone)
@@ -28,7 +32,8 @@ enum class [[nodiscard]] LimbStatus : uint8_t {
 // closes in floating point).
 inline constexpr double kMinLengthRatio = 1e-12;
 // Lower-case names as used by `reach ik`: "reached", "unreachable_far",
-// "unreachable_near", "degenerate", "joint_limit", "collision", "invalid_input".
+// "unreachable_near", "degenerate", "joint_limit", "collision",
+// "catching_up", "invalid_input".
 const char* ToString(LimbStatus status);
 
 struct LimbGoal {
@@ -78,6 +83,42 @@ struct [[nodiscard]] LimbSolution {
 // 1e-12 (upper + lower) of a reach bound are solved at the bound.
 LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
                    const SolveOptions& options = {});
+
+// A position-only goal with the wrist held at given joint values: the
+// effector is placed exactly at goal.position with the mid twist v4 and the
+// end swing (v5, v6) set to `wrist` = (v4, v5, v6), rad, so that a hand can
+// relax from a bent wrist toward the neutral one joint by joint while the
+// palm stays on its goal. The effector is then a point fixed in the frame
+// after the mid flexion, as for a plain position-only goal (which is wrist
+// zero): the triangle, the orbit and the swivel are those of the
+// base-effector axis. goal.orientation is not read; goal.for_effector is
+// implied. Statuses as Solve's; the limits are checked on the whole
+// configuration, the wrist's values included. A non-finite wrist is
+// kInvalidInput.
+LimbSolution SolveWithWrist(const Limb& limb, const LimbGoal& goal, const Eigen::Vector3d& wrist,
+                            double swivel, const SolveOptions& options = {});
+// The limb SolveWithWrist solves in its place: the same with the end offset
+// turned by the wrist, R_z(v4) q(v5, v6, 0) end_offset. A position-only
+// search on it gives SolveWithWrist's arm for every swivel (its v4..v6 then
+// set to the wrist's values).
+Limb LimbWithWrist(const Limb& limb, const Eigen::Vector3d& wrist);
+
+// A goal between position-only and oriented (DESIGN.md "Over time": the
+// hand's orientation gives way before its position, and blends in and out
+// over a motion). The effector is placed exactly at goal.position with the
+// end orientation slerp(neutral, goal.orientation, weight), where neutral is
+// the end orientation of the position-only solution at `swivel` (v4 = v5 =
+// v6 = 0) and weight is in [0, 1]. `swivel` is in the position-only
+// convention (about the base-effector axis) for every weight: the oriented
+// solve is taken at the swivel whose elbow is nearest the position-only
+// solution's, so that weight 0 gives the position-only solution and the
+// result is continuous in the weight. goal.for_effector is implied;
+// goal.has_orientation must be set (its orientation unit). Statuses and
+// margins as Solve's (the position-only solve's when it fails); the
+// solution's swivel is `swivel`. A weight outside [0, 1] or NaN is
+// kInvalidInput.
+LimbSolution SolveBlended(const Limb& limb, const LimbGoal& goal, double weight, double swivel,
+                          const SolveOptions& options = {});
 
 // The swivel angle of the mid joint position `mid` for the end joint
 // position `end` (both in the base frame): the inverse of eq. 1. Returns false
