@@ -29,7 +29,8 @@ if(REACH_BUILD_ENGINE)
   endif()
 endif()
 if(REACH_BUILD_ENGINE)
-  add_executable(reach_continuity continuity/main.cc)
+  add_executable(reach_continuity continuity/main.cc continuity/cases.cc continuity/measure.cc)
+  target_compile_definitions(reach_continuity PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(reach_continuity PRIVATE reach::engine reach_warnings)
   if(REACH_BUILD_SCENE)
     target_link_libraries(reach_continuity PRIVATE reach::scene)
@@ -40,5 +41,12 @@ if(REACH_BUILD_ENGINE)
              COMMAND reach_continuity --max-ticks 40 --list 1)
     set_tests_properties(ReachContinuity.RunsEveryCaseForAFewTicks PROPERTIES
                          LABELS tools TIMEOUT 300)
+    # The shipped scenes keep the thresholds (measure.h Limits), whole.
+    if(REACH_BUILD_SCENE)
+      add_test(NAME ReachContinuity.ShippedScenesKeepTheThresholds
+               COMMAND reach_continuity --only scene- --check)
+      set_tests_properties(ReachContinuity.ShippedScenesKeepTheThresholds PROPERTIES
+                           LABELS tools TIMEOUT 600)
+    endif()
   endif()
 endif()

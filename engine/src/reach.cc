@@ -67,8 +67,10 @@ const char* SettingsError(const ReachSettings& st) {
   for (const SwivelSearch& search : st.arm_search) {
     if (!IsValid(search)) return "arm_search out of range";
   }
-  if (!IsFinite(st.orientation_blend_rate) || st.orientation_blend_rate <= 0)
-    return "orientation_blend_rate must be finite and > 0";
+  if (!IsFinite(st.orientation_rate) || st.orientation_rate <= 0)
+    return "orientation_rate must be finite and > 0";
+  if (!IsFinite(st.wrist_relax_time) || st.wrist_relax_time <= 0)
+    return "wrist_relax_time must be finite and > 0";
   if (!IsValid(st.catch_up)) return "catch_up out of range";
   if (!IsValid(st.tracking)) return "tracking out of range";
   if (!IsFinite(st.release_time) || st.release_time < 0) return "release_time must be finite and >= 0";
@@ -126,6 +128,15 @@ Entity AddCharacter(World& world, const CharacterSetup& setup, CollisionWorld* c
   for (const Transform& t : cc.pose.local)
     if (!IsRigid(t)) Fail("initial pose has a non-rigid joint transform");
   UpdateModel(sk, &cc.pose);
+  // p_init's limbs as the 7-DOF model holds them: a rig's rest or first
+  // frame may bend a knee or an elbow about an axis the model has not (its
+  // mid joint has flexion and twist only), which the first solve of that
+  // limb would otherwise take away in one tick.
+  for (const LimbKind kind : {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg,
+                              LimbKind::kLeftLeg}) {
+    const LimbAdapter& limb = ch.limb(kind);
+    ApplyLimbConfig(ch, limb, ReadLimbConfig(ch, limb, cc.pose), &cc.pose);
+  }
 
   ReachComponent rc;
   rc.behaviors = setup.behaviors;

@@ -90,9 +90,9 @@ Found SearchPlain(const ArmTick& t, const ArmGoal& g, double start, const Window
   return f;
 }
 
-// Any goal in the window, by hand: candidates from `start` outward, solved
-// by SolveGoal (blended weights, the closest pose of a goal out of reach).
-Found SearchStepped(const ArmTick& t, const ArmGoal& g, double w, double start, const Window& win,
+// The closest pose of a goal out of reach in the window, by hand:
+// candidates from `start` outward, solved by SolveGoal.
+Found SearchStepped(const ArmTick& t, const ArmGoal& g, double start, const Window& win,
                     const SolveOptions& options, int budget) {
   const Limb& limb = t.arm->limb;
   const double step = std::max(Deg(0.5), (win.hi - win.lo) / 8.0);
@@ -105,7 +105,7 @@ Found SearchStepped(const ArmTick& t, const ArmGoal& g, double w, double start, 
       if (start + side * step > win.hi && start - side * step < win.lo) break;
       continue;
     }
-    LimbSolution s = SolveGoal(limb, g, w, phi, options);
+    LimbSolution s = SolveGoal(limb, g, phi, options);
     ++f.tests;
     const bool shaped = s.ok() || (options.closest_if_unreachable &&
                                    (s.status == LimbStatus::kUnreachableFar ||
@@ -124,15 +124,13 @@ Found SearchStepped(const ArmTick& t, const ArmGoal& g, double w, double start, 
   return f;
 }
 
-// The valid swivel of the window nearest `desired`, on goal g at weight w,
-// with at most `budget` (>= 1) validity tests.
-Found SearchWindow(const ArmTick& t, const ArmGoal& g, double w, double desired, const Window& win,
+// The valid swivel of the window nearest `desired`, on goal g, with at most
+// `budget` (>= 1) validity tests.
+Found SearchWindow(const ArmTick& t, const ArmGoal& g, double desired, const Window& win,
                    const SolveOptions& options, int budget) {
   const double start = win.Clamp(desired);
-  if (!options.closest_if_unreachable && (!g.oriented || w >= 1)) {
-    return SearchPlain(t, g, start, win, budget);
-  }
-  return SearchStepped(t, g, w, start, win, options, budget);
+  if (!options.closest_if_unreachable) return SearchPlain(t, g, start, win, budget);
+  return SearchStepped(t, g, start, win, options, budget);
 }
 
 // Where the hand wants to be this tick (model space): its goal, or, while
@@ -181,7 +179,7 @@ bool SolveOneShot(const ArmTick& t, ReachHand* hand, LimbOutcome* out, LimbConfi
 struct ArmChoice {
   Found found;
   LimbSolution at_goal;  // why the goal itself failed, when it did
-  double weight = 1;     // the orientation weight taken
+  double weight = 1;     // how far the hand turned toward its goal's orientation
   bool closest = false;  // the hand held back or stretched short of its goal
   bool escaped = false;  // the arm left a pose something moved into
   int tests = 0;
@@ -189,53 +187,67 @@ struct ArmChoice {
 
 class Chooser {
  public:
-  Chooser(const ArmTick& t, ReachHand* hand, const Vector3d& mid_bs, bool* planned)
-      : t_(t), hand_(hand), mid_bs_(mid_bs), planned_(planned), left_(t.search->max_tests) {}
+  // `from_q`: the hand's orientation as the last tick left it (base frame),
+  // which an oriented goal's orientation turns from, by weight w.
+  Chooser(const ArmTick& t, ReachHand* hand, const Vector3d& mid_bs, const Quaterniond& from_q,
+          bool* planned)
+      : t_(t), hand_(hand), mid_bs_(mid_bs), from_q_(from_q), planned_(planned),
+        left_(t.search->max_tests) {}
 
-  int tests() const { return t_.search->max_tests - left_; }
+  int tests() const { return spent_; }
   bool spent() const { return left_ <= 0; }
+  // Getting out of a pose something moved into has a budget of its own.
+  void Refill() { left_ = t_.search->max_tests; }
 
+  // Goal g with its orientation turned from the last tick's by w (0: kept, 1: the goal's).
+  ArmGoal At(ArmGoal g, double w) const {
+    if (g.oriented && w < 1) g.q = from_q_.slerp(std::max(0.0, w), g.q).normalized();
+    return g;
+  }
   // The goal within the rate window about the elbow's swivel (that of `mid`).
-  Found InWindow(const ArmGoal& g, double w, const SolveOptions& options = {},
-                 const Vector3d* mid = nullptr) {
-    const double center = Center(g, w, mid);
+  Found InWindow(const ArmGoal& g, const SolveOptions& options = {}, const Vector3d* mid = nullptr) {
+    const double center = Center(g, mid);
     const double wanted = DesiredSwivel(t_, *hand_, center, planned_);
     const double half = t_.settings->swivel_rate * t_.dt + 1e-9;
-    return Spend(SearchWindow(t_, g, w, wanted, MakeWindow(center, half, *t_.search), options,
+    return Spend(SearchWindow(t_, g, wanted, MakeWindow(center, half, *t_.search), options,
                               std::max(1, left_)));
   }
   // The goal anywhere in the range, from the elbow's swivel.
-  Found Anywhere(const ArmGoal& g, double w) {
-    return Spend(SearchWindow(t_, g, w, Center(g, w, nullptr), Window{t_.search->min, t_.search->max},
-                              {}, std::max(1, left_)));
+  Found Anywhere(const ArmGoal& g) {
+    return Spend(SearchWindow(t_, g, Center(g, nullptr), Window{t_.search->min, t_.search->max}, {},
+                              std::max(1, left_)));
   }
 
  private:
-  double Center(const ArmGoal& g, double w, const Vector3d* mid) const {
-    return SwivelNear(t_.arm->limb, g, w, mid ? *mid : mid_bs_, hand_->prev_swivel);
+  double Center(const ArmGoal& g, const Vector3d* mid) const {
+    return SwivelNear(t_.arm->limb, g, mid ? *mid : mid_bs_, hand_->prev_swivel);
   }
   Found Spend(const Found& f) {
     left_ -= std::max(1, f.tests);
+    spent_ += f.tests;
     return f;
   }
 
   const ArmTick& t_;
   ReachHand* hand_;
   Vector3d mid_bs_;
+  Quaterniond from_q_;
   bool* planned_;
   int left_;
+  int spent_ = 0;
 };
 
-// The largest orientation weight in [w_min, w_max] the goal can be taken at.
-bool GiveWayOrientation(Chooser& ch, const ArmGoal& goal, double w_min, double w_max,
-                        ArmChoice* c) {
-  const Found low = ch.InWindow(goal, w_min);
-  if (!low.ok) return false;
-  double lo = w_min, hi = w_max;
-  c->found = low;
+// The orientation gives way: the goal with its orientation turned from the
+// last tick's as far toward the one asked (weight in [0, w_max]) as the wrist
+// allows.
+bool GiveWayOrientation(Chooser& ch, const ArmGoal& goal, double w_max, ArmChoice* c) {
+  const Found kept = ch.InWindow(ch.At(goal, 0.0));
+  if (!kept.ok) return false;
+  double lo = 0, hi = w_max;
+  c->found = kept;
   for (int i = 0; i < kWeightHalvings && !ch.spent(); ++i) {
     const double mid = 0.5 * (lo + hi);
-    const Found f = ch.InWindow(goal, mid);
+    const Found f = ch.InWindow(ch.At(goal, mid));
     if (f.ok) {
       lo = mid;
       c->found = f;
@@ -249,11 +261,14 @@ bool GiveWayOrientation(Chooser& ch, const ArmGoal& goal, double w_min, double w
 
 // Held back: from where the hand was in the world, or (when the body moved
 // so that the arm can no longer be there) from where its configuration puts
-// it now, as far toward the goal as it can go.
+// it now, as far toward the goal as it can go, keeping the hand's
+// orientation (or wrist) as it was: the hand slides toward its goal.
 bool HoldBack(Chooser& ch, const ArmTick& t, const ReachHand& hand, const ArmGoal& goal,
-              const Vector3d& before_bs, const Vector3d& mid_bs, double w, ArmChoice* c) {
+              const Vector3d& before_bs, const Quaterniond& before_q_bs, const Vector3d& mid_bs,
+              ArmChoice* c) {
   const LimbPose held = ForwardKinematics(t.arm->limb, hand.prev_config);
   const Vector3d starts[2] = {before_bs, held.effector};
+  const Quaterniond turns[2] = {before_q_bs, held.end_rotation};
   const Vector3d* mids[2] = {&mid_bs, &held.mid};
   for (int k = 0; k < 2 && !ch.spent(); ++k) {
     double lo = 0, hi = 1;
@@ -262,10 +277,13 @@ bool HoldBack(Chooser& ch, const ArmTick& t, const ReachHand& hand, const ArmGoa
       const double s = i == 0 ? 0.0 : 0.5 * (lo + hi);
       ArmGoal g = goal;
       g.p = starts[k] + s * (goal.p - starts[k]);
-      const Found f = ch.InWindow(g, w, {}, mids[k]);
+      g.q = turns[k];
+      g.wrist = hand.prev_config.tail<3>();
+      const Found f = ch.InWindow(g, {}, mids[k]);
       if (f.ok) {
         lo = s;
         c->found = f;
+        c->weight = 0;
         any = true;
       } else if (i == 0) {
         break;  // not even where it starts
@@ -279,21 +297,24 @@ bool HoldBack(Chooser& ch, const ArmTick& t, const ReachHand& hand, const ArmGoa
 }
 
 ArmChoice Choose(const ArmTick& t, ReachHand* hand, const ArmGoal& goal, const Vector3d& before_bs,
-                 const Vector3d& mid_bs, bool jumped, bool* planned) {
-  const double step = t.settings->orientation_blend_rate * t.dt;
-  // An oriented goal softened last tick comes back at the blend rate (a
-  // goal that jumped asks its whole orientation at once).
-  const double w_max =
-      goal.oriented && !jumped ? std::min(1.0, hand->prev_weight + step) : 1.0;
-  const double w_min = !goal.oriented || !t.settings->soft_orientation ? w_max
-                       : jumped ? 0.0
-                                : std::max(0.0, std::min(w_max, hand->prev_weight) - step);
-  Chooser ch(t, hand, mid_bs, planned);
+                 const Quaterniond& before_q_bs, const Vector3d& mid_bs, bool jumped,
+                 bool* planned) {
+  // An oriented goal: the hand turns toward it at most its goal's own turn
+  // plus orientation_rate (a goal that jumped asks its orientation at once).
+  double w_max = 1;
+  if (goal.oriented && !jumped) {
+    const double apart = before_q_bs.angularDistance(goal.q);
+    const double allowed =
+        (hand->goal_ws.angular_velocity.norm() + t.settings->orientation_rate) * t.dt;
+    if (apart > allowed) w_max = allowed / apart;
+  }
+  const bool soft = goal.oriented && t.settings->soft_orientation;
+  Chooser ch(t, hand, mid_bs, before_q_bs, planned);
   ArmChoice c;
   c.weight = w_max;
-  c.found = ch.InWindow(goal, w_max);
+  c.found = ch.InWindow(ch.At(goal, w_max));
   if (!c.found.ok && !GoalLevel(c.found.sol.status) && jumped && !ch.spent()) {
-    const Found any = ch.Anywhere(goal, w_max);
+    const Found any = ch.Anywhere(goal);
     if (any.ok) c.found = any;
   }
   c.at_goal = c.found.sol;
@@ -301,29 +322,35 @@ ArmChoice Choose(const ArmTick& t, ReachHand* hand, const ArmGoal& goal, const V
     c.tests = ch.tests();
     return c;
   };
-  if (c.found.ok || ch.spent()) return done();
-  if (w_min < w_max && !GoalLevel(c.at_goal.status) && GiveWayOrientation(ch, goal, w_min, w_max, &c))
+  if (c.found.ok) return done();
+  if (soft && !GoalLevel(c.at_goal.status) && !ch.spent() && GiveWayOrientation(ch, goal, w_max, &c))
     return done();
-  if (!t.settings->closest_pose || ch.spent()) return done();
+  if (!t.settings->closest_pose) return done();
 
   // The closest pose: stretched toward a goal out of reach, or held back.
   c.closest = true;
-  c.weight = w_min;
+  c.weight = 0;
   if (c.at_goal.status == LimbStatus::kUnreachableFar ||
       c.at_goal.status == LimbStatus::kUnreachableNear) {
     SolveOptions stretch;
     stretch.closest_if_unreachable = true;
-    const Found f = ch.InWindow(goal, w_min, stretch);
+    const Found f = ch.InWindow(ch.At(goal, soft ? 0.0 : w_max), stretch);
     if (f.ok) {
       c.found = f;
       return done();
     }
   }
-  if (HoldBack(ch, t, *hand, goal, before_bs, mid_bs, w_min, &c)) return done();
-  // Not even where the arm was: something moved into it. Out, at once.
-  for (const double w : {w_max, w_min}) {
+  if (HoldBack(ch, t, *hand, goal, before_bs, before_q_bs, mid_bs, &c)) return done();
+  // Nowhere to go: the arm keeps its configuration, unless something moved
+  // into it there. Then out, at once.
+  LimbSolution held;
+  held.status = LimbStatus::kReached;
+  held.config = hand->prev_config;
+  if (!t.collision_free || t.collision_free(held)) return done();
+  ch.Refill();
+  for (const double w : {w_max, 0.0}) {
     if (GoalLevel(c.at_goal.status) || ch.spent()) break;
-    const Found any = ch.Anywhere(goal, w);
+    const Found any = ch.Anywhere(ch.At(goal, w));
     if (any.ok) {
       c.found = any;
       c.weight = w;
@@ -331,7 +358,7 @@ ArmChoice Choose(const ArmTick& t, ReachHand* hand, const ArmGoal& goal, const V
       c.escaped = true;
       break;
     }
-    if (w_min == w_max) break;
+    if (!soft) break;
   }
   return done();
 }
@@ -364,7 +391,6 @@ void SeedArm(const ArmTick& t, ReachHand* hand) {
   const LimbEnd end = ReadLimbEnd(*t.arm, *t.pose);
   hand->prev_config = ReadLimbConfig(*t.character, *t.arm, *t.pose);
   hand->prev_mid_ms = end.mid;
-  hand->prev_weight = 1;  // the wrist as it is: a motion starts at its orientation
   const Transform inv = LimbBaseFrame(*t.arm, *t.pose).Inverse();
   double phi = t.search->initial;
   if (!SwivelFromMid(t.arm->limb, inv * end.effector, inv * end.mid, &phi)) phi = t.search->initial;
@@ -402,7 +428,9 @@ bool SolveArm(const ArmTick& t, ReachHand* hand, LimbOutcome* out, LimbConfig* c
   const Vector3d before_bs = inv * (world_to_model * hand->achieved_ws.position);
 
   bool planned = false;
-  const ArmChoice c = Choose(t, hand, goal, before_bs, mid_bs, jumped, &planned);
+  const Quaterniond before_q_bs =
+      (inv.rotation * world_to_model.rotation * hand->achieved_ws.orientation).normalized();
+  const ArmChoice c = Choose(t, hand, goal, before_bs, before_q_bs, mid_bs, jumped, &planned);
   out->escaped = c.escaped;
   out->planned = planned;
   out->tests = c.tests;
@@ -421,7 +449,6 @@ bool SolveArm(const ArmTick& t, ReachHand* hand, LimbOutcome* out, LimbConfig* c
     *config = c.found.sol.config;
     out->swivel = c.found.sol.swivel;
     hand->prev_swivel = c.found.sol.swivel;
-    hand->prev_weight = c.weight;
     if (!c.closest && tried_goal) {
       out->status = LimbStatus::kReached;
       out->joint = LimbJoint::kNone;

@@ -10,6 +10,10 @@
 namespace reach::engine_detail {
 namespace {
 
+// A target set more than this from the hand is somewhere else: the hand
+// jumps there (reach_arm.cc has the same).
+constexpr double kJump = 0.05;  // m
+
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
@@ -71,7 +75,6 @@ void StartWrist(const CharacterComponent& cc, ReachHand& h, Hand hand) {
                              : ReadLimbConfig(*cc.character, cc.character->limb(ArmOf(hand)), cc.pose);
   h.wrist_from = now.tail<3>();
   h.wrist_relaxed = 0;
-  h.prev_weight = 1;
 }
 
 }  // namespace
@@ -80,7 +83,7 @@ void AdvanceGoals(const CharacterComponent& cc, ReachComponent& rc, double dt) {
   const double before = rc.time;
   rc.time += dt;
   const Transform world_to_model = cc.model_to_world.Inverse();
-  const double blend = rc.settings.orientation_blend_rate * dt;
+  const double blend = dt / rc.settings.wrist_relax_time;
   for (ReachHand& hand : rc.hands) {
     hand.goal_valid = false;
     if (!hand.active) continue;
@@ -166,7 +169,9 @@ bool StartTarget(const CharacterComponent& cc, ReachComponent& rc, Hand which,
   } else {
     if (!h.active || h.mode != HandMode::kDirect || h.target.has_orientation != target.has_orientation)
       StartWrist(cc, h, which);
-    h.fresh = !h.active || h.mode != HandMode::kDirect;
+    // Set where the hand is not: it goes there at once (a direct target
+    // starting next to the hand, or moved there, follows continuously).
+    h.fresh = (!h.active || h.mode != HandMode::kDirect) && (target.position_ws - from.position).norm() > kJump;
     h.mode = HandMode::kDirect;
     h.moving = false;
   }

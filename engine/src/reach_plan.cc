@@ -63,22 +63,18 @@ double Bell(double x) {
   return x * x * x * (10 - 15 * x + 6 * x * x);
 }
 
-LimbSolution SolveGoal(const Limb& limb, const ArmGoal& g, double w, double phi,
-                       const SolveOptions& options) {
+LimbSolution SolveGoal(const Limb& limb, const ArmGoal& g, double phi, const SolveOptions& options) {
   LimbGoal goal;
   goal.position = g.p;
   goal.orientation = g.q;
   goal.has_orientation = g.oriented;
   goal.for_effector = true;
   if (!g.oriented) return SolveWithWrist(limb, goal, g.wrist, phi, options);
-  if (w >= 1) return Solve(limb, goal, phi, options);
-  return SolveBlended(limb, goal, std::max(0.0, w), phi, options);
+  return Solve(limb, goal, phi, options);
 }
 
-double SwivelNear(const Limb& limb, const ArmGoal& g, double w, const Vector3d& mid,
-                  double fallback) {
-  const bool about_wrist = g.oriented && w >= 1;
-  const Vector3d axis = about_wrist ? Vector3d(g.p - g.q.normalized() * limb.end_offset) : g.p;
+double SwivelNear(const Limb& limb, const ArmGoal& g, const Vector3d& mid, double fallback) {
+  const Vector3d axis = g.oriented ? Vector3d(g.p - g.q.normalized() * limb.end_offset) : g.p;
   double phi = fallback;
   return SwivelFromMid(limb, axis, mid, &phi) ? phi : fallback;
 }
@@ -128,10 +124,17 @@ void PlanArm(const CharacterComponent& cc, ReachComponent& rc, const CollisionWo
     return g;
   };
   const bool soft = rc.settings.soft_orientation && plan.oriented;
+  // A soft cell: the position can be taken with the neutral wrist (the
+  // orientation will give way there).
+  auto position_only = [](ArmGoal g) {
+    g.oriented = false;
+    g.wrist.setZero();
+    return g;
+  };
   auto limits = [&](int k, double phi) {
     const ArmGoal g = goal_at(k);
-    if (SolveGoal(arm.limb, g, 1.0, phi).ok()) return CellState::kValid;
-    if (soft && SolveGoal(arm.limb, g, 0.0, phi).ok()) return CellState::kSoft;
+    if (SolveGoal(arm.limb, g, phi).ok()) return CellState::kValid;
+    if (soft && SolveGoal(arm.limb, position_only(g), phi).ok()) return CellState::kSoft;
     return CellState::kInvalid;
   };
   const std::span<Transform> chain_ms(rc.chain_ms.data(), arm.chain.size());
@@ -140,8 +143,8 @@ void PlanArm(const CharacterComponent& cc, ReachComponent& rc, const CollisionWo
   auto check = [&](int k, double phi) {
     const ArmGoal g = goal_at(k);
     const size_t i = static_cast<size_t>(k);
-    LimbSolution s = SolveGoal(arm.limb, g, 1.0, phi);
-    if (!s.ok() && soft) s = SolveGoal(arm.limb, g, 0.0, phi);  // a soft cell
+    LimbSolution s = SolveGoal(arm.limb, g, phi);
+    if (!s.ok() && soft) s = SolveGoal(arm.limb, position_only(g), phi);  // a soft cell
     if (!s.ok()) return false;
     LimbChainModel(ch, arm, s.config, plan.frame_parent_ms[i], chain_ms);
     for (size_t j = 0; j < chain_ms.size(); ++j) {
@@ -161,7 +164,7 @@ void PlanArm(const CharacterComponent& cc, ReachComponent& rc, const CollisionWo
   // The start: the elbow the arm has now, about sample 0's axis.
   const Transform inv0 = (plan.frame_parent_ms[0] * arm.parent_from_frame).Inverse();
   const Vector3d mid_ms = hand.has_prev ? hand.prev_mid_ms : ReadLimbEnd(arm, cc.pose).mid;
-  const double start = SwivelNear(arm.limb, goal_at(0), 1.0, inv0 * mid_ms, search.initial);
+  const double start = SwivelNear(arm.limb, goal_at(0), inv0 * mid_ms, search.initial);
 
   SwivelPlanParams params;
   params.min = search.min;

@@ -22,18 +22,15 @@ struct ArmGoal {
   Eigen::Vector3d wrist = Eigen::Vector3d::Zero();        // position only: (v4, v5, v6)
 };
 
-// The arm on goal g at swivel phi. Oriented goals at weight w: 1 is the
-// paper's oriented solve (swivel about the base-wrist axis), below 1
-// SolveBlended, the orientation given way toward the neutral wrist (about
-// the base-effector axis); position-only goals: SolveWithWrist (about the
-// base-effector axis), w not used.
-LimbSolution SolveGoal(const Limb& limb, const ArmGoal& g, double w, double phi,
+// The arm on goal g at swivel phi: oriented goals by the paper's oriented
+// solve (swivel about the base-wrist axis), position-only ones by
+// SolveWithWrist (about the base-effector axis).
+LimbSolution SolveGoal(const Limb& limb, const ArmGoal& g, double phi,
                        const SolveOptions& options = {});
 
-// The swivel, about the axis SolveGoal(g, w) uses, whose elbow is nearest
-// `mid` (base frame).
-double SwivelNear(const Limb& limb, const ArmGoal& g, double w, const Eigen::Vector3d& mid,
-                  double fallback);
+// The swivel, about the axis SolveGoal(g) uses, whose elbow is nearest `mid`
+// (base frame).
+double SwivelNear(const Limb& limb, const ArmGoal& g, const Eigen::Vector3d& mid, double fallback);
 
 // The motions' bell-shaped progress (minimum jerk) over x in [0, 1].
 double Bell(double x);

@@ -63,8 +63,8 @@ struct ReachHand {
   HandPlan plan;
   // A position-only target relaxes the wrist from its values when the
   // target was set (v4, v5, v6) to the neutral wrist: with the motion's
-  // bell-shaped progress, or (direct and tracked targets) at
-  // ReachSettings::orientation_blend_rate.
+  // bell-shaped progress, or (direct and tracked targets) over
+  // ReachSettings::wrist_relax_time.
   Eigen::Vector3d wrist_from = Eigen::Vector3d::Zero();
   double wrist_relaxed = 0;  // 0..1, direct and tracked targets
 
@@ -91,7 +91,6 @@ struct ReachHand {
   bool has_prev = false;
   LimbConfig prev_config = LimbConfig::Zero();
   double prev_swivel = 0;
-  double prev_weight = 1;  // the orientation weight it took (soft orientation)
   Eigen::Vector3d prev_mid_ms = Eigen::Vector3d::Zero();
   Eigen::Vector3d prev_goal_ws = Eigen::Vector3d::Zero();  // the last tick's goal
   // The hand's state as achieved, world: what a new motion starts from.

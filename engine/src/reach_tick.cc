@@ -278,8 +278,11 @@ struct ArmCollision {
   }
 };
 
-// A released arm blends from where it was back to the body posture's arm.
-void ReleaseArm(const CharacterComponent& cc, ReachComponent& rc, int h, double dt, Pose* pose) {
+// A released arm blends from where it was back to the body posture's arm,
+// through free poses: one that would touch the world or the body is not
+// taken (the body posture's own arm is then, at once).
+void ReleaseArm(const CharacterComponent& cc, ReachComponent& rc, int h, double dt,
+                SwivelPredicate free, Pose* pose) {
   ReachHand& hand = rc.hands[h];
   const LimbAdapter& arm = cc.character->limb(ArmOf(static_cast<Hand>(h)));
   hand.release_elapsed += dt;
@@ -289,11 +292,18 @@ void ReleaseArm(const CharacterComponent& cc, ReachComponent& rc, int h, double 
     return;  // the body posture's arm, as the pose has it
   }
   const LimbConfig to = ReadLimbConfig(*cc.character, arm, *pose);
-  const double x = hand.release_elapsed / T;
-  const double s = x * x * x * (10 - 15 * x + 6 * x * x);  // the motions' bell-shaped progress
-  LimbConfig c = hand.release_from + s * (to - hand.release_from);
-  for (int j : {2, 4}) c[j] = hand.release_from[j] + s * WrapAngle(to[j] - hand.release_from[j]);
-  ApplyLimbConfig(*cc.character, arm, c, pose);
+  LimbSolution blended;
+  blended.status = LimbStatus::kReached;
+  blended.config = hand.release_from + Bell(hand.release_elapsed / T) * (to - hand.release_from);
+  for (int j : {2, 4}) {
+    blended.config[j] =
+        hand.release_from[j] + Bell(hand.release_elapsed / T) * WrapAngle(to[j] - hand.release_from[j]);
+  }
+  if (free && !free(blended)) {
+    hand.releasing = false;
+    return;
+  }
+  ApplyLimbConfig(*cc.character, arm, blended.config, pose);
 }
 
 // Step 4: each reaching arm by analytical IK with continuity (reach_arm.cc),
@@ -304,12 +314,20 @@ void SolveArms(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* colli
   const bool use_collision = collision != nullptr && rc.body.valid();
   for (int h = 0; h < 2; ++h) {
     ReachHand& hand = rc.hands[h];
-    if (!b.reaching[h]) {
-      if (hand.releasing) ReleaseArm(cc, rc, h, dt, &cc.pose);
-      continue;
-    }
     LimbOutcome& ao = out->arms[h];
     const LimbAdapter& arm = ch.limb(ArmOf(static_cast<Hand>(h)));
+    const ArmCollision predicate{&ch, &arm, &cc.pose, &rc, collision,
+                                 cc.model_to_world.ToIsometry(), out, &ao};
+    if (!b.reaching[h]) {
+      if (hand.releasing) {
+        SwivelPredicate free;
+        if (use_collision) free = predicate;
+        ReleaseArm(cc, rc, h, dt, free, &cc.pose);
+        ao.part = ao.other = {};
+        if (use_collision && h == 0) SyncBones(cc, rc, *collision);
+      }
+      continue;
+    }
     ArmTick t;
     t.character = &ch;
     t.arm = &arm;
@@ -318,8 +336,6 @@ void SolveArms(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* colli
     t.search = b.sampled[h] ? &hand.sample.search : &rc.settings.arm_search[h];
     t.settings = &rc.settings;
     t.dt = dt;
-    const ArmCollision predicate{&ch, &arm, &cc.pose, &rc, collision,
-                                 cc.model_to_world.ToIsometry(), out, &ao};
     if (use_collision) t.collision_free = predicate;
     if (!rc.settings.continuity) hand.has_prev = false;
     if (rc.settings.plan_ahead && hand.plan.needed) {

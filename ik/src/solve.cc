@@ -486,37 +486,6 @@ LimbSolution SolveWithWrist(const Limb& limb, const LimbGoal& goal, const Eigen:
   return sol;
 }
 
-LimbSolution SolveBlended(const Limb& limb, const LimbGoal& goal, double weight, double swivel,
-                          const SolveOptions& options) {
-  if (!(weight >= 0 && weight <= 1) || !goal.has_orientation) {
-    LimbSolution bad;
-    bad.status = LimbStatus::kInvalidInput;
-    return bad;
-  }
-  LimbGoal position_only = goal;
-  position_only.has_orientation = false;
-  position_only.for_effector = true;
-  LimbSolution neutral = Solve(limb, position_only, swivel, options);
-  if (weight == 0 || (neutral.status != LimbStatus::kReached &&
-                      neutral.status != LimbStatus::kJointLimit &&
-                      !options.closest_if_unreachable)) {
-    return neutral;
-  }
-  if (!IsUnit(goal.orientation)) return Fail(LimbStatus::kInvalidInput);
-  const LimbPose fk = ForwardKinematics(limb, neutral.config);
-  LimbGoal oriented = goal;
-  oriented.for_effector = true;
-  oriented.orientation = fk.end_rotation.slerp(weight, goal.orientation.normalized()).normalized();
-  // The oriented solve's swivel is about the base-end joint axis: the one
-  // whose elbow is nearest the neutral solution's.
-  const Eigen::Vector3d end = goal.position - oriented.orientation * limb.end_offset;
-  double phi = swivel;
-  if (!SwivelFromMid(limb, end, fk.mid, &phi)) phi = swivel;
-  LimbSolution sol = Solve(limb, oriented, phi, options);
-  sol.swivel = swivel;
-  return sol;
-}
-
 bool SwivelFromMid(const Limb& limb, const Eigen::Vector3d& end, const Eigen::Vector3d& mid,
                    double* swivel) {
   return Swivel(limb, end, mid, nullptr, swivel);

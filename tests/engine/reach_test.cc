@@ -212,8 +212,9 @@ TEST(ReachOutcome, TargetInsideAnObstacleIsBlockedAndNamesThePair) {
   EXPECT_GT(ticks, 1);
 }
 
-// Every search of a tick counts against the search's bound: an arm never
-// spends more than max_tests validity tests a tick.
+// Every search of a tick counts against the search's bound: an arm spends
+// at most max_tests validity tests a tick to move, and as many again to get
+// out of a pose something moved into.
 TEST(ReachOutcome, TheWholeTickKeepsWithinTheSearchBound) {
   CollisionWorld collision;
   RigSetup rig = DefaultRig();
@@ -240,7 +241,7 @@ TEST(ReachOutcome, TheWholeTickKeepsWithinTheSearchBound) {
   const ReachOutcome* o = GetOutcome(world, e);
   EXPECT_NE(o->status, LimbStatus::kReached);
   EXPECT_GE(o->arms[0].tests, 1);
-  EXPECT_LE(o->arms[0].tests, 3) << "swivel " << o->arms[0].swivel;
+  EXPECT_LE(o->arms[0].tests, 6) << "swivel " << o->arms[0].swivel;
 }
 
 // Something moved into the arm: it leaves that pose at once for a free one

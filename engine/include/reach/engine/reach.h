@@ -114,15 +114,18 @@ struct ReachSettings {
   // stays valid at swivel_rate, slowing the hand where none exists at its
   // own speed (SwivelPlan). false: each tick only looks at itself.
   bool plan_ahead = true;
-  // An oriented goal the wrist cannot meet at any swivel is reached in
-  // position with the orientation nearest the one asked on the way from the
-  // neutral wrist (LimbOutcome::orientation_error). false: the arm fails
-  // with kJointLimit (the paper's rule).
+  // An oriented goal the wrist cannot meet is reached in position with the
+  // hand turned from its orientation of the last tick toward the one asked
+  // as far as the wrist allows (LimbOutcome::orientation_error). false: the
+  // arm fails with kJointLimit (the paper's rule).
   bool soft_orientation = true;
-  // The hand's orientation goal blends in or out at most this fast when it
-  // is not carried by a motion (a direct or tracked target, a softened
-  // orientation coming back), in weight per second (1: all of it), > 0.
-  double orientation_blend_rate = 4;
+  // How fast the hand's orientation may turn toward its goal's beyond the
+  // goal's own turn (an orientation that gave way coming back, a direct or
+  // tracked target's new orientation), rad/s, > 0.
+  double orientation_rate = 4;
+  // A direct or tracked position-only target relaxes the wrist to neutral
+  // over this long, s, > 0 (a motion's does over the motion).
+  double wrist_relax_time = 0.3;
   // A goal the arm cannot take (out of reach, blocked) is followed to the
   // closest pose it can take (arm stretched toward far goals, hand held back
   // along its path before an obstacle) and the hand catches up with its goal

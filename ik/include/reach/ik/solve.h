@@ -103,23 +103,6 @@ LimbSolution SolveWithWrist(const Limb& limb, const LimbGoal& goal, const Eigen:
 // set to the wrist's values).
 Limb LimbWithWrist(const Limb& limb, const Eigen::Vector3d& wrist);
 
-// A goal between position-only and oriented (DESIGN.md "Over time": the
-// hand's orientation gives way before its position, and blends in and out
-// over a motion). The effector is placed exactly at goal.position with the
-// end orientation slerp(neutral, goal.orientation, weight), where neutral is
-// the end orientation of the position-only solution at `swivel` (v4 = v5 =
-// v6 = 0) and weight is in [0, 1]. `swivel` is in the position-only
-// convention (about the base-effector axis) for every weight: the oriented
-// solve is taken at the swivel whose elbow is nearest the position-only
-// solution's, so that weight 0 gives the position-only solution and the
-// result is continuous in the weight. goal.for_effector is implied;
-// goal.has_orientation must be set (its orientation unit). Statuses and
-// margins as Solve's (the position-only solve's when it fails); the
-// solution's swivel is `swivel`. A weight outside [0, 1] or NaN is
-// kInvalidInput.
-LimbSolution SolveBlended(const Limb& limb, const LimbGoal& goal, double weight, double swivel,
-                          const SolveOptions& options = {});
-
 // The swivel angle of the mid joint position `mid` for the end joint
 // position `end` (both in the base frame): the inverse of eq. 1. Returns false
 // (and leaves *swivel untouched) when the frame is degenerate (end at the base

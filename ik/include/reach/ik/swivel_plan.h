@@ -33,7 +33,7 @@ inline constexpr int kMaxPlanBins = 64;
 
 enum class CellState : uint8_t {
   kInvalid,  // the goal cannot be taken at this swivel
-  kSoft,     // only with the hand's orientation given way (SolveBlended below weight 1)
+  kSoft,     // only with the hand's orientation given way toward the held one
   kValid,
 };
 
