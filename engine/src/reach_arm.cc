@@ -189,9 +189,11 @@ class Chooser {
  public:
   // `from_q`: the hand's orientation as the last tick left it (base frame),
   // which an oriented goal's orientation turns from, by weight w.
+  // `wide`: a goal that jumped, which the elbow may jump with: every window
+  // is the whole range.
   Chooser(const ArmTick& t, ReachHand* hand, const Vector3d& mid_bs, const Quaterniond& from_q,
-          bool* planned)
-      : t_(t), hand_(hand), mid_bs_(mid_bs), from_q_(from_q), planned_(planned),
+          bool wide, bool* planned)
+      : t_(t), hand_(hand), mid_bs_(mid_bs), from_q_(from_q), wide_(wide), planned_(planned),
         left_(t.search->max_tests) {}
 
   int tests() const { return spent_; }
@@ -209,8 +211,9 @@ class Chooser {
     const double center = Center(g, mid);
     const double wanted = DesiredSwivel(t_, *hand_, center, planned_);
     const double half = t_.settings->swivel_rate * t_.dt + 1e-9;
-    return Spend(SearchWindow(t_, g, wanted, MakeWindow(center, half, *t_.search), options,
-                              std::max(1, left_)));
+    const Window win =
+        wide_ ? Window{t_.search->min, t_.search->max} : MakeWindow(center, half, *t_.search);
+    return Spend(SearchWindow(t_, g, wanted, win, options, std::max(1, left_)));
   }
   // The goal anywhere in the range, from the elbow's swivel.
   Found Anywhere(const ArmGoal& g) {
@@ -232,6 +235,7 @@ class Chooser {
   ReachHand* hand_;
   Vector3d mid_bs_;
   Quaterniond from_q_;
+  bool wide_;
   bool* planned_;
   int left_;
   int spent_ = 0;
@@ -239,10 +243,21 @@ class Chooser {
 
 // The orientation gives way: the goal with its orientation turned from the
 // last tick's as far toward the one asked (weight in [0, w_max]) as the wrist
-// allows.
-bool GiveWayOrientation(Chooser& ch, const ArmGoal& goal, double w_max, ArmChoice* c) {
+// allows. Where even the last tick's orientation cannot be held at the goal,
+// the wrist keeps its joints (`wrist`) and the hand turns with the forearm.
+bool GiveWayOrientation(Chooser& ch, const ArmGoal& goal, double w_max, const Vector3d& wrist,
+                        ArmChoice* c) {
   const Found kept = ch.InWindow(ch.At(goal, 0.0));
-  if (!kept.ok) return false;
+  if (!kept.ok) {
+    ArmGoal free = goal;
+    free.oriented = false;
+    free.wrist = wrist;
+    const Found f = ch.InWindow(free);
+    if (!f.ok) return false;
+    c->found = f;
+    c->weight = 0;
+    return true;
+  }
   double lo = 0, hi = w_max;
   c->found = kept;
   for (int i = 0; i < kWeightHalvings && !ch.spent(); ++i) {
@@ -309,21 +324,17 @@ ArmChoice Choose(const ArmTick& t, ReachHand* hand, const ArmGoal& goal, const V
     if (apart > allowed) w_max = allowed / apart;
   }
   const bool soft = goal.oriented && t.settings->soft_orientation;
-  Chooser ch(t, hand, mid_bs, before_q_bs, planned);
+  Chooser ch(t, hand, mid_bs, before_q_bs, jumped, planned);
   ArmChoice c;
   c.weight = w_max;
   c.found = ch.InWindow(ch.At(goal, w_max));
-  if (!c.found.ok && !GoalLevel(c.found.sol.status) && jumped && !ch.spent()) {
-    const Found any = ch.Anywhere(goal);
-    if (any.ok) c.found = any;
-  }
   c.at_goal = c.found.sol;
   auto done = [&]() {
     c.tests = ch.tests();
     return c;
   };
   if (c.found.ok) return done();
-  if (soft && !GoalLevel(c.at_goal.status) && !ch.spent() && GiveWayOrientation(ch, goal, w_max, &c))
+  if (soft && !GoalLevel(c.at_goal.status) && !ch.spent() && GiveWayOrientation(ch, goal, w_max, hand->prev_config.tail<3>(), &c))
     return done();
   if (!t.settings->closest_pose) return done();
 
@@ -332,12 +343,18 @@ ArmChoice Choose(const ArmTick& t, ReachHand* hand, const ArmGoal& goal, const V
   c.weight = 0;
   if (c.at_goal.status == LimbStatus::kUnreachableFar ||
       c.at_goal.status == LimbStatus::kUnreachableNear) {
+    // Stretched, the hand turns toward its goal's orientation as far as it
+    // may this tick, or keeps its own where the wrist cannot.
     SolveOptions stretch;
     stretch.closest_if_unreachable = true;
-    const Found f = ch.InWindow(ch.At(goal, soft ? 0.0 : w_max), stretch);
-    if (f.ok) {
-      c.found = f;
-      return done();
+    for (const double w : {w_max, 0.0}) {
+      const Found f = ch.InWindow(ch.At(goal, w), stretch);
+      if (f.ok) {
+        c.found = f;
+        c.weight = w;
+        return done();
+      }
+      if (!soft || ch.spent()) break;
     }
   }
   if (HoldBack(ch, t, *hand, goal, before_bs, before_q_bs, mid_bs, &c)) return done();

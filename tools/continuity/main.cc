@@ -2,7 +2,10 @@
 // would judge it (DESIGN.md "Over time"). For every case it measures, at the
 // engine's tick (--dt, 60 Hz):
 //   joint    the largest change of a joint's local rotation in one tick, deg
-//   elbow    the largest elbow (and wrist) displacement in one tick, cm
+//   elbow    the largest elbow displacement in one tick beyond the wrist's
+//            own, cm (an arm carries its elbow with its hand; an elbow that
+//            swings while the hand barely moves is the pop)
+//   wrist    the largest wrist displacement in one tick, cm
 //   beyond   the hand's displacement in one tick beyond its goal's own, cm
 //            (|hand step| - |goal step|: a hand that jumps to catch up)
 //   accel    the peak hand acceleration, m/s^2, outside a retarget's first

@@ -78,10 +78,15 @@ void Observer::ObserveHand(const World& world, Entity e, Hand h, int tick) {
   const Vector3d elbow = m2w * cc->pose.model[static_cast<size_t>(arm.mid)].translation;
   const Vector3d wrist = m2w * cc->pose.model[static_cast<size_t>(arm.end)].translation;
   const std::string side = h == Hand::kRight ? "right " : "left ";
+  // The elbow's step beyond the wrist's: an arm following its hand moves
+  // its elbow with it; an elbow that swings while the hand barely moves is
+  // the pop.
   const double elbow_step = tick > 0 ? (elbow - k.elbow).norm() : 0.0;
+  const double wrist_step = tick > 0 ? (wrist - k.wrist).norm() : 0.0;
+  const double elbow_beyond = std::max(0.0, elbow_step - wrist_step);
   if (tick > 0) {
-    r_->elbow.Offer(elbow_step, tick, side + "elbow");
-    r_->wrist.Offer((wrist - k.wrist).norm(), tick, side + "wrist");
+    r_->elbow.Offer(elbow_beyond, tick, side + "elbow");
+    r_->wrist.Offer(wrist_step, tick, side + "wrist");
   }
 
   const HandGoal goal = GetHandGoal(world, e, h).value_or(HandGoal{});
@@ -117,7 +122,7 @@ void Observer::ObserveHand(const World& world, Entity e, Hand h, int tick) {
                   goal.moving ? ", moving" : "", ToDeg(a.swivel), a.tests);
     r_->events.push_back(text);
   };
-  if (elbow_step > limits.elbow_cm / 100) event("elbow cm", 100 * elbow_step);
+  if (elbow_beyond > limits.elbow_cm / 100) event("elbow cm", 100 * elbow_beyond);
   if (k.steady >= 1) {
     const double beyond = (hand - k.hand[0]).norm() - (goal.position_ws - k.goal).norm();
     r_->beyond.Offer(beyond, tick, side + "hand");

@@ -16,7 +16,7 @@ namespace reach::continuity {
 // The thresholds a run must keep (--check), at 60 Hz.
 struct Limits {
   double joint_deg = 12;       // largest change of a joint's rotation in one tick
-  double elbow_cm = 3;         // elbow displacement in one tick
+  double elbow_cm = 3;         // elbow displacement in one tick beyond the wrist's
   double beyond_cm = 1;        // hand displacement beyond its goal's own in one tick
   double acceleration = 10;    // m/s^2, peak hand acceleration outside a retarget's first ticks
   int flips = 0;               // elbow swivel jumps over 20 deg with the goal still
@@ -40,7 +40,7 @@ struct Worst {
 struct Result {
   int ticks = 0;
   Worst joint;         // rad
-  Worst elbow, wrist;  // m per tick
+  Worst elbow, wrist;  // m per tick (elbow: beyond the wrist's step)
   Worst beyond;        // m per tick: |hand step| - |goal step|
   Worst acceleration;  // m/s^2
   int flips = 0;
