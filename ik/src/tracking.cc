@@ -59,16 +59,17 @@ ReachMotionStatus HandTracker::Step(double dt, const HandState& target,
     return ReachMotionStatus::kInvalidInput;
   }
   HandState next = state_;
-  // Position: the target's acceleration plus the correction, the whole
+  // Position: the target's acceleration plus the correction, the correction
   // bounded (half of it is kept for braking, so that a braked approach does
-  // not need more than there is).
+  // not need more than there is). A target on a curve is followed with the
+  // curve's own acceleration, whatever the bound.
   const Eigen::Vector3d e = state_.position - target.position;
   const Eigen::Vector3d de = state_.velocity - target.velocity;
   const Eigen::Vector3d a =
-      ClampNorm(target.acceleration + Correction(e, de, params.frequency,
+      target.acceleration + ClampNorm(Correction(e, de, params.frequency,
                                                  0.5 * params.max_acceleration,
                                                  params.max_approach_speed),
-                params.max_acceleration);
+                                      params.max_acceleration);
   next.position = state_.position + state_.velocity * dt + (0.5 * dt * dt) * a;
   next.velocity = state_.velocity + dt * a;
   next.acceleration = a;

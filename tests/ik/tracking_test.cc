@@ -38,7 +38,7 @@ HandState Circle(double t) {  // 0.5 m across (r = 0.25 m), once a second
 
 struct FollowResult {
   double steady_lag = 0;  // m, largest |hand - target| after 1.5 s
-  double max_acceleration = 0;
+  double max_acceleration = 0;  // m/s^2, the hand's beyond the target's own
 };
 
 FollowResult Follow(Path path, const HandState& start, const TrackingParams& params,
@@ -50,7 +50,8 @@ FollowResult Follow(Path path, const HandState& start, const TrackingParams& par
   for (int k = 0; k < ticks; ++k) {
     const double t = k * kDt;
     EXPECT_EQ(tracker.Step(kDt, path(t), params), ReachMotionStatus::kOk);
-    r.max_acceleration = std::max(r.max_acceleration, tracker.state().acceleration.norm());
+    r.max_acceleration = std::max(
+        r.max_acceleration, (tracker.state().acceleration - path(t).acceleration).norm());
     if (t + kDt >= 1.5) {
       r.steady_lag = std::max(r.steady_lag, (tracker.state().position - path(t + kDt).position).norm());
     }
@@ -70,9 +71,8 @@ TEST(HandTracker, FollowsACircleWithinACentimetre) {
   HandState start = Circle(0);
   start.velocity.setZero();  // at rest on the circle when the target sets off
   start.acceleration.setZero();
-  // The circle's own acceleration is 9.9 m/s^2: room to catch up on top of it.
+  // The circle's own acceleration is 9.9 m/s^2; the hand catches up on top of it.
   TrackingParams params;
-  params.max_acceleration = 25;
   params.max_approach_speed = 2;
   const FollowResult r = Follow(Circle, start, params);
   EXPECT_LE(r.steady_lag, 0.01);

@@ -94,8 +94,14 @@ void BuiltinReaches(const Options& opt, Result* r) {
   }
 }
 
-Vector3d Line(const Vector3d& c, double t) {  // 1 m/s across the front, from rest 0.5 m out
-  return c + Vector3d(0.5 - std::min(t, 1.0), 0, 0);
+// Still 0.35 m out for 1 s (the hand intercepts it), then across the front
+// at 1 m/s, set off at 10 m/s^2 as an object would be, within the arm's
+// reach; the case ends with it.
+Vector3d Line(const Vector3d& c, double t) {
+  constexpr double kSpeed = 1, kAcc = 10, kRamp = kSpeed / kAcc;
+  const double s = std::clamp(t - 1.0, 0.0, 0.7);
+  const double x = s < kRamp ? 0.5 * kAcc * s * s : 0.5 * kAcc * kRamp * kRamp + kSpeed * (s - kRamp);
+  return c + Vector3d(0.35 - x, 0, 0);
 }
 Vector3d Circle(const Vector3d& c, double t) {  // 0.5 m across, once a second
   const double a = 2 * kPi * t;
@@ -110,12 +116,12 @@ void Track(const Options& opt, Result* r, Vector3d (*path)(const Vector3d& cente
   Configure(world, e, opt);
   const Transform shoulder = GetReachAnchors(world, e)->shoulder_ws[Hand::kRight];
   const Vector3d center = shoulder * Vector3d(0.35, -0.1, 0.15);  // forward, down, right
-  Observer observer(r, opt.dt, path == Line ? 0.4 : 1.0);
+  Observer observer(r, opt.dt, path == Line ? 1.4 : 1.0);
   observer.Trace(opt.trace_from, opt.trace_to);
   observer.CountLag(true);
   TickOptions to;
   to.dt = opt.dt;
-  const double seconds = path == Line ? 1.0 : 4.0;
+  const double seconds = path == Line ? 1.7 : 4.0;
   for (int tick = 0; tick < static_cast<int>(seconds / opt.dt) && More(opt, tick); ++tick) {
     HandTarget target;
     target.position_ws = path(center, (tick + 1) * opt.dt);  // where it is when this tick ends

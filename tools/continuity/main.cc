@@ -8,8 +8,9 @@
 //   wrist    the largest wrist displacement in one tick, cm
 //   beyond   the hand's displacement in one tick beyond its goal's own, cm
 //            (|hand step| - |goal step|: a hand that jumps to catch up)
-//   accel    the peak hand acceleration, m/s^2, outside a retarget's first
-//            two ticks (a second difference of the hand's positions)
+//   accel    the peak hand acceleration beyond its target's own, m/s^2,
+//            outside a retarget's first two ticks (second differences of the
+//            hand's and the target's positions)
 //   flips    elbow turns over 20 deg about the shoulder-wrist axis in one
 //            tick while the goal moved less than 1 cm
 //   knee1    the knees' change on the first tick against p_init, deg

@@ -95,11 +95,12 @@ void Observer::ObserveHand(const World& world, Entity e, Hand h, int tick) {
   const Vector3d hand = GetHandWorld(world, e, h)->effector;
   if (tick >= trace_from_ && tick <= trace_to_) {
     std::printf("  tick %4d %-5s %-7s %-15s %-10s swivel %7.2f tests %3d dist %.4f orient %.3f speed %.2f%s%s"
-                " elbow %.2f cm body u %.2f/%.2f %s\n",
+                " elbow %.2f cm off target %.2f cm body u %.2f/%.2f %s\n",
                 tick, ToString(h), goal.active ? (goal.moving ? "moving" : "active") : "off",
                 ToString(a.status), ToString(a.joint), ToDeg(a.swivel), a.tests, a.distance,
                 a.orientation_error, a.speed, a.planned ? " planned" : "", a.escaped ? " ESCAPED" : "",
-                100 * elbow_step, o.weight_used, o.weight, ToString(o.stage));
+                100 * elbow_step, 100 * (hand - goal.target.position_ws).norm(), o.weight_used, o.weight,
+                ToString(o.stage));
   }
   k.elbow = elbow;
   k.wrist = wrist;
@@ -129,7 +130,12 @@ void Observer::ObserveHand(const World& world, Entity e, Hand h, int tick) {
     if (beyond > limits.beyond_cm / 100) event("beyond cm", 100 * beyond);
   }
   if (k.steady >= 2) {
-    const double acc = (hand - 2.0 * k.hand[0] + k.hand[1]).norm() / (dt_ * dt_);
+    // Beyond the target's own: a hand on a target that moves on a curve
+    // accelerates with it.
+    const Vector3d target = goal.target.position_ws;
+    const double acc =
+        ((hand - 2.0 * k.hand[0] + k.hand[1]) - (target - 2.0 * k.target + k.target_before)).norm() /
+        (dt_ * dt_);
     r_->acceleration.Offer(acc, tick, side + "hand");
     if (acc > limits.acceleration) event("acceleration", acc);
   }
@@ -157,6 +163,7 @@ void Observer::ObserveHand(const World& world, Entity e, Hand h, int tick) {
     k.has_swivel = false;
   }
   k.active = true;
+  k.target_before = k.target;
   k.target = goal.target.position_ws;
   k.goal = goal.position_ws;
   k.hand[1] = k.hand[0];

@@ -18,7 +18,7 @@ struct Limits {
   double joint_deg = 12;       // largest change of a joint's rotation in one tick
   double elbow_cm = 3;         // elbow displacement in one tick beyond the wrist's
   double beyond_cm = 1;        // hand displacement beyond its goal's own in one tick
-  double acceleration = 10;    // m/s^2, peak hand acceleration outside a retarget's first ticks
+  double acceleration = 10;    // m/s^2, peak hand acceleration beyond its target's own, outside a retarget's first ticks
   int flips = 0;               // elbow swivel jumps over 20 deg with the goal still
   double knee_tick1_deg = 0.5;  // knees on the first tick, against p_init
 };
@@ -77,7 +77,7 @@ class Observer {
  private:
   struct HandTrack {
     bool active = false;
-    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    Eigen::Vector3d target = Eigen::Vector3d::Zero(), target_before = Eigen::Vector3d::Zero();
     Eigen::Vector3d goal = Eigen::Vector3d::Zero();
     Eigen::Vector3d hand[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // last, before it
     int steady = 0;  // ticks since the target was set or the hand became active

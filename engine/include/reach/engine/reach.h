@@ -133,7 +133,7 @@ struct ReachSettings {
   bool closest_pose = true;
   TrackingParams catch_up{.frequency = 10, .max_acceleration = 8, .max_approach_speed = 0.5};
   // Tracked targets (HandTarget::track).
-  TrackingParams tracking{.frequency = 12, .max_acceleration = 25, .max_approach_speed = 2};
+  TrackingParams tracking{.frequency = 12, .max_acceleration = 8, .max_approach_speed = 2};
   // ClearReachTarget: the arm blends back to the body posture over this
   // long, s, >= 0 (0: at once).
   double release_time = 0.4;

@@ -18,7 +18,9 @@ struct TrackingParams {
   // rad/s: near the target the error decays like (1 + 2 w t) exp(-2 w t)
   // (critically damped); > 0.
   double frequency = 10;
-  double max_acceleration = 10;  // m/s^2, the hand's whole acceleration; > 0
+  // m/s^2, the hand's acceleration on top of the target's own (the
+  // correction toward it); > 0.
+  double max_acceleration = 10;
   // m/s, the closing speed toward the target on top of the target's own
   // velocity; > 0.
   double max_approach_speed = 0.6;
