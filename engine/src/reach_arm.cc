@@ -209,7 +209,9 @@ class Chooser {
   // The goal within the rate window about the elbow's swivel (that of `mid`).
   Found InWindow(const ArmGoal& g, const SolveOptions& options = {}, const Vector3d* mid = nullptr) {
     const double center = Center(g, mid);
-    const double wanted = DesiredSwivel(t_, *hand_, center, planned_);
+    // A goal that jumped starts where the paper's search does: the
+    // preferred swivel (the elbow jumps with the hand anyway).
+    const double wanted = wide_ ? t_.search->initial : DesiredSwivel(t_, *hand_, center, planned_);
     const double half = t_.settings->swivel_rate * t_.dt + 1e-9;
     const Window win =
         wide_ ? Window{t_.search->min, t_.search->max} : MakeWindow(center, half, *t_.search);

@@ -131,7 +131,7 @@ void RunOneCharacter(benchmark::State& state, CollisionWorld* collision) {
   TickOptions options;
   options.collision = collision;
   Percentiles clock;
-  size_t i = 0, reached = 0, ticks = 0, queries = 0;
+  size_t i = 0, reached = 0, ticks = 0, queries = 0, corrections = 0, arm_tests = 0;
   const ReachOutcome* outcome = GetOutcome(world, e);
   for (auto _ : state) {
     if (SetReachTarget(world, e, Hand::kRight, goals[i++ & (kGoalCount - 1)]) != TargetStatus::kOk) {
@@ -144,6 +144,8 @@ void RunOneCharacter(benchmark::State& state, CollisionWorld* collision) {
     benchmark::DoNotOptimize(outcome->status);
     reached += outcome->status == LimbStatus::kReached;
     queries += static_cast<size_t>(outcome->collision_queries);
+    corrections += static_cast<size_t>(outcome->corrections);
+    arm_tests += static_cast<size_t>(outcome->arms[Hand::kRight].tests);
     ++ticks;
   }
   // Without obstacles every goal is reachable by construction.
@@ -151,6 +153,8 @@ void RunOneCharacter(benchmark::State& state, CollisionWorld* collision) {
   clock.Report(state, "p50_us", "p99_us");
   state.counters["reached_rate"] = ticks ? double(reached) / double(ticks) : 0;
   state.counters["queries"] = ticks ? double(queries) / double(ticks) : 0;
+  state.counters["corrections"] = ticks ? double(corrections) / double(ticks) : 0;
+  state.counters["arm_tests"] = ticks ? double(arm_tests) / double(ticks) : 0;
 }
 
 void BM_ReachTick(benchmark::State& state) { RunOneCharacter(state, nullptr); }
