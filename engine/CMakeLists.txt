@@ -21,10 +21,12 @@ find_package(Threads REQUIRED)
 add_library(reach_engine
   src/character.cc
   src/collision_fit.cc
+  src/collision_narrow_phase.cc
   src/collision_world.cc
   src/default_character.cc
   src/pose.cc
   src/reach.cc
+  src/self_collision_filter.cc
   src/skeleton.cc
   src/thread_pool.cc
   src/world.cc)

@@ -1,12 +1,7 @@
-// CollisionWorld: obstacles and body parts, culled by AABBs (a linear scan
-// over obstacles, Bullet's quantized BVH inside meshes), then tested in
-// closed form for capsules (segments against triangles, segments, points) and
-// with Bullet's GJK/EPA for everything else (hulls, boxes).
-//
-// Thread safety: Bullet's stackless BVH walks update a global statistic
-// (btQuantizedBvh's maxIterations), a data race under concurrent queries; the
-// recursive traversal writes nothing, so every mesh uses it. GJK, EPA and
-// the triangle callbacks live on the query's stack.
+// CollisionWorld's bookkeeping: obstacles and bodies by id, culled by AABBs
+// (a linear scan over obstacles, Bullet's quantized BVH inside meshes), and
+// the queries that walk them. The pair tests are collision_narrow_phase.cc's,
+// the self pairs self_collision_filter.cc's.
 #include "reach/engine/collision_world.h"
 
 #include <algorithm>
@@ -21,21 +16,27 @@
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btShapeHull.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
-#include <BulletCollision/CollisionShapes/btTriangleCallback.h>
 #include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
-#include <BulletCollision/CollisionShapes/btTriangleShape.h>
-#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
-#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
-#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
-#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
-#include "collision_geometry.h"
+#include "collision_internal.h"
+#include "collision_narrow_phase.h"
+#include "self_collision_filter.h"
 
 namespace reach {
 
 using collision_detail::Aabb;
-using collision_detail::ClosestPair;
+using collision_detail::Body;
+using collision_detail::Hit;
 using collision_detail::IsRigid;
+using collision_detail::Obstacle;
+using collision_detail::ObstacleKind;
+using collision_detail::Part;
+using collision_detail::PartPose;
+using collision_detail::PoseOf;
+using collision_detail::TestPartObstacle;
+using collision_detail::TestPartPart;
+using collision_detail::ToBt;
+using collision_detail::ToEigen;
 
 const char* ToString(CollisionStatus status) {
   switch (status) {
@@ -66,341 +67,6 @@ namespace {
 
 // Hulls keep at most this many points: GJK's support mapping is linear in it.
 constexpr int kMaxHullPoints = 64;
-
-btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d ToEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-btTransform ToBt(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
-  return btTransform(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
-                                 r(2, 1), r(2, 2)),
-                     ToBt(t.translation()));
-}
-
-// The result of one pair: signed distance (< 0: penetrating, m), the point
-// on the other's surface and the unit normal from the other toward the part.
-struct Hit {
-  double distance = INFINITY;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitY();
-};
-
-Hit CapsuleCapsule(const Eigen::Vector3d& a1, const Eigen::Vector3d& b1, double r1,
-                   const Eigen::Vector3d& a2, const Eigen::Vector3d& b2, double r2) {
-  const ClosestPair c = collision_detail::ClosestSegmentSegment(a1, b1, a2, b2);
-  const double d = std::sqrt(c.distance_sq);
-  Hit hit;
-  if (d > 1e-12) {
-    hit.normal = (c.on_first - c.on_second) / d;
-  } else if ((b1 - a1).squaredNorm() > 1e-24) {
-    hit.normal = collision_detail::AnyPerpendicular(b1 - a1);  // axes cross: any side
-  } else if ((b2 - a2).squaredNorm() > 1e-24) {
-    hit.normal = collision_detail::AnyPerpendicular(b2 - a2);
-  }
-  hit.distance = d - r1 - r2;
-  hit.point = c.on_second + r2 * hit.normal;
-  return hit;
-}
-
-// Bullet's GJK (EPA when penetrating) between two convex shapes. Returns
-// false when neither could produce a result (degenerate simplices).
-bool Gjk(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
-         const btTransform& tb, Hit* hit) {
-  btVoronoiSimplexSolver simplex;
-  btGjkEpaPenetrationDepthSolver epa;
-  btGjkPairDetector gjk(&a, &b, &simplex, &epa);
-  btGjkPairDetector::ClosestPointInput input;
-  input.m_transformA = ta;
-  input.m_transformB = tb;
-  btPointCollector out;
-  gjk.getClosestPoints(input, out, nullptr);
-  if (!out.m_hasResult || !std::isfinite(out.m_distance)) return false;
-  const Eigen::Vector3d n = ToEigen(out.m_normalOnBInWorld);
-  const double norm = n.norm();
-  if (!(norm > 0.5)) return false;
-  hit->distance = out.m_distance;
-  hit->point = ToEigen(out.m_pointInWorld);
-  hit->normal = n / norm;
-  return true;
-}
-
-// GJK/EPA within `threshold`. A pair Bullet cannot resolve (degenerate
-// simplices, which happen in penetration) counts as touching: the validity
-// predicate must not miss a collision.
-bool GjkContact(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
-                const btTransform& tb, double threshold, Hit* hit) {
-  if (!Gjk(a, ta, b, tb, hit)) {
-    // Where and which way is unknown: the part's own frame (every caller
-    // passes the part first), any normal.
-    hit->distance = 0;
-    hit->point = ToEigen(ta.getOrigin());
-    hit->normal = Eigen::Vector3d::UnitY();
-    return true;
-  }
-  return hit->distance <= threshold;
-}
-
-enum class ObstacleKind : uint8_t { kBox, kSphere, kCapsule, kMesh };
-
-struct Obstacle {
-  std::string name;
-  ObstacleId id;
-  ObstacleKind kind = ObstacleKind::kBox;
-  Aabb box;  // world
-  // Primitives: Bullet shape at tf; spheres and capsules also as segment a-b
-  // swept by radius (a == b for spheres), world.
-  btTransform tf = btTransform::getIdentity();
-  std::unique_ptr<btConvexShape> convex;
-  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
-  double radius = 0;
-  // Meshes: world-space vertices (the pose is baked in) and their BVH.
-  std::vector<btScalar> vertices;
-  std::vector<int> indices;
-  std::unique_ptr<btTriangleIndexVertexArray> mesh;
-  std::unique_ptr<btBvhTriangleMeshShape> bvh;
-  bool closed = false;
-  int triangles = 0;
-};
-
-struct Part {
-  std::string name;
-  int bone = -1;
-  PartShape shape = PartShape::kCapsule;
-  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();  // bone frame
-  double radius = 0;
-  Eigen::Isometry3d local = Eigen::Isometry3d::Identity();  // shape frame in the bone frame
-  std::unique_ptr<btConvexShape> convex;  // capsule along local z, or hull in the bone frame
-  Eigen::Vector3d hull_point = Eigen::Vector3d::Zero();  // a hull vertex, bone frame
-  std::vector<int> ancestry;  // its bone, that bone's parent, ..., the root
-};
-
-// A part placed in the world. Left uninitialised by default: queries keep
-// an array of kMaxBodyParts of them on the stack and fill only what moves.
-struct PartPose {
-  Eigen::Vector3d a, b;  // capsule segment (hulls: a hull vertex in both)
-  btTransform tf;        // the shape's frame
-  Eigen::Vector3d box_min, box_max;
-  Aabb Box() const { return {box_min, box_max}; }
-};
-
-PartPose PoseOf(const Part& part, const Eigen::Isometry3d& bone_ws) {
-  PartPose pose;
-  pose.tf = ToBt(bone_ws * part.local);
-  if (part.shape == PartShape::kCapsule) {
-    pose.a = bone_ws * part.a;
-    pose.b = bone_ws * part.b;
-    const Aabb box = collision_detail::SegmentAabb(pose.a, pose.b, part.radius);
-    pose.box_min = box.min;
-    pose.box_max = box.max;
-  } else {
-    pose.a = pose.b = bone_ws * part.hull_point;
-    btVector3 lo, hi;
-    part.convex->getAabb(pose.tf, lo, hi);
-    pose.box_min = ToEigen(lo);
-    pose.box_max = ToEigen(hi);
-  }
-  return pose;
-}
-
-struct Body {
-  std::vector<int> parents;
-  std::vector<Part> parts;
-  std::vector<Eigen::Isometry3d> bones_ws;
-  std::vector<PartPose> poses;         // parts at bones_ws
-  std::vector<uint64_t> tested;        // row i, bit j: pair (i, j) is tested
-  std::vector<SelfPairState> filter;   // n x n, what the filter decided
-  std::vector<SelfPairState> state;    // n x n, after user overrides
-  int PartCount() const { return static_cast<int>(parts.size()); }
-};
-
-// ---------------------------------------------------------------------------
-// Narrow phase against meshes
-
-Aabb TriangleAabb(const btVector3* t) {
-  const Eigen::Vector3d a = ToEigen(t[0]), b = ToEigen(t[1]), c = ToEigen(t[2]);
-  return {a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
-}
-
-// The deepest contact of a capsule with the triangles Bullet reports.
-class CapsuleTriangles final : public btTriangleCallback {
- public:
-  CapsuleTriangles(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
-                   double threshold, const Aabb& query, bool first_only)
-      : a_(a), b_(b), radius_(radius), threshold_(threshold), query_(query),
-        first_only_(first_only) {}
-
-  void processTriangle(btVector3* t, int /*part*/, int /*index*/) override {
-    if (done_ || !TriangleAabb(t).Overlaps(query_)) return;
-    const Eigen::Vector3d v0 = ToEigen(t[0]), v1 = ToEigen(t[1]), v2 = ToEigen(t[2]);
-    const collision_detail::SegmentTriangle st =
-        collision_detail::ClosestSegmentTriangle(a_, b_, v0, v1, v2);
-    Hit hit;
-    if (st.crosses) {
-      hit.distance = -(radius_ + st.exit);
-      hit.normal = st.exit_normal;
-      hit.point = st.closest.on_second;
-    } else {
-      const double d = std::sqrt(st.closest.distance_sq);
-      hit.distance = d - radius_;
-      if (hit.distance > threshold_ || hit.distance >= best_.distance) return;
-      if (d > 1e-12) {
-        hit.normal = (st.closest.on_first - st.closest.on_second) / d;
-      } else {  // touching the triangle: its normal, toward the capsule's middle
-        const Eigen::Vector3d n = (v1 - v0).cross(v2 - v0).normalized();
-        hit.normal = n.dot(0.5 * (a_ + b_) - v0) >= 0 ? n : Eigen::Vector3d(-n);
-      }
-      hit.point = st.closest.on_second;
-    }
-    if (hit.distance > threshold_ || hit.distance >= best_.distance) return;
-    best_ = hit;
-    found_ = true;
-    done_ = first_only_;
-  }
-
-  bool found() const { return found_; }
-  const Hit& best() const { return best_; }
-
- private:
-  Eigen::Vector3d a_, b_;
-  double radius_, threshold_;
-  Aabb query_;
-  bool first_only_;
-  bool found_ = false, done_ = false;
-  Hit best_;
-};
-
-// The deepest contact of a convex shape (hull) with the reported triangles.
-class ConvexTriangles final : public btTriangleCallback {
- public:
-  ConvexTriangles(const btConvexShape& shape, const btTransform& tf, double threshold,
-                  const Aabb& query, bool first_only)
-      : shape_(shape), tf_(tf), threshold_(threshold), query_(query), first_only_(first_only) {}
-
-  void processTriangle(btVector3* t, int /*part*/, int /*index*/) override {
-    if (done_ || !TriangleAabb(t).Overlaps(query_)) return;
-    btTriangleShape triangle(t[0], t[1], t[2]);
-    triangle.setMargin(0);
-    Hit hit;
-    if (!GjkContact(shape_, tf_, triangle, btTransform::getIdentity(), threshold_, &hit) ||
-        hit.distance >= best_.distance) {
-      return;
-    }
-    best_ = hit;
-    found_ = true;
-    done_ = first_only_;
-  }
-
-  bool found() const { return found_; }
-  const Hit& best() const { return best_; }
-
- private:
-  const btConvexShape& shape_;
-  btTransform tf_;
-  double threshold_;
-  Aabb query_;
-  bool first_only_;
-  bool found_ = false, done_ = false;
-  Hit best_;
-};
-
-// Counts crossings of a ray with the reported triangles.
-class RayParity final : public btTriangleCallback {
- public:
-  RayParity(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double length)
-      : origin_(origin), dir_(dir), length_(length) {}
-  void processTriangle(btVector3* t, int /*part*/, int /*index*/) override {
-    if (ambiguous_) return;
-    const int r = collision_detail::RayTriangleParity(origin_, dir_, length_, ToEigen(t[0]),
-                                                      ToEigen(t[1]), ToEigen(t[2]));
-    if (r < 0) {
-      ambiguous_ = true;
-    } else {
-      crossings_ += r;
-    }
-  }
-  bool ambiguous() const { return ambiguous_; }
-  bool odd() const { return (crossings_ & 1) != 0; }
-
- private:
-  Eigen::Vector3d origin_, dir_;
-  double length_;
-  int crossings_ = 0;
-  bool ambiguous_ = false;
-};
-
-// Whether p lies inside a closed mesh: the parity of a ray's crossings, cast
-// again in another direction when the first grazes an edge or a vertex.
-bool InsideClosedMesh(const Obstacle& mesh, const Eigen::Vector3d& p) {
-  if (!mesh.box.Contains(p)) return false;
-  // Nearly axis-aligned (a thin query box) but off the axes that tessellated
-  // boxes line their edges up with.
-  static constexpr double kDirs[3][3] = {
-      {1.0, 0.0123, 0.0071}, {0.0093, 1.0, 0.0137}, {0.0111, 0.0067, 1.0}};
-  const double length = (mesh.box.max - mesh.box.min).norm() + 1.0;
-  bool odd = false;
-  for (const auto& d : kDirs) {
-    const Eigen::Vector3d dir = Eigen::Vector3d(d[0], d[1], d[2]).normalized();
-    const Eigen::Vector3d end = p + length * dir;
-    RayParity parity(p, dir, length);
-    mesh.bvh->processAllTriangles(&parity, ToBt(p.cwiseMin(end)), ToBt(p.cwiseMax(end)));
-    odd = parity.odd();
-    if (!parity.ambiguous()) break;
-  }
-  return odd;
-}
-
-// ---------------------------------------------------------------------------
-// Pair tests. Each returns whether the pair is within `threshold`.
-
-bool TestPartObstacle(const Part& part, const PartPose& pose, const Obstacle& ob,
-                      double threshold, bool first_only, Hit* hit) {
-  switch (ob.kind) {
-    case ObstacleKind::kMesh: {
-      const Aabb query = pose.Box().Grown(threshold);
-      if (part.shape == PartShape::kCapsule) {
-        CapsuleTriangles cb(pose.a, pose.b, part.radius, threshold, query, first_only);
-        ob.bvh->processAllTriangles(&cb, ToBt(query.min), ToBt(query.max));
-        if (cb.found()) {
-          *hit = cb.best();
-          return true;
-        }
-      } else {
-        ConvexTriangles cb(*part.convex, pose.tf, threshold, query, first_only);
-        ob.bvh->processAllTriangles(&cb, ToBt(query.min), ToBt(query.max));
-        if (cb.found()) {
-          *hit = cb.best();
-          return true;
-        }
-      }
-      // Touching no triangle, the part is wholly inside or wholly outside.
-      if (ob.closed && InsideClosedMesh(ob, pose.a)) {
-        hit->distance = part.shape == PartShape::kCapsule ? -part.radius : 0.0;
-        hit->point = pose.a;
-        hit->normal = Eigen::Vector3d::UnitY();
-        return true;
-      }
-      return false;
-    }
-    case ObstacleKind::kSphere:
-    case ObstacleKind::kCapsule:
-      if (part.shape == PartShape::kCapsule) {
-        *hit = CapsuleCapsule(pose.a, pose.b, part.radius, ob.a, ob.b, ob.radius);
-        return hit->distance <= threshold;
-      }
-      break;
-    case ObstacleKind::kBox:
-      break;
-  }
-  return GjkContact(*part.convex, pose.tf, *ob.convex, ob.tf, threshold, hit);
-}
-
-bool TestPartPart(const Part& p, const PartPose& pp, const Part& q, const PartPose& qp,
-                  double threshold, Hit* hit) {
-  if (p.shape == PartShape::kCapsule && q.shape == PartShape::kCapsule) {
-    *hit = CapsuleCapsule(pp.a, pp.b, p.radius, qp.a, qp.b, q.radius);
-    return hit->distance <= threshold;
-  }
-  return GjkContact(*p.convex, pp.tf, *q.convex, qp.tf, threshold, hit);
-}
 
 // Writes contacts to the caller's span and says when the query may stop.
 class Collector {
@@ -717,29 +383,6 @@ CollisionStatus MakePart(const BodyPartDesc& desc, std::span<const int> parents,
   return CollisionStatus::kOk;
 }
 
-// Number of part-carrying bones strictly between bones i and j on the
-// skeleton path, or -1 when they are in different trees.
-int CarriersBetween(std::span<const int> parents, const std::vector<bool>& carries, int i, int j) {
-  std::vector<int> up_i;
-  for (int b = i; b >= 0; b = parents[static_cast<size_t>(b)]) up_i.push_back(b);
-  int count = 0;
-  int lca = -1;
-  for (int b = j; b >= 0; b = parents[static_cast<size_t>(b)]) {
-    if (std::find(up_i.begin(), up_i.end(), b) != up_i.end()) {
-      lca = b;
-      break;
-    }
-    if (b != j && carries[static_cast<size_t>(b)]) ++count;
-  }
-  if (lca < 0) return -1;
-  for (const int b : up_i) {
-    if (b == lca) break;
-    if (b != i && carries[static_cast<size_t>(b)]) ++count;
-  }
-  if (lca != i && lca != j && carries[static_cast<size_t>(lca)]) ++count;
-  return count;
-}
-
 }  // namespace
 
 AddBodyResult CollisionWorld::AddBody(std::span<const int> parents,
@@ -780,59 +423,9 @@ AddBodyResult CollisionWorld::AddBody(std::span<const int> parents,
     body->poses[static_cast<size_t>(i)] = PoseOf(part, rest_ms[static_cast<size_t>(part.bone)]);
   }
 
-  // Self-collision filter, decided once in the rest pose.
-  std::vector<bool> carries(parents.size(), false);
-  for (const Part& part : body->parts) carries[static_cast<size_t>(part.bone)] = true;
-  body->filter.assign(static_cast<size_t>(n * n), SelfPairState::kTested);
-  const double threshold = filter.rest_clearance + kContactTolerance;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const Part& pi = body->parts[static_cast<size_t>(i)];
-      const Part& pj = body->parts[static_cast<size_t>(j)];
-      SelfPairState s = SelfPairState::kTested;
-      if (i == j || pi.bone == pj.bone) {
-        s = SelfPairState::kSameBone;
-      } else if (j < i) {
-        s = body->filter[static_cast<size_t>(j * n + i)];  // symmetric
-      } else {
-        const int between = CarriersBetween(parents, carries, pi.bone, pj.bone);
-        Hit hit;
-        if (between >= 0 && between + 1 <= filter.adjacent_hops) {
-          s = SelfPairState::kAdjacent;
-        } else if (filter.exclude_rest_overlaps &&
-                   TestPartPart(pi, body->poses[static_cast<size_t>(i)], pj,
-                                body->poses[static_cast<size_t>(j)], threshold, &hit)) {
-          s = SelfPairState::kRestOverlap;
-        }
-      }
-      body->filter[static_cast<size_t>(i * n + j)] = s;
-    }
-  }
-  for (const auto& [name_a, name_b] : filter.ignored_pairs) {
-    bool found_a = false, found_b = false;
-    for (int i = 0; i < n; ++i) found_a |= body->parts[static_cast<size_t>(i)].name == name_a;
-    for (int j = 0; j < n; ++j) found_b |= body->parts[static_cast<size_t>(j)].name == name_b;
-    if (!found_a || !found_b) return r;
-    for (int i = 0; i < n; ++i) {
-      if (body->parts[static_cast<size_t>(i)].name != name_a) continue;
-      for (int j = 0; j < n; ++j) {
-        if (body->parts[static_cast<size_t>(j)].name != name_b) continue;
-        const auto ij = static_cast<size_t>(i * n + j), ji = static_cast<size_t>(j * n + i);
-        if (body->filter[ij] == SelfPairState::kSameBone) continue;
-        body->filter[ij] = body->filter[ji] = SelfPairState::kDisabledByUser;
-      }
-    }
-  }
-  body->state = body->filter;
-  body->tested.assign(static_cast<size_t>(n), 0);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      if (body->state[static_cast<size_t>(i * n + j)] == SelfPairState::kTested) {
-        body->tested[static_cast<size_t>(i)] |= uint64_t{1} << j;
-        if (i < j) ++r.tested_pairs;
-      }
-    }
-  }
+  int tested_pairs = 0;
+  if (!collision_detail::DecideSelfPairs(parents, filter, body.get(), &tested_pairs)) return r;
+  r.tested_pairs = tested_pairs;
   impl_->bodies.push_back(std::move(body));
   r.status = CollisionStatus::kOk;
   r.id = CharacterBodyId{static_cast<uint32_t>(impl_->bodies.size())};
