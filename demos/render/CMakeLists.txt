@@ -10,8 +10,16 @@ add_library(reach_render
   gl_api.cc
   image.cc
   mesh.cc
+  passes/opaque_pass.cc
+  passes/overlay_pass.cc
+  passes/read_back_pass.cc
+  passes/render_passes.cc
+  passes/shadow_pass.cc
+  passes/translucent_pass.cc
+  passes/upload_pass.cc
   progress.cc
   renderer.cc
+  renderer_core.cc
   video.cc)
 add_library(reach::render ALIAS reach_render)
 target_include_directories(reach_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
