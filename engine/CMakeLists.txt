@@ -20,8 +20,10 @@ target_link_libraries(reach_bullet INTERFACE ${_reach_BulletDynamics} ${_reach_B
 find_package(Threads REQUIRED)
 add_library(reach_engine
   src/character.cc
+  src/collision_attach.cc
   src/collision_fit.cc
   src/collision_narrow_phase.cc
+  src/collision_obstacles.cc
   src/collision_world.cc
   src/default_character.cc
   src/pose.cc

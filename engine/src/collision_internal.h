@@ -5,10 +5,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btConvexShape.h>
 #include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
 
@@ -35,19 +38,23 @@ struct Hit {
 };
 
 
-enum class ObstacleKind : uint8_t { kBox, kSphere, kCapsule, kMesh };
+enum class ObstacleKind : uint8_t { kBox, kSphere, kCapsule, kHull, kMesh };
 
 struct Obstacle {
   std::string name;
   ObstacleId id;
   ObstacleKind kind = ObstacleKind::kBox;
   Aabb box;  // world
-  // Primitives: Bullet shape at tf; spheres and capsules also as segment a-b
-  // swept by radius (a == b for spheres), world.
+  Eigen::Isometry3d pose_ws = Eigen::Isometry3d::Identity();  // as added or last moved
+  // Convex kinds: Bullet shape at tf (the pose); spheres and capsules also as
+  // segment a-b swept by radius (a == b for spheres), world.
   btTransform tf = btTransform::getIdentity();
   std::unique_ptr<btConvexShape> convex;
   Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
   double radius = 0;
+  double half_length = 0;                                     // capsules, along local z
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();     // boxes
+  Eigen::Vector3d hull_point = Eigen::Vector3d::Zero();       // boxes, hulls: a vertex, local
   // Meshes: world-space vertices (the pose is baked in) and their BVH.
   std::vector<btScalar> vertices;
   std::vector<int> indices;
@@ -55,6 +62,7 @@ struct Obstacle {
   std::unique_ptr<btBvhTriangleMeshShape> bvh;
   bool closed = false;
   int triangles = 0;
+  bool notify = true;  // reported to the listener (not for obstacles the listener adds itself)
 };
 
 struct Part {
@@ -64,10 +72,18 @@ struct Part {
   Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();  // bone frame
   double radius = 0;
   Eigen::Isometry3d local = Eigen::Isometry3d::Identity();  // shape frame in the bone frame
-  std::unique_ptr<btConvexShape> convex;  // capsule along local z, or hull in the bone frame
+  std::unique_ptr<btConvexShape> owned;  // the body's own parts' shape
+  // Capsule along local z, or hull in its local frame: `owned`, or an
+  // attached obstacle's shape.
+  const btConvexShape* convex = nullptr;
   Eigen::Vector3d hull_point = Eigen::Vector3d::Zero();  // a hull vertex, bone frame
-  std::vector<int> ancestry;  // its bone, that bone's parent, ..., the root
+  const Obstacle* attached = nullptr;  // an attached obstacle's slot
+  bool active = true;                  // false: a detached slot, in no query
 };
+
+inline std::string_view NameOf(const Part& part) {
+  return part.attached != nullptr ? std::string_view(part.attached->name) : std::string_view(part.name);
+}
 
 // A part placed in the world. Left uninitialised by default: queries keep
 // an array of kMaxBodyParts of them on the stack and fill only what moves.
@@ -97,15 +113,101 @@ inline PartPose PoseOf(const Part& part, const Eigen::Isometry3d& bone_ws) {
   return pose;
 }
 
+// An obstacle some of a body's parts do not test.
+struct ObstacleFilter {
+  ObstacleId obstacle;
+  uint64_t disabled = 0;  // bit i: part i skips it (SetObstaclePairEnabled)
+  bool attached = false;  // the body carries it: every part skips it
+};
+
+// Pair matrices have rows of kMaxBodyParts so that attachments need no resize.
+inline size_t PairIndex(int i, int j) { return static_cast<size_t>(i * kMaxBodyParts + j); }
+
 struct Body {
   std::vector<int> parents;
-  std::vector<Part> parts;
+  std::vector<int> depth;          // per bone: 0 for roots
+  std::vector<uint8_t> carries;    // per bone: one of the body's own parts is on it
+  int adjacent_hops = 1;           // SelfCollisionFilter::adjacent_hops
+  int own_parts = 0;               // the parts AddBody got; attachments follow them
+  std::vector<Part> parts;         // capacity kMaxBodyParts
   std::vector<Eigen::Isometry3d> bones_ws;
   std::vector<PartPose> poses;         // parts at bones_ws
   std::vector<uint64_t> tested;        // row i, bit j: pair (i, j) is tested
-  std::vector<SelfPairState> filter;   // n x n, what the filter decided
-  std::vector<SelfPairState> state;    // n x n, after user overrides
+  std::vector<SelfPairState> filter;   // kMaxBodyParts^2 (PairIndex), what the filter decided
+  std::vector<SelfPairState> state;    // the same after user overrides
+  std::vector<ObstacleFilter> obstacle_filters;
   int PartCount() const { return static_cast<int>(parts.size()); }
+  // Whether part i skips obstacle `id` (a filter, or the obstacle is attached).
+  bool Skips(ObstacleId id, int i) const {
+    for (const ObstacleFilter& f : obstacle_filters) {
+      if (f.obstacle == id) return f.attached || ((f.disabled >> i) & 1) != 0;
+    }
+    return false;
+  }
 };
 
+// Told of obstacles and bodies as they come and go (the physics world keeps
+// its dynamics world in step with them). Called with the item still alive.
+class CollisionListener {
+ public:
+  virtual void ObstacleAdded(const Obstacle& obstacle) = 0;
+  virtual void ObstacleRemoved(const Obstacle& obstacle) = 0;
+  virtual void BodyAdded(CharacterBodyId id, const Body& body) = 0;
+  virtual void BodyRemoved(CharacterBodyId id, const Body& body) = 0;
+
+ protected:
+  ~CollisionListener() = default;
+};
+
+class Collector;
+
+// A hull shape of the points (margin 0), reduced to the support points in
+// Bullet's 42 sample directions when there are more than 64. The points
+// must have volume (HasVolume).
+std::unique_ptr<btConvexHullShape> MakeHullShape(std::span<const Eigen::Vector3d> points);
+// Sets a convex obstacle's pose, Bullet transform, segment and box.
+void PlaceObstacle(Obstacle* ob, const Eigen::Isometry3d& pose_ws);
+// Drops the body's filter of the obstacle and detaches it (it is going).
+void ForgetObstacle(Body* body, ObstacleId id);
+
 }  // namespace reach::collision_detail
+
+namespace reach {
+
+struct CollisionWorld::Impl {
+  std::vector<std::unique_ptr<collision_detail::Obstacle>> obstacles;  // by id - 1; null once removed
+  std::vector<const collision_detail::Obstacle*> live;  // present obstacles, in id order
+  std::vector<std::unique_ptr<collision_detail::Body>> bodies;  // by id - 1; null once removed
+  int triangle_count = 0;
+  collision_detail::CollisionListener* listener = nullptr;
+
+  ~Impl();
+  collision_detail::Obstacle* FindObstacle(ObstacleId id) const {
+    if (id.value == 0 || id.value > obstacles.size()) return nullptr;
+    return obstacles[id.value - 1].get();
+  }
+  collision_detail::Body* FindBody(CharacterBodyId id) const {
+    if (id.value == 0 || id.value > bodies.size()) return nullptr;
+    return bodies[id.value - 1].get();
+  }
+  AddObstacleResult Insert(std::unique_ptr<collision_detail::Obstacle> ob);
+  // Part `i` (at `pose`) against every obstacle. Returns true to stop.
+  bool Environment(const collision_detail::Body& body, int i, const collision_detail::PartPose& pose,
+                   double threshold, collision_detail::Collector& out) const;
+  // Parts i and j at the given poses, if their pair is tested. True to stop.
+  static bool SelfPair(const collision_detail::Body& body, int i, const collision_detail::PartPose& pi,
+                       int j, const collision_detail::PartPose& pj, double threshold,
+                       collision_detail::Collector& out);
+};
+
+namespace collision_detail {
+
+// The other engine units' door to a world's data (CollisionWorld befriends it).
+struct Access {
+  using Impl = CollisionWorld::Impl;
+  static Impl& Of(CollisionWorld& world) { return *world.impl_; }
+  static const Impl& Of(const CollisionWorld& world) { return *world.impl_; }
+};
+
+}  // namespace collision_detail
+}  // namespace reach

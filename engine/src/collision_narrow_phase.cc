@@ -250,6 +250,7 @@ bool TestPartObstacle(const Part& part, const PartPose& pose, const Obstacle& ob
       }
       break;
     case ObstacleKind::kBox:
+    case ObstacleKind::kHull:
       break;
   }
   return GjkContact(*part.convex, pose.tf, *ob.convex, ob.tf, threshold, hit);

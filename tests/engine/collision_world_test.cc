@@ -535,6 +535,254 @@ TEST(CollisionWorld, PlacedBonesCarryTheirDescendants) {
 }
 
 // ---------------------------------------------------------------------------
+// Moving, filtered and attached obstacles
+
+TEST(CollisionWorld, HullObstaclesCollideLikeTheirSolid) {
+  CollisionWorld world;
+  ASSERT_TRUE(world.AddHull("hull", Isometry3d::Identity(), CubePoints(0.5)).ok());
+  ExpectGapCases(world, AddCapsuleProbe(world, 0.2, 0.1), "hull", true, 1e-6);
+  // Flat or non-finite point sets are refused with a reason.
+  std::vector<Vector3d> flat = CubePoints(0.5);
+  for (Vector3d& q : flat) q.y() = 0;
+  EXPECT_EQ(world.AddHull("flat", Isometry3d::Identity(), flat).status,
+            CollisionStatus::kDegenerateHull);
+  std::vector<Vector3d> nan = CubePoints(0.5);
+  nan[3].x() = kNaN;
+  EXPECT_EQ(world.AddHull("nan", Isometry3d::Identity(), nan).status, CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.ObstacleCount(), 1);
+}
+
+// A moved obstacle is met exactly where an obstacle added there would be.
+TEST(CollisionWorld, MovedObstaclesAreMetWhereTheyAre) {
+  const uint64_t seed = 0x6d6f766564ull;
+  SCOPED_TRACE(::testing::Message() << "seed " << seed);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto random_pose = [&] {
+    const Vector3d axis(u(rng), u(rng), u(rng));
+    return At(Vector3d(0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng)),
+              Rot(kPi * u(rng), axis.norm() > 1e-3 ? axis : Vector3d::UnitX()));
+  };
+  auto add = [](CollisionWorld& w, int kind, const Isometry3d& pose) {
+    switch (kind) {
+      case 0: return w.AddBox("o", pose, Vector3d(0.1, 0.2, 0.05));
+      case 1: return w.AddSphere("o", pose.translation(), 0.12);
+      case 2: return w.AddCapsule("o", pose, 0.05, 0.15);
+      default: return w.AddHull("o", pose, CubePoints(0.08));
+    }
+  };
+  for (int kind = 0; kind < 4; ++kind) {
+    CollisionWorld moved;
+    const ObstacleId id = add(moved, kind, Isometry3d::Identity()).id;
+    const Probe probe = AddCapsuleProbe(moved, 0.1, 0.04);
+    for (int i = 0; i < 50; ++i) {
+      SCOPED_TRACE(::testing::Message() << "kind " << kind << " case " << i);
+      const Isometry3d pose = random_pose();
+      const long before = test::AllocationCount();
+      ASSERT_EQ(moved.SetObstacleTransform(id, pose), CollisionStatus::kOk);
+      EXPECT_EQ(test::AllocationCount() - before, 0);
+      Isometry3d read;
+      ASSERT_EQ(moved.GetObstacleTransform(id, &read), CollisionStatus::kOk);
+      EXPECT_TRUE(read.isApprox(pose, 0));
+      CollisionWorld fresh;
+      ASSERT_TRUE(add(fresh, kind, pose).ok());
+      const Probe fresh_probe = AddCapsuleProbe(fresh, 0.1, 0.04);
+      const Isometry3d at = At(Vector3d(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)));
+      std::array<Contact, 2> a, b;
+      const CollisionReport ra = QueryAt(moved, probe, at, a);
+      const CollisionReport rb = QueryAt(fresh, fresh_probe, at, b);
+      ASSERT_EQ(ra.collides, rb.collides);
+      ASSERT_EQ(ra.contact_count, rb.contact_count);
+      if (ra.contact_count > 0) {
+        EXPECT_EQ(a[0].depth, b[0].depth);
+        EXPECT_EQ(a[0].point_ws, b[0].point_ws);
+      }
+    }
+  }
+}
+
+TEST(CollisionWorld, MovingAnObstacleGivesAStatusForBadInput) {
+  CollisionWorld world;
+  const ObstacleId box = world.AddBox("box", Isometry3d::Identity(), Vector3d(1, 1, 1)).id;
+  const testing::OfficeMesh cube = TessellatedBox("cube", Vector3d(2, 0, 0), Vector3d(3, 1, 1), 0.5);
+  const ObstacleId mesh = world.AddMesh("cube", At(Vector3d(0, 1, 0)), cube.vertices, cube.indices).id;
+  Isometry3d nan_pose = Isometry3d::Identity();
+  nan_pose.translation().x() = kNaN;
+  Isometry3d scaled = Isometry3d::Identity();
+  scaled.linear() *= 2;
+  EXPECT_EQ(world.SetObstacleTransform(box, nan_pose), CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.SetObstacleTransform(box, scaled), CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.SetObstacleTransform(mesh, Isometry3d::Identity()), CollisionStatus::kNotMovable);
+  EXPECT_EQ(world.SetObstacleTransform(ObstacleId{99}, Isometry3d::Identity()),
+            CollisionStatus::kUnknownId);
+  Isometry3d read;
+  ASSERT_EQ(world.GetObstacleTransform(box, &read), CollisionStatus::kOk);
+  EXPECT_TRUE(read.isApprox(Isometry3d::Identity(), 0));  // unchanged
+  ASSERT_EQ(world.GetObstacleTransform(mesh, &read), CollisionStatus::kOk);
+  EXPECT_TRUE(read.isApprox(At(Vector3d(0, 1, 0)), 0));
+  ASSERT_EQ(world.RemoveObstacle(box), CollisionStatus::kOk);
+  EXPECT_EQ(world.GetObstacleTransform(box, &read), CollisionStatus::kUnknownId);
+  EXPECT_EQ(world.SetObstacleTransform(box, Isometry3d::Identity()), CollisionStatus::kUnknownId);
+}
+
+TEST(CollisionWorld, ObstaclePairFiltersSkipOnlyTheirParts) {
+  const Chain c;
+  CollisionWorld world;
+  // A ball through b2 and b3 at rest, another one through b0.
+  const ObstacleId ball = world.AddSphere("ball", Vector3d(0.9, 0, 0), 0.08).id;
+  const ObstacleId other = world.AddSphere("other", Vector3d(0.15, 0, 0), 0.02).id;
+  const CharacterBodyId id = world.AddBody(c.parents, c.rest, ChainParts(c)).id;
+  const int b2 = world.FindPart(id, "b2"), b3 = world.FindPart(id, "b3");
+  std::array<Contact, 8> out;
+  auto contacts_with = [&](ObstacleId ob) {
+    const CollisionReport r = world.QueryBody(id, out);
+    int n = 0;
+    for (int i = 0; i < r.contact_count; ++i) n += out[static_cast<size_t>(i)].obstacle == ob;
+    return n;
+  };
+  EXPECT_EQ(contacts_with(ball), 2);
+  EXPECT_EQ(world.SetObstaclePairEnabled(id, b3, ball, false), CollisionStatus::kOk);
+  EXPECT_FALSE(world.ObstaclePairEnabled(id, b3, ball));
+  EXPECT_TRUE(world.ObstaclePairEnabled(id, b2, ball));
+  EXPECT_FALSE(world.ObstaclePairEnabled(id, -1, ball));
+  EXPECT_EQ(contacts_with(ball), 1);
+  const CollisionReport left = world.QueryBody(id, out);
+  for (int i = 0; i < left.contact_count; ++i) {
+    const Contact& k = out[static_cast<size_t>(i)];
+    if (k.obstacle == ball) {
+      EXPECT_EQ(k.part, "b2");
+    }
+  }
+  EXPECT_EQ(contacts_with(other), 1);  // other obstacles are untouched
+  // The arm search's query skips it too.
+  const BonePlacement b3_rest{3, c.rest[3]};
+  EXPECT_TRUE(world.QueryParts(id, std::span(&b3_rest, 1), out).free());
+  EXPECT_EQ(world.SetObstaclePairEnabled(id, -1, ball, false), CollisionStatus::kOk);
+  EXPECT_EQ(contacts_with(ball), 0);
+  EXPECT_EQ(world.SetObstaclePairEnabled(id, -1, ball, true), CollisionStatus::kOk);
+  EXPECT_EQ(contacts_with(ball), 2);
+  EXPECT_TRUE(world.ObstaclePairEnabled(id, -1, ball));
+  // Bad input.
+  EXPECT_EQ(world.SetObstaclePairEnabled(id, 5, ball, false), CollisionStatus::kIndexOutOfRange);
+  EXPECT_EQ(world.SetObstaclePairEnabled(id, -2, ball, false), CollisionStatus::kIndexOutOfRange);
+  EXPECT_EQ(world.SetObstaclePairEnabled(id, 0, ObstacleId{77}, false), CollisionStatus::kUnknownId);
+  EXPECT_EQ(world.SetObstaclePairEnabled(CharacterBodyId{9}, 0, ball, false),
+            CollisionStatus::kUnknownId);
+  // A removed obstacle takes its filters with it; a later one is tested.
+  ASSERT_EQ(world.SetObstaclePairEnabled(id, b2, ball, false), CollisionStatus::kOk);
+  ASSERT_EQ(world.RemoveObstacle(ball), CollisionStatus::kOk);
+  EXPECT_FALSE(world.ObstaclePairEnabled(id, b2, ball));
+  const ObstacleId again = world.AddSphere("again", Vector3d(0.9, 0, 0), 0.08).id;
+  EXPECT_EQ(contacts_with(again), 2);
+}
+
+// A box held at the end of the chain: it swings with b3, hits what b3's
+// neighbourhood does not, and the body no longer meets it as an obstacle.
+TEST(CollisionWorld, AttachedObstaclesMoveWithTheirBone) {
+  const Chain c;
+  CollisionWorld world;
+  const CharacterBodyId id = world.AddBody(c.parents, c.rest, ChainParts(c)).id;
+  const int own = world.PartCount(id);
+  const Isometry3d in_bone = At(Vector3d(0.35, 0, 0));  // just past b3's end
+  const ObstacleId box =
+      world.AddBox("box", c.rest[3] * in_bone, Vector3d(0.05, 0.05, 0.05)).id;
+  std::array<Contact, 8> out;
+  // Before: the body's b3 is clear of the box (0.35 - 0.05 - 0.29 > 0).
+  EXPECT_TRUE(world.QueryBody(id, out).free());
+  const long before = test::AllocationCount();
+  const AttachResult attached = world.AttachObstacle(id, box, 3, in_bone);
+  EXPECT_EQ(test::AllocationCount() - before, 0);
+  ASSERT_TRUE(attached.ok()) << ToString(attached.status);
+  EXPECT_EQ(attached.part, own);
+  EXPECT_EQ(world.PartCount(id), own + 1);
+  EXPECT_EQ(world.PartName(id, attached.part), "box");
+  EXPECT_EQ(world.SelfPair(id, attached.part, world.FindPart(id, "b3")), SelfPairState::kSameBone);
+  EXPECT_EQ(world.SelfPair(id, attached.part, world.FindPart(id, "b2")), SelfPairState::kAdjacent);
+  EXPECT_EQ(world.SelfPair(id, attached.part, world.FindPart(id, "b0")), SelfPairState::kTested);
+  EXPECT_FALSE(world.ObstaclePairEnabled(id, -1, box));
+
+  // A wall where the box goes when b1 turns 90 degrees.
+  const std::vector<Isometry3d> bent = c.Bend({0, kPi / 2, 0, 0});
+  const Vector3d box_there = bent[3] * in_bone.translation();
+  const ObstacleId wall = world.AddSphere("wall", box_there + Vector3d(0, 0.06, 0), 0.02).id;
+  const BonePlacement b1{1, bent[1]};
+  CollisionReport r = world.QueryParts(id, std::span(&b1, 1), out);
+  ASSERT_EQ(r.contact_count, 1);
+  EXPECT_EQ(out[0].part, "box");
+  EXPECT_EQ(out[0].part_index, attached.part);
+  EXPECT_EQ(out[0].bone, 3);
+  EXPECT_EQ(out[0].obstacle, wall);
+  // b3 folded back along b2, the box meets b1 (and b4 beside it).
+  ASSERT_EQ(world.RemoveObstacle(wall), CollisionStatus::kOk);
+  const std::vector<Isometry3d> folded = c.Bend({0, 0, 0, kPi});
+  ASSERT_EQ(world.SetBoneTransforms(id, folded), CollisionStatus::kOk);
+  r = world.QueryBody(id, out);
+  bool box_meets_a_part = false;
+  for (int i = 0; i < r.contact_count; ++i) {
+    const Contact& k = out[static_cast<size_t>(i)];
+    box_meets_a_part |= k.self() && (k.part == "box" || k.other == "box");
+    EXPECT_NE(k.obstacle, box);  // never the body against its own held box
+  }
+  EXPECT_TRUE(box_meets_a_part);
+  ASSERT_EQ(world.SetBoneTransforms(id, c.rest), CollisionStatus::kOk);
+
+  // Another body still meets the box where the world has it.
+  const Probe probe = AddCapsuleProbe(world, 0.02, 0.02);
+  EXPECT_TRUE(QueryAt(world, probe, c.rest[3] * in_bone, out).collides);
+
+  // Detached, the slot goes and the box is an obstacle again.
+  EXPECT_EQ(world.AttachObstacle(id, box, 3, in_bone).status, CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.DetachObstacle(id, box), CollisionStatus::kOk);
+  EXPECT_EQ(world.DetachObstacle(id, box), CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.PartCount(id), own);
+  EXPECT_TRUE(world.ObstaclePairEnabled(id, -1, box));
+  // Removing an attached obstacle detaches it.
+  ASSERT_TRUE(world.AttachObstacle(id, box, 3, in_bone).ok());
+  ASSERT_EQ(world.RemoveObstacle(box), CollisionStatus::kOk);
+  EXPECT_EQ(world.PartCount(id), own);
+  EXPECT_TRUE(world.QueryBody(id, out).free());
+}
+
+TEST(CollisionWorld, AttachingGivesAStatusForBadInput) {
+  const Chain c;
+  CollisionWorld world;
+  const CharacterBodyId id = world.AddBody(c.parents, c.rest, ChainParts(c)).id;
+  const ObstacleId ball = world.AddSphere("ball", Vector3d(5, 0, 0), 0.1).id;
+  const testing::OfficeMesh cube = TessellatedBox("cube", Vector3d(2, 0, 0), Vector3d(3, 1, 1), 0.5);
+  const ObstacleId mesh = world.AddMesh("cube", Isometry3d::Identity(), cube.vertices, cube.indices).id;
+  Isometry3d nan_pose = Isometry3d::Identity();
+  nan_pose.translation().y() = kNaN;
+  EXPECT_EQ(world.AttachObstacle(id, mesh, 3, Isometry3d::Identity()).status,
+            CollisionStatus::kNotMovable);
+  EXPECT_EQ(world.AttachObstacle(id, ball, 5, Isometry3d::Identity()).status,
+            CollisionStatus::kIndexOutOfRange);
+  EXPECT_EQ(world.AttachObstacle(id, ball, 3, nan_pose).status, CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.AttachObstacle(id, ObstacleId{42}, 3, Isometry3d::Identity()).status,
+            CollisionStatus::kUnknownId);
+  EXPECT_EQ(world.AttachObstacle(CharacterBodyId{42}, ball, 3, Isometry3d::Identity()).status,
+            CollisionStatus::kUnknownId);
+  EXPECT_EQ(world.DetachObstacle(id, ObstacleId{42}), CollisionStatus::kUnknownId);
+  // The slots run out at kMaxBodyParts.
+  const int own = world.PartCount(id);
+  std::vector<ObstacleId> balls;
+  for (int i = world.PartCount(id); i < kMaxBodyParts; ++i) {
+    balls.push_back(world.AddSphere("b", Vector3d(5, 1 + i, 0), 0.1).id);
+    ASSERT_TRUE(world.AttachObstacle(id, balls.back(), 0, Isometry3d::Identity()).ok());
+  }
+  const ObstacleId last = world.AddSphere("last", Vector3d(5, 0, 5), 0.1).id;
+  EXPECT_EQ(world.AttachObstacle(id, last, 0, Isometry3d::Identity()).status,
+            CollisionStatus::kTooManyParts);
+  // A freed slot in the middle is reused.
+  const int freed = own + 2;
+  ASSERT_EQ(world.DetachObstacle(id, balls[2]), CollisionStatus::kOk);
+  EXPECT_EQ(world.PartName(id, freed), "");
+  const AttachResult reused = world.AttachObstacle(id, last, 0, Isometry3d::Identity());
+  ASSERT_TRUE(reused.ok());
+  EXPECT_EQ(reused.part, freed);
+  EXPECT_EQ(world.PartName(id, freed), "last");
+}
+
+// ---------------------------------------------------------------------------
 // The office
 
 std::vector<Isometry3d> HumanPose(const StandingHuman& h,

@@ -20,11 +20,16 @@
 // plus the shortest way out through the triangle's plane when the axis
 // crosses it).
 //
+// Moving obstacles: boxes, spheres, capsules and hulls move with
+// SetObstacleTransform (the physics world moves its bodies' obstacles so each
+// tick); meshes stay where they were added. An obstacle can be attached to a
+// body, which then carries it as one of its parts (a held object).
+//
 // Threads: queries are const and keep their scratch on the stack. Any number
 // of queries may run at once, together with SetBoneTransforms on bodies that
 // no running query reads (each query reads only its own body: characters do
-// not collide with each other). Adding or removing obstacles or bodies, and
-// changing pair filters, need exclusive access.
+// not collide with each other). Adding, moving or removing obstacles or
+// bodies, attaching, and changing pair filters need exclusive access.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +45,10 @@
 
 namespace reach {
 
+namespace collision_detail {
+struct Access;
+}
+
 enum class [[nodiscard]] CollisionStatus : uint8_t {
   kOk,
   kInvalidInput,     // NaN/Inf, non-rigid transform, non-positive size, bad option
@@ -49,9 +58,10 @@ enum class [[nodiscard]] CollisionStatus : uint8_t {
   kDegenerateHull,   // hull points all (nearly) coplanar: no volume
   kTooManyParts,     // more than kMaxBodyParts parts on one body
   kUnknownId,        // obstacle or body id not (or no longer) in this world
+  kNotMovable,       // a mesh obstacle: it stays where it was added
 };
 // "ok", "invalid_input", "empty_mesh", "index_out_of_range", "invalid_skeleton",
-// "degenerate_hull", "too_many_parts", "unknown_id".
+// "degenerate_hull", "too_many_parts", "unknown_id", "not_movable".
 const char* ToString(CollisionStatus status);
 
 // Ids are never reused within a world; a default id is invalid.
@@ -197,6 +207,7 @@ struct Contact {
   std::string_view part;   // the body part (a moved one, for QueryParts)
   std::string_view other;  // the obstacle's name, or the other part's name
   int part_index = -1;
+  int bone = -1;           // the bone that carries the part
   int other_part = -1;     // self contacts: the other part's index; else -1
   ObstacleId obstacle;     // environment contacts: the obstacle; else invalid
   double depth = 0;        // penetration, m, >= 0
@@ -241,6 +252,12 @@ struct [[nodiscard]] AddBodyResult {
   bool ok() const { return status == CollisionStatus::kOk; }
 };
 
+struct [[nodiscard]] AttachResult {
+  CollisionStatus status = CollisionStatus::kInvalidInput;
+  int part = -1;  // the body's part slot that carries the obstacle
+  bool ok() const { return status == CollisionStatus::kOk; }
+};
+
 struct MeshOptions {
   // The mesh bounds solids (every edge shared by two triangles, possibly
   // duplicated vertices): a part entirely inside it, touching no triangle,
@@ -268,12 +285,23 @@ class CollisionWorld {
   AddObstacleResult AddSphere(std::string name, const Eigen::Vector3d& center_ws, double radius);
   AddObstacleResult AddCapsule(std::string name, const Eigen::Isometry3d& pose_ws, double radius,
                                double half_length);
+  // The convex hull of `points` (pose_ws frame, m); it needs volume. More
+  // than 64 points are reduced as a body part's hull is.
+  AddObstacleResult AddHull(std::string name, const Eigen::Isometry3d& pose_ws,
+                            std::span<const Eigen::Vector3d> points);
   // A static triangle mesh: vertices in the pose_ws frame, three vertex
   // indices per triangle. Zero-area triangles are dropped and counted.
   AddObstacleResult AddMesh(std::string name, const Eigen::Isometry3d& pose_ws,
                             std::span<const Eigen::Vector3d> vertices,
                             std::span<const int> indices, const MeshOptions& options = {});
   CollisionStatus RemoveObstacle(ObstacleId id);
+
+  // Moves a box, sphere, capsule or hull obstacle (a sphere keeps the
+  // rotation for GetObstacleTransform); meshes give kNotMovable. Allocates
+  // nothing.
+  CollisionStatus SetObstacleTransform(ObstacleId id, const Eigen::Isometry3d& pose_ws);
+  // The pose an obstacle was added or last moved with.
+  CollisionStatus GetObstacleTransform(ObstacleId id, Eigen::Isometry3d* pose_ws) const;
 
   int ObstacleCount() const;  // obstacles present
   int TriangleCount() const;  // triangles over all mesh obstacles
@@ -286,7 +314,7 @@ class CollisionWorld {
                         std::span<const BodyPartDesc> parts, const SelfCollisionFilter& filter = {});
   CollisionStatus RemoveBody(CharacterBodyId id);
 
-  int PartCount(CharacterBodyId id) const;  // 0 when unknown
+  int PartCount(CharacterBodyId id) const;  // part slots, attachments' too; 0 when unknown
   std::string_view PartName(CharacterBodyId id, int part) const;
   int FindPart(CharacterBodyId id, std::string_view name) const;  // first match, or -1
   // kDisabledByUser also for an unknown body or part.
@@ -294,6 +322,28 @@ class CollisionWorld {
   // Tests (enabled) or stops testing a self pair, overriding the filter
   // (same-bone pairs are never tested).
   CollisionStatus SetSelfPairEnabled(CharacterBodyId id, int part_a, int part_b, bool enabled);
+
+  // Whether `part` of the body (-1: every part) is tested against the
+  // obstacle; all are by default. Off, for example, for the hand that
+  // reaches into an object it is about to grasp. The first filter of an
+  // obstacle for a body allocates; later changes do not.
+  CollisionStatus SetObstaclePairEnabled(CharacterBodyId id, int part, ObstacleId obstacle,
+                                         bool enabled);
+  bool ObstaclePairEnabled(CharacterBodyId id, int part, ObstacleId obstacle) const;
+
+  // The obstacle (not a mesh) becomes a part of the body carried by `bone`,
+  // the obstacle's frame at `obstacle_in_bone` in the bone's: a held object.
+  // Queries move it with the bone, test it against the other obstacles and
+  // against the body's parts except those on its bone and those the body's
+  // filter counts as adjacent (SetSelfPairEnabled overrides), and no longer
+  // test the body against the obstacle itself. Other bodies still meet the
+  // obstacle where SetObstacleTransform puts it. The part takes a slot after
+  // the body's own parts (a detached slot is empty, with no name and no
+  // contacts, until an attachment reuses it); its contacts name the
+  // obstacle. Removing the obstacle detaches it. Allocates nothing.
+  AttachResult AttachObstacle(CharacterBodyId id, ObstacleId obstacle, int bone,
+                              const Eigen::Isometry3d& obstacle_in_bone);
+  CollisionStatus DetachObstacle(CharacterBodyId id, ObstacleId obstacle);
 
   // The body's current bone transforms, one per bone: world space, or model
   // space with the model's world transform. On bad input nothing is changed.
@@ -315,6 +365,7 @@ class CollisionWorld {
                             const QueryOptions& options = {}) const;
 
  private:
+  friend struct collision_detail::Access;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
