@@ -26,6 +26,12 @@ add_library(reach_engine
   src/collision_obstacles.cc
   src/collision_world.cc
   src/default_character.cc
+  src/physics_mirror.cc
+  src/physics_path.cc
+  src/physics_shapes.cc
+  src/physics_step.cc
+  src/physics_tick.cc
+  src/physics_world.cc
   src/pose.cc
   src/reach.cc
   src/self_collision_filter.cc

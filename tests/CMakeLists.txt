@@ -35,10 +35,14 @@ if(REACH_BUILD_TESTS)
     triangulation_test.cc
     weight_test.cc)
   if(REACH_BUILD_ENGINE)
-    reach_layer_tests(engine LIBS reach::engine SOURCES
+    # reach::bullet: the allocation counter routes Bullet's allocator too,
+    # and white-box tests read engine/src.
+    reach_layer_tests(engine LIBS reach::engine reach::bullet SOURCES
       allocation_counter_test.cc
       character_test.cc
       collision_world_test.cc
+      physics_tick_test.cc
+      physics_world_test.cc
       reach_test.cc
       skeleton_test.cc
       thread_pool_test.cc

@@ -62,7 +62,6 @@ struct Obstacle {
   std::unique_ptr<btBvhTriangleMeshShape> bvh;
   bool closed = false;
   int triangles = 0;
-  bool notify = true;  // reported to the listener (not for obstacles the listener adds itself)
 };
 
 struct Part {
@@ -151,6 +150,7 @@ struct Body {
 class CollisionListener {
  public:
   virtual void ObstacleAdded(const Obstacle& obstacle) = 0;
+  virtual void ObstacleMoved(const Obstacle& obstacle) = 0;
   virtual void ObstacleRemoved(const Obstacle& obstacle) = 0;
   virtual void BodyAdded(CharacterBodyId id, const Body& body) = 0;
   virtual void BodyRemoved(CharacterBodyId id, const Body& body) = 0;

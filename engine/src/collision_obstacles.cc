@@ -229,6 +229,7 @@ CollisionStatus CollisionWorld::SetObstacleTransform(ObstacleId id,
   if (ob->kind == ObstacleKind::kMesh) return CollisionStatus::kNotMovable;
   if (!IsRigid(pose_ws)) return CollisionStatus::kInvalidInput;
   collision_detail::PlaceObstacle(ob, pose_ws);
+  if (impl_->listener != nullptr) impl_->listener->ObstacleMoved(*ob);
   return CollisionStatus::kOk;
 }
 
@@ -243,7 +244,7 @@ CollisionStatus CollisionWorld::GetObstacleTransform(ObstacleId id,
 CollisionStatus CollisionWorld::RemoveObstacle(ObstacleId id) {
   const Obstacle* ob = impl_->FindObstacle(id);
   if (ob == nullptr) return CollisionStatus::kUnknownId;
-  if (ob->notify && impl_->listener != nullptr) impl_->listener->ObstacleRemoved(*ob);
+  if (impl_->listener != nullptr) impl_->listener->ObstacleRemoved(*ob);
   for (std::unique_ptr<collision_detail::Body>& body : impl_->bodies) {
     if (body) collision_detail::ForgetObstacle(body.get(), id);
   }

@@ -136,7 +136,7 @@ AddObstacleResult CollisionWorld::Impl::Insert(std::unique_ptr<Obstacle> ob) {
   triangle_count += ob->triangles;
   live.push_back(ob.get());
   obstacles.push_back(std::move(ob));
-  if (obstacles.back()->notify && listener != nullptr) listener->ObstacleAdded(*obstacles.back());
+  if (listener != nullptr) listener->ObstacleAdded(*obstacles.back());
   return r;
 }
 

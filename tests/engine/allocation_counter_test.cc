@@ -1,11 +1,14 @@
 // Replaces the global operator new/delete with counting versions that
 // forward to malloc/free, so every pairing stays consistent (also under
-// AddressSanitizer). Kept alone in this file so no caller inlines them.
+// AddressSanitizer), and routes Bullet's allocator (btAlignedAlloc, which
+// calls malloc itself) through the same count. Kept alone in this file so
+// no caller inlines them.
 #include <atomic>
 #include <cstdlib>
 #include <new>
 #include <vector>
 
+#include <LinearMath/btAlignedAllocator.h>
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
@@ -17,6 +20,15 @@ void* Allocate(std::size_t size) noexcept {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   return std::malloc(size == 0 ? 1 : size);
 }
+
+void* BulletAllocate(size_t size) { return Allocate(size); }
+void BulletFree(void* p) { std::free(p); }
+
+// Before main, so that every Bullet object of the tests is counted.
+const bool g_bullet_counted = [] {
+  btAlignedAllocSetCustom(BulletAllocate, BulletFree);
+  return true;
+}();
 }  // namespace
 
 void* operator new(std::size_t size) {
@@ -58,6 +70,14 @@ TEST(AllocationCounter, CountsOperatorNew) {
   auto* p = new double(1.0);
   delete p;
   EXPECT_GE(AllocationCount() - before, 2);
+}
+
+TEST(AllocationCounter, CountsBulletsAllocator) {
+  ASSERT_TRUE(g_bullet_counted);
+  const long before = AllocationCount();
+  void* p = btAlignedAlloc(64, 16);
+  btAlignedFree(p);
+  EXPECT_EQ(AllocationCount() - before, 1);
 }
 
 }  // namespace

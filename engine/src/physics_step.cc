@@ -1,0 +1,173 @@
+// PhysicsWorld::Step: fixed substeps with the remainder carried, kinematic
+// bodies and characters' parts moved along each substep, the characters'
+// contacts gathered, and the bodies' obstacles set in the collision world.
+#include <algorithm>
+#include <cmath>
+
+#include "physics_internal.h"
+
+namespace reach {
+
+using physics_detail::BodySlot;
+using physics_detail::CharacterMirror;
+using physics_detail::PartMirror;
+using physics_detail::ToBt;
+using physics_detail::ToEigen;
+
+namespace {
+
+// Whole substeps in `total` s: a remainder within a billionth of a step
+// counts as a whole one, since k steps of dt rarely add up to k dt exactly.
+double WholeSteps(double total, double h) { return std::floor(total / h + 1e-9); }
+
+}  // namespace
+
+void PhysicsWorld::Impl::MoveKinematic(int substep, int count) {
+  const double s = double(substep + 1) / double(count);
+  const double t = double(substeps + 1) * settings.fixed_dt;
+  for (const PhysicsBodyId id : live) {
+    BodySlot& b = slots[id.index];
+    if (b.motion != MotionType::kKinematic || !(b.on_path || b.has_target)) continue;
+    const btTransform to = b.on_path
+                               ? ToBt(EvaluatePath(b.path, b.path_end, t) * b.frame.com_in_body)
+                               : physics_detail::Interpolate(ToBt(b.from * b.frame.com_in_body),
+                                                             ToBt(b.target * b.frame.com_in_body), s);
+    b.rigid->setWorldTransform(to);
+  }
+  for (CharacterMirror& c : characters) {
+    for (PartMirror& p : c.parts) {
+      p.rigid->setWorldTransform(physics_detail::Interpolate(p.previous, p.current, s));
+    }
+  }
+}
+
+void PhysicsWorld::Impl::GatherContacts() {
+  const int manifolds = dispatcher.getNumManifolds();
+  for (int i = 0; i < manifolds; ++i) {
+    const btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(i);
+    if (pm->getNumContacts() == 0) continue;
+    const btCollisionObject* a = pm->getBody0();
+    const btCollisionObject* b = pm->getBody1();
+    const bool a_part = a->getUserIndex() == physics_detail::kRoleCharacter;
+    const btCollisionObject* part = a_part ? a : b;
+    const btCollisionObject* body = a_part ? b : a;
+    if (part->getUserIndex() != physics_detail::kRoleCharacter ||
+        body->getUserIndex() != physics_detail::kRoleBody) {
+      continue;
+    }
+    double impulse = 0, nearest = INFINITY;
+    Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::UnitY();
+    for (int k = 0; k < pm->getNumContacts(); ++k) {
+      const btManifoldPoint& p = pm->getContactPoint(k);
+      impulse += p.getAppliedImpulse();
+      if (p.getDistance() >= nearest) continue;
+      nearest = p.getDistance();
+      // Bullet's normal points from body 1 toward body 0.
+      point = ToEigen(a_part ? p.getPositionWorldOnB() : p.getPositionWorldOnA());
+      normal = ToEigen(a_part ? -p.m_normalWorldOnB : p.m_normalWorldOnB);
+    }
+    if (!(impulse > 0) && !(nearest <= 0)) continue;
+    const CharacterBodyId character{static_cast<uint32_t>(part->getUserIndex2())};
+    const auto index = static_cast<uint32_t>(body->getUserIndex2());
+    const PhysicsBodyId id{index, slots[index].generation};
+    const int part_index = part->getUserIndex3();
+    auto same = [&](const CharacterContact& c) {
+      return c.character == character && c.part == part_index && c.body == id;
+    };
+    auto it = std::find_if(contacts.begin(), contacts.end(), same);
+    if (it == contacts.end()) {
+      if (contacts.size() >= static_cast<size_t>(settings.max_character_contacts)) {
+        ++dropped_contacts;
+        continue;
+      }
+      contacts.push_back(CharacterContact{character, part_index, id, 0, point, normal});
+      it = contacts.end() - 1;
+    }
+    it->impulse += impulse;
+    it->point_ws = point;
+    it->normal_ws = normal;
+  }
+}
+
+StepResult PhysicsWorld::Step(double dt) {
+  Impl& m = *impl_;
+  StepResult r;
+  if (!std::isfinite(dt) || dt < 0) {
+    r.status = PhysicsStatus::kInvalidInput;
+    r.remainder = m.accumulator;
+    return r;
+  }
+  const double h = m.settings.fixed_dt;
+  const double total = m.accumulator + dt;
+  const double whole = WholeSteps(total, h);
+  r.substeps = static_cast<int>(std::min(whole, double(m.settings.max_substeps)));
+  r.remainder = std::clamp(total - whole * h, 0.0, h);
+  if (r.remainder >= h) r.remainder = 0;
+  r.dropped = std::max(0.0, total - r.substeps * h - r.remainder);
+  m.accumulator = r.remainder;
+  m.contacts.clear();
+  m.dropped_contacts = 0;
+
+  // Where this Step's moves go: characters to their current pose, kinematic
+  // bodies from where they are to their targets.
+  for (CharacterMirror& c : m.characters) {
+    const collision_detail::Body* body = m.collision_impl->FindBody(c.id);
+    for (PartMirror& p : c.parts) {
+      p.current = body->poses[static_cast<size_t>(p.part)].tf;
+      if (!c.teleport) continue;
+      p.previous = p.current;
+      p.rigid->setWorldTransform(p.current);
+      p.rigid->setInterpolationWorldTransform(p.current);
+    }
+  }
+  for (const PhysicsBodyId id : m.live) {
+    BodySlot& b = m.slots[id.index];
+    if (b.has_target) b.from = m.PoseOf(b);
+  }
+  for (int k = 0; k < r.substeps; ++k) {
+    m.MoveKinematic(k, r.substeps);
+    m.dynamics.stepSimulation(h, 0, h);
+    ++m.substeps;
+    m.GatherContacts();
+  }
+  if (r.substeps == 0) return r;
+  for (CharacterMirror& c : m.characters) {
+    for (PartMirror& p : c.parts) p.previous = p.current;
+    c.teleport = false;
+  }
+  for (const PhysicsBodyId id : m.live) {
+    BodySlot& b = m.slots[id.index];
+    b.has_target = false;
+    if (b.motion != MotionType::kStatic) m.SyncObstacle(b);
+  }
+  return r;
+}
+
+double PhysicsWorld::time() const { return double(impl_->substeps) * impl_->settings.fixed_dt; }
+
+std::span<const CharacterContact> PhysicsWorld::CharacterContacts() const { return impl_->contacts; }
+int PhysicsWorld::dropped_character_contacts() const { return impl_->dropped_contacts; }
+
+uint64_t PhysicsWorld::HashBodies() const {
+  // FNV-1a over the bits of every body's state, in slot order.
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, size_t size) {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) {
+      h ^= p[i];
+      h *= 1099511628211ull;
+    }
+  };
+  for (const PhysicsBodyId id : impl_->live) {
+    BodyState s;
+    (void)GetState(id, &s);
+    mix(&id, sizeof id);
+    mix(&s.motion, sizeof s.motion);
+    mix(s.pose_ws.matrix().data(), 16 * sizeof(double));
+    mix(s.linear_velocity_ws.data(), 3 * sizeof(double));
+    mix(s.angular_velocity_ws.data(), 3 * sizeof(double));
+  }
+  return h;
+}
+
+}  // namespace reach

@@ -1,0 +1,284 @@
+#include "reach/engine/physics_tick.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "engine/allocation_counter.h"
+#include "reach/engine/default_character.h"
+#include "reach/engine/thread_pool.h"
+#include "support/office_environment.h"
+#include "support/physics_scene.h"
+#include "support/whole_body.h"
+
+namespace reach {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+constexpr double kDt = 1.0 / 60.0;
+
+Isometry3d At(const Vector3d& p) {
+  Isometry3d t = Isometry3d::Identity();
+  t.translation() = p;
+  return t;
+}
+
+// Contacts of the character's right arm with one obstacle, where both are now.
+int ArmContactsWith(const CollisionWorld& collision, CharacterBodyId body, ObstacleId obstacle) {
+  std::array<Contact, 64> out;
+  QueryOptions env;
+  env.self = false;
+  const CollisionReport r = collision.QueryBody(body, out, env);
+  int n = 0;
+  for (int i = 0; i < r.contact_count; ++i) {
+    const Contact& c = out[static_cast<size_t>(i)];
+    const bool arm = c.part == "upperarm_r" || c.part == "lowerarm_r" || c.part == "hand_r";
+    n += arm && c.obstacle == obstacle;
+  }
+  return n;
+}
+
+// The right hand holds a goal in front of the body; a kinematic ball on a
+// path sweeps front to back through where the elbow is. With the physics
+// world's collision world the arm search meets the ball where it is each
+// tick and the arm never touches it; without collision tests, it does.
+TEST(TickWithPhysics, ArmAvoidsAKinematicObstacleWhereItIsEachTick) {
+  for (const bool tested : {true, false}) {
+    SCOPED_TRACE(tested ? "with collision tests" : "without");
+    CollisionWorld collision;
+    World world;
+    const Entity e = AddCharacter(world, MakeDefaultCharacterSetup(), &collision);
+    PhysicsWorld physics(collision);
+    HandTarget goal;
+    goal.position_ws = Vector3d(-0.25, 1.25, 0.38);
+    goal.has_orientation = false;
+    goal.animate = false;
+    ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, goal), TargetStatus::kOk);
+    TickOptions options;
+    (void)TickWithPhysics(world, physics, options);
+    ASSERT_EQ(GetOutcome(world, e)->arms[0].status, LimbStatus::kReached);
+    const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+    const int elbow = cc->character->limb(LimbKind::kRightArm).mid;
+    const Vector3d elbow_ws = cc->model_to_world * cc->pose.model[static_cast<size_t>(elbow)].translation;
+    // The ball crosses the elbow's place front to back in 1.5 s.
+    PhysicsBodyDesc ball;
+    ball.name = "ball";
+    ball.motion = MotionType::kKinematic;
+    ball.shape.kind = BodyShapeKind::kSphere;
+    ball.shape.radius = 0.05;
+    const double t0 = physics.time();
+    ball.path = {{t0, At(elbow_ws + Vector3d(0, 0, 0.6))}, {t0 + 1.5, At(elbow_ws + Vector3d(0, 0, -0.6))}};
+    const AddPhysicsBodyResult added = physics.AddBody(ball);
+    ASSERT_TRUE(added.ok());
+    int touching_ticks = 0, moved_ticks = 0;
+    for (int i = 0; i < 100; ++i) {
+      if (!tested) {
+        (void)physics.Step(kDt);
+        Tick(world, TickOptions{});
+        // The collision world's bones follow the pose for the check below.
+        std::vector<Isometry3d> bones;
+        for (const Transform& t : cc->pose.model) bones.push_back(t.ToIsometry());
+        ASSERT_EQ(collision.SetBoneTransforms(GetCollisionBody(world, e), cc->model_to_world.ToIsometry(), bones),
+                  CollisionStatus::kOk);
+      } else {
+        (void)TickWithPhysics(world, physics, options);
+      }
+      touching_ticks += ArmContactsWith(collision, GetCollisionBody(world, e), added.obstacle) > 0;
+      const Vector3d now = cc->model_to_world * cc->pose.model[static_cast<size_t>(elbow)].translation;
+      moved_ticks += (now - elbow_ws).norm() > 0.03;
+    }
+    if (tested) {
+      EXPECT_EQ(touching_ticks, 0);
+      EXPECT_GT(moved_ticks, 0);  // the elbow got out of the way
+      EXPECT_EQ(GetOutcome(world, e)->arms[0].status, LimbStatus::kReached);
+    } else {
+      EXPECT_GT(touching_ticks, 0);  // the check can fail
+    }
+  }
+}
+
+// A ball rolled at the character's shins bounces off its legs (kinematic
+// parts) instead of passing through; the contact names the part.
+TEST(TickWithPhysics, BallRolledAtTheLegsBouncesOffAndIsReported) {
+  CollisionWorld collision;
+  const ObstacleId floor = collision.AddBox("floor", At(Vector3d(0, -0.05, 0)), Vector3d(3, 0.05, 3)).id;
+  ASSERT_TRUE(floor.valid());
+  World world;
+  const Entity e = AddCharacter(world, MakeDefaultCharacterSetup(), &collision);
+  PhysicsWorld physics(collision);
+  PhysicsBodyDesc ball;
+  ball.name = "ball";
+  ball.shape.kind = BodyShapeKind::kSphere;
+  ball.shape.radius = 0.06;
+  ball.mass = 0.4;
+  ball.pose_ws = At(Vector3d(-0.1, 0.06, 1.2));
+  ball.linear_velocity_ws = Vector3d(0, 0, -2.0);  // toward the character, which faces +z
+  const PhysicsBodyId id = physics.AddBody(ball).id;
+  ASSERT_TRUE(physics.Contains(id));
+  TickOptions options;
+  bool reported = false;
+  std::string part;
+  for (int i = 0; i < 90; ++i) {
+    (void)TickWithPhysics(world, physics, options);
+    for (const CharacterContact& c : physics.CharacterContacts()) {
+      if (c.body != id || !(c.impulse > 0)) continue;
+      EXPECT_EQ(c.character, GetCollisionBody(world, e));
+      reported = true;
+      part = std::string(collision.PartName(c.character, c.part));
+    }
+  }
+  BodyState s;
+  ASSERT_EQ(physics.GetState(id, &s), PhysicsStatus::kOk);
+  EXPECT_TRUE(reported);
+  EXPECT_TRUE(part.find("calf") != std::string::npos || part.find("foot") != std::string::npos ||
+              part.find("thigh") != std::string::npos)
+      << part;
+  EXPECT_GT(s.pose_ws.translation().z(), 0.0);  // still in front of the character
+  EXPECT_GT(s.linear_velocity_ws.z(), -0.5);    // stopped or bounced back
+}
+
+// With a physics world that has no bodies, the tick is the reach's tick.
+TEST(TickWithPhysics, WithoutBodiesItGivesTheReachTicksPoses) {
+  const testing::OfficeEnvironment env = testing::OfficeWithFloor();
+  uint64_t hashes[2];
+  for (int with_physics = 0; with_physics < 2; ++with_physics) {
+    CollisionWorld collision;
+    testing::AddOfficeEnvironment(collision, env);
+    World world;
+    const Entity e = AddCharacter(world, MakeDefaultCharacterSetup(), &collision);
+    std::unique_ptr<PhysicsWorld> physics;
+    if (with_physics) physics = std::make_unique<PhysicsWorld>(collision);
+    std::mt19937_64 rng(3);
+    TickOptions options;
+    options.collision = &collision;
+    for (int i = 0; i < 300; ++i) {
+      if (i % 30 == 0) {
+        HandTarget t = testing::Target(testing::RandomGoal(world, e, Hand::kRight, rng), true);
+        (void)SetReachTarget(world, e, Hand::kRight, t);
+      }
+      if (physics) {
+        (void)TickWithPhysics(world, *physics, options);
+      } else {
+        Tick(world, options);
+      }
+    }
+    hashes[with_physics] = HashPoses(world);
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+}
+
+// Four characters reaching over the office's table while 30 bodies fall on
+// it and around them: after 1,000 ticks the poses and the bodies hash the
+// same serial and parallel, and run after run.
+struct Hashes {
+  uint64_t poses = 0, bodies = 0;
+  friend bool operator==(const Hashes&, const Hashes&) = default;
+};
+
+Hashes RunDynamicsScene(int workers, uint64_t seed) {
+  CollisionWorld collision;
+  testing::AddOfficeEnvironment(collision, testing::OfficeWithFloor());
+  World world;
+  std::vector<Entity> characters;
+  for (int i = 0; i < 4; ++i) {
+    CharacterSetup s = MakeDefaultCharacterSetup();
+    s.model_to_world.translation += Vector3d(0.05 * i - 0.08, 0, 0.03 * (i % 2));
+    characters.push_back(AddCharacter(world, s, &collision));
+  }
+  PhysicsWorld physics(collision);
+  for (const PhysicsBodyDesc& d : testing::RandomBodies(30, seed)) EXPECT_TRUE(physics.AddBody(d).ok());
+  PhysicsBodyDesc sweeper;
+  sweeper.name = "sweeper";
+  sweeper.motion = MotionType::kKinematic;
+  sweeper.shape.kind = BodyShapeKind::kCapsule;
+  sweeper.shape.radius = 0.04;
+  sweeper.shape.half_length = 0.15;
+  sweeper.path = {{0, At(Vector3d(-0.6, 1.2, 0.3))}, {2, At(Vector3d(0.6, 1.2, 0.3))},
+                  {4, At(Vector3d(-0.6, 1.2, 0.3))}};
+  sweeper.path_end = PathEnd::kLoop;
+  EXPECT_TRUE(physics.AddBody(sweeper).ok());
+  ThreadPool pool(workers + 1);
+  TickOptions options;
+  options.pool = workers > 0 ? &pool : nullptr;
+  options.grain = 1;
+  std::mt19937_64 rng(seed);
+  for (int tick = 0; tick < 1000; ++tick) {
+    if (tick % 45 == 0) {
+      for (size_t i = 0; i < characters.size(); ++i) {
+        const Hand hand = (tick / 45 + i) % 3 == 2 ? Hand::kLeft : Hand::kRight;
+        HandTarget t = testing::Target(testing::RandomGoal(world, characters[i], hand, rng), true);
+        t.duration = 0.4 + 0.03 * double(i);
+        (void)SetReachTarget(world, characters[i], hand, t);
+      }
+    }
+    (void)TickWithPhysics(world, physics, options);
+  }
+  return {HashPoses(world), physics.HashBodies()};
+}
+
+TEST(TickWithPhysics, SerialAndParallelTicksHashAlikeRunAfterRun) {
+  const Hashes serial = RunDynamicsScene(0, 21);
+  const Hashes again = RunDynamicsScene(0, 21);
+  const Hashes parallel = RunDynamicsScene(1, 21);
+  EXPECT_EQ(serial, again);
+  EXPECT_EQ(serial, parallel);
+  const Hashes other = RunDynamicsScene(0, 22);
+  EXPECT_NE(serial.poses, other.poses);
+  EXPECT_NE(serial.bodies, other.bodies);
+  std::printf("after 1000 ticks: pose hash %016llx, body hash %016llx\n",
+              static_cast<unsigned long long>(serial.poses),
+              static_cast<unsigned long long>(serial.bodies));
+}
+
+TEST(TickWithPhysics, AllocatesNothing) {
+  CollisionWorld collision;
+  testing::AddOfficeEnvironment(collision, testing::OfficeWithFloor());
+  World world;
+  std::vector<Entity> characters;
+  for (int i = 0; i < 2; ++i) {
+    CharacterSetup s = MakeDefaultCharacterSetup();
+    s.model_to_world.translation.x() += 0.05 * i;
+    characters.push_back(AddCharacter(world, s, &collision));
+  }
+  PhysicsWorld physics(collision);
+  std::vector<PhysicsBodyId> ids;
+  for (const PhysicsBodyDesc& d : testing::RandomBodies(20, 4)) ids.push_back(physics.AddBody(d).id);
+  PhysicsBodyDesc pusher;
+  pusher.name = "pusher";
+  pusher.motion = MotionType::kKinematic;
+  pusher.shape.kind = BodyShapeKind::kBox;
+  pusher.shape.half_extents = Vector3d(0.05, 0.05, 0.05);
+  pusher.pose_ws = At(Vector3d(-0.3, 1.1, 0.35));
+  const PhysicsBodyId k = physics.AddBody(pusher).id;
+  ThreadPool pool(2);
+  TickOptions options;
+  std::mt19937_64 rng(8);
+  std::vector<testing::Goal> goals;
+  for (int i = 0; i < 32; ++i) goals.push_back(testing::RandomGoal(world, characters[i % 2], Hand::kRight, rng));
+  // The warm-up runs the same goals and moves as the counted ticks, so that
+  // Bullet's arrays have met the scene's high-water marks.
+  auto tick = [&](int i) {
+    if (i % 20 == 0) {
+      for (Entity e : characters) {
+        (void)SetReachTarget(world, e, Hand::kRight, testing::Target(goals[(i / 20) % goals.size()], true));
+      }
+    }
+    (void)physics.SetKinematicTarget(k, At(Vector3d(-0.3 + 0.2 * std::sin(2 * 3.14159265358979 * i / 160), 1.1, 0.35)));
+    options.pool = i % 2 == 0 ? &pool : nullptr;
+    (void)TickWithPhysics(world, physics, options);
+    (void)physics.CharacterContacts();
+  };
+  for (int i = 0; i < 640; ++i) tick(i);
+  const long before = test::AllocationCount();
+  for (int i = 640; i < 960; ++i) tick(i);
+  EXPECT_EQ(test::AllocationCount() - before, 0);
+}
+
+}  // namespace
+}  // namespace reach

@@ -1,0 +1,99 @@
+// Physics scenes shared by the engine's tests and the benchmarks: dynamic
+// bodies dropped over the office of office_environment.h (with its floor),
+// on the free parts of its table and of its floor, from a seed.
+//
+// Header-only.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "reach/engine/physics_world.h"
+#include "support/office_environment.h"
+
+namespace reach::testing {
+
+// Where dropped bodies' centres start: boxes of the office's free space,
+// above the table (clear of the monitor, keyboard, mug and lamp) and above
+// the floor (clear of the shelf, the chair and the character at the origin).
+struct DropRegion {
+  Eigen::Vector3d lo, hi;
+};
+inline std::vector<DropRegion> OfficeDropRegions() {
+  return {
+      {{0.34, 0.85, 0.76}, {0.72, 1.15, 1.08}},    // table, left of the monitor
+      {{-0.46, 0.85, 0.50}, {-0.34, 1.15, 0.84}},  // table, right of the keyboard
+      {{-0.16, 0.85, 0.72}, {0.16, 0.95, 0.84}},   // table, between keyboard and monitor
+      {{0.25, 0.20, -1.25}, {0.80, 0.90, -0.65}},  // floor, behind on the left
+      {{-1.50, 0.20, 0.25}, {-1.10, 0.90, 1.20}},  // floor, right of the table
+  };
+}
+
+inline OfficeEnvironment OfficeWithFloor() {
+  OfficeOptions options;
+  options.floor = true;
+  return MakeOfficeEnvironment(options);
+}
+
+// A box, sphere, capsule or hull 2.5 to 5 cm across its half sizes, 0.2 to
+// 1 kg, turned at random, its centre in `region`.
+inline PhysicsBodyDesc RandomBody(std::mt19937_64& rng, const DropRegion& region) {
+  std::uniform_real_distribution<double> u(0, 1);
+  auto size = [&] { return 0.025 + 0.025 * u(rng); };
+  PhysicsBodyDesc d;
+  d.motion = MotionType::kDynamic;
+  const int kind = static_cast<int>(u(rng) * 4) % 4;
+  switch (kind) {
+    case 0:
+      d.shape.kind = BodyShapeKind::kBox;
+      d.shape.half_extents = Eigen::Vector3d(size(), size(), size());
+      break;
+    case 1:
+      d.shape.kind = BodyShapeKind::kSphere;
+      d.shape.radius = size();
+      break;
+    case 2:
+      d.shape.kind = BodyShapeKind::kCapsule;
+      d.shape.radius = 0.6 * size();
+      d.shape.half_length = size();
+      break;
+    default: {
+      d.shape.kind = BodyShapeKind::kHull;
+      // A wedge: a box with one top edge cut off.
+      const double x = size(), y = size(), z = size();
+      d.shape.points = {{-x, -y, -z}, {x, -y, -z}, {-x, -y, z}, {x, -y, z},
+                        {-x, y, -z},  {x, y, -z},  {-x, 0.2 * y, z}, {x, 0.2 * y, z}};
+      break;
+    }
+  }
+  d.name = ToString(d.shape.kind);
+  d.mass = 0.2 + 0.8 * u(rng);
+  d.material.friction = 0.6;
+  d.material.rolling_friction = kind == 1 || kind == 2 ? 0.002 : 0.0;
+  d.material.angular_damping = 0.05;
+  const Eigen::Vector3d axis = Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+  d.pose_ws = Eigen::Isometry3d::Identity();
+  d.pose_ws.linear() =
+      Eigen::AngleAxisd(3.0 * u(rng), axis.norm() > 1e-6 ? axis.normalized() : Eigen::Vector3d::UnitX())
+          .toRotationMatrix();
+  d.pose_ws.translation() = region.lo + (region.hi - region.lo).cwiseProduct(
+                                            Eigen::Vector3d(u(rng), u(rng), u(rng)));
+  return d;
+}
+
+// `count` bodies over the office's regions in turn, from `seed`.
+inline std::vector<PhysicsBodyDesc> RandomBodies(int count, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const std::vector<DropRegion> regions = OfficeDropRegions();
+  std::vector<PhysicsBodyDesc> out;
+  for (int i = 0; i < count; ++i) out.push_back(RandomBody(rng, regions[static_cast<size_t>(i) % regions.size()]));
+  return out;
+}
+
+}  // namespace reach::testing
