@@ -5,6 +5,7 @@ set(REACH_CLI_SOURCES reach/main.cc reach/ik_command.cc reach/ik_csv.cc)
 if(REACH_BUILD_SCENE)
   add_subdirectory(render)
   list(APPEND REACH_CLI_SOURCES
+    reach/body_report.cc
     reach/options.cc
     reach/run_command.cc
     reach/scene_view.cc

@@ -24,6 +24,7 @@
 #include "reach/scene/export.h"
 #include "reach/scene/load_error.h"
 #include "reach/scene/scene.h"
+#include "body_report.h"
 #include "scene_view.h"
 
 #ifndef REACH_SOURCE_DIR
@@ -467,6 +468,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
 
   // The run, recorded as RunScene does (scene/export.h).
   SceneRun run(scene);
+  BodyReport bodies(run);
   const size_t count = scene->characters.size();
   std::vector<Motion> motions(count);
   std::vector<std::string> names;
@@ -504,6 +506,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   for (int i = 0; i < frames; ++i) {
     if (i > 0) {
       run.Step(dt);
+      bodies.Observe(run);
       record();
       for (size_t c = 0; c < count; ++c) {
         report.push_back(ReportFrame(run.world(), run.entity(static_cast<int>(c)), static_cast<int>(c), run.time()));
@@ -632,6 +635,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     << (count == 1 ? " character, " : " characters, ") << scene->tasks.size() << " tasks, "
     << Fixed(steps * dt, 2) << " s\n";
   s << Summary(*scene, report, steps, steps * dt);
+  s << bodies.Summary(run);
   const RenderInfo& info = renderer->info();
   s << "render: " << frames << " frames at " << ro.width << 'x' << ro.height << " in "
     << Fixed(render_seconds, 2) << " s: " << Fixed(frames / std::max(render_seconds, 1e-9), 1)

@@ -21,6 +21,7 @@ constexpr uint32_t kContactColor = 0xff1818;
 constexpr uint32_t kSkinColor = 0xd8c8b4;
 constexpr uint32_t kObstacleColor = 0xb4aca0;
 constexpr uint32_t kSolidColor = 0x8c7a66;
+constexpr uint32_t kBodyColor[3] = {0x8c7a66, 0x4f86c6, 0xd9823b};  // by MotionType
 
 // The body-part capsules as a skin: the built-in character's look, and the
 // fallback when an imported mesh cannot be drawn.
@@ -48,6 +49,38 @@ SkinnedMeshData ImportedSkin(const SkinnedMesh& m) {
 
 Eigen::Vector3d ToWorld(const Transform& model_to_world, const Eigen::Vector3d& p_ms) {
   return model_to_world * p_ms;
+}
+
+// A body's shape as a mesh in its frame. Round shapes get a darker half
+// (x < 0), so that a rolling ball is seen to turn.
+MeshData BodyMesh(const SceneBody& b) {
+  const BodyShape& shape = b.desc.shape;
+  MeshData m;
+  switch (shape.kind) {
+    case BodyShapeKind::kBox: m = MakeBoxMesh(shape.half_extents); break;
+    case BodyShapeKind::kSphere: m = MakeSphereMesh(shape.radius); break;
+    case BodyShapeKind::kCapsule:
+      m = MakeCapsuleMesh(Eigen::Vector3d(0, 0, -shape.half_length),
+                          Eigen::Vector3d(0, 0, shape.half_length), shape.radius);
+      break;
+    case BodyShapeKind::kHull:
+      // LoadScene checked the volume: HullMesh cannot fail here.
+      if (!HullMesh(shape.points, &m.positions, &m.indices)) m = MakeBoxMesh(Eigen::Vector3d::Constant(0.01));
+      m.double_sided = false;
+      break;
+    case BodyShapeKind::kMesh:
+      m.positions = shape.points;
+      m.indices = shape.indices;
+      m.double_sided = true;  // imported: winding unknown
+      break;
+  }
+  if (shape.kind == BodyShapeKind::kSphere || shape.kind == BodyShapeKind::kCapsule) {
+    m.colors.clear();
+    for (const Eigen::Vector3d& p : m.positions) {
+      m.colors.push_back(p.x() < 0 ? Eigen::Vector3f::Constant(0.55f) : Eigen::Vector3f::Ones());
+    }
+  }
+  return m;
 }
 
 const char* ShortStatus(LimbStatus status) {
@@ -187,6 +220,7 @@ SceneView::SceneView(Renderer* renderer, const Scene& scene, const SceneViewOpti
     // A mesh with its own floor at y = 0: keep the checker floor below it.
     if (std::abs(min_y) < 0.01) floor_height = std::min(floor_height, min_y - 0.003);
   }
+  AddBodies(scene);
   if (scene.characters.empty()) lo = hi = Eigen::Vector3d::Zero();
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   Lighting lighting;
@@ -198,6 +232,29 @@ SceneView::SceneView(Renderer* renderer, const Scene& scene, const SceneViewOpti
   floor.centre = Eigen::Vector2d(centre.x(), centre.z());
   renderer_->SetFloor(floor);
   contacts_.resize(32);
+}
+
+void SceneView::AddBodies(const Scene& scene) {
+  for (const SceneBody& b : scene.bodies) {
+    BodyDraw draw;
+    draw.mesh = renderer_->AddMesh(BodyMesh(b));
+    draw.color = Rgb(kBodyColor[static_cast<int>(b.desc.motion)]);
+    bodies_.push_back(draw);
+  }
+}
+
+void SceneView::DrawBodies(const SceneRun& run) {
+  const PhysicsWorld* physics = run.physics();
+  if (physics == nullptr) return;
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    BodyState state;
+    if (physics->GetState(run.body(static_cast<int>(i)), &state) != PhysicsStatus::kOk) continue;
+    // Its colour by its motion now: a held (kinematic) body turns blue.
+    const Eigen::Vector3f color =
+        state.motion == run.scene().bodies[i].desc.motion ? bodies_[i].color
+                                                           : Rgb(kBodyColor[static_cast<int>(state.motion)]);
+    renderer_->DrawMesh(bodies_[i].mesh, state.pose_ws, color);
+  }
 }
 
 void SceneView::Observe(const SceneRun& run) {
@@ -350,6 +407,7 @@ FrameStats SceneView::Render(SceneRun& run, const Camera& camera, Image* image) 
       case ObstacleDesc::Kind::kMesh: break;  // uploaded: drawn above
     }
   }
+  DrawBodies(run);
   for (size_t c = 0; c < characters_.size(); ++c) {
     DrawHands(run, static_cast<int>(c));
     if (options_.contacts) DrawContacts(run, static_cast<int>(c));

@@ -1,5 +1,6 @@
 // Draws a running scene (reach::scene's SceneRun) with reach::render: the
-// characters' skins in their current poses, the obstacles and the floor, each
+// characters' skins in their current poses, the obstacles, the physics
+// world's bodies where the simulation has them, and the floor, each
 // hand's target and path (the planned straight path and the trail the hand
 // left), the elbow's orbit circle with the chosen swivel, and collision
 // contacts highlighted. Used by `reach run` and the figure demos.
@@ -75,6 +76,13 @@ class SceneView {
     int index = 0;
   };
   std::vector<ObstacleDraw> meshes_;
+  struct BodyDraw {
+    MeshId mesh;  // in the body's frame; spheres and capsules two-toned, so that they are seen to roll
+    Eigen::Vector3f color = Eigen::Vector3f::Ones();
+  };
+  std::vector<BodyDraw> bodies_;  // by Scene::bodies
+  void AddBodies(const Scene& scene);
+  void DrawBodies(const SceneRun& run);
   size_t trail_points_ = 60;
   std::vector<Eigen::Vector3d> path_;  // scratch
   std::vector<Contact> contacts_;      // scratch

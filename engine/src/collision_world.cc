@@ -305,6 +305,13 @@ std::string_view CollisionWorld::PartName(CharacterBodyId id, int part) const {
   return p.active ? NameOf(p) : std::string_view();
 }
 
+int CollisionWorld::PartBone(CharacterBodyId id, int part) const {
+  const Body* body = impl_->FindBody(id);
+  if (body == nullptr || part < 0 || part >= body->PartCount()) return -1;
+  const Part& p = body->parts[static_cast<size_t>(part)];
+  return p.active ? p.bone : -1;
+}
+
 int CollisionWorld::FindPart(CharacterBodyId id, std::string_view name) const {
   const Body* body = impl_->FindBody(id);
   if (body == nullptr) return -1;

@@ -12,6 +12,8 @@
 #include <Eigen/Eigenvalues>
 #include <LinearMath/btConvexHullComputer.h>
 
+#include "collision_internal.h"
+
 namespace reach::physics_detail {
 namespace {
 
@@ -158,3 +160,39 @@ std::unique_ptr<btCollisionShape> MakeDynamicsShape(const BodyShape& shape,
 }
 
 }  // namespace reach::physics_detail
+
+namespace reach {
+
+bool HullMesh(std::span<const Eigen::Vector3d> points, std::vector<Eigen::Vector3d>* vertices,
+              std::vector<int>* indices) {
+  vertices->clear();
+  indices->clear();
+  for (const Eigen::Vector3d& p : points) {
+    if (!p.allFinite()) return false;
+  }
+  if (!collision_detail::HasVolume(points)) return false;
+  const std::unique_ptr<btConvexHullShape> kept = collision_detail::MakeHullShape(points);
+  std::vector<double> coords;
+  for (int i = 0; i < kept->getNumPoints(); ++i) {
+    const btVector3& p = kept->getUnscaledPoints()[i];
+    coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+  }
+  btConvexHullComputer hull;
+  hull.compute(coords.data(), 3 * static_cast<int>(sizeof(double)), kept->getNumPoints(), 0, 0);
+  if (hull.vertices.size() < 4) return false;
+  for (int i = 0; i < hull.vertices.size(); ++i) {
+    const size_t k = 3 * static_cast<size_t>(hull.original_vertex_index[i]);
+    vertices->emplace_back(coords[k], coords[k + 1], coords[k + 2]);
+  }
+  for (int f = 0; f < hull.faces.size(); ++f) {
+    const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
+    const int a = first->getSourceVertex();
+    for (const btConvexHullComputer::Edge* e = first->getNextEdgeOfFace();
+         e->getTargetVertex() != a; e = e->getNextEdgeOfFace()) {
+      indices->insert(indices->end(), {a, e->getSourceVertex(), e->getTargetVertex()});
+    }
+  }
+  return true;
+}
+
+}  // namespace reach

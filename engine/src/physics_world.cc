@@ -225,6 +225,16 @@ PhysicsWorld::~PhysicsWorld() {
   impl_->collision_impl->listener = nullptr;
 }
 
+PhysicsStatus CheckBodyDesc(const PhysicsBodyDesc& desc) {
+  const PhysicsStatus s = CheckDesc(desc);
+  if (s != PhysicsStatus::kOk) return s;
+  if (desc.shape.kind != BodyShapeKind::kHull && desc.shape.kind != BodyShapeKind::kMesh) return s;
+  // Volume and triangles: as a world of its own finds them.
+  CollisionWorld collision;
+  PhysicsWorld physics(collision);
+  return physics.AddBody(desc).status;
+}
+
 bool PhysicsWorld::ValidSettings(const PhysicsSettings& s) {
   return s.gravity_ws.allFinite() && Finite(s.fixed_dt) && s.fixed_dt > 0 && s.fixed_dt <= 0.1 &&
          s.max_substeps >= 1 && s.solver_iterations >= 1 && ValidMaterial(s.environment) &&

@@ -110,6 +110,8 @@ class Builder {
       scene.obstacles.push_back(BuildObstacle(o));
       if (scene.obstacles.back().mesh) scene.triangle_count += scene.obstacles.back().mesh->triangle_count();
     }
+    for (const BodyDesc& b : desc_.bodies) scene.bodies.push_back(BuildBody(b));
+    if (desc_.physics || !desc_.bodies.empty()) scene.physics = BuildPhysics(desc_.physics.value_or(PhysicsDesc{}));
     BuildTasks(&scene);
     scene.camera = desc_.camera.value_or(CameraDesc{});
     if (!desc_.camera && desc_.angles == AngleUnit::kRadians) scene.camera.fov = Deg(scene.camera.fov);
@@ -515,28 +517,80 @@ class Builder {
     s.radius = o.radius;
     s.half_length = o.half_length;
     s.closed = o.closed;
-    if (o.kind == ObstacleDesc::Kind::kMesh) {
-      const std::string path = Path(o.file, o.where, "<mesh> 'file'");
-      ImportOptions io;
-      io.scale = o.scale;
-      io.up = o.up;
-      try {
-        auto mesh = std::make_shared<StaticMesh>(ImportStaticMesh(path, io));
-        // The collision world drops zero-area triangles; a mesh of only those is empty.
-        int kept = 0;
-        for (size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
-          const Vector3d& a = mesh->vertices[static_cast<size_t>(mesh->indices[t])];
-          const Vector3d& b = mesh->vertices[static_cast<size_t>(mesh->indices[t + 1])];
-          const Vector3d& c = mesh->vertices[static_cast<size_t>(mesh->indices[t + 2])];
-          kept += (b - a).cross(c - a).norm() > 0 ? 1 : 0;
-        }
-        if (kept == 0) ThrowAt(o.where, "<mesh> 'file' " + path + ": every triangle has zero area");
-        s.mesh = std::move(mesh);
-      } catch (const LoadError& e) {
-        if (e.file() == file_) throw;
-        ThrowAt(o.where, "<mesh> 'file': " + std::string(e.what()));
+    if (o.kind == ObstacleDesc::Kind::kMesh) s.mesh = LoadMesh(o.file, o.scale, o.up, o.where);
+    return s;
+  }
+
+  // A <mesh> file's triangles, with at least one of non-zero area.
+  std::shared_ptr<const StaticMesh> LoadMesh(const std::string& file, double scale, UpAxis up,
+                                             const SourceLocation& where) {
+    const std::string path = Path(file, where, "<mesh> 'file'");
+    ImportOptions io;
+    io.scale = scale;
+    io.up = up;
+    try {
+      auto mesh = std::make_shared<StaticMesh>(ImportStaticMesh(path, io));
+      // The collision world drops zero-area triangles; a mesh of only those is empty.
+      int kept = 0;
+      for (size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+        const Vector3d& a = mesh->vertices[static_cast<size_t>(mesh->indices[t])];
+        const Vector3d& b = mesh->vertices[static_cast<size_t>(mesh->indices[t + 1])];
+        const Vector3d& c = mesh->vertices[static_cast<size_t>(mesh->indices[t + 2])];
+        kept += (b - a).cross(c - a).norm() > 0 ? 1 : 0;
       }
+      if (kept == 0) ThrowAt(where, "<mesh> 'file' " + path + ": every triangle has zero area");
+      return mesh;
+    } catch (const LoadError& e) {
+      if (e.file() == file_) throw;
+      ThrowAt(where, "<mesh> 'file': " + std::string(e.what()));
     }
+  }
+
+  // --- Bodies of the physics world ---
+
+  static PhysicsSettings BuildPhysics(const PhysicsDesc& p) {
+    PhysicsSettings s;
+    s.gravity_ws = p.gravity;
+    s.fixed_dt = 1.0 / p.rate;
+    s.max_substeps = p.max_substeps;
+    s.solver_iterations = p.solver_iterations;
+    s.sleeping = p.sleeping;
+    s.environment.friction = s.characters.friction = p.friction;
+    s.environment.restitution = s.characters.restitution = p.restitution;
+    return s;
+  }
+
+  SceneBody BuildBody(const BodyDesc& b) {
+    const AngleUnit unit = desc_.angles;
+    SceneBody s;
+    s.name = b.name;
+    s.line = b.where.line;
+    s.ground = b.ground;
+    PhysicsBodyDesc& d = s.desc;
+    d.name = b.name;
+    d.motion = b.motion;
+    d.mass = b.mass.value_or(b.motion == MotionType::kDynamic ? 1.0 : 0.0);
+    d.material = {b.friction, b.restitution, b.rolling_friction, b.linear_damping, b.angular_damping};
+    d.pose_ws = ToTransform(b.pose, unit).ToIsometry();
+    d.linear_velocity_ws = b.velocity;
+    for (int i = 0; i < 3; ++i) d.angular_velocity_ws[i] = ToRadians(b.angular_velocity[i], unit);
+    d.shape.kind = b.shape;
+    d.shape.half_extents = b.half_extents;
+    d.shape.radius = b.radius;
+    d.shape.half_length = b.half_length;
+    d.shape.points = b.points;
+    if (b.shape == BodyShapeKind::kMesh) {
+      s.mesh = LoadMesh(b.file, b.scale, b.up, b.shape_where);
+      d.shape.points = s.mesh->vertices;
+      d.shape.indices = s.mesh->indices;
+    }
+    for (const PathKeyDesc& k : b.path) d.path.push_back({k.time, ToTransform(k.pose, unit).ToIsometry()});
+    d.path_end = b.path_end;
+    const PhysicsStatus status = CheckBodyDesc(d);
+    if (status == PhysicsStatus::kDegenerateShape && b.shape == BodyShapeKind::kHull)
+      ThrowAt(b.shape_where, "<hull> 'points' of body '" + b.name + "' have no volume (all in one plane)");
+    if (status != PhysicsStatus::kOk)
+      ThrowAt(b.where, "body '" + b.name + "': the physics world refuses it: " + ToString(status));
     return s;
   }
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "reach/engine/physics_tick.h"
 #include "reach/scene/scene.h"
 
 namespace reach {
@@ -30,6 +31,17 @@ SceneRun::SceneRun(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)
   }
   for (const SceneCharacter& c : scene_->characters)
     entities_.push_back(AddCharacter(world_, c.setup, &collision_));
+  if (scene_->physics) {
+    physics_ = std::make_unique<PhysicsWorld>(collision_, *scene_->physics);
+    for (const SceneBody& b : scene_->bodies) {
+      // LoadScene checked every body (CheckBodyDesc): a failure here is a bug.
+      const AddPhysicsBodyResult r = physics_->AddBody(b.desc);
+      if (!r.ok())
+        throw std::runtime_error(scene_->file + ": body '" + b.name + "': " + ToString(r.status));
+      bodies_.push_back(r.id);
+      if (b.ground) StandOn(r.obstacle);
+    }
+  }
   holds_.resize(entities_.size() * 2, Held{0, Hand::kRight, -1, false});
   // Tasks in start order (stable: the file's order among equal starts).
   for (size_t i = 0; i < scene_->tasks.size(); ++i) order_.push_back(i);
@@ -39,6 +51,22 @@ SceneRun::SceneRun(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)
   for (size_t i = 0; i < entities_.size(); ++i) {
     holds_[2 * i] = {static_cast<int>(i), Hand::kRight, -1, false};
     holds_[2 * i + 1] = {static_cast<int>(i), Hand::kLeft, -1, false};
+  }
+}
+
+void SceneRun::StandOn(ObstacleId ground) {
+  for (size_t c = 0; c < entities_.size(); ++c) {
+    const CharacterBodyId body = GetCollisionBody(world_, entities_[c]);
+    const Character& ch = *scene_->characters[c].setup.character;
+    for (int part = 0; part < collision_.PartCount(body); ++part) {
+      const int bone = collision_.PartBone(body, part);
+      bool foot = false;
+      for (const LimbKind leg : {LimbKind::kRightLeg, LimbKind::kLeftLeg}) {
+        foot = foot || ch.skeleton().IsAncestor(ch.limb(leg).end, bone);
+      }
+      // The run made both: the filter cannot fail.
+      if (foot) static_cast<void>(collision_.SetObstaclePairEnabled(body, part, ground, false));
+    }
   }
 }
 
@@ -103,7 +131,12 @@ void SceneRun::Step(double dt, ThreadPool* pool) {
   options.dt = dt;
   options.collision = &collision_;
   options.pool = pool;
-  Tick(world_, options);
+  if (physics_) {
+    // The step's status is kOk for the run's own finite dt; the times are the bench's.
+    static_cast<void>(TickWithPhysics(world_, *physics_, options));
+  } else {
+    Tick(world_, options);
+  }
   time_ += dt;
 }
 

@@ -42,6 +42,10 @@ const EnumName<InitialPostureDesc::From> kInitialFrom[] = {
     {InitialPostureDesc::From::kFrame, "frame"}};
 const EnumName<TaskDesc::Space> kSpaces[] = {{TaskDesc::Space::kWorld, "world"},
                                              {TaskDesc::Space::kCharacter, "character"}};
+const EnumName<MotionType> kMotions[] = {{MotionType::kStatic, "static"},
+                                         {MotionType::kKinematic, "kinematic"},
+                                         {MotionType::kDynamic, "dynamic"}};
+const EnumName<PathEnd> kPathEnds[] = {{PathEnd::kHold, "hold"}, {PathEnd::kLoop, "loop"}};
 
 // An angle bound given in degrees, in `unit`.
 Bound AngleBound(double lo_deg, double hi_deg, bool lo_open, bool hi_open, AngleUnit unit) {
@@ -547,6 +551,127 @@ struct SceneReader {
     s->obstacles.push_back(std::move(o));
   }
 
+  // --- Bodies of the physics world ---
+
+  void ReadPhysics(Element& e, SceneDesc* s) {
+    PhysicsDesc p;
+    p.where = e.where();
+    p.gravity = e.Vector<3>("gravity").value_or(p.gravity);
+    p.rate = e.Number("rate", Bound::Closed(10, 10000)).value_or(p.rate);
+    p.max_substeps = e.Integer("max-substeps", 1, 1000).value_or(p.max_substeps);
+    p.solver_iterations = e.Integer("solver-iterations", 1, 1000).value_or(p.solver_iterations);
+    p.sleeping = e.Bool("sleeping").value_or(p.sleeping);
+    p.friction = e.Number("friction", Bound::NonNegative()).value_or(p.friction);
+    p.restitution = e.Number("restitution", Bound::Closed(0, 1)).value_or(p.restitution);
+    e.CheckAttributes();
+    e.CheckEmpty();
+    s->physics = p;
+  }
+
+  // The body's one shape element.
+  void ReadBodyShape(Element& e, BodyDesc* b) {
+    b->shape_where = e.where();
+    const std::string_view tag = e.tag();
+    if (tag == "box") {
+      b->shape = BodyShapeKind::kBox;
+      b->half_extents = e.RequireVector<3>("half-extents", Bound::Positive());
+    } else if (tag == "sphere") {
+      b->shape = BodyShapeKind::kSphere;
+      b->radius = e.RequireNumber("radius", Bound::Positive());
+    } else if (tag == "capsule") {
+      b->shape = BodyShapeKind::kCapsule;
+      b->radius = e.RequireNumber("radius", Bound::Positive());
+      b->half_length = e.RequireNumber("half-length", Bound::NonNegative());
+    } else if (tag == "hull") {
+      b->shape = BodyShapeKind::kHull;
+      if (!e.Has("points")) e.Fail("<hull> needs 'points' (x y z for each point)");
+      const std::vector<double> v = *e.NumberList("points", 3);
+      if (v.size() < 12)
+        e.FailAt("points", "<hull> of body '" + b->name + "' needs at least 4 points, got " +
+                               std::to_string(v.size() / 3));
+      for (size_t i = 0; i < v.size(); i += 3) b->points.emplace_back(v[i], v[i + 1], v[i + 2]);
+    } else {
+      b->shape = BodyShapeKind::kMesh;
+      if (!e.Has("file")) e.Fail("<mesh> needs 'file'");
+      b->file = e.Path("file")->first;
+      b->scale = e.Number("scale", Bound::Positive()).value_or(1.0);
+      b->up = e.Enum("up", kUpAxes).value_or(UpAxis::kY);
+      if (b->motion != MotionType::kStatic)
+        e.Fail("a <mesh> body must be static (motion=\"static\"): meshes do not move");
+    }
+    e.CheckAttributes();
+    e.CheckEmpty();
+  }
+
+  void ReadPath(Element& e, BodyDesc* b) {
+    b->path_where = e.where();
+    if (b->motion != MotionType::kKinematic)
+      e.Fail("<path> is for kinematic bodies (motion=\"kinematic\")");
+    b->path_end = e.Enum("end", kPathEnds).value_or(PathEnd::kHold);
+    e.CheckAttributes();
+    for (Element& k : e.Children({"key"})) {
+      PathKeyDesc key;
+      key.where = k.where();
+      if (!k.Has("time")) k.Fail("<key> needs 'time' (s)");
+      key.time = *k.Number("time", Bound::NonNegative());
+      key.pose = ReadTransform(k);
+      k.CheckAttributes();
+      k.CheckEmpty();
+      if (!b->path.empty() && !(key.time > b->path.back().time))
+        k.FailAt("time", "<key> 'time' " + FormatNumber(key.time) + " must come after " +
+                             FormatNumber(b->path.back().time) + " (line " +
+                             std::to_string(b->path.back().where.line) + "): key times increase");
+      b->path.push_back(std::move(key));
+    }
+    if (b->path.size() < 2) e.Fail("<path> needs at least two <key>s");
+  }
+
+  void ReadBody(Element& e, SceneDesc* s) {
+    BodyDesc b;
+    b.where = e.where();
+    b.name = e.RequireName("name");
+    b.motion = e.Enum("motion", kMotions).value_or(MotionType::kDynamic);
+    b.mass = e.Number("mass", b.motion == MotionType::kDynamic ? Bound::Positive() : Bound::NonNegative());
+    b.friction = e.Number("friction", Bound::NonNegative()).value_or(b.friction);
+    b.restitution = e.Number("restitution", Bound::Closed(0, 1)).value_or(b.restitution);
+    b.rolling_friction = e.Number("rolling-friction", Bound::NonNegative()).value_or(0.0);
+    b.linear_damping = e.Number("linear-damping", Bound::Closed(0, 1)).value_or(0.0);
+    b.angular_damping = e.Number("angular-damping", Bound::Closed(0, 1)).value_or(0.0);
+    b.pose = ReadTransform(e);
+    b.velocity = e.Vector<3>("velocity").value_or(Eigen::Vector3d::Zero());
+    b.angular_velocity = e.Vector<3>("angular-velocity").value_or(Eigen::Vector3d::Zero());
+    b.ground = e.Bool("ground").value_or(false);
+    e.CheckAttributes();
+    if (b.ground && b.motion != MotionType::kStatic)
+      e.FailAt("ground", "'ground' is for static bodies (a floor the characters stand on)");
+    if (b.mass && b.motion == MotionType::kStatic)
+      e.FailAt("mass", "a static <body> takes no 'mass': it never moves");
+    for (const char* v : {"velocity", "angular-velocity"}) {
+      if (e.Has(v) && b.motion != MotionType::kDynamic)
+        e.FailAt(v, std::string("'") + v + "' is for dynamic bodies; a kinematic body moves along its <path>");
+    }
+    for (const BodyDesc& other : s->bodies)
+      if (other.name == b.name)
+        e.FailAt("name", "a body named '" + b.name + "' is already at line " +
+                             std::to_string(other.where.line));
+    bool shaped = false;
+    Once once;
+    for (Element& c : e.Children({"box", "sphere", "capsule", "hull", "mesh", "path"})) {
+      if (std::string_view(c.tag()) == "path") {
+        once.Check(c);
+        ReadPath(c, &b);
+        continue;
+      }
+      if (shaped)
+        c.Fail("a <body> has one shape; " + c.Tag() + " follows the one at line " +
+               std::to_string(b.shape_where.line));
+      shaped = true;
+      ReadBodyShape(c, &b);
+    }
+    if (!shaped) e.Fail("<body> needs a shape: <box>, <sphere>, <capsule>, <hull> or <mesh>");
+    s->bodies.push_back(std::move(b));
+  }
+
   void ReadTask(Element& e, SceneDesc* s) {
     TaskDesc t;
     t.where = e.where();
@@ -601,8 +726,8 @@ struct SceneReader {
     unit = s->angles;
     root.CheckAttributes();
     Once once;
-    for (Element& e :
-         root.Children({"variable", "character", "obstacles", "tasks", "camera", "output"})) {
+    for (Element& e : root.Children({"variable", "character", "obstacles", "physics", "bodies",
+                                     "tasks", "camera", "output"})) {
       const std::string_view tag = e.tag();
       if (tag == "variable") {
         VariableDesc v;
@@ -624,6 +749,13 @@ struct SceneReader {
         once.Check(e);
         e.CheckAttributes();
         for (Element& o : e.Children({"box", "sphere", "capsule", "mesh"})) ReadObstacle(o, s);
+      } else if (tag == "physics") {
+        once.Check(e);
+        ReadPhysics(e, s);
+      } else if (tag == "bodies") {
+        once.Check(e);
+        e.CheckAttributes();
+        for (Element& b : e.Children({"body"})) ReadBody(b, s);
       } else if (tag == "tasks") {
         once.Check(e);
         e.CheckAttributes();

@@ -286,6 +286,73 @@ void WriteObstacle(Writer& w, const ObstacleDesc& o) {
   w.Close();
 }
 
+void WritePhysics(Writer& w, const PhysicsDesc& p) {
+  const PhysicsDesc d;
+  w.Open("physics");
+  if (p.gravity != d.gravity) w.Vec<3>("gravity", p.gravity);
+  if (p.rate != d.rate) w.Num("rate", p.rate);
+  if (p.max_substeps != d.max_substeps) w.Int("max-substeps", p.max_substeps);
+  if (p.solver_iterations != d.solver_iterations) w.Int("solver-iterations", p.solver_iterations);
+  if (p.sleeping != d.sleeping) w.Bool("sleeping", p.sleeping);
+  if (p.friction != d.friction) w.Num("friction", p.friction);
+  if (p.restitution != d.restitution) w.Num("restitution", p.restitution);
+  w.Close();
+}
+
+void WriteBodyShape(Writer& w, const BodyDesc& b) {
+  w.Open(ToString(b.shape));
+  switch (b.shape) {
+    case BodyShapeKind::kBox: w.Vec<3>("half-extents", b.half_extents); break;
+    case BodyShapeKind::kSphere: w.Num("radius", b.radius); break;
+    case BodyShapeKind::kCapsule:
+      w.Num("radius", b.radius);
+      w.Num("half-length", b.half_length);
+      break;
+    case BodyShapeKind::kHull: {
+      std::vector<double> flat;
+      for (const Eigen::Vector3d& q : b.points) flat.insert(flat.end(), {q.x(), q.y(), q.z()});
+      w.Nums("points", flat);
+      break;
+    }
+    case BodyShapeKind::kMesh:
+      w.Attr("file", b.file);
+      if (b.scale != 1) w.Num("scale", b.scale);
+      if (b.up != UpAxis::kY) w.Attr("up", ToString(b.up));
+      break;
+  }
+  w.Close();
+}
+
+void WriteBody(Writer& w, const BodyDesc& b) {
+  const BodyDesc d;
+  w.Open("body");
+  w.Attr("name", b.name);
+  if (b.motion != d.motion) w.Attr("motion", ToString(b.motion));
+  if (b.mass) w.Num("mass", *b.mass);
+  if (b.friction != d.friction) w.Num("friction", b.friction);
+  if (b.restitution != d.restitution) w.Num("restitution", b.restitution);
+  if (b.rolling_friction != d.rolling_friction) w.Num("rolling-friction", b.rolling_friction);
+  if (b.linear_damping != d.linear_damping) w.Num("linear-damping", b.linear_damping);
+  if (b.angular_damping != d.angular_damping) w.Num("angular-damping", b.angular_damping);
+  WriteTransform(w, b.pose);
+  if (b.velocity != d.velocity) w.Vec<3>("velocity", b.velocity);
+  if (b.angular_velocity != d.angular_velocity) w.Vec<3>("angular-velocity", b.angular_velocity);
+  if (b.ground) w.Bool("ground", true);
+  WriteBodyShape(w, b);
+  if (!b.path.empty()) {
+    w.Open("path");
+    if (b.path_end != d.path_end) w.Attr("end", ToString(b.path_end));
+    for (const PathKeyDesc& k : b.path) {
+      w.Open("key");
+      w.Num("time", k.time);
+      WriteTransform(w, k.pose);
+      w.Close();
+    }
+    w.Close();
+  }
+  w.Close();
+}
+
 }  // namespace
 
 std::string WriteScene(const SceneDesc& scene) {
@@ -304,6 +371,12 @@ std::string WriteScene(const SceneDesc& scene) {
   if (!scene.obstacles.empty()) {
     w.Open("obstacles");
     for (const ObstacleDesc& o : scene.obstacles) WriteObstacle(w, o);
+    w.Close();
+  }
+  if (scene.physics) WritePhysics(w, *scene.physics);
+  if (!scene.bodies.empty()) {
+    w.Open("bodies");
+    for (const BodyDesc& b : scene.bodies) WriteBody(w, b);
     w.Close();
   }
   if (!scene.tasks.empty()) {

@@ -9,6 +9,7 @@ set(_reach_cli_sources ${PROJECT_SOURCE_DIR}/demos/reach/ik_command.cc
 if(REACH_BUILD_SCENE)
   list(APPEND _reach_demos_tests scene_view_test.cc)
   list(APPEND _reach_cli_sources
+    ${PROJECT_SOURCE_DIR}/demos/reach/body_report.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/options.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/run_command.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/scene_view.cc

@@ -148,3 +148,81 @@ TEST(LoadScene, LegsApartInitialPostureKeepsTheFeetOnTheFloor) {
 
 }  // namespace
 }  // namespace reach
+
+namespace reach {
+namespace {
+
+// A scene of bodies: a box dropped on a table, a ball on a kinematic path,
+// a floor the character stands on.
+const char* const kBodiesScene = R"(<scene version="1">
+  <character name="a" asset="builtin:default"/>
+  <obstacles>
+    <box name="table" position="0.8 0.36 0.8" half-extents="0.3 0.36 0.3"/>
+  </obstacles>
+  <bodies>
+    <body name="floor" motion="static" ground="true" position="0 -0.05 0">
+      <box half-extents="3 0.05 3"/>
+    </body>
+    <body name="box" mass="0.5" position="0.8 1.2 0.8" euler="10 20 0" angular-velocity="0 90 0">
+      <box half-extents="0.05 0.04 0.06"/>
+    </body>
+    <body name="ball" motion="kinematic">
+      <sphere radius="0.05"/>
+      <path end="loop">
+        <key time="0" position="-1 1.5 -1"/>
+        <key time="1" position="1 1.5 -1" euler="0 90 0"/>
+        <key time="2" position="-1 1.5 -1"/>
+      </path>
+    </body>
+  </bodies>
+  <tasks><reach hand="right" position="-0.25 1.2 0.35"/></tasks>
+</scene>)";
+
+TEST(SceneRun, BodiesFallAndRestWhereTheSimulationPutsThem) {
+  const SceneDesc desc = ReadScene(kBodiesScene, "bodies.xml");
+  auto scene = std::make_shared<const Scene>(BuildScene(desc, "bodies.xml"));
+  ASSERT_TRUE(scene->physics.has_value());
+  ASSERT_EQ(scene->bodies.size(), 3u);
+  // Angles in the scene's unit, turned to radians.
+  EXPECT_NEAR(scene->bodies[1].desc.angular_velocity_ws.y(), kPi / 2, 1e-12);
+  SceneRun run(scene);
+  ASSERT_NE(run.physics(), nullptr);
+  EXPECT_EQ(run.physics()->BodyCount(), 3);
+  for (int i = 0; i < 90; ++i) run.Step(1.0 / 30);
+  BodyState box;
+  ASSERT_EQ(run.physics()->GetState(run.body(1), &box), PhysicsStatus::kOk);
+  EXPECT_NEAR(box.pose_ws.translation().y(), 0.72 + 0.04, 1e-3);  // flat on the table
+  EXPECT_NEAR(box.pose_ws.linear().col(1).y(), 1.0, 1e-3);
+  EXPECT_LT(box.linear_velocity_ws.norm(), 1e-3);
+  // The kinematic ball is on its path at the run's time.
+  BodyState ball;
+  ASSERT_EQ(run.physics()->GetState(run.body(2), &ball), PhysicsStatus::kOk);
+  const Eigen::Isometry3d expected =
+      EvaluatePath(scene->bodies[2].desc.path, PathEnd::kLoop, run.physics()->time());
+  EXPECT_TRUE(ball.pose_ws.isApprox(expected, 1e-12));
+  EXPECT_NEAR(run.physics()->time(), run.time(), 1e-9);
+  // The reach met the bodies as obstacles: its query sees the box where it is.
+  Eigen::Isometry3d seen;
+  ASSERT_EQ(run.collision().GetObstacleTransform(run.physics()->Obstacle(run.body(1)), &seen),
+            CollisionStatus::kOk);
+  EXPECT_TRUE(seen.isApprox(box.pose_ws, 1e-12));
+  // The character stands on the ground body and reached its goal.
+  const ReachOutcome* o = GetOutcome(run.world(), run.entity(0));
+  ASSERT_NE(o, nullptr);
+  EXPECT_FALSE(o->body_collides);
+  EXPECT_EQ(o->arms[Hand::kRight].status, LimbStatus::kReached);
+}
+
+TEST(SceneRun, WithoutBodiesThereIsNoPhysicsWorld) {
+  SceneDesc desc = ReadScene(kBodiesScene, "bodies.xml");
+  desc.bodies.clear();
+  SceneRun without(std::make_shared<const Scene>(BuildScene(desc, "bodies.xml")));
+  EXPECT_EQ(without.physics(), nullptr);
+  desc.physics = PhysicsDesc{};  // <physics> alone makes one, empty
+  SceneRun with(std::make_shared<const Scene>(BuildScene(desc, "bodies.xml")));
+  ASSERT_NE(with.physics(), nullptr);
+  EXPECT_EQ(with.physics()->BodyCount(), 0);
+}
+
+}  // namespace
+}  // namespace reach

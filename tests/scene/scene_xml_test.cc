@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <random>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -84,6 +85,16 @@ TEST(SceneXml, ExampleHasEveryElement) {
   EXPECT_EQ(c.behaviors[1].inline_behavior->keys.size(), 2u);
   EXPECT_EQ(c.behaviors[1].inline_behavior->frame_keys.size(), 1u);
   EXPECT_EQ(s.obstacles.size(), 4u);
+  ASSERT_TRUE(s.physics.has_value());
+  ASSERT_EQ(s.bodies.size(), 6u);
+  std::set<BodyShapeKind> shapes;
+  std::set<MotionType> motions;
+  for (const BodyDesc& b : s.bodies) {
+    shapes.insert(b.shape);
+    motions.insert(b.motion);
+  }
+  EXPECT_EQ(shapes.size(), 5u);  // one of each
+  EXPECT_EQ(motions.size(), 3u);
   EXPECT_EQ(s.tasks.size(), 3u);
   ASSERT_TRUE(s.camera.has_value());
   EXPECT_EQ(s.output.bvh, "out/example/named/example.bvh");
@@ -142,6 +153,64 @@ TEST(SceneXml, RandomScenesRoundTripExactly) {
     o.pose.rotation.quaternion = {q[3], q[0], q[1], q[2]};
     o.half_extents = {pos(rng), pos(rng), pos(rng)};
     s.obstacles.push_back(o);
+    if (trial % 3 != 0) {
+      PhysicsDesc p;
+      p.gravity = {u(rng), u(rng), u(rng)};
+      p.rate = std::uniform_real_distribution<double>(10, 10000)(rng);
+      p.max_substeps = 1 + trial % 7;
+      p.sleeping = trial % 2 == 0;
+      p.friction = pos(rng);
+      p.restitution = std::uniform_real_distribution<double>(0, 1)(rng);
+      s.physics = p;
+    }
+    for (int k = 0; k < 1 + trial % 5; ++k) {
+      BodyDesc body;
+      body.name = "body" + std::to_string(k);
+      body.shape = static_cast<BodyShapeKind>(k % 5);
+      body.motion = body.shape == BodyShapeKind::kMesh ? MotionType::kStatic
+                                                      : static_cast<MotionType>((trial + k) % 3);
+      // Only what the shape uses is written.
+      if (body.shape == BodyShapeKind::kBox) body.half_extents = {pos(rng), pos(rng), pos(rng)};
+      if (body.shape == BodyShapeKind::kSphere || body.shape == BodyShapeKind::kCapsule) body.radius = pos(rng);
+      if (body.shape == BodyShapeKind::kCapsule) body.half_length = pos(rng);
+      body.ground = body.motion == MotionType::kStatic && trial % 2 == 1;
+      if (body.shape == BodyShapeKind::kHull) {
+        for (int i = 0; i < 5; ++i) body.points.emplace_back(u(rng), u(rng), u(rng));
+      }
+      if (body.shape == BodyShapeKind::kMesh) {
+        body.file = "${resources}/meshes/environment.obj";
+        body.scale = pos(rng);
+        body.up = UpAxis::kZ;
+      }
+      if (body.motion != MotionType::kStatic && trial % 2 == 0) body.mass = pos(rng);
+      body.friction = pos(rng);
+      body.restitution = std::uniform_real_distribution<double>(0, 1)(rng);
+      body.rolling_friction = pos(rng);
+      body.linear_damping = std::uniform_real_distribution<double>(0, 1)(rng);
+      body.angular_damping = std::uniform_real_distribution<double>(0, 1)(rng);
+      body.pose.position = {u(rng), u(rng), u(rng)};
+      body.pose.rotation.kind = RotationDesc::Kind::kEuler;
+      body.pose.rotation.euler = {u(rng), u(rng), u(rng)};
+      if (body.motion == MotionType::kDynamic) {
+        body.velocity = {u(rng), u(rng), u(rng)};
+        body.angular_velocity = {u(rng), u(rng), u(rng)};
+      }
+      if (body.motion == MotionType::kKinematic) {
+        double time = pos(rng);
+        for (int i = 0; i < 3; ++i) {
+          PathKeyDesc key;
+          key.time = time;
+          key.pose.position = {u(rng), u(rng), u(rng)};
+          key.pose.rotation.kind = RotationDesc::Kind::kQuaternion;
+          const Eigen::Vector4d kq = Eigen::Quaterniond::UnitRandom().coeffs();
+          key.pose.rotation.quaternion = {kq[3], kq[0], kq[1], kq[2]};
+          body.path.push_back(key);
+          time += pos(rng);
+        }
+        body.path_end = trial % 2 == 0 ? PathEnd::kLoop : PathEnd::kHold;
+      }
+      s.bodies.push_back(body);
+    }
     TaskDesc t;
     t.character = "c";
     t.position = {u(rng), u(rng), u(rng)};

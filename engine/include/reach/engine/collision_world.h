@@ -316,6 +316,7 @@ class CollisionWorld {
 
   int PartCount(CharacterBodyId id) const;  // part slots, attachments' too; 0 when unknown
   std::string_view PartName(CharacterBodyId id, int part) const;
+  int PartBone(CharacterBodyId id, int part) const;  // the bone that carries it, or -1
   int FindPart(CharacterBodyId id, std::string_view name) const;  // first match, or -1
   // kDisabledByUser also for an unknown body or part.
   SelfPairState SelfPair(CharacterBodyId id, int part_a, int part_b) const;

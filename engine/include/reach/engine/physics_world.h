@@ -49,7 +49,7 @@
 
 namespace reach {
 
-enum class PhysicsStatus : uint8_t {
+enum class [[nodiscard]] PhysicsStatus : uint8_t {
   kOk,
   kInvalidInput,     // NaN/Inf, non-rigid pose, bad size, mass, material or time
   kStaleId,          // the body was removed (or the id was never this world's)
@@ -124,7 +124,7 @@ struct PhysicsBodyId {
   friend bool operator==(PhysicsBodyId, PhysicsBodyId) = default;
 };
 
-struct AddPhysicsBodyResult {
+struct [[nodiscard]] AddPhysicsBodyResult {
   PhysicsStatus status = PhysicsStatus::kInvalidInput;
   PhysicsBodyId id;
   ObstacleId obstacle;  // the body in the collision world
@@ -145,7 +145,7 @@ struct PhysicsSettings {
 };
 
 // What one Step did.
-struct StepResult {
+struct [[nodiscard]] StepResult {
   PhysicsStatus status = PhysicsStatus::kOk;  // kInvalidInput: dt not finite or < 0
   int substeps = 0;      // fixed steps run
   double dropped = 0;    // s of dt not simulated (beyond max_substeps)
@@ -244,6 +244,17 @@ class PhysicsWorld {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Why AddBody would refuse `desc`, without a world of one's own (a loader's
+// check): kOk, or the status AddBody gives.
+PhysicsStatus CheckBodyDesc(const PhysicsBodyDesc& desc);
+
+// The convex hull a hull body (or a CollisionWorld hull) collides with, as
+// triangles wound outward (for drawing): its vertices among `points` (at
+// most 64 kept, as AddHull keeps them) and three indices per triangle.
+// False when the points have no volume.
+bool HullMesh(std::span<const Eigen::Vector3d> points, std::vector<Eigen::Vector3d>* vertices,
+              std::vector<int>* indices);
 
 // Where a path puts its body at time t (s): before the first key at the
 // first, then linear in position and slerped in rotation between keys, then

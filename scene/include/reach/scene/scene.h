@@ -20,6 +20,7 @@
 
 #include "reach/engine/character.h"
 #include "reach/engine/collision_world.h"
+#include "reach/engine/physics_world.h"
 #include "reach/engine/pose.h"
 #include "reach/engine/reach.h"
 #include "reach/engine/world.h"
@@ -56,6 +57,15 @@ struct SceneObstacle {
   bool closed = false;
 };
 
+// A body of the physics world, checked (CheckBodyDesc): world space, radians.
+struct SceneBody {
+  std::string name;
+  PhysicsBodyDesc desc;                    // mesh bodies: the mesh's triangles
+  std::shared_ptr<const StaticMesh> mesh;  // mesh bodies, for renderers
+  bool ground = false;                     // BodyDesc::ground
+  int line = 0;                            // in the scene file
+};
+
 struct SceneTask {
   int character = 0;  // index into Scene::characters
   Hand hand = Hand::kRight;
@@ -70,6 +80,10 @@ struct Scene {
   SceneDesc desc;
   std::vector<SceneCharacter> characters;
   std::vector<SceneObstacle> obstacles;
+  // The physics world's settings, when the scene has <physics> or <bodies>;
+  // none: no physics world (obstacles only, as without the physics layer).
+  std::optional<PhysicsSettings> physics;
+  std::vector<SceneBody> bodies;  // in file order
   std::vector<SceneTask> tasks;  // in file order; per hand in time order
   CameraDesc camera;
   OutputDesc output;
@@ -114,7 +128,8 @@ std::string ResolveJointName(const std::string& name, const Skeleton& skeleton,
                              const std::map<std::string, int>& roles);
 
 // A scene running in a world of its own: its obstacles in a collision world,
-// its characters added, and its tasks issued as their times come.
+// its characters added, its bodies in a physics world over it (when the
+// scene has physics), and its tasks issued as their times come.
 class SceneRun {
  public:
   explicit SceneRun(std::shared_ptr<const Scene> scene);
@@ -122,7 +137,8 @@ class SceneRun {
   // Issues the tasks due by the current time; a hold that ended reaches the
   // hand back to where p_init has it (Fitts' law time) and is released
   // (ClearReachTarget) once there. Then ticks the world by dt with the
-  // collision world and advances the time. Allocates nothing.
+  // collision world (with physics: steps the simulation first, then the
+  // reach, TickWithPhysics) and advances the time. Allocates nothing.
   void Step(double dt, ThreadPool* pool = nullptr);
 
   double time() const { return time_; }
@@ -131,14 +147,24 @@ class SceneRun {
   World& world() { return world_; }
   const World& world() const { return world_; }
   CollisionWorld& collision() { return collision_; }
+  const CollisionWorld& collision() const { return collision_; }
   Entity entity(int character) const { return entities_[static_cast<size_t>(character)]; }
+  // Null when the scene has no physics.
+  PhysicsWorld* physics() { return physics_.get(); }
+  const PhysicsWorld* physics() const { return physics_.get(); }
+  // The scene's body `i` (Scene::bodies) in the physics world.
+  PhysicsBodyId body(int i) const { return bodies_[static_cast<size_t>(i)]; }
 
  private:
   void IssueTasks();
+  // The characters' feet are not tested against `ground`.
+  void StandOn(ObstacleId ground);
 
   std::shared_ptr<const Scene> scene_;
   World world_;
   CollisionWorld collision_;
+  std::unique_ptr<PhysicsWorld> physics_;  // after collision_: destroyed before it
+  std::vector<PhysicsBodyId> bodies_;
   std::vector<Entity> entities_;
   std::vector<size_t> order_;  // task indices by start time
   size_t next_task_ = 0;

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "reach/engine/physics_world.h"
 #include "reach/ik/limb.h"
 #include "reach/scene/behavior_desc.h"
 #include "reach/scene/load_error.h"
@@ -193,6 +194,60 @@ struct ObstacleDesc {
   friend bool operator==(const ObstacleDesc&, const ObstacleDesc&) = default;
 };
 
+// A key of a kinematic body's path: where it is at `time`.
+struct PathKeyDesc {
+  double time = 0;  // s since the scene's start, >= 0, increasing
+  TransformDesc pose;  // world
+  SourceLocation where;
+  friend bool operator==(const PathKeyDesc&, const PathKeyDesc&) = default;
+};
+
+// A body of the physics world (engine/physics_world.h): one shape, its
+// motion, mass, material, pose, velocities and, for a kinematic body, a
+// path. Angles (the rotation, the angular velocity) in the scene's unit.
+struct BodyDesc {
+  std::string name;  // unique among the bodies
+  MotionType motion = MotionType::kDynamic;
+  BodyShapeKind shape = BodyShapeKind::kBox;
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // box, m
+  double radius = 0;                                       // sphere, capsule, m
+  double half_length = 0;                                  // capsule, along its z, m
+  std::vector<Eigen::Vector3d> points;                     // hull, body frame, m
+  std::string file;                                        // mesh, as written
+  double scale = 1;                                        // mesh units to m
+  UpAxis up = UpAxis::kY;                                  // mesh file's up axis
+  std::optional<double> mass;  // kg; none: 1 for dynamic bodies, 0 for kinematic ones
+  double friction = 0.5;       // BodyMaterial's, as its defaults
+  double restitution = 0;
+  double rolling_friction = 0;
+  double linear_damping = 0;
+  double angular_damping = 0;
+  TransformDesc pose;                                       // world
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          // m/s
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // scene's unit per s
+  std::vector<PathKeyDesc> path;  // kinematic bodies
+  PathEnd path_end = PathEnd::kHold;
+  // Static bodies: the characters stand on it (a floor): their feet, which
+  // the leg IK plants, are not tested against it.
+  bool ground = false;
+  SourceLocation where, shape_where, path_where;
+  friend bool operator==(const BodyDesc&, const BodyDesc&) = default;
+};
+
+// The physics world's settings (PhysicsSettings); present when the scene
+// gives <physics>.
+struct PhysicsDesc {
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, -9.81, 0);  // m/s^2
+  double rate = 240;         // fixed steps per second
+  int max_substeps = 16;     // per frame
+  int solver_iterations = 10;
+  bool sleeping = true;
+  double friction = 0.5;     // of the obstacles (and the characters)
+  double restitution = 0;
+  SourceLocation where;
+  friend bool operator==(const PhysicsDesc&, const PhysicsDesc&) = default;
+};
+
 // One reach of one hand: from wherever the hand is at `start`, to the target
 // along the bell-shaped straight path (ik/reach_motion.h) in `duration`
 // seconds (none: Fitts' law), then held for `hold` seconds (none: until the
@@ -243,6 +298,8 @@ struct SceneDesc {
   std::vector<VariableDesc> variables;
   std::vector<CharacterDesc> characters;
   std::vector<ObstacleDesc> obstacles;
+  std::optional<PhysicsDesc> physics;
+  std::vector<BodyDesc> bodies;
   std::vector<TaskDesc> tasks;
   std::optional<CameraDesc> camera;
   OutputDesc output;

@@ -1,0 +1,58 @@
+#include "body_report.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace reach::cli {
+
+BodyReport::BodyReport(const SceneRun& run) : tracks_(run.scene().bodies.size()) {}
+
+void BodyReport::Observe(const SceneRun& run) {
+  const PhysicsWorld* physics = run.physics();
+  if (physics == nullptr) return;
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    BodyState s;
+    if (physics->GetState(run.body(static_cast<int>(i)), &s) != PhysicsStatus::kOk) continue;
+    const double speed = s.linear_velocity_ws.norm();
+    Track& t = tracks_[i];
+    t.max_speed = std::max(t.max_speed, speed);
+    const bool resting =
+        s.sleeping || (speed < kRestSpeed && s.angular_velocity_ws.norm() < kRestAngularSpeed);
+    if (!resting) {
+      t.rest_since = -1;
+    } else if (t.rest_since < 0) {
+      t.rest_since = run.time();
+    }
+  }
+}
+
+std::string BodyReport::Summary(const SceneRun& run) const {
+  const PhysicsWorld* physics = run.physics();
+  if (physics == nullptr || tracks_.empty()) return "";
+  std::string out = "bodies:\n";
+  char line[256];
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    const SceneBody& b = run.scene().bodies[i];
+    BodyState s;
+    if (physics->GetState(run.body(static_cast<int>(i)), &s) != PhysicsStatus::kOk) continue;
+    const Eigen::Vector3d p = s.pose_ws.translation();
+    const Track& t = tracks_[i];
+    int n = std::snprintf(line, sizeof line, "  %-16s %-9s at (%.3f, %.3f, %.3f)", b.name.c_str(),
+                          ToString(s.motion), p.x(), p.y(), p.z());
+    if (s.motion == MotionType::kDynamic) {
+      if (t.rest_since >= 0) {
+        n += std::snprintf(line + n, sizeof line - static_cast<size_t>(n),
+                           ", at rest since %.2f s (fastest %.2f m/s)", t.rest_since, t.max_speed);
+      } else {
+        n += std::snprintf(line + n, sizeof line - static_cast<size_t>(n),
+                           ", still moving at %.3f m/s, turning at %.2f rad/s",
+                           s.linear_velocity_ws.norm(), s.angular_velocity_ws.norm());
+      }
+    }
+    out += line;
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace reach::cli

@@ -1,0 +1,8 @@
+<!-- expect: 5: <box> 'half-extents': each value must be > 0, got 0 -->
+<scene version="1">
+  <bodies>
+    <body name="b">
+      <box half-extents="0.1 0 0.1"/>
+    </body>
+  </bodies>
+</scene>

@@ -1,0 +1,8 @@
+<!-- expect: 5: <capsule> 'radius' must be > 0, got '0' -->
+<scene version="1">
+  <bodies>
+    <body name="b">
+      <capsule radius="0" half-length="0.1"/>
+    </body>
+  </bodies>
+</scene>
