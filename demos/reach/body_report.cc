@@ -16,12 +16,17 @@ void BodyReport::Observe(const SceneRun& run) {
     const double speed = s.linear_velocity_ws.norm();
     Track& t = tracks_[i];
     t.max_speed = std::max(t.max_speed, speed);
-    const bool resting =
+    if (t.rest_since >= 0) {
+      const double moved = (s.pose_ws.translation() - t.rest_pose.translation()).norm();
+      const double turned =
+          Eigen::AngleAxisd(Eigen::Matrix3d(t.rest_pose.linear().transpose() * s.pose_ws.linear())).angle();
+      if (moved > kRestDistance || turned > kRestAngle) t.rest_since = -1;
+    }
+    const bool slow =
         s.sleeping || (speed < kRestSpeed && s.angular_velocity_ws.norm() < kRestAngularSpeed);
-    if (!resting) {
-      t.rest_since = -1;
-    } else if (t.rest_since < 0) {
+    if (t.rest_since < 0 && slow) {
       t.rest_since = run.time();
+      t.rest_pose = s.pose_ws;
     }
   }
 }

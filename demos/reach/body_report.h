@@ -11,9 +11,13 @@ namespace reach::cli {
 
 class BodyReport {
  public:
-  // A body rests when it sleeps, or moves slower than these.
+  // A body comes to rest when it sleeps or moves slower than these, and
+  // rests while it stays that close to where it came to rest (a contact's
+  // jitter does not count as moving).
   static constexpr double kRestSpeed = 0.01;         // m/s
   static constexpr double kRestAngularSpeed = 0.05;  // rad/s
+  static constexpr double kRestDistance = 1e-3;      // m
+  static constexpr double kRestAngle = 0.0087;       // rad, half a degree
 
   explicit BodyReport(const SceneRun& run);
   // After each step. Allocates nothing.
@@ -24,6 +28,7 @@ class BodyReport {
  private:
   struct Track {
     double rest_since = -1;  // s; < 0: moving
+    Eigen::Isometry3d rest_pose = Eigen::Isometry3d::Identity();  // where it came to rest
     double max_speed = 0;    // m/s over the run
   };
   std::vector<Track> tracks_;  // by Scene::bodies

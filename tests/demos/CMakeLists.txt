@@ -205,6 +205,14 @@ if(REACH_BUILD_SCENE)
   reach_cli_test(ReachDemos.Figure11Runs ARGS "figure11 ${_figure} --out ${_out}/figure11"
                  EXIT 0 CLEAN ${_out}/figure11 STDOUT "scene figure11 .*hero +right +3 "
                  FILES ${_out}/figure11/figure11_sheet.png,${_out}/figure11/figure11.csv)
+  # A scene of bodies: the summary lists where each one is, and the book
+  # dropped on the table has come to rest there (y = 0.75 + its 0.02).
+  reach_cli_test(ReachDemos.BodiesSceneRunsAndSaysWhereTheBodiesRest
+                 ARGS "run ${PROJECT_SOURCE_DIR}/demos/scenes/bodies.xml --size 96x64 --max-frames 60 --samples 0 --shadow-map 256 --quiet --no-video --frames 20 --sheet 4 --out ${_out}/bodies"
+                 EXIT 0 CLEAN ${_out}/bodies
+                 STDOUT "bodies:.*book +dynamic +at [(]0[.][34][0-9]+, 0[.]77[0-9], 0[.]9[0-9]+[)], at rest since .*bar +kinematic"
+                 FILES ${_out}/bodies/bodies_sheet.png,${_out}/bodies/bodies.csv
+                 TIMEOUT 120)
   reach_cli_test(ReachDemos.TwoArmsRuns ARGS "two-arms ${_figure} --out ${_out}/two_arms"
                  EXIT 0 CLEAN ${_out}/two_arms STDOUT "scene two_arms .*hero +right +3 .*hero +left +3 "
                  FILES ${_out}/two_arms/two_arms_sheet.png,${_out}/two_arms/two_arms.csv)
