@@ -54,6 +54,7 @@ void SetMaterial(const BodyMaterial& m, btCollisionObject* object) {
   object->setFriction(m.friction);
   object->setRestitution(m.restitution);
   object->setRollingFriction(m.rolling_friction);
+  object->setSpinningFriction(m.rolling_friction);  // a ball spinning on its spot slows too
 }
 
 namespace {

@@ -136,6 +136,9 @@ PhysicsWorld::Impl::Impl(CollisionWorld& world, const PhysicsSettings& s)
   // Bullet's swept tests skip hits whose motion along the normal is less
   // than this (0.04 m by default: more than a small body's whole size).
   dynamics.getDispatchInfo().m_allowedCcdPenetration = 1e-4;
+  // Static boxes are updated when they move (ObstacleMoved), sleeping bodies
+  // do not move: only the active ones need their boxes each substep.
+  dynamics.setForceUpdateAllAabbs(false);
   contacts.reserve(static_cast<size_t>(settings.max_character_contacts));
 }
 

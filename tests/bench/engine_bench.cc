@@ -8,6 +8,22 @@
 //                              self-collision tested by Bullet
 //   BM_ReachTick1000/threads   1,000 characters, no collision; threads = 1
 //                              serial, 2 on a ThreadPool with one worker
+//   BM_PhysicsStep/settled     the physics world alone: 50 dynamic bodies
+//                              (boxes, spheres, capsules, wedges) dropped over
+//                              the office with its floor (tests/support
+//                              physics_scene.h), one 60 Hz step (4 substeps)
+//                              per iteration. settled:1 measures after 10 s
+//                              of simulation (the bodies lie about, most
+//                              asleep: a game's usual case); settled:0 drops
+//                              them again every 4 s (falling, landing,
+//                              settling: the worst case)
+//   BM_ReachTickDynamics       BM_ReachTickCollision12k's character in that
+//                              physics scene, settled, with TickWithPhysics:
+//                              the step, then the reach meeting the bodies
+//                              where they are. Its goals are reached along
+//                              motions (a new one every 45 ticks), as a
+//                              game's are: a hand jumping to a new goal each
+//                              tick would sweep the table at 60 Hz
 //
 // Every iteration gives each character a new right-hand goal (position and
 // orientation, no motion: the hand goes there this tick) and ticks once, so
@@ -18,18 +34,25 @@
 //
 // Counters: p50_us / p99_us (per tick of one character, from a clock around
 // each Tick; for BM_ReachTick1000 per whole tick), reached_rate, queries
-// (collision queries per tick), per_character_us (BM_ReachTick1000).
+// (collision queries per tick), per_character_us (BM_ReachTick1000);
+// physics_p50_us / physics_p99_us and reach_p50_us / reach_p99_us (the two
+// halves of a tick with physics, from TickWithPhysics's clocks), cpu_p50_us
+// / cpu_p99_us (the whole tick in the thread's CPU time: a shared machine's
+// preemption left out), awake (the bodies' mean awake fraction).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <memory>
 #include <random>
 #include <vector>
 
 #include "../support/office_environment.h"
+#include "../support/physics_scene.h"
 #include "reach/engine/collision_world.h"
+#include "reach/engine/physics_tick.h"
 #include "reach/engine/default_character.h"
 #include "reach/engine/reach.h"
 #include "reach/engine/thread_pool.h"
@@ -210,6 +233,146 @@ void BM_ReachTick1000(benchmark::State& state) {
   state.counters["reached_rate"] = total ? double(reached) / double(total) : 0;
 }
 BENCHMARK(BM_ReachTick1000)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ---------------------------------------------------------------------------
+// Physics
+
+constexpr int kBodies = 50;
+constexpr uint64_t kBodySeed = 0x626f646965730001ULL;
+constexpr int kRedrop = 240;  // ticks between drops (4 s at 60 Hz)
+constexpr int kSettle = 600;  // ticks simulated before a settled measure (10 s)
+
+struct PhysicsScene {
+  testing::OfficeEnvironment env = testing::OfficeWithFloor();
+  CollisionWorld collision;
+  std::vector<PhysicsBodyDesc> descs = testing::RandomBodies(kBodies, kBodySeed);
+  std::vector<PhysicsBodyId> ids;
+  std::unique_ptr<PhysicsWorld> physics;
+
+  explicit PhysicsScene(const PhysicsSettings& settings) {
+    for (const ObstacleId id : testing::AddOfficeEnvironment(collision, env)) {
+      if (!id.valid()) return;
+    }
+    physics = std::make_unique<PhysicsWorld>(collision, settings);
+    for (const PhysicsBodyDesc& d : descs) ids.push_back(physics->AddBody(d).id);
+  }
+  bool ok() const {
+    return physics && ids.size() == static_cast<size_t>(kBodies) &&
+           std::all_of(ids.begin(), ids.end(), [&](PhysicsBodyId id) { return physics->Contains(id); });
+  }
+  // Every body back where it started, at rest.
+  void Redrop() {
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (physics->SetTransform(ids[i], descs[i].pose_ws) != PhysicsStatus::kOk) return;
+    }
+  }
+  double AwakeFraction() const {
+    int awake = 0;
+    BodyState s;
+    for (const PhysicsBodyId id : ids) awake += physics->GetState(id, &s) == PhysicsStatus::kOk && !s.sleeping;
+    return double(awake) / double(ids.size());
+  }
+};
+
+double ThreadCpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+__attribute__((noinline)) StepResult StepOnce(PhysicsWorld& physics, double dt) { return physics.Step(dt); }
+
+// The bodies left to fall and settle for kSettle ticks.
+bool Settle(PhysicsScene& scene) {
+  for (int i = 0; i < kSettle; ++i) {
+    if (scene.physics->Step(1.0 / 60.0).status != PhysicsStatus::kOk) return false;
+  }
+  return true;
+}
+
+void BM_PhysicsStep(benchmark::State& state) {
+  const bool settled = state.range(0) != 0;
+  PhysicsScene scene{PhysicsSettings{}};
+  if (!scene.ok() || (settled && !Settle(scene))) {
+    state.SkipWithError("the physics scene could not be built");
+    return;
+  }
+  Percentiles clock, cpu;
+  double awake = 0;
+  size_t ticks = 0, substeps = 0;
+  for (auto _ : state) {
+    if (!settled && ticks % kRedrop == 0) scene.Redrop();
+    const Clock::time_point start = Clock::now();
+    const double cpu0 = ThreadCpuSeconds();
+    const StepResult r = StepOnce(*scene.physics, 1.0 / 60.0);
+    cpu.Add(ThreadCpuSeconds() - cpu0);
+    clock.Add(std::chrono::duration<double>(Clock::now() - start).count());
+    benchmark::DoNotOptimize(r.substeps);
+    substeps += static_cast<size_t>(r.substeps);
+    if (ticks % 16 == 0) awake += scene.AwakeFraction();
+    ++ticks;
+  }
+  clock.Report(state, "p50_us", "p99_us");
+  cpu.Report(state, "cpu_p50_us", "cpu_p99_us");
+  state.counters["bodies"] = kBodies;
+  state.counters["triangles"] = scene.collision.TriangleCount();
+  state.counters["substeps"] = ticks ? double(substeps) / double(ticks) : 0;
+  state.counters["awake"] = ticks ? awake / double((ticks + 15) / 16) : 0;
+}
+BENCHMARK(BM_PhysicsStep)->Arg(1)->Arg(0)->ArgName("settled");
+
+__attribute__((noinline)) PhysicsTickResult TickPhysicsOnce(World& world, PhysicsWorld& physics,
+                                                            const TickOptions& options) {
+  return TickWithPhysics(world, physics, options);
+}
+
+void BM_ReachTickDynamics(benchmark::State& state) {
+  PhysicsScene scene{PhysicsSettings{}};
+  if (!scene.ok() || scene.collision.TriangleCount() < 12000 || !Settle(scene)) {
+    state.SkipWithError("the physics scene could not be built");
+    return;
+  }
+  World world;
+  const Entity e = AddCharacter(world, DefaultSetup(), &scene.collision);
+  const std::vector<HandTarget> goals = MakeGoals(world, e);
+  TickOptions options;
+  Percentiles whole, cpu, physics, reach;
+  size_t i = 0, reached = 0, ticks = 0, queries = 0;
+  const ReachOutcome* outcome = GetOutcome(world, e);
+  double awake = 0;
+  for (auto _ : state) {
+    if (ticks % 16 == 0) awake += scene.AwakeFraction();
+    if (ticks % 45 == 0) {
+      HandTarget goal = goals[i++ & (kGoalCount - 1)];
+      goal.animate = true;
+      if (SetReachTarget(world, e, Hand::kRight, goal) != TargetStatus::kOk) {
+        state.SkipWithError("a goal was refused");
+        return;
+      }
+    }
+    const Clock::time_point start = Clock::now();
+    const double cpu0 = ThreadCpuSeconds();
+    const PhysicsTickResult r = TickPhysicsOnce(world, *scene.physics, options);
+    cpu.Add(ThreadCpuSeconds() - cpu0);
+    whole.Add(std::chrono::duration<double>(Clock::now() - start).count());
+    physics.Add(r.physics_seconds);
+    reach.Add(r.reach_seconds);
+    benchmark::DoNotOptimize(outcome->status);
+    reached += outcome->status == LimbStatus::kReached;
+    queries += static_cast<size_t>(outcome->collision_queries);
+    ++ticks;
+  }
+  whole.Report(state, "p50_us", "p99_us");
+  cpu.Report(state, "cpu_p50_us", "cpu_p99_us");
+  physics.Report(state, "physics_p50_us", "physics_p99_us");
+  reach.Report(state, "reach_p50_us", "reach_p99_us");
+  state.counters["bodies"] = kBodies;
+  state.counters["triangles"] = scene.collision.TriangleCount();
+  state.counters["reached_rate"] = ticks ? double(reached) / double(ticks) : 0;
+  state.counters["queries"] = ticks ? double(queries) / double(ticks) : 0;
+  state.counters["awake"] = ticks ? awake / double((ticks + 15) / 16) : 0;
+}
+BENCHMARK(BM_ReachTickDynamics);
 
 }  // namespace
 }  // namespace reach

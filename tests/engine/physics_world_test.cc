@@ -123,7 +123,7 @@ TEST(PhysicsWorld, RandomBodiesDroppedOnTheTableRestOnIt) {
   std::mt19937_64 rng(seed);
   OfficePhysics o;
   const double top = o.env.table_top.max.y();
-  const std::vector<testing::DropRegion> regions = testing::OfficeDropRegions();
+  const std::vector<testing::DropRegion> regions = testing::OfficeTableRegions();
   std::vector<PhysicsBodyId> ids;
   std::vector<PhysicsBodyDesc> descs;
   for (int i = 0; i < 12; ++i) {
@@ -699,11 +699,12 @@ uint64_t RunDroppedBodies(uint64_t seed, int ticks) {
 }
 
 TEST(PhysicsWorld, SameBodiesGiveTheSameStatesRunAfterRun) {
-  const uint64_t a = RunDroppedBodies(5, 300), b = RunDroppedBodies(5, 300);
+  // 2 s: the bodies are landing, bouncing, tumbling.
+  const uint64_t a = RunDroppedBodies(5, 120), b = RunDroppedBodies(5, 120);
   EXPECT_EQ(a, b);
-  EXPECT_NE(a, RunDroppedBodies(6, 300));  // the hash sees the states
-  EXPECT_NE(a, RunDroppedBodies(5, 299));
-  std::printf("body hash after 300 ticks: %016llx\n", static_cast<unsigned long long>(a));
+  EXPECT_NE(a, RunDroppedBodies(6, 120));  // the hash sees the states
+  EXPECT_NE(a, RunDroppedBodies(5, 119));
+  std::printf("body hash after 120 ticks: %016llx\n", static_cast<unsigned long long>(a));
 }
 
 // Bullet's arrays (pairs, manifolds, islands, solver pools) grow to the

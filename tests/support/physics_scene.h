@@ -15,23 +15,30 @@
 #include <Eigen/Geometry>
 
 #include "reach/engine/physics_world.h"
-#include "support/office_environment.h"
+#include "office_environment.h"
 
 namespace reach::testing {
 
 // Where dropped bodies' centres start: boxes of the office's free space,
 // above the table (clear of the monitor, keyboard, mug and lamp) and above
-// the floor (clear of the shelf, the chair and the character at the origin).
+// the floor (clear of the shelf, the chair, the table's legs and the
+// character at the origin).
 struct DropRegion {
   Eigen::Vector3d lo, hi;
 };
-inline std::vector<DropRegion> OfficeDropRegions() {
+inline std::vector<DropRegion> OfficeTableRegions() {
   return {
-      {{0.34, 0.85, 0.76}, {0.72, 1.15, 1.08}},    // table, left of the monitor
-      {{-0.46, 0.85, 0.50}, {-0.34, 1.15, 0.84}},  // table, right of the keyboard
-      {{-0.16, 0.85, 0.72}, {0.16, 0.95, 0.84}},   // table, between keyboard and monitor
-      {{0.25, 0.20, -1.25}, {0.80, 0.90, -0.65}},  // floor, behind on the left
-      {{-1.50, 0.20, 0.25}, {-1.10, 0.90, 1.20}},  // floor, right of the table
+      {{0.34, 0.85, 0.76}, {0.72, 1.15, 1.08}},    // left of the monitor
+      {{-0.46, 0.85, 0.50}, {-0.34, 1.15, 0.84}},  // right of the keyboard
+      {{-0.16, 0.85, 0.72}, {0.16, 0.95, 0.84}},   // between keyboard and monitor
+  };
+}
+inline std::vector<DropRegion> OfficeFloorRegions() {
+  return {
+      {{0.20, 0.20, -1.30}, {0.85, 0.90, -0.60}},    // behind on the left
+      {{-1.55, 0.20, 0.20}, {-1.05, 0.90, 1.25}},    // right of the table
+      {{0.20, 0.20, 0.60}, {0.62, 0.60, 1.02}},      // under the table's left side
+      {{-1.55, 0.20, -1.30}, {-1.05, 0.90, -0.60}},  // behind on the right
   };
 }
 
@@ -75,7 +82,7 @@ inline PhysicsBodyDesc RandomBody(std::mt19937_64& rng, const DropRegion& region
   d.name = ToString(d.shape.kind);
   d.mass = 0.2 + 0.8 * u(rng);
   d.material.friction = 0.6;
-  d.material.rolling_friction = kind == 1 || kind == 2 ? 0.002 : 0.0;
+  d.material.rolling_friction = kind == 1 || kind == 2 ? 0.01 : 0.0;  // no rolling off the floor
   d.material.angular_damping = 0.05;
   const Eigen::Vector3d axis = Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
   d.pose_ws = Eigen::Isometry3d::Identity();
@@ -87,12 +94,16 @@ inline PhysicsBodyDesc RandomBody(std::mt19937_64& rng, const DropRegion& region
   return d;
 }
 
-// `count` bodies over the office's regions in turn, from `seed`.
+// `count` bodies over the office's regions in turn (table, floor, table,
+// ...), from `seed`.
 inline std::vector<PhysicsBodyDesc> RandomBodies(int count, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  const std::vector<DropRegion> regions = OfficeDropRegions();
+  const std::vector<DropRegion> table = OfficeTableRegions(), floor = OfficeFloorRegions();
   std::vector<PhysicsBodyDesc> out;
-  for (int i = 0; i < count; ++i) out.push_back(RandomBody(rng, regions[static_cast<size_t>(i) % regions.size()]));
+  for (int i = 0; i < count; ++i) {
+    const std::vector<DropRegion>& regions = i % 2 == 0 ? table : floor;
+    out.push_back(RandomBody(rng, regions[static_cast<size_t>(i / 2) % regions.size()]));
+  }
   return out;
 }
 

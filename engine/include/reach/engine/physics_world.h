@@ -80,7 +80,7 @@ struct BodyShape {
 struct BodyMaterial {
   double friction = 0.5;          // Coulomb, >= 0
   double restitution = 0;         // bounce, in [0, 1]
-  double rolling_friction = 0;    // rolling resistance (spheres, capsules), m, >= 0
+  double rolling_friction = 0;    // resistance to rolling and to spinning on the spot, m, >= 0
   double linear_damping = 0;      // fraction of velocity lost per second, in [0, 1]
   double angular_damping = 0;     // in [0, 1]
 };
