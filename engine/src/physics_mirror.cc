@@ -97,8 +97,17 @@ std::unique_ptr<btRigidBody> MakeStatic(btCollisionShape* shape, const btTransfo
 }  // namespace
 }  // namespace physics_detail
 
+namespace {
+
+bool InsideExtent(const collision_detail::Aabb& box) {
+  return box.min.cwiseAbs().maxCoeff() <= kMaxPhysicsExtent &&
+         box.max.cwiseAbs().maxCoeff() <= kMaxPhysicsExtent;
+}
+
+}  // namespace
+
 void PhysicsWorld::Impl::ObstacleAdded(const collision_detail::Obstacle& ob) {
-  if (own_change) return;
+  if (own_change || !InsideExtent(ob.box)) return;  // beyond the extent: not simulated
   btCollisionShape* shape = ob.kind == ObstacleKind::kMesh
                                 ? static_cast<btCollisionShape*>(ob.bvh.get())
                                 : static_cast<btCollisionShape*>(ob.convex.get());
@@ -114,7 +123,7 @@ void PhysicsWorld::Impl::ObstacleAdded(const collision_detail::Obstacle& ob) {
 }
 
 void PhysicsWorld::Impl::ObstacleMoved(const collision_detail::Obstacle& ob) {
-  if (own_change) return;
+  if (own_change || !InsideExtent(ob.box)) return;  // beyond the extent: where it was
   if (ob.id.value < slot_of_obstacle.size() && slot_of_obstacle[ob.id.value] >= 0) {
     // A body's obstacle moved in the collision world: the body goes there.
     physics_detail::BodySlot& slot = slots[static_cast<size_t>(slot_of_obstacle[ob.id.value])];

@@ -14,7 +14,10 @@ const char* CheckPath(std::span<const PathKey> path) {
     const PathKey& k = path[i];
     if (!std::isfinite(k.time) || k.time < 0) return "a key's time must be finite and >= 0";
     if (i > 0 && !(k.time > path[i - 1].time)) return "key times must increase";
-    if (!collision_detail::IsRigid(k.pose_ws)) return "a key's pose must be finite and rigid";
+    if (!collision_detail::IsRigid(k.pose_ws) ||
+        !(k.pose_ws.translation().cwiseAbs().maxCoeff() <= kMaxPhysicsExtent)) {
+      return "a key's pose must be rigid, within kMaxPhysicsExtent";
+    }
   }
   return nullptr;
 }

@@ -113,7 +113,11 @@ StepResult PhysicsWorld::Step(double dt) {
   for (CharacterMirror& c : m.characters) {
     const collision_detail::Body* body = m.collision_impl->FindBody(c.id);
     for (PartMirror& p : c.parts) {
-      p.current = body->poses[static_cast<size_t>(p.part)].tf;
+      const collision_detail::PartPose& pose = body->poses[static_cast<size_t>(p.part)];
+      // Beyond the simulation's extent a part stays where it was.
+      const bool inside = pose.box_min.cwiseAbs().maxCoeff() <= kMaxPhysicsExtent &&
+                          pose.box_max.cwiseAbs().maxCoeff() <= kMaxPhysicsExtent;
+      p.current = inside ? pose.tf : p.previous;
       if (!c.teleport) continue;
       p.previous = p.current;
       p.rigid->setWorldTransform(p.current);

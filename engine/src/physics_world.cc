@@ -50,6 +50,17 @@ namespace {
 
 bool Finite(double v) { return std::isfinite(v); }
 bool InUnit(double v) { return Finite(v) && v >= 0 && v <= 1; }
+bool Within(double v, double limit) { return Finite(v) && std::abs(v) <= limit; }
+bool Within(const Eigen::Vector3d& v, double limit) {
+  return Within(v.x(), limit) && Within(v.y(), limit) && Within(v.z(), limit);
+}
+// A rigid pose within the simulation's extent.
+bool ValidPose(const Eigen::Isometry3d& t) {
+  return collision_detail::IsRigid(t) && Within(Eigen::Vector3d(t.translation()), kMaxPhysicsExtent);
+}
+bool ValidSpeeds(const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+  return Within(v, kMaxPhysicsSpeed) && Within(w, kMaxPhysicsSpeed);
+}
 
 bool ValidMaterial(const BodyMaterial& m) {
   return Finite(m.friction) && m.friction >= 0 && InUnit(m.restitution) &&
@@ -59,26 +70,30 @@ bool ValidMaterial(const BodyMaterial& m) {
 
 // Sizes and numbers of the shape (volume and triangles are the collision world's to check).
 bool ValidShape(const BodyShape& s) {
+  const double e = kMaxPhysicsExtent;
   switch (s.kind) {
-    case BodyShapeKind::kBox: return s.half_extents.allFinite() && (s.half_extents.array() > 0).all();
-    case BodyShapeKind::kSphere: return Finite(s.radius) && s.radius > 0;
+    case BodyShapeKind::kBox: return Within(s.half_extents, e) && (s.half_extents.array() > 0).all();
+    case BodyShapeKind::kSphere: return Within(s.radius, e) && s.radius > 0;
     case BodyShapeKind::kCapsule:
-      return Finite(s.radius) && s.radius > 0 && Finite(s.half_length) && s.half_length >= 0;
+      return Within(s.radius, e) && s.radius > 0 && Within(s.half_length, e) && s.half_length >= 0;
     case BodyShapeKind::kHull:
     case BodyShapeKind::kMesh:
       return std::all_of(s.points.begin(), s.points.end(),
-                         [](const Eigen::Vector3d& p) { return p.allFinite(); });
+                         [&](const Eigen::Vector3d& p) { return Within(p, e); });
   }
   return false;
 }
 
+bool ValidMass(double m, bool required) {
+  return Finite(m) && (m == 0 ? !required : m >= kMinPhysicsMass && m <= kMaxPhysicsMass);
+}
+
 PhysicsStatus CheckDesc(const PhysicsBodyDesc& d) {
-  if (!ValidShape(d.shape) || !ValidMaterial(d.material) || !collision_detail::IsRigid(d.pose_ws) ||
-      !d.linear_velocity_ws.allFinite() || !d.angular_velocity_ws.allFinite() || !Finite(d.mass) ||
-      d.mass < 0) {
+  if (!ValidShape(d.shape) || !ValidMaterial(d.material) || !ValidPose(d.pose_ws) ||
+      !ValidSpeeds(d.linear_velocity_ws, d.angular_velocity_ws) ||
+      !ValidMass(d.mass, d.motion == MotionType::kDynamic)) {
     return PhysicsStatus::kInvalidInput;
   }
-  if (d.motion == MotionType::kDynamic && !(d.mass > 0)) return PhysicsStatus::kInvalidInput;
   if (d.shape.kind == BodyShapeKind::kMesh && d.motion != MotionType::kStatic) {
     return PhysicsStatus::kWrongMotion;
   }
@@ -381,7 +396,7 @@ PhysicsStatus PhysicsWorld::SetTransform(PhysicsBodyId id, const Eigen::Isometry
   BodySlot* s = impl_->Find(id);
   if (s == nullptr) return PhysicsStatus::kStaleId;
   if (s->motion == MotionType::kStatic) return PhysicsStatus::kWrongMotion;
-  if (!collision_detail::IsRigid(pose_ws)) return PhysicsStatus::kInvalidInput;
+  if (!ValidPose(pose_ws)) return PhysicsStatus::kInvalidInput;
   impl_->PlaceRigid(*s, pose_ws);
   impl_->SyncObstacle(*s);
   return PhysicsStatus::kOk;
@@ -391,7 +406,7 @@ PhysicsStatus PhysicsWorld::SetKinematicTarget(PhysicsBodyId id, const Eigen::Is
   BodySlot* s = impl_->Find(id);
   if (s == nullptr) return PhysicsStatus::kStaleId;
   if (s->motion != MotionType::kKinematic) return PhysicsStatus::kWrongMotion;
-  if (!collision_detail::IsRigid(pose_ws)) return PhysicsStatus::kInvalidInput;
+  if (!ValidPose(pose_ws)) return PhysicsStatus::kInvalidInput;
   s->has_target = true;
   s->target = pose_ws;
   s->on_path = false;
@@ -403,7 +418,7 @@ PhysicsStatus PhysicsWorld::SetVelocity(PhysicsBodyId id, const Eigen::Vector3d&
   BodySlot* s = impl_->Find(id);
   if (s == nullptr) return PhysicsStatus::kStaleId;
   if (s->motion != MotionType::kDynamic) return PhysicsStatus::kWrongMotion;
-  if (!linear_ws.allFinite() || !angular_ws.allFinite()) return PhysicsStatus::kInvalidInput;
+  if (!ValidSpeeds(linear_ws, angular_ws)) return PhysicsStatus::kInvalidInput;
   // The body frame's origin moves at linear_ws: the centre of mass at that
   // plus the turn's velocity at its offset.
   const btTransform& tf = s->rigid->getWorldTransform();
@@ -422,7 +437,7 @@ PhysicsStatus PhysicsWorld::SetMotionType(PhysicsBodyId id, MotionType motion,
   if (s->motion == MotionType::kStatic || motion == MotionType::kStatic) {
     return PhysicsStatus::kWrongMotion;
   }
-  if (!linear_ws.allFinite() || !angular_ws.allFinite()) return PhysicsStatus::kInvalidInput;
+  if (!ValidSpeeds(linear_ws, angular_ws)) return PhysicsStatus::kInvalidInput;
   if (motion == MotionType::kDynamic && !(s->mass > 0)) return PhysicsStatus::kInvalidInput;
   btRigidBody& rigid = *s->rigid;
   rigid.setInterpolationWorldTransform(rigid.getWorldTransform());

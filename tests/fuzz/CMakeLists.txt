@@ -38,6 +38,7 @@ reach_fuzzer(ik_solve LIBS reach::ik)
 reach_fuzzer(ik_behavior LIBS reach::ik)
 reach_fuzzer(ik_motion LIBS reach::ik)
 reach_fuzzer(ik_swing_twist LIBS reach::ik)
+reach_fuzzer(physics_api LIBS reach::engine)
 
 # `reach ik`'s CSV reader and command, compiled in (demos/reach has no library).
 if(REACH_BUILD_DEMOS)

@@ -409,6 +409,25 @@ TINY_BEHAVIOR = """<behavior name="tiny" arm="left" angles="radians">
 """
 
 
+BODIES_SCENE = """<scene version="1" name="bodies">
+  <character name="a" asset="builtin:default"/>
+  <obstacles><box name="table" position="0 0.36 0.6" half-extents="0.4 0.36 0.25"/></obstacles>
+  <physics rate="120" max-substeps="4"/>
+  <bodies>
+    <body name="floor" motion="static" ground="true" position="0 -0.05 0"><box half-extents="3 0.05 3"/></body>
+    <body name="cup" mass="0.3" position="0.1 0.9 0.6" euler="0 30 0"><capsule radius="0.04" half-length="0.03"/></body>
+    <body name="ball" mass="0.2" position="-0.2 0.8 0.6" velocity="0.5 0 0" angular-velocity="0 0 -360"><sphere radius="0.04"/></body>
+    <body name="wedge" position="0.2 1.0 0.5"><hull points="0 0 0 0.1 0 0 0 0 0.1 0.1 0 0.1 0 0.05 0 0 0.05 0.1"/></body>
+    <body name="bar" motion="kinematic">
+      <box half-extents="0.02 0.02 0.2"/>
+      <path end="loop"><key time="0" position="-0.4 1.1 0.35"/><key time="0.5" position="0.4 1.1 0.35"/><key time="1" position="-0.4 1.1 0.35"/></path>
+    </body>
+  </bodies>
+  <tasks><reach hand="right" position="-0.2 1.1 0.4" duration="0.2"/></tasks>
+</scene>
+"""
+
+
 def xml_seeds():
     root = os.path.join(HERE, "..", "..")
     t = "scene_xml"
@@ -417,10 +436,13 @@ def xml_seeds():
         write(t, "resources-" + name, open(os.path.join(root, "resources", "scenes", name)).read())
     write(t, "builtin-obstacles-tasks.xml", BUILTIN_SCENE)
     write(t, "inline-behavior.xml", INLINE_BEHAVIOR_SCENE)
+    write(t, "builtin-bodies.xml", BODIES_SCENE)
     malformed = os.path.join(root, "tests", "scene", "malformed")
     for name in ("syntax_error.xml", "quaternion_not_unit.xml", "task_out_of_order.xml",
                  "behavior_key_outside_frame.xml", "limits_swing_out_of_range.xml",
-                 "initial_limb_config_count.xml", "variable_redefined.xml"):
+                 "initial_limb_config_count.xml", "variable_redefined.xml",
+                 "physics_body_two_shapes.xml", "physics_body_path_time_back.xml",
+                 "physics_body_hull_flat.xml", "physics_body_mass_nan.xml"):
         path = os.path.join(malformed, name)
         if os.path.exists(path):
             write(t, "malformed-" + name, open(path).read())
@@ -431,6 +453,90 @@ def xml_seeds():
     write(t, "tiny-left-radians.xml", TINY_BEHAVIOR)
 
 
+# ------------------------------------------------------------ physics_api
+
+def A(x):
+    """physics_api reads every number with Any(): the raw double encoding."""
+    return D(x)
+
+
+def vec(x, y, z):
+    return A(x) + A(y) + A(z)
+
+
+def pose(p=(0.0, 0.0, 0.0), q=(1.0, 0.0, 0.0, 0.0), how=2):
+    return vec(*p) + b"".join(A(c) for c in q) + B(how)
+
+
+def body(motion=2, kind=0, half=(0.1, 0.1, 0.1), radius=0.1, half_length=0.1, points=(),
+         mass=1.0, material=(0.5, 0.0, 0.0, 0.0, 0.0), at=(0.0, 1.0, 0.0), q=(1.0, 0.0, 0.0, 0.0),
+         velocity=(0.0, 0.0, 0.0), spin=(0.0, 0.0, 0.0), keys=(), loop=False):
+    """An AddBody op (0) and its description, in the fuzzer's reading order."""
+    out = B(0) + B(motion) + B(kind) + vec(*half) + A(radius) + A(half_length) + B(len(points))
+    for p in points:
+        out += vec(*p)
+    if kind == 4:  # mesh: for each triple, its middle index
+        for i in range(0, len(points) - 2, 3):
+            out += B(i + 1 + 1)  # Int(-1, n): byte % (n + 2) - 1
+    out += A(mass) + b"".join(A(m) for m in material) + pose(at, q) + vec(*velocity) + vec(*spin)
+    out += B(len(keys))
+    previous = 0.0
+    for time, at_key in keys:
+        out += A(time - previous) + pose(at_key)
+        previous = time
+    return out + B(1 if loop else 0)
+
+
+def step(dt=1.0 / 60.0, times=1):
+    return (B(7) + A(dt)) * times
+
+
+def physics_header(rate=240, substeps=4, sleeping=1, contacts=4):
+    # Int(30, 480) spans 451 values: a u32 (rate - 30 = index).
+    return U32(rate - 30) + B(substeps - 1) + B(sleeping) + B(contacts)
+
+
+def physics_seeds():
+    t = "physics_api"
+    clear_seeds(t)
+    write(t, "drop-a-box", physics_header() + body() + step(times=40))
+    wedge = ((0, 0, 0), (0.2, 0, 0), (0, 0, 0.2), (0.2, 0, 0.2), (0, 0.1, 0), (0, 0.1, 0.2))
+    shapes = (body(kind=0) + body(kind=1, at=(0.5, 1.0, 0.0)) + body(kind=2, at=(-0.5, 1.0, 0.0))
+              + body(kind=3, points=wedge, at=(0.0, 1.0, 0.5))
+              + body(motion=0, kind=4, points=((0, 0, 0), (1, 0, 0), (0, 0, 1)), at=(0, 0.2, 0)))
+    write(t, "every-shape", physics_header() + shapes + step(times=30))
+    path = ((0.0, (-1.0, 0.3, 0.0)), (1.0, (1.0, 0.3, 0.0)), (2.0, (-1.0, 0.3, 0.0)))
+    write(t, "kinematic-path-pushes",
+          physics_header() + body(motion=1, kind=0, half=(0.05, 0.2, 0.2), keys=path, loop=True)
+          + body(at=(0.0, 0.1, 0.0)) + step(times=60))
+    moves = (body() + step(times=10) + B(6) + B(0) + B(1) + vec(0, 0, 0) + vec(0, 0, 0)
+             + B(4) + B(0) + pose((0.3, 0.5, 0.0)) + step(times=5)
+             + B(6) + B(0) + B(2) + vec(1, 0, 0) + vec(0, 0, 0) + step(times=20)
+             + B(3) + B(0) + pose((0.0, 2.0, 0.0)) + B(5) + B(0) + vec(0, 3, 0) + vec(0, 0, 5)
+             + step(times=10))
+    write(t, "grasp-carry-release", physics_header() + moves)
+    nan, inf = float("nan"), float("inf")
+    bad = (body(mass=nan) + body(mass=-1.0) + body(half=(0.1, 0.0, 0.1)) + body(kind=1, radius=-0.1)
+           + body(velocity=(inf, 0.0, 0.0)) + body(q=(2.0, 0.0, 0.0, 0.0)) + body(at=(1e300, 0.0, 0.0))
+           + body(kind=3, points=((0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0)))
+           + body(motion=2, kind=4, points=((0, 0, 0), (1, 0, 0), (0, 0, 1)))
+           + step(nan) + step(-1.0) + step(inf) + step(1e300))
+    write(t, "bad-inputs", physics_header() + bad)
+    stale = (body() + B(2) + B(0) + B(2) + B(0) + B(3) + B(7) + U32(3) + U32(9) + pose()
+             + body() + step(times=3) + B(10) + B(0) + step(times=3))
+    write(t, "stale-and-removed", physics_header() + stale)
+    character = (body(at=(0.0, 0.6, 0.3)) + step(times=10)
+                 + B(9) + pose((0.0, 0.0, 0.2)) + B(0) + A(1.0 / 60.0)
+                 + B(9) + pose((0.0, 0.0, 0.4)) + B(0) + A(1.0 / 60.0)
+                 + B(11) + B(0) + B(1) + pose((0.0, 0.3, 0.0))
+                 + B(9) + pose((5.0, 0.0, 5.0)) + B(1) + A(1.0 / 60.0)
+                 + B(11) + B(0) + B(0) + step(times=5))
+    write(t, "character-pushes-holds", physics_header(contacts=1) + character)
+    write(t, "hitch-and-tiny-steps",
+          physics_header(rate=30, substeps=2) + body() + step(0.5) + step(1e-9, 10) + step(0.0)
+          + step(1.0 / 30.0 - 1e-12, 3))
+
+
 if __name__ == "__main__":
     solve_seeds()
     behavior_seeds()
@@ -438,3 +544,4 @@ if __name__ == "__main__":
     swing_twist_seeds()
     csv_seeds()
     xml_seeds()
+    physics_seeds()

@@ -38,6 +38,10 @@ inline bool NeedsNoAssets(const SceneDesc& desc, const std::string& file,
   for (const ObstacleDesc& o : desc.obstacles) {
     if (o.kind == ObstacleDesc::Kind::kMesh) return false;
   }
+  if (desc.bodies.size() > 32) return false;
+  for (const BodyDesc& b : desc.bodies) {
+    if (b.shape == BodyShapeKind::kMesh) return false;
+  }
   for (const CharacterDesc& c : desc.characters) {
     if (c.asset != kBuiltinDefaultCharacter) return false;
     for (const BehaviorRefDesc& b : c.behaviors) {

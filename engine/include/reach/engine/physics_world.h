@@ -51,13 +51,22 @@ namespace reach {
 
 enum class [[nodiscard]] PhysicsStatus : uint8_t {
   kOk,
-  kInvalidInput,     // NaN/Inf, non-rigid pose, bad size, mass, material or time
+  kInvalidInput,     // NaN/Inf, non-rigid pose, bad size, mass, material or time; beyond the limits
   kStaleId,          // the body was removed (or the id was never this world's)
   kWrongMotion,      // the call is not for this body's motion (moving a static body, ...)
   kDegenerateShape,  // a hull without volume, a mesh without triangles
 };
 // "ok", "invalid_input", "stale_id", "wrong_motion", "degenerate_shape".
 const char* ToString(PhysicsStatus status);
+
+// What the simulation takes, so that its sums stay finite: coordinates and
+// sizes (m) within +-kMaxPhysicsExtent, speeds (m/s, rad/s) within
+// kMaxPhysicsSpeed, masses (kg) within [kMinPhysicsMass, kMaxPhysicsMass].
+// Obstacles and characters' parts beyond the extent are not simulated.
+inline constexpr double kMaxPhysicsExtent = 1e5;
+inline constexpr double kMaxPhysicsSpeed = 1e4;
+inline constexpr double kMinPhysicsMass = 1e-6;
+inline constexpr double kMaxPhysicsMass = 1e9;
 
 enum class MotionType : uint8_t { kStatic, kKinematic, kDynamic };
 const char* ToString(MotionType motion);  // "static", "kinematic", "dynamic"

@@ -162,6 +162,64 @@
           scale="1" up="y" closed="true"/>
   </obstacles>
 
+  <!-- The physics world (engine physics_world.h): the scene has one when it
+       gives <physics> or <bodies>. gravity (m/s^2, default 0 -9.81 0); rate:
+       fixed steps per second (10..10000, default 240); max-substeps per frame
+       (1..1000, default 16: time beyond them is dropped, not owed);
+       solver-iterations (1..1000, default 10); sleeping (default true: bodies
+       at rest sleep until something touches them); friction (>= 0, default
+       0.5) and restitution ([0, 1], default 0) of the obstacles and of the
+       characters' parts. -->
+  <physics gravity="0 -9.81 0" rate="240" max-substeps="16" solver-iterations="10"
+           sleeping="true" friction="0.6" restitution="0"/>
+
+  <!-- Bodies of the physics world, each with a name (unique among bodies) and
+       one shape: <box half-extents>, <sphere radius>, <capsule radius
+       half-length> (segment along its z), <hull points> (x y z ..., at least
+       4, with volume) or <mesh file scale up> (static only). motion: dynamic
+       (default: moved by the simulation), kinematic (moved along its <path>,
+       or by the game) or static. mass (kg; dynamic > 0, default 1; kinematic
+       >= 0: what it weighs once made dynamic; static: none). friction (>= 0,
+       0.5), restitution ([0, 1], 0), rolling-friction (m, >= 0, 0),
+       linear-damping and angular-damping ([0, 1] per second, 0). position and
+       euler or quaternion: where it starts. velocity (m/s) and
+       angular-velocity (angle unit per s): a dynamic body's start. ground
+       (static bodies): the characters stand on it, so their feet, which the
+       leg IK plants, are not tested against it. Every body is an obstacle of
+       the collision world too, where it is each frame: the arm's search and
+       the body's correction avoid it; the characters' parts push it. -->
+  <bodies>
+    <body name="floor" motion="static" ground="true" position="0 -0.05 0.7">
+      <box half-extents="2.5 0.05 2.7"/>
+    </body>
+    <body name="book" motion="dynamic" mass="0.8" friction="0.5" restitution="0.05"
+          position="0.42 1.1 0.92" euler="10 25 -5">
+      <box half-extents="0.09 0.02 0.12"/>
+    </body>
+    <body name="orange" mass="0.2" rolling-friction="0.001" linear-damping="0.05"
+          angular-damping="0.05" position="-0.45 0.79 0.95" velocity="0.5 0 0"
+          angular-velocity="0 0 -720">
+      <sphere radius="0.04"/>
+    </body>
+    <body name="wedge" motion="static" position="1.2 0 0.8">
+      <hull points="0 0 0  0.4 0 0  0 0 0.3  0.4 0 0.3  0 0.15 0  0 0.15 0.3"/>
+    </body>
+    <body name="ramp" motion="static" position="-1.4 0 1.2" euler="0 180 0">
+      <mesh file="${resources}/meshes/ramp.obj" scale="1" up="y"/>
+    </body>
+    <!-- A kinematic body on a path: timed keys (s since the scene's start,
+         increasing), positions linear and rotations slerped between them;
+         end: hold (default: stays at the last key) or loop (starts over). -->
+    <body name="bar" motion="kinematic" mass="2">
+      <capsule radius="0.025" half-length="0.12"/>
+      <path end="loop">
+        <key time="0" position="0.35 1.0 0.33" euler="90 0 0"/>
+        <key time="2" position="-0.75 1.0 0.33" euler="90 0 0"/>
+        <key time="4" position="0.35 1.0 0.33" euler="90 0 0"/>
+      </path>
+    </body>
+  </bodies>
+
   <!-- Tasks: a timeline of reach targets per hand. character (needed when
        the scene has several), hand (right or left), position (m) and an
        optional orientation of the hand (euler or quaternion; without one
@@ -185,9 +243,14 @@
 
   <!-- What the demos write: image size (pixels), frames per second, duration
        (s; default: until the last task ends), and files (relative to the
-       working directory; empty or absent: not written): bvh (the motion),
-       csv (the per-frame report), gltf (the animated character), frames
-       (a printf pattern for images). -->
-  <output width="960" height="540" fps="30" duration="4" bvh="example.bvh" csv="example.csv"
-          gltf="example.glb" frames="example_%04d.png"/>
+       working directory; absent: not written, empty: an error): bvh (the motion),
+       csv (the per-frame report), gltf (the animated skeleton, .gltf or
+       .glb), frames (a printf pattern for the images `reach run` keeps:
+       every Nth with its option frames N). reach run writes these besides
+       its own output directory (out/example/ by default, which has a BVH,
+       CSV, .glb and frames of its own): run from the repository root, they
+       land in out/example/named/. -->
+  <output width="960" height="540" fps="30" duration="4"
+          bvh="out/example/named/example.bvh" csv="out/example/named/example.csv"
+          gltf="out/example/named/example.gltf" frames="out/example/named/example_%04d.png"/>
 </scene>
