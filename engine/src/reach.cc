@@ -137,8 +137,9 @@ bool BodyFree(const CollisionWorld& collision, ReachComponent& rc,
   ++out->collision_queries;
   if (r.status != CollisionStatus::kOk) return false;
   auto in_reaching_arm = [&](int part) {
-    const int bone = rc.part_bones[part];
-    return (reaching[0] && rc.arm_joints[0][bone]) || (reaching[1] && rc.arm_joints[1][bone]);
+    const int bone = collision.PartBone(rc.body, part);  // an attached obstacle's too
+    return bone >= 0 &&
+           ((reaching[0] && rc.arm_joints[0][bone]) || (reaching[1] && rc.arm_joints[1][bone]));
   };
   for (int i = 0; i < r.contact_count; ++i) {
     const Contact& c = rc.contacts[i];
@@ -458,7 +459,6 @@ Entity AddCharacter(World& world, const CharacterSetup& setup, CollisionWorld* c
     const AddBodyResult added = collision->AddBody(sk.parents(), rest_ms, parts, setup.filter);
     if (!added.ok()) Fail(std::string("collision body: ") + ToString(added.status));
     rc.body = added.id;
-    for (const BodyPartDesc& p : parts) rc.part_bones.push_back(p.bone);
     rc.bones_ms.resize(n);
     rc.contacts.resize(kContactBuffer);
     SyncBones(cc, rc, *collision);

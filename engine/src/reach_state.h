@@ -47,7 +47,6 @@ struct ReachComponent {
   std::array<double, 2> leg_prev_swivel{};
   std::array<bool, 2> leg_has_prev{};
   ByHand<std::vector<uint8_t>> arm_joints;  // joint is in the arm (base and below)
-  std::vector<int> part_bones;              // collision part -> bone
 
   // Runtime.
   double time = 0;  // s, advanced by the motion system

@@ -532,6 +532,47 @@ TEST(ReachTick, AllocatesNothing) {
   EXPECT_EQ(test::AllocationCount() - before, 0);
 }
 
+// An obstacle attached to the right hand (a held object) is part of the
+// reaching arm: the body's correction leaves its contacts to the arm search,
+// which turns the arm until the object is clear.
+TEST(ReachTickCollision, HeldObstacleIsPartOfTheReachingArm) {
+  CollisionWorld collision;
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup, &collision);
+  HandTarget t;
+  t.position_ws = Vector3d(-0.25, 1.2, 0.40);
+  t.has_orientation = false;
+  t.animate = false;
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
+  TickOptions options;
+  options.collision = &collision;
+  Tick(world, options);
+  const ReachOutcome* o = GetOutcome(world, e);
+  ASSERT_EQ(o->status, LimbStatus::kReached);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const int hand = cc->character->limb(LimbKind::kRightArm).end;
+  const Eigen::Isometry3d hand_ws = (cc->model_to_world * cc->pose.model[hand]).ToIsometry();
+  // A cup held 12 cm under the palm; a board just under the cup, far from the hand.
+  const Vector3d cup_at = t.position_ws - Vector3d(0, 0.12, 0);
+  const Eigen::Isometry3d cup_ws{Eigen::Translation3d(cup_at)};
+  const ObstacleId cup = collision.AddSphere("cup", cup_at, 0.05).id;
+  const CharacterBodyId body = GetCollisionBody(world, e);
+  ASSERT_TRUE(collision.AttachObstacle(body, cup, hand, hand_ws.inverse(Eigen::Isometry) * cup_ws).ok());
+  ASSERT_TRUE(collision.AddBox("board", Eigen::Isometry3d(Eigen::Translation3d(cup_at - Vector3d(0, 0.055, 0))),
+                               Vector3d(0.1, 0.01, 0.1)).ok());
+  const double swivel = o->arms[Hand::kRight].swivel;
+  std::array<Contact, 8> out;
+  const CollisionReport before = collision.QueryBody(body, out);
+  ASSERT_EQ(before.contact_count, 1);  // the cup in the board, where it was held
+  EXPECT_EQ(out[0].part, "cup");
+  EXPECT_EQ(out[0].other, "board");
+  Tick(world, options);
+  EXPECT_FALSE(o->body_collides);
+  EXPECT_EQ(o->arms[Hand::kRight].status, LimbStatus::kReached);
+  EXPECT_NE(o->arms[Hand::kRight].swivel, swivel);
+  EXPECT_TRUE(collision.QueryBody(body, out).free());
+}
+
 // A 10-character scene: the same poses after 1,000 ticks every time, and
 // the same with a parallel tick.
 uint64_t RunTenCharacterScene(int workers, uint64_t seed) {
