@@ -156,6 +156,7 @@ struct PhysicsWorld::Impl final : collision_detail::CollisionListener {
   void BodyAdded(CharacterBodyId id, const collision_detail::Body& body) override;
   void BodyRemoved(CharacterBodyId id, const collision_detail::Body& body) override;
   physics_detail::CharacterMirror* FindCharacter(CharacterBodyId id);
+  void WakeBodies();  // every dynamic body: the environment changed
 };
 
 }  // namespace reach

@@ -135,7 +135,14 @@ void PhysicsWorld::Impl::ObstacleMoved(const collision_detail::Obstacle& ob) {
     m.rigid->setWorldTransform(ob.tf);
     m.rigid->setInterpolationWorldTransform(ob.tf);
     dynamics.updateSingleAabb(m.rigid.get());
-    m.rigid->activate(true);
+    WakeBodies();  // what slept on it or next to it
+  }
+}
+
+void PhysicsWorld::Impl::WakeBodies() {
+  for (const PhysicsBodyId id : live) {
+    physics_detail::BodySlot& b = slots[id.index];
+    if (b.motion == MotionType::kDynamic) b.rigid->activate(true);
   }
 }
 
@@ -151,6 +158,7 @@ void PhysicsWorld::Impl::ObstacleRemoved(const collision_detail::Obstacle& ob) {
   dynamics.removeRigidBody(it->rigid.get());
   if (it->edges) ob.bvh->setTriangleInfoMap(nullptr);
   environment.erase(it);
+  WakeBodies();  // what rested on it falls
 }
 
 void PhysicsWorld::Impl::BodyAdded(CharacterBodyId id, const Body& body) {

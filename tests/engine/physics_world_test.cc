@@ -578,6 +578,32 @@ TEST(PhysicsMassFrame, BoxesHullsAndCapsulesHaveTheirClosedFormMoments) {
   EXPECT_FALSE(ComputeMassFrame(flat, flat.points, &f));
 }
 
+// The triangles a hull is drawn with: wound outward, enclosing the hull's
+// volume, on the points the collision world keeps.
+TEST(PhysicsMassFrame, HullMeshIsTheHullWoundOutward) {
+  std::vector<Vector3d> box;
+  for (int c = 0; c < 8; ++c) box.emplace_back((c & 1) ? 0.1 : -0.1, (c & 2) ? 0.2 : -0.2, (c & 4) ? 0.3 : -0.3);
+  box.emplace_back(0, 0, 0);  // inside: not a vertex
+  std::vector<Vector3d> vertices;
+  std::vector<int> indices;
+  ASSERT_TRUE(HullMesh(box, &vertices, &indices));
+  EXPECT_EQ(vertices.size(), 8u);
+  ASSERT_EQ(indices.size() % 3, 0u);
+  double volume = 0;
+  for (size_t t = 0; t < indices.size(); t += 3) {
+    const Vector3d& a = vertices[static_cast<size_t>(indices[t])];
+    const Vector3d& b = vertices[static_cast<size_t>(indices[t + 1])];
+    const Vector3d& c = vertices[static_cast<size_t>(indices[t + 2])];
+    const Vector3d n = (b - a).cross(c - a);
+    EXPECT_GT(n.dot((a + b + c) / 3), 0);  // outward from the centre
+    volume += a.dot(b.cross(c)) / 6;
+  }
+  EXPECT_NEAR(volume, 0.2 * 0.4 * 0.6, 1e-12);
+  const std::vector<Vector3d> flat{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  EXPECT_FALSE(HullMesh(flat, &vertices, &indices));
+  EXPECT_TRUE(indices.empty());
+}
+
 // A wedge dropped flat on its wide face stays on it: it turns about its
 // centroid, not its points' origin.
 TEST(PhysicsWorld, HullsRestOnTheirFaces) {
@@ -660,7 +686,8 @@ TEST(PhysicsWorld, EnvironmentChangesReachTheSimulation) {
   // Added after the physics world: still a collider.
   const ObstacleId shelf = collision.AddBox("shelf", At(Vector3d(0, 0.5, 0)), Vector3d(0.5, 0.02, 0.5)).id;
   const PhysicsBodyId box = physics.AddBody(Box(Vector3d(0, 0.8, 0), Vector3d(0.05, 0.05, 0.05))).id;
-  Simulate(physics, 1.0);
+  Simulate(physics, 4.0);
+  ASSERT_TRUE(StateOf(physics, box).sleeping);  // the moves below wake it
   EXPECT_NEAR(StateOf(physics, box).pose_ws.translation().y(), 0.57, 2e-3);
   // Moved in the collision world: moved in the simulation.
   ASSERT_EQ(collision.SetObstacleTransform(shelf, At(Vector3d(0, 0.3, 0))), CollisionStatus::kOk);
