@@ -10,7 +10,7 @@
 
 namespace reach {
 
-struct PhysicsTickResult {
+struct [[nodiscard]] PhysicsTickResult {
   StepResult physics;
   // Wall time, s; not deterministic.
   double physics_seconds = 0;
