@@ -4,6 +4,9 @@
 #   cmake -DJSON=out/bench/bench.json -DCSV=out/bench/bench.csv -P bench_csv.cmake
 cmake_minimum_required(VERSION 3.25)
 file(READ "${JSON}" json)
+# Benchmark writes NaN and Infinity (the cv of a counter that is 0
+# everywhere), which JSON has not: they become empty cells.
+string(REGEX REPLACE ": -?(NaN|Infinity)" ": null" json "${json}")
 set(fixed name run_name run_type aggregate_name aggregate_unit family_index
     per_family_instance_index repetitions repetition_index threads iterations
     real_time cpu_time time_unit error_occurred error_message label)
