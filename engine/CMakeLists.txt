@@ -20,15 +20,25 @@ target_link_libraries(reach_bullet INTERFACE ${_reach_BulletDynamics} ${_reach_B
 find_package(Threads REQUIRED)
 add_library(reach_engine
   src/character.cc
+  src/collision_attach.cc
   src/collision_fit.cc
+  src/collision_narrow_phase.cc
+  src/collision_obstacles.cc
   src/collision_world.cc
   src/default_character.cc
+  src/physics_mirror.cc
+  src/physics_path.cc
+  src/physics_shapes.cc
+  src/physics_step.cc
+  src/physics_tick.cc
+  src/physics_world.cc
   src/pose.cc
   src/reach.cc
   src/reach_arm.cc
   src/reach_goal.cc
   src/reach_plan.cc
   src/reach_tick.cc
+  src/self_collision_filter.cc
   src/skeleton.cc
   src/thread_pool.cc
   src/world.cc)

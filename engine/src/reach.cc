@@ -199,7 +199,6 @@ Entity AddCharacter(World& world, const CharacterSetup& setup, CollisionWorld* c
     const AddBodyResult added = collision->AddBody(sk.parents(), rest_ms, parts, setup.filter);
     if (!added.ok()) Fail(std::string("collision body: ") + ToString(added.status));
     rc.body = added.id;
-    for (const BodyPartDesc& p : parts) rc.part_bones.push_back(p.bone);
     rc.bones_ms.resize(n);
     rc.contacts.resize(kContactBuffer);
     SyncBones(cc, rc, *collision);

@@ -127,8 +127,9 @@ bool BodyFree(const CollisionWorld& collision, ReachComponent& rc,
   ++out->collision_queries;
   if (r.status != CollisionStatus::kOk) return false;
   auto in_reaching_arm = [&](int part) {
-    const int bone = rc.part_bones[part];
-    return (reaching[0] && rc.arm_joints[0][bone]) || (reaching[1] && rc.arm_joints[1][bone]);
+    const int bone = collision.PartBone(rc.body, part);  // an attached obstacle's too
+    return bone >= 0 &&
+           ((reaching[0] && rc.arm_joints[0][bone]) || (reaching[1] && rc.arm_joints[1][bone]));
   };
   for (int i = 0; i < r.contact_count; ++i) {
     const Contact& c = rc.contacts[i];
