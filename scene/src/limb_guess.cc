@@ -205,6 +205,20 @@ Eigen::Vector3d GuessPalmOffset(const Skeleton& skeleton, int hand) {
   return skeleton.rest_model(hand).rotation.conjugate() * offset_ms;
 }
 
+std::span<const char* const> RoleNames() {
+  static constexpr const char* kRoles[] = {
+      "pelvis",     "spine_01",   "spine_02",   "spine_03", "neck",   "head",
+      "clavicle_r", "upperarm_r", "lowerarm_r", "hand_r",   "thigh_r", "calf_r", "foot_r",
+      "clavicle_l", "upperarm_l", "lowerarm_l", "hand_l",   "thigh_l", "calf_l", "foot_l"};
+  return kRoles;
+}
+
+bool IsRoleName(std::string_view name) {
+  for (const char* role : RoleNames())
+    if (name == role) return true;
+  return false;
+}
+
 std::array<const char*, 3> LimbRoleNames(LimbKind kind) {
   switch (kind) {
     case LimbKind::kRightArm: return {"upperarm_r", "lowerarm_r", "hand_r"};

@@ -5,6 +5,8 @@
 
 #include "reach/ik/math.h"
 #include "reach/scene/export.h"
+#include "reach/scene/limb_guess.h"
+#include "reach/scene/scene_limits.h"
 #include "reach/scene/scene_xml.h"
 #include "xml_util.h"
 
@@ -46,7 +48,26 @@ const EnumName<TaskDesc::Space> kSpaces[] = {{TaskDesc::Space::kWorld, "world"},
 // An angle bound given in degrees, in `unit`.
 Bound AngleBound(double lo_deg, double hi_deg, bool lo_open, bool hi_open, AngleUnit unit) {
   const double f = unit == AngleUnit::kDegrees ? 1.0 : Deg(1.0);
-  return {lo_deg * f, hi_deg * f, lo_open, hi_open};
+  return {lo_deg * f, hi_deg * f, lo_open, hi_open, ToString(unit)};
+}
+
+// The ranges of scene_limits.h, with their units.
+Bound FreeAngle(AngleUnit unit) {
+  return AngleBound(-kMaxAngleDegrees, kMaxAngleDegrees, false, false, unit);
+}
+Bound Coordinate() { return Bound::Symmetric(kMaxCoordinate, "m"); }
+Bound Direction() { return Bound::Symmetric(kMaxCoordinate); }
+Bound BodyLength() { return Bound::Symmetric(kMaxBodyLength, "m"); }
+Bound PositiveBodyLength() { return Bound::OpenClosed(0, kMaxBodyLength, "m"); }
+Bound ObstacleSize() { return Bound::OpenClosed(0, kMaxObstacleSize, "m"); }
+Bound Scale() { return Bound::Closed(kMinScale, kMaxScale); }
+Bound Time() { return Bound::Closed(0, kMaxSceneTime, "s"); }
+Bound Duration() { return Bound::OpenClosed(0, kMaxSceneTime, "s"); }
+// A unit quaternion's components, with the unit test's tolerance.
+Bound QuaternionComponent() { return Bound::Symmetric(1 + kUnitTolerance); }
+// A posture joint's values: metres for a root translation, else angles.
+Bound JointValues(JointType type, AngleUnit unit) {
+  return type == JointType::kRootTranslation ? BodyLength() : FreeAngle(unit);
 }
 
 // Rejects a second element of a kind that may appear once.
@@ -66,7 +87,7 @@ class Once {
 // --- Behaviors --------------------------------------------------------------
 
 std::vector<double> ReadJointValues(Element& e, const std::map<std::string, JointType>& types,
-                                    const std::string& joint) {
+                                    const std::string& joint, AngleUnit unit) {
   const auto it = types.find(joint);
   if (it == types.end()) {
     std::string known;
@@ -80,7 +101,12 @@ std::vector<double> ReadJointValues(Element& e, const std::map<std::string, Join
   if (!v || static_cast<int>(v->size()) != count)
     e.FailAt("values", "joint '" + joint + "' is " + ToString(it->second) + ": 'values' expected " +
                            std::to_string(count) + (count == 1 ? " number" : " numbers") +
-                           ", got '" + *e.String("values") + "'");
+                           ", got '" + e.String("values")->substr(0, 80) + "'");
+  const Bound bound = JointValues(it->second, unit);
+  for (const double x : *v)
+    if (!bound.Contains(x))
+      e.FailAt("values", "joint '" + joint + "' is " + ToString(it->second) + ": each of its 'values' must be " +
+                             bound.Describe() + ", got " + FormatNumber(x));
   return *v;
 }
 
@@ -94,22 +120,21 @@ void ReadPostureJoints(Element& e, const std::map<std::string, JointType>& types
     if (std::string_view(c.tag()) == "swivel") {
       once.Check(c);
       SwivelDesc s;
-      s.initial = c.RequireNumber("initial");
-      s.min = c.RequireNumber("min");
-      s.max = c.RequireNumber("max");
+      s.initial = c.RequireNumber("initial", FreeAngle(unit));
+      s.min = c.RequireNumber("min", FreeAngle(unit));
+      s.max = c.RequireNumber("max", FreeAngle(unit));
       s.where = c.where();
       c.CheckAttributes();
       c.CheckEmpty();
       if (!(s.min <= s.initial && s.initial <= s.max))
         c.Fail("<swivel> needs min <= initial <= max, got min " + FormatNumber(s.min) +
                ", initial " + FormatNumber(s.initial) + ", max " + FormatNumber(s.max));
-      (void)unit;
       *swivel = s;
       continue;
     }
     JointValuesDesc v;
     v.joint = c.RequireName("name");
-    v.values = ReadJointValues(c, types, v.joint);
+    v.values = ReadJointValues(c, types, v.joint, unit);
     v.where = c.where();
     c.CheckAttributes();
     c.CheckEmpty();
@@ -173,7 +198,7 @@ void ReadBehaviorBody(Element& e, AngleUnit inherited, BehaviorDesc* b) {
       WeightDesc& w = b->weight;
       w.where = c.where();
       w.kind = c.Enum("kind", kWeightKinds).value_or(WeightKind::kQuadratic);
-      w.arm_length = c.Number("arm-length", Bound::Positive());
+      w.arm_length = c.Number("arm-length", PositiveBodyLength());
       const std::optional<double> k = c.Number("k", Bound::OpenClosed(0, 1));
       const std::optional<double> constant = c.Number("constant", Bound::Closed(0, 1));
       c.CheckAttributes();
@@ -190,11 +215,11 @@ void ReadBehaviorBody(Element& e, AngleUnit inherited, BehaviorDesc* b) {
       once.Check(c);
       SearchDesc& s = b->search;
       s.where = c.where();
-      s.initial = c.Number("initial");
-      s.min = c.Number("min");
-      s.max = c.Number("max");
-      s.step = c.Number("step", Bound::Positive());
-      s.growth = c.Number("growth", Bound::NonNegative());
+      s.initial = c.Number("initial", FreeAngle(u));
+      s.min = c.Number("min", FreeAngle(u));
+      s.max = c.Number("max", FreeAngle(u));
+      s.step = c.Number("step", AngleBound(0, kMaxAngleDegrees, true, false, u));
+      s.growth = c.Number("growth", AngleBound(0, kMaxAngleDegrees, false, false, u));
       s.max_tests = c.Integer("max-tests", 1, 100000);
       s.use_limit_intervals = c.Bool("limit-intervals");
       c.CheckAttributes();
@@ -224,7 +249,7 @@ void ReadBehaviorBody(Element& e, AngleUnit inherited, BehaviorDesc* b) {
     } else if (tag == "key") {
       BehaviorKeyDesc k;
       k.where = c.where();
-      k.swing = c.RequireVector<2>("swing");
+      k.swing = c.RequireVector<2>("swing", AngleBound(-180, 180, false, false, u));
       c.CheckAttributes();
       const auto [it, inserted] = swings.emplace(std::pair{k.swing.x(), k.swing.y()}, c.line());
       if (!inserted)
@@ -241,11 +266,11 @@ void ReadBehaviorBody(Element& e, AngleUnit inherited, BehaviorDesc* b) {
 
 // --- Scenes -----------------------------------------------------------------
 
-RotationDesc ReadRotation(Element& e, const char* euler_name, const char* quaternion_name,
-                          bool* given = nullptr) {
+RotationDesc ReadRotation(Element& e, AngleUnit unit, const char* euler_name,
+                          const char* quaternion_name, bool* given = nullptr) {
   RotationDesc r;
-  const std::optional<Eigen::Vector3d> euler = e.Vector<3>(euler_name);
-  const std::optional<Eigen::Vector4d> q = e.Vector<4>(quaternion_name);
+  const std::optional<Eigen::Vector3d> euler = e.Vector<3>(euler_name, FreeAngle(unit));
+  const std::optional<Eigen::Vector4d> q = e.Vector<4>(quaternion_name, QuaternionComponent());
   if (euler && q)
     e.FailAt(quaternion_name, e.Tag() + " takes '" + euler_name + "' or '" + quaternion_name +
                                   "', not both");
@@ -265,16 +290,19 @@ RotationDesc ReadRotation(Element& e, const char* euler_name, const char* quater
   return r;
 }
 
-TransformDesc ReadTransform(Element& e) {
+TransformDesc ReadTransform(Element& e, AngleUnit unit) {
   TransformDesc t;
-  t.position = e.Vector<3>("position").value_or(Eigen::Vector3d::Zero());
-  t.rotation = ReadRotation(e, "euler", "quaternion");
+  t.position = e.Vector<3>("position", Coordinate()).value_or(Eigen::Vector3d::Zero());
+  t.rotation = ReadRotation(e, unit, "euler", "quaternion");
   return t;
 }
 
 struct SceneReader {
-  FileContext* ctx;
+  FileContext* ctx = nullptr;
   AngleUnit unit = AngleUnit::kDegrees;
+  // Names already used, with their lines: lookups stay O(log n) for scenes
+  // of many obstacles.
+  std::map<std::string, int> character_lines, obstacle_lines, variable_lines;
 
   void ReadLimb(Element& e, CharacterDesc* c, std::map<int, int>* seen) {
     LimbMapDesc l;
@@ -284,7 +312,7 @@ struct SceneReader {
     l.base = e.RequireName("base");
     l.mid = e.RequireName("mid");
     l.end = e.RequireName("end");
-    l.end_offset = e.Vector<3>("end-offset");
+    l.end_offset = e.Vector<3>("end-offset", BodyLength());
     e.CheckAttributes();
     const auto [it, inserted] = seen->emplace(static_cast<int>(l.kind), e.line());
     if (!inserted)
@@ -319,10 +347,12 @@ struct SceneReader {
     b.fit = e.Enum("fit", kPartFits).value_or(PartFit::kDefault);
     b.hulls = e.Bool("hulls").value_or(false);
     b.adjacent_hops = e.Integer("adjacent-hops", 0, 64).value_or(1);
-    b.rest_clearance = e.Number("rest-clearance", Bound::NonNegative()).value_or(0.0);
+    b.rest_clearance = e.Number("rest-clearance", Bound::Closed(0, kMaxBodyLength, "m")).value_or(0.0);
     e.CheckAttributes();
     if (b.hulls && b.fit != PartFit::kMesh)
       e.FailAt("hulls", "<body-parts> 'hulls' needs fit=\"mesh\"");
+    std::map<std::string, int> part_lines;
+    std::map<std::pair<std::string, std::string>, int> pair_lines;
     for (Element& p : e.Children({"capsule", "hull", "ignore"})) {
       if (std::string_view(p.tag()) == "ignore") {
         IgnoredPairDesc pair;
@@ -331,6 +361,13 @@ struct SceneReader {
         pair.b = p.RequireName("b");
         p.CheckAttributes();
         p.CheckEmpty();
+        if (pair.a == pair.b)
+          p.FailAt("b", "<ignore> names part '" + pair.a + "' twice; it takes two different parts");
+        const auto key = std::minmax(pair.a, pair.b);
+        const auto [it, fresh] = pair_lines.emplace(std::pair{key.first, key.second}, p.line());
+        if (!fresh)
+          p.Fail("<ignore>: the pair '" + pair.a + "', '" + pair.b + "' is already ignored at line " +
+                 std::to_string(it->second));
         b.ignored.push_back(std::move(pair));
         continue;
       }
@@ -338,15 +375,19 @@ struct SceneReader {
       d.where = p.where();
       d.name = p.RequireName("name");
       d.bone = p.RequireName("bone");
+      const auto [named, fresh] = part_lines.emplace(d.name, p.line());
+      if (!fresh)
+        p.FailAt("name", "a body part named '" + d.name + "' is already at line " +
+                             std::to_string(named->second));
       if (std::string_view(p.tag()) == "capsule") {
         d.shape = PartDesc::Shape::kCapsule;
-        d.a = p.RequireVector<3>("a");
-        d.b = p.Vector<3>("b").value_or(d.a);
-        d.radius = p.RequireNumber("radius", Bound::Positive());
+        d.a = p.RequireVector<3>("a", BodyLength());
+        d.b = p.Vector<3>("b", BodyLength()).value_or(d.a);
+        d.radius = p.RequireNumber("radius", PositiveBodyLength());
       } else {
         d.shape = PartDesc::Shape::kHull;
         if (!p.Has("points")) p.Fail("<hull> needs 'points' (x y z for each point)");
-        const std::vector<double> v = *p.NumberList("points", 3);
+        const std::vector<double> v = *p.NumberList("points", 3, BodyLength());
         if (v.size() < 12) p.FailAt("points", "<hull> needs at least 4 points, got " +
                                                   std::to_string(v.size() / 3));
         for (size_t i = 0; i < v.size(); i += 3) d.points.emplace_back(v[i], v[i + 1], v[i + 2]);
@@ -378,7 +419,7 @@ struct SceneReader {
         if (!x.Has("kind")) x.Fail("<limb> needs 'kind' (right-arm, left-arm, right-leg, left-leg)");
         l.kind = *x.Enum("kind", kLimbKinds);
         if (!x.Has("config")) x.Fail("<limb> needs 'config' (v0 .. v6)");
-        l.values = *x.Vector<7>("config");
+        l.values = *x.Vector<7>("config", FreeAngle(unit));
         x.CheckAttributes();
         x.CheckEmpty();
         if (!limbs.insert(static_cast<int>(l.kind)).second)
@@ -395,7 +436,7 @@ struct SceneReader {
                                    : JointType::kBall);
         const int count = ValueCount(j.type);
         if (!x.Has("values")) x.Fail("<joint> needs 'values'");
-        j.values = *x.Numbers("values", count);
+        j.values = *x.Numbers("values", count, JointValues(j.type, unit));
         x.CheckAttributes();
         x.CheckEmpty();
         p.joints.push_back(std::move(j));
@@ -451,9 +492,9 @@ struct SceneReader {
     } else {
       c.asset = e.Path("asset")->first;
     }
-    c.scale = e.Number("scale", Bound::Positive()).value_or(1.0);
+    c.scale = e.Number("scale", Scale()).value_or(1.0);
     c.up = e.Enum("up", kUpAxes).value_or(UpAxis::kY);
-    c.forward = e.Vector<3>("forward").value_or(Eigen::Vector3d::UnitZ());
+    c.forward = e.Vector<3>("forward", Direction()).value_or(Eigen::Vector3d::UnitZ());
     c.ground = e.Bool("ground").value_or(false);
     c.guess_limbs = e.Bool("guess-limbs").value_or(true);
     c.right_weight = e.Number("right-weight", Bound::Closed(0, 1)).value_or(0.5);
@@ -464,10 +505,12 @@ struct SceneReader {
     const bool builtin = c.asset == kBuiltinDefaultCharacter;
     if (builtin && (e.Has("scale") || e.Has("up") || e.Has("forward") || e.Has("ground")))
       e.Fail("the built-in character takes no 'scale', 'up', 'forward' or 'ground'");
-    for (const CharacterDesc& other : s->characters)
-      if (other.name == c.name)
-        e.FailAt("name", "a character named '" + c.name + "' is already at line " +
-                             std::to_string(other.where.line));
+    const auto [named, fresh] = character_lines.emplace(c.name, e.line());
+    if (!fresh)
+      e.FailAt("name", "a character named '" + c.name + "' is already at line " +
+                           std::to_string(named->second));
+    if (static_cast<int>(s->characters.size()) >= kMaxCharacters)
+      e.Fail("a scene has at most " + std::to_string(kMaxCharacters) + " characters; this is one more");
 
     Once once;
     std::map<int, int> limbs, behaviors;
@@ -478,7 +521,7 @@ struct SceneReader {
       const std::string_view tag = x.tag();
       if (tag == "placement") {
         once.Check(x);
-        c.placement = ReadTransform(x);
+        c.placement = ReadTransform(x, unit);
         x.CheckAttributes();
         x.CheckEmpty();
       } else if (tag == "limb") {
@@ -491,6 +534,11 @@ struct SceneReader {
         a.joint = x.RequireName("joint");
         x.CheckAttributes();
         x.CheckEmpty();
+        if (!IsRoleName(a.role)) {
+          std::string roles;
+          for (const char* r : RoleNames()) roles += (roles.empty() ? "" : ", ") + std::string(r);
+          x.FailAt("role", "<alias> 'role': '" + a.role.substr(0, 80) + "' is not a role; roles are: " + roles);
+        }
         const auto [it, inserted] = aliases.emplace(a.role, x.line());
         if (!inserted)
           x.FailAt("role", "role '" + a.role + "' already has an alias at line " +
@@ -518,32 +566,32 @@ struct SceneReader {
     const std::string_view tag = e.tag();
     if (tag == "box") {
       o.kind = ObstacleDesc::Kind::kBox;
-      o.pose = ReadTransform(e);
-      o.half_extents = e.RequireVector<3>("half-extents", Bound::Positive());
+      o.pose = ReadTransform(e, unit);
+      o.half_extents = e.RequireVector<3>("half-extents", ObstacleSize());
     } else if (tag == "sphere") {
       o.kind = ObstacleDesc::Kind::kSphere;
-      o.pose.position = e.Vector<3>("position").value_or(Eigen::Vector3d::Zero());
-      o.radius = e.RequireNumber("radius", Bound::Positive());
+      o.pose.position = e.Vector<3>("position", Coordinate()).value_or(Eigen::Vector3d::Zero());
+      o.radius = e.RequireNumber("radius", ObstacleSize());
     } else if (tag == "capsule") {
       o.kind = ObstacleDesc::Kind::kCapsule;
-      o.pose = ReadTransform(e);
-      o.radius = e.RequireNumber("radius", Bound::Positive());
-      o.half_length = e.RequireNumber("half-length", Bound::NonNegative());
+      o.pose = ReadTransform(e, unit);
+      o.radius = e.RequireNumber("radius", ObstacleSize());
+      o.half_length = e.RequireNumber("half-length", Bound::Closed(0, kMaxObstacleSize, "m"));
     } else {
       o.kind = ObstacleDesc::Kind::kMesh;
       if (!e.Has("file")) e.Fail("<mesh> needs 'file'");
       o.file = e.Path("file")->first;
-      o.pose = ReadTransform(e);
-      o.scale = e.Number("scale", Bound::Positive()).value_or(1.0);
+      o.pose = ReadTransform(e, unit);
+      o.scale = e.Number("scale", Scale()).value_or(1.0);
       o.up = e.Enum("up", kUpAxes).value_or(UpAxis::kY);
       o.closed = e.Bool("closed").value_or(false);
     }
     e.CheckAttributes();
     e.CheckEmpty();
-    for (const ObstacleDesc& other : s->obstacles)
-      if (other.name == o.name)
-        e.FailAt("name", "an obstacle named '" + o.name + "' is already at line " +
-                             std::to_string(other.where.line));
+    const auto [named, fresh] = obstacle_lines.emplace(o.name, e.line());
+    if (!fresh)
+      e.FailAt("name", "an obstacle named '" + o.name + "' is already at line " +
+                           std::to_string(named->second));
     s->obstacles.push_back(std::move(o));
   }
 
@@ -554,13 +602,13 @@ struct SceneReader {
     if (!e.Has("hand")) e.Fail("<reach> needs 'hand' (right or left)");
     t.hand = *e.Enum("hand", kArms);
     t.space = e.Enum("space", kSpaces).value_or(TaskDesc::Space::kWorld);
-    t.position = e.RequireVector<3>("position");
+    t.position = e.RequireVector<3>("position", Coordinate());
     bool oriented = false;
-    const RotationDesc r = ReadRotation(e, "euler", "quaternion", &oriented);
+    const RotationDesc r = ReadRotation(e, unit, "euler", "quaternion", &oriented);
     if (oriented) t.orientation = r;
-    t.start = e.Number("start", Bound::NonNegative()).value_or(0.0);
-    t.duration = e.Number("duration", Bound::Positive());
-    t.hold = e.Number("hold", Bound::NonNegative());
+    t.start = e.Number("start", Time()).value_or(0.0);
+    t.duration = e.Number("duration", Duration());
+    t.hold = e.Number("hold", Time());
     e.CheckAttributes();
     e.CheckEmpty();
     if (t.character.empty()) {
@@ -614,9 +662,7 @@ struct SceneReader {
         for (char ch : v.name)
           if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
             e.FailAt("name", "<variable> 'name' may use letters, digits and '_', got '" + v.name + "'");
-        if (ctx->variables.count(v.name) != 0)
-          e.FailAt("name", "variable '" + v.name + "' is already defined");
-        ctx->variables[v.name] = ExpandVariables(v.value, ctx->variables, e.where("value"));
+        ReadVariable(e, &v);
         s->variables.push_back(std::move(v));
       } else if (tag == "character") {
         ReadCharacter(e, s);
@@ -632,9 +678,9 @@ struct SceneReader {
         once.Check(e);
         CameraDesc c;
         c.where = e.where();
-        c.eye = e.Vector<3>("eye").value_or(c.eye);
-        c.target = e.Vector<3>("target").value_or(c.target);
-        c.up = e.Vector<3>("up").value_or(c.up);
+        c.eye = e.Vector<3>("eye", Coordinate()).value_or(c.eye);
+        c.target = e.Vector<3>("target", Coordinate()).value_or(c.target);
+        c.up = e.Vector<3>("up", Direction()).value_or(c.up);
         c.fov = e.Number("fov", AngleBound(0, 180, true, true, unit)).value_or(ToDegreesIn(45));
         e.CheckAttributes();
         e.CheckEmpty();
@@ -646,10 +692,14 @@ struct SceneReader {
         once.Check(e);
         OutputDesc& o = s->output;
         o.where = e.where();
-        o.width = e.Integer("width", 1, 16384).value_or(o.width);
-        o.height = e.Integer("height", 1, 16384).value_or(o.height);
-        o.fps = e.Number("fps", Bound::OpenClosed(0, 10000)).value_or(o.fps);
-        o.duration = e.Number("duration", Bound::Positive());
+        o.width = e.Integer("width", 1, kMaxImageSide).value_or(o.width);
+        o.height = e.Integer("height", 1, kMaxImageSide).value_or(o.height);
+        if (int64_t{o.width} * o.height > kMaxImagePixels)
+          e.Fail("<output> " + std::to_string(o.width) + " x " + std::to_string(o.height) + " is " +
+                 std::to_string(int64_t{o.width} * o.height) + " pixels; at most " +
+                 std::to_string(kMaxImagePixels) + " (four 4K UHD frames)");
+        o.fps = e.Number("fps", Bound::OpenClosed(0, kMaxFps, "frames per second")).value_or(o.fps);
+        o.duration = e.Number("duration", Duration());
         o.bvh = e.Name("bvh").value_or("");
         o.csv = e.Name("csv").value_or("");
         o.gltf = e.Name("gltf").value_or("");
@@ -665,6 +715,29 @@ struct SceneReader {
         e.CheckEmpty();
       }
     }
+  }
+
+  // Defines the variable in the file's context: expanded once, within the
+  // length and depth limits (scene_limits.h).
+  void ReadVariable(const Element& e, VariableDesc* v) {
+    const auto line = variable_lines.find(v->name);
+    if (line != variable_lines.end())
+      e.FailAt("name", "variable '" + v->name + "' is already defined at line " + std::to_string(line->second));
+    if (ctx->variables.count(v->name) != 0)
+      e.FailAt("name", "variable '" + v->name + "' is already defined (predefined, or given by the program)");
+    int depth = 0;
+    std::string value;
+    try {
+      value = xml::ExpandVariables(v->value, ctx->variables, ctx->variable_depths, e.where("value"), &depth);
+    } catch (const LoadError& error) {
+      throw LoadError(error.file(), error.line(), "<variable> '" + v->name + "': " + error.message());
+    }
+    if (depth > kMaxVariableDepth)
+      e.FailAt("value", "<variable> '" + v->name + "' is defined through " + std::to_string(depth) +
+                            " levels of variables; at most " + std::to_string(kMaxVariableDepth));
+    variable_lines.emplace(v->name, e.line());
+    ctx->variables[v->name] = std::move(value);
+    ctx->variable_depths[v->name] = depth;
   }
 
   // The camera's default field of view, 45 degrees, in the scene's unit.
@@ -686,9 +759,11 @@ FileContext MakeContext(const std::string& file, const XmlReadOptions& options) 
 
 SceneDesc ReadScene(std::string_view text, const std::string& file, const XmlReadOptions& options) {
   tinyxml2::XMLDocument doc;
-  const tinyxml2::XMLElement* root = xml::ParseRoot(&doc, text, file, "scene");
+  const xml::DecodedText decoded = xml::DecodeText(text, file);
+  const tinyxml2::XMLElement* root = xml::ParseRoot(&doc, decoded, file, "scene");
   FileContext ctx = MakeContext(file, options);
-  SceneReader reader{&ctx};
+  SceneReader reader;
+  reader.ctx = &ctx;
   Element e(root, &ctx);
   SceneDesc scene;
   reader.ReadScene(e, &scene);
@@ -696,13 +771,14 @@ SceneDesc ReadScene(std::string_view text, const std::string& file, const XmlRea
 }
 
 SceneDesc ReadSceneFile(const std::string& path, const XmlReadOptions& options) {
-  return ReadScene(xml::ReadTextFile(path), path, options);
+  return ReadScene(xml::ReadTextFile(path, kMaxSceneFileBytes), path, options);
 }
 
 BehaviorDesc ReadBehavior(std::string_view text, const std::string& file,
                           const XmlReadOptions& options) {
   tinyxml2::XMLDocument doc;
-  const tinyxml2::XMLElement* root = xml::ParseRoot(&doc, text, file, "behavior");
+  const xml::DecodedText decoded = xml::DecodeText(text, file);
+  const tinyxml2::XMLElement* root = xml::ParseRoot(&doc, decoded, file, "behavior");
   FileContext ctx = MakeContext(file, options);
   Element e(root, &ctx);
   BehaviorDesc b;
@@ -711,7 +787,7 @@ BehaviorDesc ReadBehavior(std::string_view text, const std::string& file,
 }
 
 BehaviorDesc ReadBehaviorFile(const std::string& path, const XmlReadOptions& options) {
-  return ReadBehavior(xml::ReadTextFile(path), path, options);
+  return ReadBehavior(xml::ReadTextFile(path, kMaxSceneFileBytes), path, options);
 }
 
 }  // namespace reach

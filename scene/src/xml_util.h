@@ -26,20 +26,22 @@ namespace reach::xml {
 struct FileContext {
   std::string file;
   std::map<std::string, std::string> variables;
+  std::map<std::string, int> variable_depths;  // the file's own variables' (ExpandVariables)
   bool check_files = true;
 };
 
-// An inclusive or exclusive numeric bound for a value's check.
+// A value's range: finite ends, each inclusive or exclusive, and the unit
+// the message gives with it (scene_limits.h has the limits).
 struct Bound {
-  double lo = -1e300, hi = 1e300;
+  double lo = 0, hi = 0;
   bool lo_open = false, hi_open = false;
-  static Bound Any() { return {}; }
-  static Bound Positive() { return {0, 1e300, true, false}; }
-  static Bound NonNegative() { return {0, 1e300, false, false}; }
-  static Bound Closed(double lo, double hi) { return {lo, hi, false, false}; }
-  static Bound OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }
-  bool Contains(double v) const;
-  std::string Describe() const;  // "> 0", "in [0, 1]", ...
+  const char* unit = "";  // "m", "s", "degrees", ...; empty: none
+  static Bound Closed(double lo, double hi, const char* unit = "") { return {lo, hi, false, false, unit}; }
+  static Bound OpenClosed(double lo, double hi, const char* unit = "") { return {lo, hi, true, false, unit}; }
+  static Bound Open(double lo, double hi, const char* unit = "") { return {lo, hi, true, true, unit}; }
+  static Bound Symmetric(double max, const char* unit = "") { return Closed(-max, max, unit); }
+  bool Contains(double v) const;  // false for NaN and infinities
+  std::string Describe() const;   // "in (0, 100000] m"
 };
 
 // Shortest decimal text that reads back to the same double.
@@ -50,8 +52,10 @@ std::string FormatVector(const Eigen::Matrix<double, N, 1>& v) {
   return FormatNumbers(std::span<const double>(v.data(), static_cast<size_t>(N)));
 }
 
-// Strict parsing: the whole text is one finite number (surrounding spaces
-// allowed). Numbers are separated by spaces or commas.
+// Strict parsing: the whole text is one number (surrounding spaces allowed).
+// Text beyond the range of a double reads as +-inf (or 0 when too small),
+// and "nan" and "inf" as themselves: a Bound rejects them with its range.
+// Numbers are separated by spaces or commas.
 std::optional<double> ParseNumber(std::string_view text);
 std::optional<std::vector<double>> ParseNumbers(std::string_view text);
 
@@ -83,18 +87,16 @@ class Element {
   std::optional<std::string> Name(const char* name);
   std::string RequireName(const char* name);
 
-  std::optional<double> Number(const char* name, const Bound& bound = Bound::Any());
-  double RequireNumber(const char* name, const Bound& bound = Bound::Any());
+  std::optional<double> Number(const char* name, const Bound& bound);
+  double RequireNumber(const char* name, const Bound& bound);
   std::optional<int> Integer(const char* name, int lo, int hi);
   std::optional<bool> Bool(const char* name);
   // Exactly `count` numbers, each within `bound`.
-  std::optional<std::vector<double>> Numbers(const char* name, int count,
-                                             const Bound& bound = Bound::Any());
-  // Any positive multiple of `multiple` numbers.
-  std::optional<std::vector<double>> NumberList(const char* name, int multiple);
+  std::optional<std::vector<double>> Numbers(const char* name, int count, const Bound& bound);
+  // Any positive multiple of `multiple` numbers, each within `bound`.
+  std::optional<std::vector<double>> NumberList(const char* name, int multiple, const Bound& bound);
   template <int N>
-  std::optional<Eigen::Matrix<double, N, 1>> Vector(const char* name,
-                                                    const Bound& bound = Bound::Any()) {
+  std::optional<Eigen::Matrix<double, N, 1>> Vector(const char* name, const Bound& bound) {
     std::optional<std::vector<double>> v = Numbers(name, N, bound);
     if (!v) return std::nullopt;
     Eigen::Matrix<double, N, 1> out;
@@ -102,7 +104,7 @@ class Element {
     return out;
   }
   template <int N>
-  Eigen::Matrix<double, N, 1> RequireVector(const char* name, const Bound& bound = Bound::Any()) {
+  Eigen::Matrix<double, N, 1> RequireVector(const char* name, const Bound& bound) {
     if (!Has(name)) Fail(Tag() + " needs '" + name + "'");
     return *Vector<N>(name, bound);
   }
@@ -138,12 +140,37 @@ class Element {
   std::vector<std::string> known_;
 };
 
-// The file's root element, which must be <root_tag>. Syntax errors are
-// LoadErrors at tinyxml2's line.
-const tinyxml2::XMLElement* ParseRoot(tinyxml2::XMLDocument* doc, std::string_view xml,
+// Scene and behavior text as tinyxml2 reads it: UTF-8 (a BOM dropped) or
+// UTF-16 with a BOM or starting with '<' (converted), line ends LF (CRLF
+// and CR-only files too, so that lines count right). LoadError, naming the
+// encoding, for UTF-32, malformed UTF-16 and text with NUL bytes.
+struct DecodedText {
+  std::string text;
+  std::string encoding;  // "UTF-8", "UTF-16LE", "UTF-16BE"
+};
+DecodedText DecodeText(std::string_view bytes, const std::string& file);
+
+// The file's root element, which must be <root_tag>, and the only element
+// at the top. Syntax errors are LoadErrors at tinyxml2's line, naming the
+// encoding when it is not UTF-8.
+const tinyxml2::XMLElement* ParseRoot(tinyxml2::XMLDocument* doc, const DecodedText& xml,
                                       const std::string& file, const char* root_tag);
 
-std::string ReadTextFile(const std::string& path);  // LoadError(path, 0, ...) when unreadable
+// Why `path` cannot be read as a file: "no such file", "is a directory",
+// "is not a regular file (a device, FIFO or socket)"; empty when it is a
+// regular file.
+std::string FileProblem(const std::string& path);
+
+// The file's bytes; LoadError(path, 0, ...) saying why when it cannot be
+// read (FileProblem, the system's error, larger than `max_bytes`).
+std::string ReadTextFile(const std::string& path, size_t max_bytes);
 void WriteTextFile(const std::string& path, const std::string& text);  // std::runtime_error
+
+// ${name} expansion (scene_xml.h ExpandVariables) that also reports the
+// depth of the value: 1 + the deepest variable it uses (`depths`: each
+// variable's; those not in it count 0).
+std::string ExpandVariables(std::string_view text, const std::map<std::string, std::string>& variables,
+                            const std::map<std::string, int>& depths, const SourceLocation& where,
+                            int* depth);
 
 }  // namespace reach::xml

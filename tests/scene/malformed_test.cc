@@ -2,10 +2,14 @@
 //   <!-- expect: [file:]LINE: MESSAGE -->
 // and loading it must fail with a LoadError at that line (of that file,
 // relative to the corpus; the scene itself by default) whose message
-// contains MESSAGE. Every file gives an error of its own.
+// contains MESSAGE; " | " in MESSAGE separates words that must all be in
+// it, in any order. Every file gives an error of its own. The comment is
+// read as the loader reads the file: UTF-16 files (ASCII content) and CR,
+// LF or CRLF line ends.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -25,10 +29,31 @@ struct Expectation {
   std::string message;
 };
 
+// The file's first line, its bytes taken as ASCII in UTF-8 or UTF-16.
+std::string FirstLine(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() >= 2 && (bytes[0] == '\0' || bytes[1] == '\0' || bytes.rfind("\xFF\xFE", 0) == 0 ||
+                            bytes.rfind("\xFE\xFF", 0) == 0)) {
+    std::string ascii;
+    for (char c : bytes)
+      if (c != '\0' && static_cast<unsigned char>(c) < 0x80) ascii += c;
+    bytes = ascii;
+  }
+  return bytes.substr(0, bytes.find_first_of("\r\n"));
+}
+
+std::vector<std::string> Words(const std::string& message) {
+  std::vector<std::string> words;
+  size_t from = 0;
+  for (size_t at; (at = message.find(" | ", from)) != std::string::npos; from = at + 3)
+    words.push_back(message.substr(from, at - from));
+  words.push_back(message.substr(from));
+  return words;
+}
+
 Expectation ReadExpectation(const std::string& path) {
-  std::ifstream in(path);
-  std::string first;
-  std::getline(in, first);
+  const std::string first = FirstLine(path);
   const std::string open = "<!-- expect: ", close = " -->";
   EXPECT_EQ(first.rfind(open, 0), 0u) << path << ": no expectation comment";
   std::string spec = first.substr(open.size(), first.size() - open.size() - close.size());
@@ -56,7 +81,7 @@ std::vector<std::string> CorpusFiles() {
   return files;
 }
 
-TEST(MalformedScenes, CorpusHasAtLeastThirtyFiles) { EXPECT_GE(CorpusFiles().size(), 30u); }
+TEST(MalformedScenes, CorpusHasAtLeast150Files) { EXPECT_GE(CorpusFiles().size(), 150u); }
 
 TEST(MalformedScenes, EachFailsWithItsMessageAtItsLine) {
   std::set<std::string> messages;
@@ -69,8 +94,9 @@ TEST(MalformedScenes, EachFailsWithItsMessageAtItsLine) {
     } catch (const LoadError& e) {
       EXPECT_EQ(e.file(), expected.file) << e.what();
       EXPECT_EQ(e.line(), expected.line) << e.what();
-      EXPECT_NE(e.message().find(expected.message), std::string::npos)
-          << "expected: " << expected.message << "\n     got: " << e.what();
+      for (const std::string& word : Words(expected.message))
+        EXPECT_NE(e.message().find(word), std::string::npos)
+            << "expected: " << word << "\n     got: " << e.what();
       // what() is "file:line: message".
       EXPECT_EQ(std::string(e.what()), e.file() + ":" + std::to_string(e.line()) + ": " + e.message());
       EXPECT_TRUE(messages.insert(e.message()).second) << "the same error as another file: " << e.what();

@@ -1,5 +1,6 @@
 #include "reach/scene/scene_xml.h"
 
+#include <cmath>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "reach/scene/load_error.h"
+#include "reach/scene/scene_limits.h"
 
 namespace reach {
 namespace {
@@ -97,6 +99,8 @@ TEST(SceneXml, RandomScenesRoundTripExactly) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-10, 10);
   std::uniform_real_distribution<double> pos(0.001, 5);
+  // Angles within the free-angle range of both units (2 pi rad, 360 degrees).
+  std::uniform_real_distribution<double> angle(-6.28, 6.28);
   for (int trial = 0; trial < 200; ++trial) {
     SCOPED_TRACE("seed " + std::to_string(seed) + " trial " + std::to_string(trial));
     SceneDesc s;
@@ -107,10 +111,10 @@ TEST(SceneXml, RandomScenesRoundTripExactly) {
     c.asset = kBuiltinDefaultCharacter;
     c.placement.position = {u(rng), u(rng), u(rng)};
     c.placement.rotation.kind = RotationDesc::Kind::kEuler;
-    c.placement.rotation.euler = {u(rng), u(rng), u(rng)};
+    c.placement.rotation.euler = {angle(rng), angle(rng), angle(rng)};
     c.right_weight = std::uniform_real_distribution<double>(0, 1)(rng);
     LimbConfig config;
-    for (int i = 0; i < 7; ++i) config[i] = u(rng);
+    for (int i = 0; i < 7; ++i) config[i] = angle(rng);
     c.initial.limbs.push_back({LimbKind::kLeftLeg, config, {}});
     c.initial.joints.push_back({"pelvis.translation", JointType::kRootTranslation, {u(rng), u(rng), u(rng)}, {}});
     BehaviorRefDesc r;
@@ -125,9 +129,9 @@ TEST(SceneXml, RandomScenesRoundTripExactly) {
     b.weight.arm_length = pos(rng);
     for (int k = 0; k < 5; ++k) {
       BehaviorKeyDesc key;
-      key.swing = {u(rng), u(rng) + 20 * k};
-      key.joints.push_back({"spine_01", {u(rng), u(rng), u(rng)}, {}});
-      key.joints.push_back({"lowerarm_l", {u(rng), u(rng)}, {}});
+      key.swing = {angle(rng) / 2, angle(rng) / 8 + 0.4 * k};
+      key.joints.push_back({"spine_01", {angle(rng), angle(rng), angle(rng)}, {}});
+      key.joints.push_back({"lowerarm_l", {angle(rng), angle(rng)}, {}});
       if (k % 2 == 0) key.swivel = SwivelDesc{0.5, -1, 2, {}};
       b.keys.push_back(key);
     }
@@ -141,11 +145,15 @@ TEST(SceneXml, RandomScenesRoundTripExactly) {
     o.pose.rotation.kind = RotationDesc::Kind::kQuaternion;
     o.pose.rotation.quaternion = {q[3], q[0], q[1], q[2]};
     o.half_extents = {pos(rng), pos(rng), pos(rng)};
+    if (trial % 10 == 0) {  // the ends of the ranges (scene_limits.h) read back too
+      o.pose.position = {kMaxCoordinate, -kMaxCoordinate, 0};
+      o.half_extents = {kMaxObstacleSize, std::nextafter(0.0, 1.0), 1};
+    }
     s.obstacles.push_back(o);
     TaskDesc t;
     t.character = "c";
     t.position = {u(rng), u(rng), u(rng)};
-    t.start = pos(rng);
+    t.start = trial % 10 == 0 ? kMaxSceneTime / 4 : pos(rng);
     t.duration = pos(rng);
     t.hold = pos(rng);
     s.tasks.push_back(t);

@@ -1,4 +1,4 @@
-<!-- expect: 11: <swivel> values must lie within +-1000000 rad, min <= initial <= max -->
+<!-- expect: 11: <swivel> 'min' must be in [-360, 360] degrees, got '-1e300' -->
 <scene version="1">
   <character name="a" asset="builtin:default">
     <behavior arm="right">

@@ -1,4 +1,4 @@
-<!-- expect: 9: <key>: invalid_input (joint values must lie within +-1e+150, <swivel> values within +-1000000 rad) -->
+<!-- expect: 11: joint 'pelvis.translation' is root_translation: each of its 'values' must be in [-1000, 1000] m, got 1e+200 -->
 <scene version="1">
   <character name="a" asset="builtin:default">
     <behavior arm="right">

@@ -1,4 +1,4 @@
-<!-- expect: 4: <sphere> 'radius': expected a number, got 'big' -->
+<!-- expect: 4: <sphere> 'radius': expected a number in (0, 100000] m, got 'big' -->
 <scene version="1">
   <obstacles>
     <sphere name="s" radius="big"/>

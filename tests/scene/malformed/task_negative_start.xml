@@ -1,4 +1,4 @@
-<!-- expect: 5: <reach> 'start' must be >= 0, got '-1' -->
+<!-- expect: 5: <reach> 'start' must be in [0, 86400] s, got '-1' -->
 <scene version="1">
   <character name="a" asset="builtin:default"/>
   <tasks>

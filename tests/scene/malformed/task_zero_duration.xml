@@ -1,4 +1,4 @@
-<!-- expect: 5: <reach> 'duration' must be > 0, got '0' -->
+<!-- expect: 5: <reach> 'duration' must be in (0, 86400] s, got '0' -->
 <scene version="1">
   <character name="a" asset="builtin:default"/>
   <tasks>

@@ -23,6 +23,7 @@
 
 #include <array>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -67,5 +68,10 @@ Eigen::Vector3d GuessPalmOffset(const Skeleton& skeleton, int hand);
 
 // The role names of the limb joints of `kind`: {"upperarm_r", "lowerarm_r", "hand_r"}, ...
 std::array<const char*, 3> LimbRoleNames(LimbKind kind);
+
+// Every role GuessRoles can give (the file comment's list), and whether
+// `name` is one of them.
+std::span<const char* const> RoleNames();
+bool IsRoleName(std::string_view name);
 
 }  // namespace reach

@@ -28,8 +28,9 @@ struct XmlReadOptions {
 // The predefined variables for a file at `file` (scene_dir from its path).
 std::map<std::string, std::string> DefaultVariables(const std::string& file);
 
-// Expands ${name} in `text` with `variables`; an unknown name or a lone '$'
-// is a LoadError at `where`.
+// Expands ${name} in `text` with `variables`; "$$" is a '$'. An unknown
+// name, a lone '$', or a result longer than kMaxExpandedLength
+// (scene_limits.h) is a LoadError at `where`.
 std::string ExpandVariables(std::string_view text,
                             const std::map<std::string, std::string>& variables,
                             const SourceLocation& where);
