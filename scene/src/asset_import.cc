@@ -18,6 +18,8 @@
 
 
 #include "reach/scene/load_error.h"
+#include "reach/scene/scene_limits.h"
+#include "xml_util.h"
 
 namespace reach {
 namespace {
@@ -36,15 +38,19 @@ Matrix4d ToEigen(const aiMatrix4x4& m) {
 Vector3d ToEigen(const aiVector3D& v) { return {v.x, v.y, v.z}; }
 
 // The rigid part of an affine matrix: its translation and the rotation
-// nearest its linear part (scale and shear go). False for a singular or
-// mirroring matrix, or non-finite values.
-bool RigidPart(const Matrix4d& m, Transform* out) {
-  if (!m.allFinite()) return false;
+// nearest its linear part (scale and shear go). Empty on success, else why
+// not: non-finite values, a singular or a mirroring matrix.
+std::string RigidPart(const Matrix4d& m, Transform* out) {
+  if (!m.allFinite()) return "a transform with a value that is not finite (NaN or infinity)";
   const Matrix3d a = m.topLeftCorner<3, 3>();
   // Gram-Schmidt: exact for rotation times (uniform or per-axis) scale, the
   // transforms files hold; shear is dropped.
   const double scale = a.colwise().norm().maxCoeff();
-  if (!(scale > 0) || a.determinant() <= 1e-12 * scale * scale * scale) return false;
+  const double det = a.determinant();
+  if (!(scale > 0) || std::abs(det) <= 1e-12 * scale * scale * scale)
+    return "a singular transform (a scale of zero along some axis, largest axis scale " +
+           std::to_string(scale) + ")";
+  if (det < 0) return "a mirroring transform (a negative scale); mirrored joints are not supported";
   const Vector3d x = a.col(0).normalized();
   const Vector3d y = (a.col(1) - x * x.dot(a.col(1))).normalized();
   Matrix3d r;
@@ -53,7 +59,7 @@ bool RigidPart(const Matrix4d& m, Transform* out) {
   r.col(2) = x.cross(y);
   out->rotation = Eigen::Quaterniond(r).normalized();
   out->translation = m.topRightCorner<3, 1>();
-  return true;
+  return {};
 }
 
 Matrix4d Conversion(const ImportOptions& o) {
@@ -109,6 +115,12 @@ double Lowest(const ImportedCharacter& c, int frame) {
   throw LoadError(path, 0, message);
 }
 
+void CheckScale(const std::string& path, double scale) {
+  if (!(scale >= kMinScale && scale <= kMaxScale))
+    Fail(path, "the import scale " + xml::FormatNumber(scale) + " is not in [" + xml::FormatNumber(kMinScale) +
+                   ", " + xml::FormatNumber(kMaxScale) + "]");
+}
+
 const aiScene* Read(Assimp::Importer* importer, const std::string& path, unsigned flags) {
   // No stick-figure mesh for bare skeletons (BVH), no FBX pivot helper nodes.
   importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
@@ -156,7 +168,7 @@ Matrix3d UpAxisRotation(UpAxis up) {
 }
 
 ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& options) {
-  if (!(options.scale > 0) || !std::isfinite(options.scale)) Fail(path, "the scale must be > 0");
+  CheckScale(path, options.scale);
   Assimp::Importer importer;
   const aiScene* scene =
       Read(&importer, path,
@@ -267,9 +279,10 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
 
   auto model_transforms = [&](std::vector<Transform>* model) {
     model->resize(joints.size());
-    for (size_t j = 0; j < joints.size(); ++j)
-      if (!RigidPart(conversion * global(joints[j]), &(*model)[j]))
-        Fail(path, "joint '" + names[j] + "' has a singular or mirroring transform");
+    for (size_t j = 0; j < joints.size(); ++j) {
+      const std::string why = RigidPart(conversion * global(joints[j]), &(*model)[j]);
+      if (!why.empty()) Fail(path, "joint '" + names[j] + "' has " + why);
+    }
   };
   auto locals_from_model = [&](const std::vector<Transform>& model) {
     std::vector<Transform> local(joints.size());
@@ -336,8 +349,9 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
                          "' that is not a joint of the skeleton");
         const int joint = index.at(node_it->second);
         Transform bind;
-        if (!RigidPart(g * ToEigen(bone->mOffsetMatrix).inverse(), &bind))
-          Fail(path, "bone '" + names[static_cast<size_t>(joint)] + "' has a singular offset matrix");
+        const std::string why = RigidPart(g * ToEigen(bone->mOffsetMatrix).inverse(), &bind);
+        if (!why.empty())
+          Fail(path, "bone '" + names[static_cast<size_t>(joint)] + "' has an offset matrix giving " + why);
         sm.bind_model[static_cast<size_t>(joint)] = bind;
         for (unsigned w = 0; w < bone->mNumWeights; ++w) {
           const aiVertexWeight& vw = bone->mWeights[w];
@@ -520,7 +534,7 @@ StaticMesh ReadWithAssimp(const std::string& path) {
 }  // namespace
 
 StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
-  if (!(options.scale > 0) || !std::isfinite(options.scale)) Fail(path, "the scale must be > 0");
+  CheckScale(path, options.scale);
   StaticMesh out = HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(path);
   const Matrix3d c = options.scale * UpAxisRotation(options.up);
   for (Vector3d& v : out.vertices) v = c * v;

@@ -6,6 +6,10 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string_view>
+#include <system_error>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "reach/ik/math.h"
 #include "xml_util.h"
@@ -215,6 +219,8 @@ void SaveReportCsv(const std::vector<FrameReport>& report, const std::string& pa
 }
 
 SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool) {
+  const RunSteps steps = CountRunSteps(*scene, scene->end_time);
+  if (!steps.ok()) throw std::invalid_argument(scene->file + ": " + steps.error);
   SceneRecording rec;
   SceneRun run(scene);
   const size_t count = scene->characters.size();
@@ -238,14 +244,30 @@ SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool) {
     rec.names.push_back(scene->characters[c].name);
   }
   record();
-  const int steps = static_cast<int>(std::ceil(scene->end_time / dt - 1e-9));
-  for (int i = 0; i < steps; ++i) {
+  for (int i = 0; i < steps.steps; ++i) {
     run.Step(dt, pool);
     record();
     for (size_t c = 0; c < count; ++c)
       rec.report.push_back(ReportFrame(run.world(), run.entity(static_cast<int>(c)), static_cast<int>(c), run.time()));
   }
   return rec;
+}
+
+std::string CheckWritable(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd >= 0) {
+    ::close(fd);
+    ::unlink(path.c_str());
+    return {};
+  }
+  if (errno == EEXIST) {
+    const int existing = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (existing >= 0) {
+      ::close(existing);
+      return {};
+    }
+  }
+  return "cannot write " + path + ": " + std::generic_category().message(errno);
 }
 
 std::string CharacterPath(const std::string& path, const std::string& name, int count) {

@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include "reach/engine/default_character.h"
 #include "reach/ik/math.h"
 #include "reach/ik/swivel_search.h"
 #include "reach/scene/limb_guess.h"
 #include "reach/scene/scene.h"
+#include "reach/scene/scene_limits.h"
 #include "xml_util.h"
 
 namespace reach {
@@ -97,33 +99,66 @@ class Builder {
       : desc_(desc), file_(file), options_(options) {
     variables_ = DefaultVariables(file);
     for (const auto& [k, v] : options.variables) variables_[k] = v;
-    for (const VariableDesc& v : desc.variables)
-      variables_[v.name] = ExpandVariables(v.value, variables_, v.where);
+    // As the reader defines them (xml_read.cc), for descriptions made in code.
+    std::map<std::string, int> depths;
+    for (const VariableDesc& v : desc.variables) {
+      int depth = 0;
+      variables_[v.name] = xml::ExpandVariables(v.value, variables_, depths, v.where, &depth);
+      if (depth > kMaxVariableDepth)
+        ThrowAt(v.where, "<variable> '" + v.name + "' is defined through " + std::to_string(depth) +
+                             " levels of variables; at most " + std::to_string(kMaxVariableDepth));
+      depths[v.name] = depth;
+    }
   }
 
   Scene Build() {
     Scene scene;
     scene.file = file_;
     scene.desc = desc_;
+    if (static_cast<int>(desc_.characters.size()) > kMaxCharacters)
+      ThrowAt(desc_.characters[static_cast<size_t>(kMaxCharacters)].where,
+              "a scene has at most " + std::to_string(kMaxCharacters) + " characters; this is one more");
     for (const CharacterDesc& c : desc_.characters) scene.characters.push_back(BuildCharacter(c));
+    int64_t triangles = 0;
     for (const ObstacleDesc& o : desc_.obstacles) {
       scene.obstacles.push_back(BuildObstacle(o));
-      if (scene.obstacles.back().mesh) scene.triangle_count += scene.obstacles.back().mesh->triangle_count();
+      if (!scene.obstacles.back().mesh) continue;
+      triangles += scene.obstacles.back().mesh->triangle_count();
+      if (triangles > kMaxSceneTriangles)
+        ThrowAt(o.where, "<mesh>: the scene's meshes have " + std::to_string(triangles) +
+                             " triangles with this one; at most " + std::to_string(kMaxSceneTriangles));
     }
-    BuildTasks(&scene);
+    scene.triangle_count = static_cast<int>(triangles);
     scene.camera = desc_.camera.value_or(CameraDesc{});
     if (!desc_.camera && desc_.angles == AngleUnit::kRadians) scene.camera.fov = Deg(scene.camera.fov);
     scene.output = desc_.output;
+    BuildTasks(&scene);
+    scene.warnings = std::move(warnings_);
     return scene;
   }
 
  private:
   std::string Path(const std::string& raw, const SourceLocation& where, const char* what) {
-    const std::string resolved = ResolvePath(ExpandVariables(raw, variables_, where), file_);
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(resolved, ec))
-      ThrowAt(where, std::string(what) + ": file not found: " + resolved);
+    const std::string resolved = Resolve(raw, where);
+    const std::string problem = xml::FileProblem(resolved);
+    if (!problem.empty()) ThrowAt(where, std::string(what) + ": " + problem);
     return resolved;
+  }
+  std::string Resolve(const std::string& raw, const SourceLocation& where) const {
+    return ResolvePath(ExpandVariables(raw, variables_, where), file_);
+  }
+
+  // Runs f; a LoadError of another file (a behavior file the scene names)
+  // gets the scene line that includes it.
+  template <typename F>
+  auto Included(const SourceLocation& ref, F&& f) {
+    try {
+      return f();
+    } catch (const LoadError& e) {
+      if (e.file() == file_ || e.message().find("(included from ") != std::string::npos) throw;
+      throw LoadError(e.file(), e.line(),
+                      e.message() + " (included from " + ref.file + ":" + std::to_string(ref.line) + ")");
+    }
   }
 
   // --- Characters ---
@@ -132,20 +167,27 @@ class Builder {
     SceneCharacter out;
     out.name = c.name;
     const AngleUnit unit = desc_.angles;
+    asset_ = c.asset;
     std::shared_ptr<const Skeleton> skeleton;
     CharacterDef def;
     bool builtin = c.asset == kBuiltinDefaultCharacter;
     if (!builtin && !c.fallback.empty()) {
-      std::error_code ec;
-      const std::string path = ResolvePath(ExpandVariables(c.asset, variables_, c.where), file_);
-      builtin = !std::filesystem::is_regular_file(path, ec);
+      const std::string path = Resolve(c.asset, c.where);
+      const std::string problem = xml::FileProblem(path);
+      builtin = !problem.empty();
+      if (builtin)
+        warnings_.push_back(c.where.file + ":" + std::to_string(c.where.line) + ": character " + Quoted(c.name) +
+                            ": <character> 'asset': " + problem + "; the built-in character (fallback=\"" +
+                            c.fallback + "\") runs instead");
     }
     if (builtin) {
       out.asset = kBuiltinDefaultCharacter;
+      asset_ = out.asset;
       skeleton = MakeDefaultSkeleton();
       def = DefaultCharacterDef();
     } else {
       out.asset = Path(c.asset, c.where, "<character> 'asset'");
+      asset_ = out.asset;
       ImportOptions io;
       io.scale = c.scale;
       io.up = c.up;
@@ -153,7 +195,7 @@ class Builder {
       const bool from_frame = c.initial.from == InitialPostureDesc::From::kFrame;
       if (from_frame) io.ground_frame = c.initial.frame;
       try {
-        ImportedCharacter imported = ImportCharacter(out.asset, io);
+        ImportedCharacter imported = Import(out.asset, io);
         if (from_frame && c.initial.frame < static_cast<int>(imported.frames.size()))
           RerootAtFrame(&imported, c.initial.frame);
         skeleton = imported.skeleton;
@@ -200,7 +242,16 @@ class Builder {
 
   std::string NotAJoint(const std::string& name, const CharacterDesc& c, const char* what) const {
     return std::string(what) + ": joint " + Quoted(name) + " is not in the skeleton of character " +
-           Quoted(c.name) + " (" + c.asset + ")";
+           Quoted(c.name) + " (" + asset_ + ")";
+  }
+
+  // An asset imported once per file and options: a scene of many characters
+  // on one rig reads it once.
+  ImportedCharacter Import(const std::string& path, const ImportOptions& io) {
+    const auto key = std::tuple{path, io.scale, static_cast<int>(io.up), io.ground, io.ground_frame};
+    auto it = characters_.find(key);
+    if (it == characters_.end()) it = characters_.emplace(key, ImportCharacter(path, io)).first;
+    return it->second;
   }
 
   void BuildLimbs(const CharacterDesc& c, const Skeleton& sk, CharacterDef* def) {
@@ -307,7 +358,13 @@ class Builder {
       }
       case PartFit::kNone: break;
     }
+    const size_t fitted = parts.size();
     for (const PartDesc& p : b.parts) {
+      for (size_t i = 0; i < fitted; ++i)
+        if (parts[i].name == p.name)
+          ThrowAt(p.where, "body part " + Quoted(p.name) + ": character " + Quoted(c.name) +
+                               " already has a part of that name, fitted to its bone (fit=\"" +
+                               ToString(fit) + "\" names parts after their bones); give it another name");
       BodyPartDesc d;
       d.name = p.name;
       d.bone = ResolveBone(p.bone, sk, roles);
@@ -440,8 +497,8 @@ class Builder {
         source = "inline";
       } else {
         source = Path(r->file, r->where, "<behavior> 'file'");
-        XmlReadOptions o = options_;
-        b = ReadBehaviorFile(source, o);
+        const XmlReadOptions o = options_;
+        b = Included(r->where, [&] { return ReadBehaviorFile(source, o); });
       }
       if (r->mirror) b = MirrorBehavior(b);
       if (b.arm != r->arm)
@@ -449,11 +506,12 @@ class Builder {
                               ToString(b.arm) + "; to drive the " + ToString(r->arm) +
                               " with its mirror image, set mirror=\"" + (r->mirror ? "false" : "true") + "\"");
       std::set<std::string> own;
+      Included(r->where, [&] {
       for (const LayoutJointDesc& j : b.layout) {
         std::string resolved = ResolveJointName(j.name, sk, sc->roles);
         if (resolved.empty())
           ThrowAt(j.where, "behavior joint " + Quoted(j.name) + " is neither a joint of character " +
-                               Quoted(c.name) + " (" + c.asset + ") nor a role it has (roles: " +
+                               Quoted(c.name) + " (" + asset_ + ") nor a role it has (roles: " +
                                RoleList(sc->roles) + ")");
         if (j.type == JointType::kRootTranslation && !EndsWith(resolved, kTranslationSuffix))
           resolved += kTranslationSuffix;
@@ -470,6 +528,7 @@ class Builder {
                                it->second.second.file + ":" + std::to_string(it->second.second.line) + ")");
         }
       }
+      });
       const Hand hand = r->arm == LimbKind::kRightArm ? Hand::kRight : Hand::kLeft;
       descs[hand] = std::move(b);
       ref_where[static_cast<size_t>(hand)] = r->where;
@@ -486,7 +545,8 @@ class Builder {
     for (int hand = 0; hand < 2; ++hand) {
       const std::optional<BehaviorDesc>& b = descs[static_cast<size_t>(hand)];
       if (!b) continue;
-      sc->setup.behaviors[hand] = BuildBehavior(*b, ch, sc->roles, layout);
+      sc->setup.behaviors[hand] =
+          Included(ref_where[static_cast<size_t>(hand)], [&] { return BuildBehavior(*b, ch, sc->roles, layout); });
       // One f_weight per character; a defaults to the right arm's extension
       // (as the engine's), so mirrored behaviors agree on it.
       const WeightFunction w = BuildWeight(b->weight, ch, LimbKind::kRightArm);
@@ -521,6 +581,11 @@ class Builder {
       io.scale = o.scale;
       io.up = o.up;
       try {
+        const auto key = std::tuple{path, io.scale, static_cast<int>(io.up)};
+        if (const auto cached = meshes_.find(key); cached != meshes_.end()) {
+          s.mesh = cached->second;
+          return s;
+        }
         auto mesh = std::make_shared<StaticMesh>(ImportStaticMesh(path, io));
         // The collision world drops zero-area triangles; a mesh of only those is empty.
         int kept = 0;
@@ -532,6 +597,7 @@ class Builder {
         }
         if (kept == 0) ThrowAt(o.where, "<mesh> 'file' " + path + ": every triangle has zero area");
         s.mesh = std::move(mesh);
+        meshes_.emplace(key, s.mesh);
       } catch (const LoadError& e) {
         if (e.file() == file_) throw;
         ThrowAt(o.where, "<mesh> 'file': " + std::string(e.what()));
@@ -544,6 +610,7 @@ class Builder {
 
   void BuildTasks(Scene* scene) {
     double end = 0;
+    SourceLocation last;  // the task that ends last
     std::map<std::pair<int, int>, Vector3d> last_target;
     for (const TaskDesc& t : desc_.tasks) {
       SceneTask s;
@@ -576,16 +643,27 @@ class Builder {
         static_cast<void>(FittsDuration(ch.setup.settings.fitts, distance, &duration));
       }
       last_target[{s.character, static_cast<int>(s.hand)}] = s.target.position_ws;
-      end = std::max(end, t.start + duration + t.hold.value_or(0.5));
+      const double task_end = t.start + duration + t.hold.value_or(0.5);
+      if (task_end > end) last = t.where;
+      end = std::max(end, task_end);
       scene->tasks.push_back(s);
     }
     scene->end_time = desc_.output.duration.value_or(end);
+    const RunSteps steps = CountRunSteps(*scene, scene->end_time);
+    if (!steps.ok()) {
+      if (desc_.output.duration) ThrowAt(desc_.output.where, "<output> 'duration': " + steps.error);
+      ThrowAt(last, "the scene ends with this <reach> (start + duration + hold): " + steps.error);
+    }
   }
 
   const SceneDesc& desc_;
   const std::string& file_;
   const XmlReadOptions& options_;
   std::map<std::string, std::string> variables_;
+  std::vector<std::string> warnings_;
+  std::string asset_;  // the character being built's asset, resolved, for messages
+  std::map<std::tuple<std::string, double, int, bool, int>, ImportedCharacter> characters_;
+  std::map<std::tuple<std::string, double, int>, std::shared_ptr<const StaticMesh>> meshes_;
 };
 
 }  // namespace

@@ -1,10 +1,51 @@
 // A Scene in a live engine world, with its task timeline.
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "reach/scene/scene.h"
+#include "reach/scene/scene_limits.h"
+#include "xml_util.h"
 
 namespace reach {
+
+RunSteps CountRunSteps(const Scene& scene, double end_time) {
+  using xml::FormatNumber;
+  RunSteps r;
+  const double fps = scene.output.fps;
+  if (!(fps > 0 && fps <= kMaxFps)) {
+    r.error = "<output> 'fps' " + FormatNumber(fps) + " is not in (0, " + FormatNumber(kMaxFps) + "]";
+    return r;
+  }
+  if (!(end_time >= 0 && end_time <= kMaxSceneTime)) {
+    r.error = "the run would end at " + FormatNumber(end_time) + " s; a run lasts at most " +
+              FormatNumber(kMaxSceneTime) + " s (a day)";
+    return r;
+  }
+  // As the recording loops step: n steps of dt = 1 / fps until n dt >= end.
+  const double dt = 1.0 / fps;
+  const double steps = std::max(0.0, std::ceil(end_time / dt - 1e-9));
+  const std::string run = FormatNumber(end_time) + " s at " + FormatNumber(fps) + " fps";
+  if (steps > kMaxRunSteps) {
+    r.error = "the run is " + run + ": " + FormatNumber(steps) + " steps; at most " +
+              std::to_string(kMaxRunSteps) + " (shorten it or lower <output fps>)";
+    return r;
+  }
+  int64_t joints = 0;
+  for (const SceneCharacter& c : scene.characters)
+    joints += c.setup.character ? c.setup.character->skeleton().joint_count() : 0;
+  const int64_t transforms = (static_cast<int64_t>(steps) + 1) * joints;
+  if (transforms > kMaxRecordedTransforms) {
+    r.error = "the run is " + run + ": " + FormatNumber(steps + 1) + " frames of " + std::to_string(joints) +
+              " joints over " + std::to_string(scene.characters.size()) + " character" +
+              (scene.characters.size() == 1 ? "" : "s") + " would record " + std::to_string(transforms) +
+              " joint transforms; at most " + std::to_string(kMaxRecordedTransforms) +
+              " (about 1 GiB) are kept for the export (shorten the run or lower <output fps>)";
+    return r;
+  }
+  r.steps = static_cast<int>(steps);
+  return r;
+}
 
 SceneRun::SceneRun(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)) {
   for (const SceneObstacle& o : scene_->obstacles) {

@@ -19,7 +19,7 @@
 namespace reach {
 
 struct ImportOptions {
-  double scale = 1;        // file units to m, > 0
+  double scale = 1;        // file units to m, in [kMinScale, kMaxScale] (scene_limits.h)
   UpAxis up = UpAxis::kY;  // kZ: the file's z becomes y (a -90 deg turn about x)
   // Move the model up or down so that its lowest point (skinned vertex, or
   // joint when there is no mesh) is at y = 0.

@@ -105,8 +105,17 @@ struct SceneRecording {
 
 // Runs the scene from 0 to end_time in steps of 1 / output.fps and records
 // each character's pose after every step. The roots' frames carry the
-// placement (world space), so several characters' motions line up.
+// placement (world space), so several characters' motions line up. Throws
+// std::invalid_argument with CountRunSteps's error for a run past the
+// limits (a scene LoadScene built is within them).
 SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool = nullptr);
+
+// Whether a file can be written at `path` before there is anything to
+// write: it is opened for writing (an existing file is left as it is; a new
+// one is removed again). Empty when it can, else "cannot write <path>:
+// <the system's reason>" (a name too long for the file system, a missing
+// directory, no permission, ...).
+[[nodiscard]] std::string CheckWritable(const std::string& path);
 
 // `path` for character `name` of a scene with `count` characters: the path
 // itself for one, "<stem>_<name><ext>" for several.

@@ -78,6 +78,9 @@ struct Scene {
   // when not given).
   double end_time = 0;
   int triangle_count = 0;  // over the mesh obstacles
+  // What runs otherwise than the file says, as "file:line: message": a
+  // character's missing asset replaced by its fallback.
+  std::vector<std::string> warnings;
 };
 
 // Reads the file (scene_xml.h), then builds the scene.
@@ -112,6 +115,19 @@ BehaviorDesc DescribeBehavior(const BodyBehavior& behavior, LimbKind arm, AngleU
 // names neither.
 std::string ResolveJointName(const std::string& name, const Skeleton& skeleton,
                              const std::map<std::string, int>& roles);
+
+// The steps of 1 / fps (output.fps) that take a run of `scene` from 0 to
+// `end_time` s: ceil(end_time * fps), the last step may pass it. `error`
+// says which limit a run that long would pass (scene_limits.h:
+// kMaxSceneTime, kMaxRunSteps, and kMaxRecordedTransforms over the
+// characters' joints), by how much, and what to shorten; steps is 0 then.
+// Every loop that runs a scene takes its step count from here.
+struct RunSteps {
+  int steps = 0;
+  std::string error;  // empty: within the limits
+  bool ok() const { return error.empty(); }
+};
+[[nodiscard]] RunSteps CountRunSteps(const Scene& scene, double end_time);
 
 // A scene running in a world of its own: its obstacles in a collision world,
 // its characters added, and its tasks issued as their times come.
