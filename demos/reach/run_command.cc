@@ -238,6 +238,51 @@ double ProcessCpuSeconds() {
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
+// Every file the run will write can be written (CheckWritable), so that a
+// bad name (too long for the file system, a read-only place) fails before
+// the scene plays. Directories exist by now.
+bool CheckOutputs(const RunConfig& config, const Scene& scene, const fs::path& out_dir,
+                  const std::string& name, int frames, std::ostream& err) {
+  const int count = static_cast<int>(scene.characters.size());
+  std::vector<std::pair<std::string, std::string>> files;  // what, path
+  auto own = [&](const std::string& file) { files.emplace_back("", (out_dir / file).string()); };
+  if (config.video && !FindExecutable("ffmpeg").empty()) {
+    own(name + ".mp4");
+    own(name + ".gif");
+  }
+  own(name + ".csv");
+  own("summary.txt");
+  if (config.sheet > 0) own(name + "_sheet.png");
+  if (config.frame_every > 0) {
+    char file[64];
+    std::snprintf(file, sizeof file, "_%04d.png", frames - 1);  // the longest frame number
+    files.emplace_back("", (out_dir / "frames" / (name + file)).string());
+  }
+  const OutputDesc& named = scene.output;
+  if (!named.csv.empty()) files.emplace_back("csv", named.csv);
+  if (!named.frames.empty() && config.frame_every > 0) files.emplace_back("frames", FramePath(named.frames, frames - 1));
+  for (const SceneCharacter& c : scene.characters) {
+    own(CharacterPath(name + ".bvh", c.name, count));
+    own(CharacterPath(name + ".glb", c.name, count));
+    if (!named.bvh.empty()) files.emplace_back("bvh", CharacterPath(named.bvh, c.name, count));
+    if (!named.gltf.empty()) {
+      const std::string gltf = CharacterPath(named.gltf, c.name, count);
+      files.emplace_back("gltf", gltf);
+      // A .gltf's buffer goes beside it, named by its stem.
+      if (fs::path(gltf).extension() == ".gltf")
+        files.emplace_back("gltf", fs::path(gltf).replace_extension(".bin").string());
+    }
+  }
+  for (const auto& [what, path] : files) {
+    const std::string problem = CheckWritable(path);
+    if (problem.empty()) continue;
+    err << "reach: " << (what.empty() ? std::string() : "<output " + what + ">: ") << problem
+        << " (checked before the run)\n";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string SourcePath(std::string_view relative) {
@@ -360,6 +405,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     err << "reach: cannot load the scene " << config.scene << ": " << e.what() << '\n';
     return kExitFailure;
   }
+  for (const std::string& warning : scene->warnings) err << "reach: warning: " << warning << '\n';
   const std::string name =
       SafeName(scene->desc.name.empty() ? fs::path(config.scene).stem().string() : scene->desc.name);
   const fs::path out_dir = config.out_dir.empty() ? fs::path("out") / name : fs::path(config.out_dir);
@@ -403,6 +449,19 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     return kExitFailure;
   }
 
+  // Frames: 0 is p_init, then one per step of 1 / fps.
+  const double dt = 1.0 / scene->output.fps;
+  const double end = config.end_time >= 0 ? std::min(config.end_time, scene->end_time) : scene->end_time;
+  const RunSteps counted = CountRunSteps(*scene, end);
+  if (!counted.ok()) {
+    err << "reach: " << scene->file << ": " << counted.error << '\n';
+    return kExitFailure;
+  }
+  int steps = counted.steps;
+  if (config.max_frames > 0) steps = std::min(steps, config.max_frames - 1);
+  const int frames = steps + 1;
+  if (!CheckOutputs(config, *scene, out_dir, name, frames, err)) return kExitFailure;
+
   // Renderer.
   RendererOptions ro;
   ro.width = config.width > 0 ? config.width : scene->output.width;
@@ -420,13 +479,6 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     return kExitFailure;
   }
   const Camera camera = SceneCamera(*scene);
-
-  // Frames: 0 is p_init, then one per step of 1 / fps.
-  const double dt = 1.0 / scene->output.fps;
-  const double end = config.end_time >= 0 ? std::min(config.end_time, scene->end_time) : scene->end_time;
-  int steps = static_cast<int>(std::ceil(end / dt - 1e-9));
-  if (config.max_frames > 0) steps = std::min(steps, config.max_frames - 1);
-  const int frames = steps + 1;
 
   // Video.
   std::vector<std::unique_ptr<VideoWriter>> videos;

@@ -189,9 +189,23 @@ if(REACH_BUILD_SCENE)
                  ARGS "run ${_data}/output_unwritable.xml ${_fast} --out out"
                  EXIT 1 CLEAN ${_unwritable} NO_FILES ${_unwritable}/output_unwritable.csv
                  STDERR "reach: <output bvh=./dev/null/motion.bvh.>: cannot create the directory /dev/null: ")
-  reach_cli_test(ReachRun.OutputNameThatIsADirectoryFails
+  set(_is_a_directory ${CMAKE_CURRENT_BINARY_DIR}/cwd/ReachRun.OutputNameThatIsADirectoryFailsBeforeTheRun/out)
+  reach_cli_test(ReachRun.OutputNameThatIsADirectoryFailsBeforeTheRun
                  ARGS "run ${_data}/output_is_a_directory.xml ${_fast} --out out"
-                 EXIT 1 STDERR "reach: <output csv>: [.]: cannot write the file")
+                 EXIT 1 CLEAN ${_is_a_directory} NO_FILES ${_is_a_directory}/output_is_a_directory.csv
+                 STDERR "reach: <output csv>: cannot write [.]: Is a directory [(]checked before the run[)]")
+  # Names too long for the file system fail before the run: the scene's own,
+  # and the output directory's files of a long scene name.
+  set(_too_long ${CMAKE_CURRENT_BINARY_DIR}/cwd/ReachRun.OutputNameTooLongFailsBeforeTheRun/out)
+  reach_cli_test(ReachRun.OutputNameTooLongFailsBeforeTheRun
+                 ARGS "run ${_data}/output_name_too_long.xml ${_fast} --out out"
+                 EXIT 1 CLEAN ${_too_long} NO_FILES ${_too_long}/output_name_too_long.csv
+                 STDERR "reach: <output bvh>: cannot write m+[.]bvh: File name too long [(]checked before the run[)]")
+  set(_long_scene ${CMAKE_CURRENT_BINARY_DIR}/cwd/ReachRun.LongSceneNameFailsBeforeTheRun/out)
+  reach_cli_test(ReachRun.LongSceneNameFailsBeforeTheRun
+                 ARGS "run ${_data}/long_scene_name.xml ${_fast} --sheet 4 --out out"
+                 EXIT 1 CLEAN ${_long_scene} NO_FILES ${_long_scene}/summary.txt
+                 STDERR "reach: cannot write out/s+_sheet[.]png: File name too long [(]checked before the run[)]")
   reach_cli_test(ReachRun.OutputGltfNeedsGltfOrGlb
                  ARGS "run ${_data}/output_bad_gltf.xml ${_fast} --out out"
                  EXIT 1 STDERR "reach: <output gltf=.motion.fbx.>: glTF export: .motion.fbx. needs the extension .glb or .gltf")
