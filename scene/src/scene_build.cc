@@ -580,30 +580,42 @@ class Builder {
       ImportOptions io;
       io.scale = o.scale;
       io.up = o.up;
+      const auto key = std::tuple{path, io.scale, static_cast<int>(io.up)};
+      if (const auto cached = meshes_.find(key); cached != meshes_.end()) {
+        s.mesh = cached->second;
+        return s;
+      }
+      std::shared_ptr<StaticMesh> mesh;
       try {
-        const auto key = std::tuple{path, io.scale, static_cast<int>(io.up)};
-        if (const auto cached = meshes_.find(key); cached != meshes_.end()) {
-          s.mesh = cached->second;
-          return s;
-        }
-        auto mesh = std::make_shared<StaticMesh>(ImportStaticMesh(path, io));
-        // The collision world drops zero-area triangles; a mesh of only those is empty.
-        int kept = 0;
-        for (size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
-          const Vector3d& a = mesh->vertices[static_cast<size_t>(mesh->indices[t])];
-          const Vector3d& b = mesh->vertices[static_cast<size_t>(mesh->indices[t + 1])];
-          const Vector3d& c = mesh->vertices[static_cast<size_t>(mesh->indices[t + 2])];
-          kept += (b - a).cross(c - a).norm() > 0 ? 1 : 0;
-        }
-        if (kept == 0) ThrowAt(o.where, "<mesh> 'file' " + path + ": every triangle has zero area");
-        s.mesh = std::move(mesh);
-        meshes_.emplace(key, s.mesh);
+        mesh = std::make_shared<StaticMesh>(ImportStaticMesh(path, io));
       } catch (const LoadError& e) {
-        if (e.file() == file_) throw;
         ThrowAt(o.where, "<mesh> 'file': " + std::string(e.what()));
       }
+      CheckMesh(*mesh, path, o.where);
+      s.mesh = std::move(mesh);
+      meshes_.emplace(key, s.mesh);
     }
     return s;
+  }
+
+  // What the collision world takes: finite vertices within the world's
+  // range, and some triangle of non-zero area (it drops the others).
+  static void CheckMesh(const StaticMesh& mesh, const std::string& path, const SourceLocation& where) {
+    for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+      const Vector3d& p = mesh.vertices[v];
+      if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
+        ThrowAt(where, "<mesh> 'file' " + path + ": vertex " + std::to_string(v) + " (" +
+                           xml::FormatVector<3>(p) + ", after the scale) is not within +-" +
+                           xml::FormatReadable(kMaxCoordinate) + " m");
+    }
+    int kept = 0;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      const Vector3d& a = mesh.vertices[static_cast<size_t>(mesh.indices[t])];
+      const Vector3d& b = mesh.vertices[static_cast<size_t>(mesh.indices[t + 1])];
+      const Vector3d& c = mesh.vertices[static_cast<size_t>(mesh.indices[t + 2])];
+      kept += (b - a).cross(c - a).norm() > 0 ? 1 : 0;
+    }
+    if (kept == 0) ThrowAt(where, "<mesh> 'file' " + path + ": every triangle has zero area");
   }
 
   // --- Tasks ---

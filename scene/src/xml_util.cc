@@ -43,16 +43,7 @@ bool Bound::Contains(double v) const {
 }
 
 std::string Bound::Describe() const {
-  // Whole numbers in full (100000 rather than 1e+05): people read ranges.
-  auto number = [](double v) {
-    if (v == std::floor(v) && std::abs(v) < 1e15) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.0f", v);
-      return std::string(buf);
-    }
-    return FormatNumber(v);
-  };
-  std::string s = std::string("in ") + (lo_open ? "(" : "[") + number(lo) + ", " + number(hi) +
+  std::string s = std::string("in ") + (lo_open ? "(" : "[") + FormatReadable(lo) + ", " + FormatReadable(hi) +
                   (hi_open ? ")" : "]");
   if (*unit != '\0') s += std::string(" ") + unit;
   return s;
@@ -62,6 +53,15 @@ std::string FormatNumber(double v) {
   char buf[64];
   const std::to_chars_result r = std::to_chars(buf, buf + sizeof(buf), v);
   return std::string(buf, r.ptr);
+}
+
+std::string FormatReadable(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
+  return FormatNumber(v);
 }
 
 std::string FormatNumbers(std::span<const double> values) {
@@ -243,8 +243,12 @@ std::optional<std::pair<std::string, std::string>> Element::Path(const char* nam
   std::optional<std::string> raw = Name(name);
   if (!raw) return std::nullopt;
   int depth = 0;
-  const std::string expanded =
-      ExpandVariables(*raw, context_->variables, context_->variable_depths, where(name), &depth);
+  std::string expanded;
+  try {
+    expanded = ExpandVariables(*raw, context_->variables, context_->variable_depths, where(name), &depth);
+  } catch (const LoadError& e) {
+    FailAt(name, Tag() + " '" + name + "': " + e.message());
+  }
   const std::string resolved = ResolvePath(expanded, context_->file);
   if (context_->check_files) {
     const std::string problem = FileProblem(resolved);
@@ -405,7 +409,9 @@ const tinyxml2::XMLElement* ParseRoot(tinyxml2::XMLDocument* doc, const DecodedT
                     std::string("malformed XML (") + doc->ErrorName() + ")" + detail + encoding);
   }
   const tinyxml2::XMLElement* root = doc->RootElement();
-  if (root == nullptr) throw LoadError(file, 1, "expected a " + expected + " element");
+  if (root == nullptr)
+    throw LoadError(file, 1, "the file has no element (only comments or declarations); expected a " + expected +
+                                 " element");
   if (std::string_view(root->Name()) != root_tag)
     throw LoadError(file, root->GetLineNum(),
                     "expected the root element " + expected + ", got <" + std::string(root->Name()) + ">");

@@ -46,6 +46,9 @@ struct Bound {
 
 // Shortest decimal text that reads back to the same double.
 std::string FormatNumber(double v);
+// For people: whole numbers in full (100000 rather than 1e+05), others as
+// FormatNumber.
+std::string FormatReadable(double v);
 std::string FormatNumbers(std::span<const double> values);
 template <int N>
 std::string FormatVector(const Eigen::Matrix<double, N, 1>& v) {

@@ -194,6 +194,14 @@ if(REACH_BUILD_SCENE)
                  ARGS "run ${_data}/output_is_a_directory.xml ${_fast} --out out"
                  EXIT 1 CLEAN ${_is_a_directory} NO_FILES ${_is_a_directory}/output_is_a_directory.csv
                  STDERR "reach: <output csv>: cannot write [.]: Is a directory [(]checked before the run[)]")
+  # A fallback runs, with a warning that names the missing file.
+  reach_cli_test(ReachRun.FallbackWarnsNamingTheMissingAsset
+                 ARGS "run ${_data}/fallback_missing_asset.xml ${_fast} --sheet 0 --frames none --out out"
+                 EXIT 0 STDERR "reach: warning: [^\n]*fallback_missing_asset.xml:5: character 'hero': <character> 'asset': file not found: [^\n]*/not_installed.X; the built-in character [(]fallback=.builtin:default.[)] runs instead")
+  # Times past the scene range: a message at the line, not an abort.
+  reach_cli_test(ReachRun.TaskStartPastTheRangeIsAnError
+                 ARGS "run ${_data}/task_start_too_late.xml ${_fast} --out out"
+                 EXIT 1 STDERR "task_start_too_late.xml:7: <reach> 'start' must be in [[]0, 86400[]] s, got '1e9'")
   # Names too long for the file system fail before the run: the scene's own,
   # and the output directory's files of a long scene name.
   set(_too_long ${CMAKE_CURRENT_BINARY_DIR}/cwd/ReachRun.OutputNameTooLongFailsBeforeTheRun/out)

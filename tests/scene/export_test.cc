@@ -1,6 +1,7 @@
 #include "reach/scene/export.h"
 
 #include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -179,6 +180,41 @@ TEST(RunScene, RecordsMotionAndReportThatExport) {
   }
   EXPECT_EQ(rows, static_cast<size_t>(steps));
   EXPECT_GT(reached, steps / 2);  // the right hand is on its goal most of the run
+}
+
+// A scene made in code past the loader's limits: RunScene says so instead
+// of sizing a vector from an overflowed step count (std::length_error).
+TEST(RunScene, ARunPastTheLimitsIsAnErrorBeforeItStarts) {
+  Scene s = LoadScene(kScenes + "/figure11.xml");
+  s.end_time = 1e9;
+  auto scene = std::make_shared<const Scene>(std::move(s));
+  try {
+    (void)RunScene(scene);
+    FAIL() << "ran";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("a run lasts at most 86400 s"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CheckWritable, SaysWhyAFileCannotBeWrittenAndLeavesNoTrace) {
+  const std::string dir = TempPath("reach_check_writable");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string fresh = dir + "/new.csv";
+  EXPECT_EQ(CheckWritable(fresh), "");
+  EXPECT_FALSE(std::filesystem::exists(fresh));  // removed again
+  const std::string existing = dir + "/old.csv";
+  { std::ofstream(existing) << "keep"; }
+  EXPECT_EQ(CheckWritable(existing), "");
+  std::ifstream in(existing);
+  std::string kept;
+  in >> kept;
+  EXPECT_EQ(kept, "keep");  // not truncated
+  EXPECT_EQ(CheckWritable(dir + "/" + std::string(300, 'n') + ".csv"),
+            "cannot write " + dir + "/" + std::string(300, 'n') + ".csv: File name too long");
+  EXPECT_EQ(CheckWritable(dir), "cannot write " + dir + ": Is a directory");
+  EXPECT_EQ(CheckWritable(dir + "/missing/x.csv"), "cannot write " + dir + "/missing/x.csv: No such file or directory");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CharacterPath, SuffixesTheNameOnlyForSeveralCharacters) {

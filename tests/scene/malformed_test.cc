@@ -40,6 +40,7 @@ std::string FirstLine(const std::string& path) {
       if (c != '\0' && static_cast<unsigned char>(c) < 0x80) ascii += c;
     bytes = ascii;
   }
+  if (bytes.rfind("\xEF\xBB\xBF", 0) == 0) bytes = bytes.substr(3);
   return bytes.substr(0, bytes.find_first_of("\r\n"));
 }
 
@@ -97,8 +98,9 @@ TEST(MalformedScenes, EachFailsWithItsMessageAtItsLine) {
       for (const std::string& word : Words(expected.message))
         EXPECT_NE(e.message().find(word), std::string::npos)
             << "expected: " << word << "\n     got: " << e.what();
-      // what() is "file:line: message".
-      EXPECT_EQ(std::string(e.what()), e.file() + ":" + std::to_string(e.line()) + ": " + e.message());
+      // what() is "file:line: message" ("file: message" for line 0).
+      EXPECT_EQ(std::string(e.what()),
+                e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") + ": " + e.message());
       EXPECT_TRUE(messages.insert(e.message()).second) << "the same error as another file: " << e.what();
     }
   }

@@ -1,5 +1,6 @@
 #include "reach/scene/scene.h"
 
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -7,6 +8,7 @@
 
 #include "reach/engine/default_character.h"
 #include "reach/ik/math.h"
+#include "reach/scene/scene_limits.h"
 
 namespace reach {
 namespace {
@@ -59,6 +61,99 @@ TEST(LoadScene, FallbackReplacesAMissingAssetWithTheBuiltInCharacter) {
   EXPECT_EQ(s.characters[0].asset, kBuiltinDefaultCharacter);
   EXPECT_EQ(s.characters[0].setup.character->skeleton().joint_count(),
             MakeDefaultSkeleton()->joint_count());
+  // Not silently: a warning names the file and what runs instead.
+  ASSERT_EQ(s.warnings.size(), 1u);
+  const std::string& w = s.warnings[0];
+  EXPECT_EQ(w.rfind(kScenes + "/default.xml:", 0), 0u) << w;
+  EXPECT_NE(w.find("character 'bcn': <character> 'asset': file not found: " + kScenes + "/not_installed.X"),
+            std::string::npos)
+      << w;
+  EXPECT_NE(w.find("the built-in character (fallback=\"builtin:default\") runs instead"), std::string::npos) << w;
+}
+
+TEST(LoadScene, AnAssetThatLoadsGivesNoWarning) {
+  EXPECT_TRUE(LoadScene(kScenes + "/default.xml").warnings.empty());
+}
+
+Scene BuiltinScene(double fps, double duration, int characters) {
+  SceneDesc d;
+  for (int i = 0; i < characters; ++i) {
+    CharacterDesc c;
+    c.name = "c" + std::to_string(i);
+    c.asset = kBuiltinDefaultCharacter;
+    d.characters.push_back(c);
+  }
+  d.output.fps = fps;
+  d.output.duration = duration;
+  return BuildScene(d, "run.xml");
+}
+
+// ceil(end * fps) steps, as the recording loops take them, for many seeded
+// ends and rates within the limits.
+TEST(CountRunSteps, IsTheCeilingOfTheRunsFramesWithinTheLimits) {
+  Scene s = BuiltinScene(30, 1, 1);
+  const uint64_t seed = 7117;
+  std::mt19937_64 rng(seed);
+  for (int trial = 0; trial < 1000; ++trial) {
+    s.output.fps = std::uniform_real_distribution<double>(1, 240)(rng);
+    const double end = std::uniform_real_distribution<double>(0, 600)(rng);
+    SCOPED_TRACE("seed " + std::to_string(seed) + " fps " + std::to_string(s.output.fps) + " end " +
+                 std::to_string(end));
+    const RunSteps r = CountRunSteps(s, end);
+    ASSERT_TRUE(r.ok()) << r.error;
+    const double dt = 1.0 / s.output.fps;
+    EXPECT_GE(r.steps * dt, end - 1e-9 * dt);
+    EXPECT_LT((r.steps - 1) * dt, end);
+  }
+  s.output.fps = 30;
+  EXPECT_EQ(CountRunSteps(s, 0).steps, 0);
+  EXPECT_EQ(CountRunSteps(s, 1).steps, 30);
+}
+
+TEST(CountRunSteps, EachLimitIsAnErrorNamingIt) {
+  Scene s = BuiltinScene(30, 1, 1);
+  for (const double end : {1e9, -1.0, std::nan(""), HUGE_VAL, kMaxSceneTime * 1.0000001}) {
+    const RunSteps r = CountRunSteps(s, end);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.steps, 0);
+    EXPECT_NE(r.error.find("a run lasts at most 86400 s"), std::string::npos) << r.error;
+  }
+  s.output.fps = 1000;
+  RunSteps r = CountRunSteps(s, kMaxSceneTime);
+  EXPECT_NE(r.error.find("86400000 steps; at most 1000000"), std::string::npos) << r.error;
+  s.output.fps = std::nan("");
+  r = CountRunSteps(s, 1);
+  EXPECT_NE(r.error.find("<output> 'fps' nan is not in (0, 1000]"), std::string::npos) << r.error;
+  // The recording budget counts every character's joints.
+  const Scene many = BuiltinScene(30, 1, 10);
+  const int64_t joints = 10 * many.characters[0].setup.character->skeleton().joint_count();
+  const double fits = static_cast<double>(kMaxRecordedTransforms / joints - 1) / 30;
+  EXPECT_TRUE(CountRunSteps(many, std::floor(fits)).ok());
+  r = CountRunSteps(many, std::ceil(fits) + 1);
+  EXPECT_NE(r.error.find("over 10 characters would record"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("at most 16777216 (about 1 GiB)"), std::string::npos) << r.error;
+}
+
+// A run as long as the loader allows is counted, not overflowed: the step
+// count of kMaxSceneTime at a high rate is an error, not a negative size.
+TEST(CountRunSteps, TheEndOfTheLongestSceneDoesNotOverflow) {
+  const Scene s = BuiltinScene(kMaxFps, 1, 1);
+  const RunSteps r = CountRunSteps(s, kMaxSceneTime);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.steps, 0);
+}
+
+TEST(LoadScene, ErrorsOfABehaviorFileNameTheSceneLineThatIncludesIt) {
+  const std::string dir = REACH_SOURCE_DIR "/tests/scene/malformed";
+  try {
+    LoadScene(dir + "/included_key_outside_frame.xml");
+    FAIL() << "loaded without an error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), dir + "/behaviors/outside_frame.xml");
+    EXPECT_EQ(e.line(), 5);
+    const std::string tail = "(included from " + dir + "/included_key_outside_frame.xml:4)";
+    EXPECT_EQ(e.message().substr(e.message().size() - tail.size()), tail) << e.what();
+  }
 }
 
 // A live behavior (the engine's default) described, written, read and built

@@ -2,10 +2,15 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "reach/scene/load_error.h"
 #include "reach/scene/scene_limits.h"
@@ -173,6 +178,203 @@ TEST(SceneXml, VariablesExpandAndUnknownOnesAreErrors) {
     EXPECT_EQ(e.line(), 3);
     EXPECT_NE(e.message().find("unknown variable ${nope}"), std::string::npos) << e.what();
   }
+}
+
+TEST(SceneXml, DoubledDollarIsALiteralDollar) {
+  const std::map<std::string, std::string> v = {{"a", "x"}};
+  EXPECT_EQ(ExpandVariables("${a}/$$1/$$${a}$$", v, {"f.xml", 3}), "x/$1/$x$");
+  // A literal '$' in a variable's value is not expanded again when used.
+  const SceneDesc s = ReadScene(
+      "<scene version=\"1\">\n"
+      "  <variable name=\"price\" value=\"$${a}\"/>\n"
+      "  <obstacles><mesh name=\"m\" file=\"${price}.obj\"/></obstacles>\n"
+      "</scene>\n",
+      "/tmp/s.xml", XmlReadOptions{{}, false});
+  EXPECT_EQ(s.obstacles[0].file, "${price}.obj");
+  EXPECT_EQ(s.variables[0].value, "$${a}");
+  // Written back as read: "$$" survives the round trip.
+  EXPECT_TRUE(ReadScene(WriteScene(s), "/tmp/s.xml", XmlReadOptions{{}, false}) == s);
+}
+
+// Each variable doubles the one before: the first past kMaxExpandedLength
+// fails at its own line, long before memory is in danger.
+TEST(SceneXml, VariableBombStopsAtTheFirstVariablePastTheLengthLimit) {
+  std::string xml = "<scene version=\"1\">\n  <variable name=\"v0\" value=\"x\"/>\n";
+  for (int i = 1; i <= 60; ++i)
+    xml += "  <variable name=\"v" + std::to_string(i) + "\" value=\"${v" + std::to_string(i - 1) + "}${v" +
+           std::to_string(i - 1) + "}\"/>\n";
+  xml += "</scene>\n";
+  try {
+    ReadScene(xml, "bomb.xml");
+    FAIL() << "read without an error";
+  } catch (const LoadError& e) {
+    // v12 is 4096 characters, v13 the first longer: the 14th variable, line 15.
+    EXPECT_EQ(e.line(), 15) << e.what();
+    EXPECT_NE(e.message().find("<variable> 'v13'"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("more than 4096 characters"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneXml, VariableChainsDeeperThanTheLimitFailAtTheirLine) {
+  std::string xml = "<scene version=\"1\">\n  <variable name=\"d0\" value=\"x\"/>\n";
+  for (int i = 1; i <= kMaxVariableDepth + 1; ++i)
+    xml += "  <variable name=\"d" + std::to_string(i) + "\" value=\"${d" + std::to_string(i - 1) + "}/y\"/>\n";
+  xml += "</scene>\n";
+  try {
+    ReadScene(xml, "deep.xml");
+    FAIL() << "read without an error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), kMaxVariableDepth + 3) << e.what();  // d17, the 18th variable
+    EXPECT_NE(e.message().find("levels of variables; at most " + std::to_string(kMaxVariableDepth)),
+              std::string::npos)
+        << e.what();
+  }
+  // One level less reads.
+  xml = "<scene version=\"1\">\n  <variable name=\"d0\" value=\"x\"/>\n";
+  for (int i = 1; i <= kMaxVariableDepth; ++i)
+    xml += "  <variable name=\"d" + std::to_string(i) + "\" value=\"${d" + std::to_string(i - 1) + "}/y\"/>\n";
+  EXPECT_NO_THROW(ReadScene(xml + "</scene>\n", "deep.xml"));
+}
+
+// The same scene in every encoding and line end the reader takes reads as
+// the same data, and its errors are at the same lines.
+std::string Utf16(const std::string& utf8, bool big_endian, bool bom) {
+  std::string out = bom ? (big_endian ? "\xFE\xFF" : "\xFF\xFE") : "";
+  for (size_t i = 0; i < utf8.size();) {
+    const auto b = static_cast<unsigned char>(utf8[i]);
+    uint32_t c = b;
+    int extra = b >= 0xF0 ? 3 : b >= 0xE0 ? 2 : b >= 0xC0 ? 1 : 0;
+    if (extra > 0) c = b & (0x3F >> extra);
+    for (int k = 1; k <= extra; ++k) c = (c << 6) | (static_cast<unsigned char>(utf8[i + static_cast<size_t>(k)]) & 0x3F);
+    i += static_cast<size_t>(extra) + 1;
+    auto unit = [&](uint32_t u) {
+      const char hi = static_cast<char>(u >> 8), lo = static_cast<char>(u & 0xFF);
+      out += big_endian ? std::string{hi, lo} : std::string{lo, hi};
+    };
+    if (c >= 0x10000) {
+      unit(0xD800 + ((c - 0x10000) >> 10));
+      unit(0xDC00 + ((c - 0x10000) & 0x3FF));
+    } else {
+      unit(c);
+    }
+  }
+  return out;
+}
+
+std::string WithLineEnds(const std::string& text, const std::string& end) {
+  std::string out;
+  for (char c : text) out += c == '\n' ? end : std::string(1, c);
+  return out;
+}
+
+TEST(SceneXml, EncodingsAndLineEndsReadAsTheSameScene) {
+  const std::string file = kResources + "/scenes/example.xml";
+  std::ifstream in(file, std::ios::binary);
+  const std::string utf8((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const SceneDesc reference = ReadScene(utf8, file);
+  const std::vector<std::pair<std::string, std::string>> variants = {
+      {"UTF-8 BOM", "\xEF\xBB\xBF" + utf8},
+      {"UTF-16LE BOM", Utf16(utf8, false, true)},
+      {"UTF-16BE BOM", Utf16(utf8, true, true)},
+      {"UTF-16LE", Utf16(utf8, false, false)},
+      {"UTF-16BE", Utf16(utf8, true, false)},
+      {"CRLF", WithLineEnds(utf8, "\r\n")},
+      {"CR", WithLineEnds(utf8, "\r")},
+      {"UTF-16LE CRLF", Utf16(WithLineEnds(utf8, "\r\n"), false, true)}};
+  for (const auto& [name, text] : variants) {
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(ReadScene(text, file) == reference);
+  }
+  // A name outside the BMP survives UTF-16's surrogate pairs.
+  const std::string emoji = "<scene version=\"1\" name=\"\xF0\x9F\x99\x82 r\xC3\xA9sum\xC3\xA9\"/>";
+  EXPECT_EQ(ReadScene(Utf16(emoji, false, true), "e.xml").name, "\xF0\x9F\x99\x82 r\xC3\xA9sum\xC3\xA9");
+}
+
+// Random errors placed at random lines of random files, in random line ends:
+// the error is always reported at the line it is on.
+TEST(SceneXml, ErrorLinesAreRightForEveryLineEnd) {
+  const uint64_t seed = 20240917;
+  std::mt19937_64 rng(seed);
+  for (int trial = 0; trial < 200; ++trial) {
+    SCOPED_TRACE("seed " + std::to_string(seed) + " trial " + std::to_string(trial));
+    const int before = static_cast<int>(rng() % 30), blank = static_cast<int>(rng() % 3);
+    std::string xml = "<scene version=\"1\">\n";
+    for (int i = 0; i < before; ++i)
+      xml += i % 3 == 0 ? "  <!-- a comment\n  over two lines -->\n" : "  <variable name=\"v" + std::to_string(i) + "\" value=\"x\"/>\n";
+    for (int i = 0; i < blank; ++i) xml += "\n";
+    const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.end(), '\n'));
+    xml += "  <kettle/>\n</scene>\n";
+    const char* ends[] = {"\n", "\r\n", "\r"};
+    const std::string text = WithLineEnds(xml, ends[rng() % 3]);
+    const std::string encoded = rng() % 2 == 0 ? text : Utf16(text, rng() % 2 == 0, rng() % 2 == 0);
+    try {
+      ReadScene(encoded, "lines.xml");
+      ADD_FAILURE() << "read without an error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
+  }
+}
+
+LoadError ReadFileError(const std::string& path) {
+  try {
+    ReadSceneFile(path);
+  } catch (const LoadError& e) {
+    return e;
+  }
+  ADD_FAILURE() << path << " read without an error";
+  return LoadError(path, -1, "");
+}
+
+TEST(SceneXmlFile, ADirectorySaysSo) {
+  const LoadError e = ReadFileError(kResources + "/scenes");
+  EXPECT_EQ(e.line(), 0);
+  EXPECT_NE(e.message().find("is a directory, not a file"), std::string::npos) << e.what();
+}
+
+TEST(SceneXmlFile, AMissingFileSaysSo) {
+  const LoadError e = ReadFileError(kResources + "/scenes/nowhere.xml");
+  EXPECT_NE(e.message().find("file not found: "), std::string::npos) << e.what();
+}
+
+TEST(SceneXmlFile, AnEmptyFileSaysSo) {
+  const std::string path = (std::filesystem::temp_directory_path() / "reach_empty_scene.xml").string();
+  std::ofstream(path).close();
+  const LoadError e = ReadFileError(path);
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_NE(e.message().find("the file is empty; expected a <scene> element"), std::string::npos) << e.what();
+  std::filesystem::remove(path);
+}
+
+// A FIFO would block a reader for ever: it is refused without being opened.
+TEST(SceneXmlFile, AFifoIsRefusedWithoutWaiting) {
+  const std::string path = (std::filesystem::temp_directory_path() / "reach_scene_fifo.xml").string();
+  std::filesystem::remove(path);
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  const LoadError e = ReadFileError(path);
+  EXPECT_NE(e.message().find("is not a regular file (a device, FIFO or socket)"), std::string::npos) << e.what();
+  std::filesystem::remove(path);
+}
+
+TEST(SceneXmlFile, AnUnreadableFileSaysWhy) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads any file";
+  const std::string path = (std::filesystem::temp_directory_path() / "reach_unreadable_scene.xml").string();
+  std::ofstream(path) << "<scene version=\"1\"/>";
+  std::filesystem::permissions(path, std::filesystem::perms::none);
+  const LoadError e = ReadFileError(path);
+  EXPECT_NE(e.message().find("cannot be read: Permission denied"), std::string::npos) << e.what();
+  std::filesystem::remove(path);
+}
+
+TEST(SceneXmlFile, AFileLargerThanTheLimitIsNotRead) {
+  const std::string path = (std::filesystem::temp_directory_path() / "reach_huge_scene.xml").string();
+  std::ofstream(path).close();
+  std::filesystem::resize_file(path, kMaxSceneFileBytes + 1);  // sparse: no disk used
+  const LoadError e = ReadFileError(path);
+  EXPECT_NE(e.message().find("bytes; at most " + std::to_string(kMaxSceneFileBytes) + " are read"),
+            std::string::npos)
+      << e.what();
+  std::filesystem::remove(path);
 }
 
 TEST(SceneXml, MirroredBehaviorIsForTheOtherArmAndMirrorsBack) {

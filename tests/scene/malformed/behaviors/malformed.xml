@@ -1,0 +1,3 @@
+<behavior name="x" arm="right">
+  <layout>
+</behavior>

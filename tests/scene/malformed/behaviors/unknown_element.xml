@@ -1,0 +1,6 @@
+<behavior name="x" arm="right">
+  <layout>
+    <joint name="spine_01" type="ball"/>
+  </layout>
+  <keys/>
+</behavior>

@@ -1,0 +1,2 @@
+<scene version="1">
+</scene>

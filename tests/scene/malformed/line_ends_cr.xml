@@ -1,0 +1,1 @@
+<!-- expect: 4: unknown element <urn> in <scene> --><scene version="1">  <character name="a" asset="builtin:default"/>  <urn/></scene>
