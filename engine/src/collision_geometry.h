@@ -211,8 +211,11 @@ inline bool IsRigid(const Eigen::Isometry3d& t) {
 inline bool IsValidSkeleton(std::span<const int> parents, size_t rest_count) {
   const int n = static_cast<int>(parents.size());
   if (rest_count != parents.size()) return false;
-  for (int i = 0; i < n; ++i) {
+  // Every parent in range before any walk: a walk up from bone i reaches
+  // bones after i.
+  for (int i = 0; i < n; ++i)
     if (parents[i] < -1 || parents[i] >= n) return false;
+  for (int i = 0; i < n; ++i) {
     int bone = i;
     for (int steps = 0; bone >= 0; ++steps) {
       if (steps > n) return false;  // walked more bones than exist: a cycle

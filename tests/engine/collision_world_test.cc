@@ -1059,6 +1059,12 @@ TEST(CollisionWorld, BadBodiesAreRefusedWithAReason) {
   EXPECT_EQ(world.AddBody(far, c.rest, parts).status, CollisionStatus::kInvalidSkeleton);
   EXPECT_EQ(world.AddBody(c.parents, std::span(c.rest).first(2), parts).status,
             CollisionStatus::kInvalidSkeleton);
+  // A bone whose parent comes after it, that parent's out of range: the walk
+  // up from the first bone read far past the array (collision_world fuzzer).
+  std::vector<int> later = c.parents;
+  later[0] = 2;
+  later[2] = 1 << 28;
+  EXPECT_EQ(world.AddBody(later, c.rest, parts).status, CollisionStatus::kInvalidSkeleton);
   std::vector<Isometry3d> nan_rest = c.rest;
   nan_rest[1](0, 0) = kNaN;
   EXPECT_EQ(world.AddBody(c.parents, nan_rest, parts).status, CollisionStatus::kInvalidInput);
