@@ -21,6 +21,15 @@ using xml::FormatNumber;
 
 bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
+// A CSV field as RFC 4180 writes it: quoted, quotes doubled, when it holds a
+// comma, a quote or a line break (a character named "a, b").
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 std::string BvhName(std::string name) {
   for (char& c : name)
     if (c == ' ' || c == '\t' || c == '{' || c == '}') c = '_';
@@ -115,11 +124,26 @@ void Order(const BvhLayout& l, int j, std::vector<int>* order) {
 std::string WriteBvh(const Motion& motion, double scale) {
   if (!motion.skeleton) throw std::invalid_argument("BVH export: no skeleton");
   if (motion.frames.empty()) throw std::invalid_argument("BVH export: no frames");
-  if (!(motion.frame_time > 0)) throw std::invalid_argument("BVH export: the frame time must be > 0");
+  if (!(motion.frame_time >= kMinFrameTime && motion.frame_time <= kMaxFrameTime))
+    throw std::invalid_argument("BVH export: the frame time " + FormatNumber(motion.frame_time) + " s is not in [" +
+                                FormatNumber(kMinFrameTime) + ", " + FormatNumber(kMaxFrameTime) + "]");
+  if (!(scale > 0) || !std::isfinite(scale)) throw std::invalid_argument("BVH export: the scale must be finite and > 0");
   const Skeleton& s = *motion.skeleton;
-  for (const std::vector<Transform>& f : motion.frames)
-    if (static_cast<int>(f.size()) != s.joint_count())
+  for (size_t f = 0; f < motion.frames.size(); ++f) {
+    const std::vector<Transform>& frame = motion.frames[f];
+    if (static_cast<int>(frame.size()) != s.joint_count())
       throw std::invalid_argument("BVH export: a frame does not have the skeleton's joint count");
+    // Text others can read: no "nan" or "inf", rotations that are rotations.
+    for (int j = 0; j < s.joint_count(); ++j) {
+      const Transform& t = frame[static_cast<size_t>(j)];
+      // (allFinite first: Eigen's maxCoeff may pass over a NaN.)
+      if (!t.translation.allFinite() || !std::isfinite(scale * t.translation.cwiseAbs().maxCoeff()) ||
+          !IsUnit(t.rotation))
+        throw std::invalid_argument("BVH export: frame " + std::to_string(f) + ", joint '" + s.name(j) +
+                                    "': a translation that is not finite (once scaled) or a rotation that is "
+                                    "not a unit quaternion");
+    }
+  }
   const BvhLayout l = Plan(motion);
   int root = 0;
   while (s.parent(root) >= 0) ++root;
@@ -195,8 +219,8 @@ std::string WriteReportCsv(const std::vector<FrameReport>& report, const std::ve
       out += std::string(",") + side + "_" + field;
   out += ",feet_error,weight,weight_used,corrections,body_collides,solve_us\n";
   for (const FrameReport& r : report) {
-    const std::string name = r.character < static_cast<int>(names.size())
-                                 ? names[static_cast<size_t>(r.character)]
+    const std::string name = r.character >= 0 && r.character < static_cast<int>(names.size())
+                                 ? CsvField(names[static_cast<size_t>(r.character)])
                                  : std::to_string(r.character);
     out += FormatNumber(r.time) + "," + name + "," + ToString(r.status) + "," + ToString(r.stage);
     for (const HandReport& h : r.hands) {

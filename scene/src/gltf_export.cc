@@ -77,8 +77,8 @@ void SaveGltf(const Motion& motion, const std::string& path) {
   const char* format = GltfFormat(path);
   if (!motion.skeleton) throw std::invalid_argument("glTF export: no skeleton");
   if (motion.frames.empty()) throw std::invalid_argument("glTF export: no frames");
-  if (!(motion.frame_time > 0) || !std::isfinite(motion.frame_time)) {
-    throw std::invalid_argument("glTF export: the frame time must be > 0");
+  if (!(motion.frame_time >= kMinFrameTime && motion.frame_time <= kMaxFrameTime)) {
+    throw std::invalid_argument("glTF export: the frame time must be in [1e-06, 1e+06] s");
   }
   const Skeleton& s = *motion.skeleton;
   const int n = s.joint_count();
@@ -92,6 +92,13 @@ void SaveGltf(const Motion& motion, const std::string& path) {
         throw std::invalid_argument(
             "glTF export: a frame has a non-finite (as a float) or zero transform");
       }
+    }
+  }
+  // The nodes hold the rest pose: finite as floats too.
+  for (int j = 0; j < n; ++j) {
+    if (!Finite(s.rest_local(j))) {
+      throw std::invalid_argument("glTF export: joint '" + s.name(j) +
+                                  "' has a rest transform that is not finite as a float");
     }
   }
   std::vector<std::vector<int>> children(static_cast<size_t>(n));

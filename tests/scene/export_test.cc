@@ -110,6 +110,49 @@ TEST(WriteBvh, HierarchyHasChannelsForEveryJointAndEndSites) {
   EXPECT_THROW(WriteBvh(Motion{}), std::invalid_argument);
 }
 
+// What a BVH reader could not read back is refused, not written as "nan"
+// (exporters fuzzer: a NaN among finite translations passed a maxCoeff
+// test, corpus/exporters/crash-bvh-nan-translation-passed-maxcoeff; a
+// frame time of 2.5e-308 s read back as 0).
+TEST(WriteBvh, RefusesValuesItsReadersCannotHold) {
+  std::vector<JointDef> joints(2);
+  joints[0].name = "root";
+  joints[1].name = "hip";
+  joints[1].parent = 0;
+  joints[1].rest.translation = {0, 0.1, 0};
+  Motion good;
+  good.skeleton = std::make_shared<const Skeleton>(joints);
+  good.frames.assign(3, std::vector<Transform>(2));
+  EXPECT_NO_THROW(WriteBvh(good));
+  Motion m = good;
+  m.frames[2][0].translation = {-2, std::nan(""), 2};
+  EXPECT_THROW(WriteBvh(m), std::invalid_argument);
+  m = good;
+  m.frames[1][1].rotation = Eigen::Quaterniond(0, 0, 0, 0);
+  EXPECT_THROW(WriteBvh(m), std::invalid_argument);
+  m = good;
+  m.frames[1][1].translation.x() = 1e300;
+  EXPECT_NO_THROW(WriteBvh(m));
+  EXPECT_THROW(WriteBvh(m, 1e10), std::invalid_argument);  // infinite once scaled
+  EXPECT_THROW(WriteBvh(good, std::nan("")), std::invalid_argument);
+  for (const double t : {2.5e-308, 0.0, -1.0, HUGE_VAL, kMaxFrameTime * 2}) {
+    m = good;
+    m.frame_time = t;
+    EXPECT_THROW(WriteBvh(m), std::invalid_argument) << t;
+  }
+}
+
+// A character name with a comma, quote or line break is one CSV field
+// (exporters fuzzer: "a,b" made rows of more fields than the header).
+TEST(WriteReportCsv, QuotesNamesThatWouldSplitAField) {
+  std::vector<FrameReport> report(3);
+  for (int i = 0; i < 3; ++i) report[static_cast<size_t>(i)].character = i;
+  const std::string csv = WriteReportCsv(report, {"a,b", "say \"hi\"", "two\nlines"});
+  EXPECT_NE(csv.find("\n0,\"a,b\","), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,\"say \"\"hi\"\"\","), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,\"two\nlines\","), std::string::npos) << csv;
+}
+
 TEST(RunScene, RecordsMotionAndReportThatExport) {
   auto scene = std::make_shared<const Scene>(LoadScene(kScenes + "/figure11.xml"));
   const SceneRecording rec = RunScene(scene);

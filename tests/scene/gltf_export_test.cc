@@ -153,6 +153,31 @@ TEST(SaveGltf, RejectsNonFiniteValuesAndABadFrameTime) {
   EXPECT_THROW(SaveGltf(m, TempPath("reach_gltf_bad.glb")), std::invalid_argument);
 }
 
+// A rest pose past a float's range: the nodes cannot hold it. assimp's
+// writer failed on it with a runtime_error and an empty file
+// (exporters fuzzer: corpus/exporters/crash-rest-pose-beyond-float).
+TEST(SaveGltf, RejectsARestPoseThatIsNotFiniteAsAFloat) {
+  const std::string path = TempPath("reach_gltf_bad_rest.glb");
+  fs::remove(path);
+  std::vector<JointDef> joints(2);
+  joints[0].name = "root";
+  joints[0].rest.translation = {1.36e248, 0, 0};
+  joints[1].name = "hip";
+  joints[1].parent = 0;
+  Motion m;
+  m.skeleton = std::make_shared<const Skeleton>(joints);
+  m.frames.assign(2, std::vector<Transform>(2));
+  try {
+    SaveGltf(m, path);
+    FAIL() << "written";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'root' has a rest transform that is not finite as a float"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(path));
+}
+
 TEST(SaveGltf, RejectsAnExtensionOtherThanGltfOrGlb) {
   const Motion m = RandomMotion(1, 2);
   for (const char* name :

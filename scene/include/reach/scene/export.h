@@ -18,10 +18,15 @@
 
 namespace reach {
 
+// The frame times the exporters write, s: what readers storing floats
+// (assimp, Blender) keep apart from 0 and from infinity.
+inline constexpr double kMinFrameTime = 1e-6;
+inline constexpr double kMaxFrameTime = 1e6;
+
 // A motion: every joint's local transform (as Pose::local) per frame.
 struct Motion {
   std::shared_ptr<const Skeleton> skeleton;
-  double frame_time = 1.0 / 30;  // s, > 0
+  double frame_time = 1.0 / 30;  // s, in [kMinFrameTime, kMaxFrameTime]
   std::vector<std::vector<Transform>> frames;
 };
 
@@ -34,7 +39,10 @@ struct Motion {
 // (assimp's name for a BVH end site) is written as its parent's End Site;
 // other leaves get an End Site along their bone. Spaces in joint names
 // become '_' (BVH names are single words). Throws std::invalid_argument for
-// a motion without frames or with frames of the wrong size.
+// a motion without frames, with frames of the wrong size, a frame time
+// outside [kMinFrameTime, kMaxFrameTime], a scale that is not finite and
+// > 0, a translation not finite once scaled, or a rotation that is not a
+// unit quaternion.
 std::string WriteBvh(const Motion& motion, double scale = 1.0);
 void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);  // + std::runtime_error
 
@@ -48,8 +56,9 @@ void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);
 // buffer by it) the JSON and its buffer in a .bin file beside it
 // ("walk.gltf": "walk.bin"). Values are stored as float.
 // Throws std::invalid_argument for another extension, a motion without
-// frames, frames of the wrong size or values that are not finite as floats,
-// or a skeleton with more than one root; std::runtime_error when the file
+// frames, a frame time outside [kMinFrameTime, kMaxFrameTime], frames of the
+// wrong size or values (of the frames or of the skeleton's rest pose) that
+// are not finite as floats, or a skeleton with more than one root; std::runtime_error when the file
 // cannot be written (the directory must exist).
 void SaveGltf(const Motion& motion, const std::string& path);
 // Throws SaveGltf's std::invalid_argument for a path whose extension it does
@@ -91,7 +100,8 @@ FrameReport ReportFrame(const World& world, Entity entity, int character, double
 //   right_error,right_status,right_swivel_deg,right_tests,right_arrived,
 //   left_... (the same),
 //   feet_error,weight,weight_used,corrections,body_collides,solve_us
-// `names` gives the character column (index when empty).
+// `names` gives the character column (index when empty; a name with a
+// comma, quote or line break is quoted as RFC 4180 says).
 std::string WriteReportCsv(const std::vector<FrameReport>& report,
                            const std::vector<std::string>& names = {});
 void SaveReportCsv(const std::vector<FrameReport>& report, const std::string& path,
