@@ -1,6 +1,7 @@
 #include "reach/scene/asset_import.h"
 
 #include <algorithm>
+#include <vector>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <system_error>
 #include <map>
 #include <set>
+#include <span>
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -121,12 +123,97 @@ void CheckScale(const std::string& path, double scale) {
                    ", " + xml::FormatNumber(kMaxScale) + "]");
 }
 
-const aiScene* Read(Assimp::Importer* importer, const std::string& path, unsigned flags) {
+// Where an asset's bytes are: the file `name`, or `bytes` in memory in the
+// format of the file extension `format`.
+struct Source {
+  std::string name;
+  bool memory = false;
+  std::span<const uint8_t> bytes;
+  std::string format;
+};
+
+// The start of the asset's bytes, up to `size`.
+std::string Head(const Source& source, size_t size) {
+  if (source.memory)
+    return std::string(reinterpret_cast<const char*>(source.bytes.data()), std::min(size, source.bytes.size()));
+  std::ifstream in(source.name, std::ios::binary);
+  std::string head(size, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(size));
+  head.resize(static_cast<size_t>(std::max<std::streamsize>(0, in.gcount())));
+  return head;
+}
+
+// A PLY header read as the format says: assimp's parser loops for ever on
+// a malformed property line. LoadError at the header's line otherwise.
+void CheckPlyHeader(const std::string& head, const std::string& path) {
+  static const std::set<std::string_view> kTypes = {"char",  "uchar",  "short", "ushort",  "int",     "uint",
+                                                    "float", "double", "int8",  "uint8",   "int16",   "uint16",
+                                                    "int32", "uint32", "float32", "float64"};
+  size_t pos = 0;
+  bool element = false;
+  for (int line = 1; pos < head.size(); ++line) {
+    size_t end = head.find('\n', pos);
+    if (end == std::string::npos) break;
+    std::string_view l(head.data() + pos, end - pos);
+    pos = end + 1;
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    std::vector<std::string_view> words;
+    for (size_t i = 0; i < l.size();) {
+      while (i < l.size() && (l[i] == ' ' || l[i] == '\t')) ++i;
+      size_t j = i;
+      while (j < l.size() && l[j] != ' ' && l[j] != '\t') ++j;
+      if (j > i) words.push_back(l.substr(i, j - i));
+      i = j;
+    }
+    auto fail = [&](const std::string& why) {
+      throw LoadError(path, line, "PLY header: " + why + ", got '" + std::string(l.substr(0, 80)) + "'");
+    };
+    auto count = [](std::string_view w) {
+      return !w.empty() && w.size() <= 18 && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    if (line == 1) {
+      if (words.size() != 1 || words[0] != "ply") fail("expected 'ply'");
+    } else if (words.empty() || words[0] == "comment" || words[0] == "obj_info") {
+    } else if (words[0] == "format") {
+      if (words.size() != 3 || (words[1] != "ascii" && words[1] != "binary_little_endian" &&
+                                words[1] != "binary_big_endian"))
+        fail("expected 'format ascii|binary_little_endian|binary_big_endian VERSION'");
+    } else if (words[0] == "element") {
+      if (words.size() != 3 || !count(words[2])) fail("expected 'element NAME COUNT'");
+      element = true;
+    } else if (words[0] == "property") {
+      if (!element) fail("a property before any element");
+      const bool list = words.size() == 5 && words[1] == "list" && kTypes.count(words[2]) != 0 &&
+                        kTypes.count(words[3]) != 0;
+      if (!list && (words.size() != 3 || kTypes.count(words[1]) == 0))
+        fail("expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
+    } else if (words[0] == "end_header") {
+      return;
+    } else {
+      fail("expected comment, obj_info, format, element, property or end_header");
+    }
+  }
+  throw LoadError(path, 0, "PLY header: no end_header in its first " + std::to_string(head.size()) + " bytes");
+}
+
+const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned flags) {
+  const std::string& path = source.name;
+  constexpr size_t kPlyHeader = 64 * 1024;
+  const std::string head = Head(source, kPlyHeader);
+  // assimp's PLY reader takes any file whose first three bytes are "ply" in
+  // any case (a binary STL whose header starts so would be refused too).
+  if (head.size() >= 3 && std::tolower(static_cast<unsigned char>(head[0])) == 'p' &&
+      std::tolower(static_cast<unsigned char>(head[1])) == 'l' &&
+      std::tolower(static_cast<unsigned char>(head[2])) == 'y')
+    CheckPlyHeader(head, path);
   // No stick-figure mesh for bare skeletons (BVH), no FBX pivot helper nodes.
   importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   importer->SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
-  const aiScene* scene = importer->ReadFile(path, flags);
+  if (source.memory && source.bytes.empty()) Fail(path, "no bytes to read");
+  const aiScene* scene = source.memory ? importer->ReadFileFromMemory(source.bytes.data(), source.bytes.size(),
+                                                                      flags, source.format.c_str())
+                                       : importer->ReadFile(path, flags);
   if (scene == nullptr) Fail(path, std::string("assimp cannot read the file: ") + importer->GetErrorString());
   if (scene->mRootNode == nullptr) Fail(path, "the file has no node hierarchy");
   return scene;
@@ -167,11 +254,14 @@ Matrix3d UpAxisRotation(UpAxis up) {
   return r;
 }
 
-ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& options) {
+namespace {
+
+ImportedCharacter ImportCharacterFrom(const Source& source, const ImportOptions& options) {
+  const std::string& path = source.name;
   CheckScale(path, options.scale);
   Assimp::Importer importer;
   const aiScene* scene =
-      Read(&importer, path,
+      Read(&importer, source,
            aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_LimitBoneWeights |
                aiProcess_GenSmoothNormals | aiProcess_SortByPType);
 
@@ -435,6 +525,17 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
   return out;
 }
 
+}  // namespace
+
+ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& options) {
+  return ImportCharacterFrom(Source{path, false, {}, {}}, options);
+}
+
+ImportedCharacter ImportCharacterFromMemory(std::span<const uint8_t> data, const std::string& format,
+                                            const std::string& name, const ImportOptions& options) {
+  return ImportCharacterFrom(Source{name, true, data, format}, options);
+}
+
 namespace {
 
 bool HasExtension(const std::string& path, const char* ext) {
@@ -451,10 +552,7 @@ bool HasExtension(const std::string& path, const char* ext) {
 // groups, materials) is skipped. Our own reader, not assimp's: assimp's
 // fills a 16 MB line cache on each read, which the first load of a scene
 // pays in page faults (most of its time on a VM).
-StaticMesh ReadObj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail(path, "cannot open the file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+StaticMesh ParseObj(std::string_view text, const std::string& path) {
   StaticMesh out;
   std::vector<int> face;
   int line = 0;
@@ -508,11 +606,19 @@ StaticMesh ReadObj(const std::string& path) {
   return out;
 }
 
-StaticMesh ReadWithAssimp(const std::string& path) {
+StaticMesh ReadObj(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) Fail(path, "cannot open the file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return ParseObj(text, path);
+}
+
+StaticMesh ReadWithAssimp(const Source& source) {
+  const std::string& path = source.name;
   Assimp::Importer importer;
   // No vertex welding: the collision world takes duplicated vertices
   // (closed meshes included), and welding is most of the load time.
-  const aiScene* scene = Read(&importer, path,
+  const aiScene* scene = Read(&importer, source,
                               aiProcess_Triangulate | aiProcess_PreTransformVertices |
                                   aiProcess_SortByPType | aiProcess_ValidateDataStructure);
   StaticMesh out;
@@ -533,9 +639,10 @@ StaticMesh ReadWithAssimp(const std::string& path) {
 
 }  // namespace
 
-StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
-  CheckScale(path, options.scale);
-  StaticMesh out = HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(path);
+namespace {
+
+// The import's scale, up axis and grounding applied to a mesh as read.
+StaticMesh Converted(StaticMesh out, const ImportOptions& options) {
   const Matrix3d c = options.scale * UpAxisRotation(options.up);
   for (Vector3d& v : out.vertices) v = c * v;
   if (options.ground) {
@@ -544,6 +651,22 @@ StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& option
     for (Vector3d& v : out.vertices) v.y() -= lowest;
   }
   return out;
+}
+
+}  // namespace
+
+StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
+  CheckScale(path, options.scale);
+  return Converted(HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(Source{path, false, {}, {}}), options);
+}
+
+StaticMesh ImportStaticMeshFromMemory(std::span<const uint8_t> data, const std::string& format,
+                                      const std::string& name, const ImportOptions& options) {
+  CheckScale(name, options.scale);
+  if (HasExtension("." + format, "obj"))
+    return Converted(ParseObj(std::string_view(reinterpret_cast<const char*>(data.data()), data.size()), name),
+                     options);
+  return Converted(ReadWithAssimp(Source{name, true, data, format}), options);
 }
 
 }  // namespace reach

@@ -2,6 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <span>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -125,6 +129,102 @@ TEST(ImportCharacter, MissingOrUnreadableFileIsALoadError) {
     FAIL() << "no error";
   } catch (const LoadError& e) {
     EXPECT_NE(e.message().find("no skeleton"), std::string::npos) << e.what();
+  }
+}
+
+std::vector<uint8_t> Bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// From memory, the same as from the file: every joint, vertex and frame.
+TEST(ImportCharacter, FromMemoryIsTheSameAsFromTheFile) {
+  for (const auto& [file, format] : {std::pair{kBcn, "x"}, std::pair{kCmu, "bvh"},
+                                     std::pair{kModels + "/FBX/huesitos.fbx", "fbx"}}) {
+    SCOPED_TRACE(file);
+    const ImportedCharacter a = ImportCharacter(file);
+    const ImportedCharacter b = ImportCharacterFromMemory(Bytes(file), format, "in memory");
+    ASSERT_EQ(a.skeleton->joint_count(), b.skeleton->joint_count());
+    for (int j = 0; j < a.skeleton->joint_count(); ++j) {
+      EXPECT_EQ(a.skeleton->name(j), b.skeleton->name(j));
+      EXPECT_TRUE(a.skeleton->rest_local(j).translation == b.skeleton->rest_local(j).translation);
+    }
+    ASSERT_EQ(a.meshes.size(), b.meshes.size());
+    for (size_t m = 0; m < a.meshes.size(); ++m) EXPECT_TRUE(a.meshes[m].vertices == b.meshes[m].vertices);
+    ASSERT_EQ(a.frames.size(), b.frames.size());
+    EXPECT_EQ(a.frame_time, b.frame_time);
+  }
+  try {
+    ImportCharacterFromMemory({}, "x", "nothing");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), "nothing");
+    EXPECT_NE(e.message().find("no bytes to read"), std::string::npos) << e.what();
+  }
+  const std::string text = "not a model at all";
+  try {
+    ImportCharacterFromMemory(std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()), "fbx", "junk");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), "junk");
+    EXPECT_NE(e.message().find("assimp cannot read the file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ImportStaticMesh, FromMemoryIsTheSameAsFromTheFile) {
+  const std::string room = REACH_SOURCE_DIR "/resources/meshes/environment.obj";
+  for (const auto& [file, format] : {std::pair{room, "obj"}, std::pair{kModels + "/STL/Spider_binary.stl", "stl"},
+                                     std::pair{kModels + "/PLY/cube.ply", "ply"}}) {
+    SCOPED_TRACE(file);
+    ImportOptions o;
+    o.scale = 0.5;
+    o.up = UpAxis::kZ;
+    const StaticMesh a = ImportStaticMesh(file, o);
+    const StaticMesh b = ImportStaticMeshFromMemory(Bytes(file), format, "in memory", o);
+    EXPECT_TRUE(a.vertices == b.vertices);
+    EXPECT_TRUE(a.indices == b.indices);
+  }
+  // An OBJ's errors name the memory's name and the line.
+  const std::string obj = "v 0 0 0\nv 1 0 0\nf 1 2 3\n";
+  try {
+    ImportStaticMeshFromMemory(std::span(reinterpret_cast<const uint8_t*>(obj.data()), obj.size()), "obj", "mem.obj");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), "mem.obj");
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
+// assimp's PLY reader loops for ever on a malformed property line (the
+// asset_import fuzzer's corpus/asset_import/timeout-ply-bad-property; this
+// test hangs without the check, and ctest's timeout fails it): the header
+// is checked first, an error at its line, whatever the extension.
+TEST(ImportStaticMesh, AMalformedPlyHeaderIsAnErrorAtItsLine) {
+  // The fuzzer's input, as assimp hangs on it.
+  const std::string text =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 2\npropertad\n\t\t{\n\t\t\tOFFSET 0 8 0\n\t\t\tCHANNELS 3 Zrotation Xrotat0 0\n0 1 0\n0 0 1\n"
+      "3 0 1 2\n3 0 2 3\n";
+  for (const char* name : {"reach_bad_header.ply", "reach_bad_header.stl"}) {
+    SCOPED_TRACE(name);
+    const std::string path = (std::filesystem::temp_directory_path() / name).string();
+    std::ofstream(path) << text;
+    try {
+      ImportStaticMesh(path);
+      FAIL() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.line(), 8) << e.what();
+      EXPECT_NE(e.message().find("PLY header: expected comment, obj_info, format, element, property or end_header"),
+                std::string::npos)
+          << e.what();
+    }
+    std::filesystem::remove(path);
+  }
+  try {
+    ImportCharacterFromMemory(std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()), "ply", "mem");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 8) << e.what();
   }
 }
 

@@ -5,7 +5,9 @@
 // file's nodes goes into the positions, not into the joint frames.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,16 @@ struct StaticMesh {
 // dropped). Throws LoadError(path, 0, ...) when assimp cannot read it or it
 // has no triangles.
 StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options = {});
+
+// The same from bytes in memory (an archive's entry, a download): `format`
+// is the file extension of their format ("glb", "fbx", "dae", "x", "bvh",
+// "stl", "obj", ...; assimp also looks at the bytes), `name` names them in
+// messages (LoadError(name, 0, ...)). A format whose files refer to others
+// (a .gltf's .bin) needs them embedded.
+ImportedCharacter ImportCharacterFromMemory(std::span<const uint8_t> data, const std::string& format,
+                                            const std::string& name, const ImportOptions& options = {});
+StaticMesh ImportStaticMeshFromMemory(std::span<const uint8_t> data, const std::string& format,
+                                      const std::string& name, const ImportOptions& options = {});
 
 // The rotation that takes the file's frame to the y-up world.
 Eigen::Matrix3d UpAxisRotation(UpAxis up);
