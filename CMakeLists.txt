@@ -14,7 +14,7 @@ option(REACH_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(REACH_BUILD_BENCH "Build the Google Benchmark suite (tests/bench)" ${PROJECT_IS_TOP_LEVEL})
 option(REACH_BUILD_ENGINE "Build reach::engine (needs Bullet)" ON)
 option(REACH_BUILD_DEMOS "Build the command-line programs in demos/" ON)
-option(REACH_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(REACH_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (with float-cast-overflow)" OFF)
 option(REACH_WARNINGS_AS_ERRORS "Treat compiler warnings in the project's own code as errors" OFF)
 option(REACH_BUILD_SCENE "Build reach::scene (needs tinyxml2, assimp)" ${REACH_BUILD_ENGINE})
 # reach::render and the scene commands of `reach` need reach::scene; without
@@ -27,8 +27,11 @@ include(GNUInstallDirs)
 include(cmake/ReachWarnings.cmake)
 
 if(REACH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow is not in UBSan's default set: a double beyond the
+  # integer it is converted to (a frame count from a time) is undefined.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -6,8 +6,8 @@
 # report; the input that did it is left in build-fuzz/fuzz-artifacts/<name>/
 # (timed runs), fuzz-artifacts/replay/<name>/ or fuzz-artifacts/open/<name>/,
 # never in the working directory (libFuzzer's default).
-# scripts/test.sh runs it last, with the CI budget of 60 s per target (7
-# targets, 2 at a time: about 4 min after the build); locally run longer,
+# scripts/test.sh runs it last, with the CI budget of 60 s per target (11
+# targets, 2 at a time: about 6 min after the build); locally run longer,
 # e.g. 600 s for the 10-minute run:
 #   FUZZ_SECONDS=600 FUZZ_SEED=0 scripts/fuzz.sh
 #
@@ -81,6 +81,8 @@ built_time=$(date +%s)
 echo "fuzz: built ${#build_targets[@]} targets in $((built_time - start_time)) s"
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+# Leaks inside assimp's own loaders are not ours (tests/fuzz/lsan.supp).
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # -timeout: one input taking longer is a finding (hang); generous, because
 # the machine running this may be shared.

@@ -19,9 +19,9 @@ function(reach_fuzzer name)
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} reach_warnings)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${ARG_INCLUDES})
   # The targets themselves are always instrumented, whatever the libraries got.
-  target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined,float-cast-overflow)
   target_compile_definitions(${target} PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Replays the committed corpus once (-runs=0 runs each input, no mutation).
   if(NOT IS_DIRECTORY ${REACH_FUZZ_CORPUS_DIR}/${name})
@@ -30,7 +30,8 @@ function(reach_fuzzer name)
   add_test(NAME Fuzz.${name}.ReplaysCorpus
            COMMAND ${target} -runs=0 -rss_limit_mb=2048 -timeout=10
                    ${REACH_FUZZ_CORPUS_DIR}/${name})
-  set_tests_properties(Fuzz.${name}.ReplaysCorpus PROPERTIES LABELS fuzz TIMEOUT 300)
+  set_tests_properties(Fuzz.${name}.ReplaysCorpus PROPERTIES LABELS fuzz TIMEOUT 300
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   set_property(GLOBAL APPEND PROPERTY REACH_FUZZERS ${name})
 endfunction()
 
@@ -38,6 +39,12 @@ reach_fuzzer(ik_solve LIBS reach::ik)
 reach_fuzzer(ik_behavior LIBS reach::ik)
 reach_fuzzer(ik_motion LIBS reach::ik)
 reach_fuzzer(ik_swing_twist LIBS reach::ik)
+
+# The engine's API in random sequences, and the collision world's.
+if(REACH_BUILD_ENGINE)
+  reach_fuzzer(engine_api LIBS reach::engine)
+  reach_fuzzer(collision_world LIBS reach::engine)
+endif()
 
 # `reach ik`'s CSV reader and command, compiled in (demos/reach has no library).
 if(REACH_BUILD_DEMOS)
@@ -51,6 +58,9 @@ endif()
 if(REACH_BUILD_SCENE)
   reach_fuzzer(scene_xml LIBS reach::scene)
   reach_fuzzer(behavior_xml LIBS reach::scene)
+  # Asset import from memory, and the exporters (BVH, glTF, CSV, frame names).
+  reach_fuzzer(asset_import LIBS reach::scene)
+  reach_fuzzer(exporters LIBS reach::scene)
 endif()
 
 # The targets configured, for scripts/fuzz.sh.

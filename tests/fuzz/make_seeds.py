@@ -430,6 +430,330 @@ def xml_seeds():
         write(t, "resources-" + name, open(os.path.join(root, "resources", "behaviors", name)).read())
     write(t, "tiny-left-radians.xml", TINY_BEHAVIOR)
 
+    # The loader's bad-input classes: line ends, encodings, variable bombs.
+    t = "scene_xml"
+    crlf = BUILTIN_SCENE.replace("\n", "\r\n")
+    write(t, "crlf.xml", crlf)
+    write(t, "cr-only.xml", BUILTIN_SCENE.replace("\n", "\r"))
+    write(t, "utf16le-bom.xml", b"\xff\xfe" + BUILTIN_SCENE.encode("utf-16-le"))
+    write(t, "utf16be.xml", BUILTIN_SCENE.encode("utf-16-be"))
+    bomb = '<scene version="1">\n  <variable name="v0" value="xy"/>\n'
+    for i in range(1, 16):
+        bomb += '  <variable name="v%d" value="${v%d}${v%d}$$"/>\n' % (i, i - 1, i - 1)
+    write(t, "variable-bomb.xml", bomb + "</scene>\n")
+
+
+# ------------------------------------------------------------- engine_api
+
+def vec(*xs):
+    return b"".join(D(x) for x in xs)
+
+
+def add_character(mask, settings=b"", weight=b"", collision=b""):
+    """AddCharacter (op 0): ReadSetup's fields in its order."""
+    out = B(0) + B(mask)
+    if mask & 1:
+        out += vec(0.5, 0, -0.5) + B(0)  # placement, identity rotation
+    if mask & 16:
+        out += settings
+    if mask & 32:
+        out += weight
+    if mask & 64:
+        out += collision
+    return out
+
+
+def set_target(pick, hand, pos, animate=1, duration=None, orientation=None):
+    out = B(2) + B(pick) + B(hand) + B(1) + vec(*pos)
+    out += B(1 if orientation else 0)
+    out += (B(2) + vec(*orientation)) if orientation else B(0)
+    out += B(animate)
+    out += (B(1) + D(duration)) if duration is not None else B(0)
+    return out
+
+
+def tick(dt, collide=1, grain=0):
+    return B(6) + D(dt) + B(collide) + B(grain)
+
+
+def engine_seeds():
+    t = "engine_api"
+    clear_seeds(t)
+    reach = add_character(2 | 4 | 8 | 64, collision=B(1) + B(1))
+    reach += set_target(0, 0, (0.3, 0.2, 0.4), duration=0.5)
+    reach += b"".join(tick(1 / 30) for _ in range(8))
+    reach += set_target(0, 1, (-0.3, 0.1, 0.35), orientation=(1, 0, 0, 0))
+    reach += b"".join(tick(1 / 30) for _ in range(8))
+    write(t, "one-character-two-hands", reach)
+    bad = add_character(2 | 4)
+    bad += set_target(0, 0, (math.nan, 0, 0))
+    bad += set_target(7, 0, (0.1, 0.1, 0.1)) + B(1)  # a handle that never was
+    bad += tick(math.nan) + tick(-1) + tick(1e300) + tick(0)
+    bad += B(1) + B(0)  # RemoveCharacter(the character)
+    bad += set_target(0, 0, (0.1, 0.1, 0.1)) + B(4) + B(0) + B(0) + tick(1 / 60)
+    write(t, "bad-targets-stale-handles-odd-dt", bad)
+    two = add_character(2 | 4 | 8 | 64, collision=B(0) + B(2))
+    two += add_character(16 | 1, settings=B(2) + B(0))  # correction_steps -2: refused
+    two += add_character(1 | 2 | 4 | 32, weight=B(0) + D(0.7) + D(0.8) + D(0.5))
+    two += B(5) + vec(0.3, 1.0, 0.4) + D(0.1) + B(1)  # a ball where the hand goes
+    two += set_target(0, 0, (0.3, 0.0, 0.4)) + set_target(1, 0, (0.6, 0.1, -0.1))
+    two += b"".join(tick(1 / 30, grain=1) for _ in range(10))
+    write(t, "two-characters-an-obstacle", two)
+
+
+# -------------------------------------------------------- collision_world
+
+def pose(t=(0, 0, 0), kind=0, q=None):
+    out = vec(*t) + B(kind)
+    if kind in (1, 2):
+        out += vec(*q)
+    return out
+
+
+def collision_seeds():
+    t = "collision_world"
+    clear_seeds(t)
+    s = B(0) + B(0) + B(2) + pose((0, 0.7, 0.5)) + vec(0.5, 0.05, 0.3)  # box "table"
+    s += B(0) + B(1) + B(1) + pose((0.3, 1.2, 0.4)) + D(0.1)  # sphere "a"
+    s += B(1) + B(2) + B(0) + pose((0, 1, 0), 1, (0.9, 0.1, 0, 0)) + D(0.05) + D(0.4)  # capsule
+    # A mesh: 4 vertices, 2 triangles.
+    s += B(2) + pose((0, 0, 0)) + B(4)
+    for v in ((0, 0, 0), (1, 0, 0), (0, 0, 1), (1, 0, 1)):
+        s += B(1) + vec(*v)
+    s += B(6) + b"".join(B(1) + B(i) for i in (0, 1, 2, 1, 3, 2)) + B(0) + B(2)
+    # A body: a chain of 3 bones, 3 capsules and a hull.
+    s += B(4) + B(3) + B(1) * 3 + B(1) + B(1) * 3 + B(1) + B(4)
+    for bone in range(3):
+        s += B(3) + B(1) + B(bone) + B(1) + vec(0, 0, 0) + vec(0, 0.25, 0) + D(0.05)
+    s += B(5) + B(1) + B(2) + B(0) + B(4) + b"".join(B(1) + vec(*p) for p in
+                                                    ((0, 0, 0), (0.1, 0, 0), (0, 0.1, 0), (0, 0, 0.1)))
+    s += B(2) + B(1) + D(0.0) + B(1) + B(3) + B(4)  # filter: hops 1, an ignored pair
+    # Bones moved, queries of the body and of placed parts, pair switches.
+    s += B(6) + B(2) + B(0) + B(1) + pose((0, 0.5, 0.5)) * 3
+    s += B(7) + B(2) + B(0) + B(1) + B(1) + B(1) + D(0.01) + B(1) + B(1) + B(1) + pose((0.2, 0.7, 0.5)) + B(8)
+    s += B(7) + B(2) + B(0) + B(1) + B(1) + B(1) + D(0.0) + B(0) + B(8) + B(1)
+    s += B(9) + B(2) + B(0) + B(1) + B(3) + B(1)
+    s += B(3) + B(2) + B(0) + B(5) + B(2) + B(0)  # remove an obstacle, then the body
+    write(t, "obstacles-body-queries", s)
+    bad = B(0) + B(0) + B(0) + vec(math.nan, 0, 0) + B(0) + vec(1, 1, 1)
+    bad += B(0) + B(0) + B(0) + pose((0, 0, 0), 3) + B(0) + B(0) + vec(1, 1, 1)  # scaled: not rigid
+    bad += B(1) + B(1) + B(0) + pose() + D(-1)
+    bad += B(2) + pose() + B(3) + (B(1) + vec(0, 0, 0)) * 3 + B(3) + B(0) + B(7) + B(0) + B(5) + B(0) + B(3) + B(0) + B(0)
+    bad += B(4) + B(3) + B(0) + B(9) + B(1) + B(1) + B(1) + B(1) + B(1) + B(1) + B(0)  # a cycle
+    bad += B(3) + B(0) + B(5) + B(1) + B(7) + B(1) + B(0)  # unknown ids
+    write(t, "bad-inputs-unknown-ids", bad)
+
+
+# ----------------------------------------------------------- asset_import
+
+FORMATS = ["x", "bvh", "fbx", "glb", "gltf", "dae", "obj", "stl", "ply"]
+
+SMALL_BVH = """HIERARCHY
+ROOT Hips
+{
+\tOFFSET 0 0 0
+\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+\tJOINT Spine
+\t{
+\t\tOFFSET 0 10 0
+\t\tCHANNELS 3 Zrotation Xrotation Yrotation
+\t\tJOINT Head
+\t\t{
+\t\t\tOFFSET 0 8 0
+\t\t\tCHANNELS 3 Zrotation Xrotation Yrotation
+\t\t\tEnd Site
+\t\t\t{
+\t\t\t\tOFFSET 0 4 0
+\t\t\t}
+\t\t}
+\t}
+\tJOINT LeftUpLeg
+\t{
+\t\tOFFSET 3 0 0
+\t\tCHANNELS 3 Zrotation Xrotation Yrotation
+\t\tEnd Site
+\t\t{
+\t\t\tOFFSET 0 -15 0
+\t\t}
+\t}
+}
+MOTION
+Frames: 3
+Frame Time: 0.0333333
+0 30 0 0 0 0 0 0 0 0 0 0 0 0 0
+1 30 0 10 0 5 5 0 0 0 10 0 -20 0 0
+2 30 0 20 0 10 10 0 0 0 20 0 -40 0 0
+"""
+
+SMALL_OBJ = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1/1/1 4//1 2\n"
+SMALL_STL = """solid t
+facet normal 0 0 1
+ outer loop
+  vertex 0 0 0
+  vertex 1 0 0
+  vertex 0 1 0
+ endloop
+endfacet
+endsolid t
+"""
+SMALL_PLY = """ply
+format ascii 1.0
+element vertex 4
+property float x
+property float y
+property float z
+element face 2
+property list uchar int vertex_indices
+end_header
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+3 0 1 2
+3 0 2 3
+"""
+SMALL_DAE = """<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit meter="1"/><up_axis>Y_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="tri"><mesh>
+      <source id="p"><float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array>
+        <technique_common><accessor source="#pa" count="3" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+        </accessor></technique_common></source>
+      <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+      <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="s">
+      <node id="root" name="root"><translate>0 1 0</translate>
+        <node id="arm" name="arm"><rotate>0 0 1 30</rotate><instance_geometry url="#tri"/></node>
+      </node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+"""
+
+
+def skinned_gltf():
+    """A two-joint skinned triangle with a rotation animation, as glTF JSON
+    and as GLB (the same JSON, the buffer in the binary chunk)."""
+    import base64
+    import json
+    positions = struct.pack("<9f", 0, 0, 0, 0.1, 0, 0, 0, 0.5, 0)
+    joints = struct.pack("<12B", 0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0)
+    weights = struct.pack("<12f", 1, 0, 0, 0, 0.5, 0.5, 0, 0, 1, 0, 0, 0)
+    indices = struct.pack("<3H", 0, 1, 2) + b"\0\0"
+    inverse_bind = struct.pack("<16f", 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1) + \
+        struct.pack("<16f", 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -0.25, 0, 1)
+    times = struct.pack("<2f", 0, 1)
+    rotations = struct.pack("<8f", 0, 0, 0, 1, 0, 0, 0.3826834, 0.9238795)
+    parts = [positions, joints, weights, indices, inverse_bind, times, rotations]
+    offsets, blob = [], b""
+    for p in parts:
+        offsets.append(len(blob))
+        blob += p
+    views = [{"buffer": 0, "byteOffset": o, "byteLength": len(p)} for o, p in zip(offsets, parts)]
+    views[3]["byteLength"] = 6
+    gltf = {
+        "asset": {"version": "2.0"},
+        "scene": 0, "scenes": [{"nodes": [0, 1]}],
+        "nodes": [{"mesh": 0, "skin": 0}, {"name": "hip", "children": [2]},
+                  {"name": "knee", "translation": [0, 0.25, 0]}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "JOINTS_0": 1, "WEIGHTS_0": 2}, "indices": 3}]}],
+        "skins": [{"joints": [1, 2], "inverseBindMatrices": 4}],
+        "animations": [{"samplers": [{"input": 5, "output": 6, "interpolation": "LINEAR"}],
+                        "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}]}],
+        "buffers": [{"byteLength": len(blob)}],
+        "bufferViews": views,
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [0.1, 0.5, 0]},
+            {"bufferView": 1, "componentType": 5121, "count": 3, "type": "VEC4"},
+            {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC4"},
+            {"bufferView": 3, "componentType": 5123, "count": 3, "type": "SCALAR"},
+            {"bufferView": 4, "componentType": 5126, "count": 2, "type": "MAT4"},
+            {"bufferView": 5, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0], "max": [1]},
+            {"bufferView": 6, "componentType": 5126, "count": 2, "type": "VEC4"}],
+    }
+    embedded = dict(gltf)
+    embedded["buffers"] = [{"byteLength": len(blob),
+                            "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}]
+    text = json.dumps(embedded, separators=(",", ":")).encode()
+    js = json.dumps(gltf, separators=(",", ":")).encode()
+    js += b" " * (-len(js) % 4)
+    blob += b"\0" * (-len(blob) % 4)
+    glb = struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(js) + 8 + len(blob))
+    glb += struct.pack("<I4s", len(js), b"JSON") + js + struct.pack("<I4s", len(blob), b"BIN\0") + blob
+    return text, glb
+
+
+def asset(name, fmt, how, data):
+    write("asset_import", name, B(FORMATS.index(fmt)) + B(how) + (data.encode() if isinstance(data, str) else data))
+
+
+def asset_seeds():
+    clear_seeds("asset_import")
+    text, glb = skinned_gltf()
+    asset("skinned.gltf", "gltf", 0, text)
+    asset("skinned.glb", "glb", 16, glb)
+    asset("skinned-z-up.glb", "glb", 8, glb)
+    asset("small.bvh", "bvh", 2 | 16 | 32, SMALL_BVH)
+    asset("small-mesh.bvh", "bvh", 1, SMALL_BVH)
+    asset("small.obj", "obj", 1, SMALL_OBJ)
+    asset("small.stl", "stl", 1, SMALL_STL)
+    asset("small.ply", "ply", 1 | 8, SMALL_PLY)
+    asset("small.dae", "dae", 1, SMALL_DAE)
+    asset("small-character.dae", "dae", 0, SMALL_DAE)
+    asset("obj-as-character.obj", "obj", 0, SMALL_OBJ)
+
+
+# -------------------------------------------------------------- exporters
+
+def joint(name, parent_byte=1, t=(0, 0.2, 0), rotation=None):
+    out = B(name) + B(parent_byte) + vec(*t)
+    out += (B(2) + vec(*rotation)) if rotation else B(0)
+    return out
+
+
+def motion_frames(joints, frames, change):
+    out = B(1) + B(frames)  # frame time 1/30
+    for f in range(frames):
+        out += B(1)  # no extra joint
+        for j in range(joints):
+            out += change(f, j)
+    return out
+
+
+def exporter_seeds():
+    t = "exporters"
+    clear_seeds(t)
+    names = (0, 1, 7, 8, 10)  # root, hip, spine, arm, hand
+    skeleton = B(len(names) - 1) + b"".join(joint(n, t=(0, 0.1 * i, 0)) for i, n in enumerate(names))
+    def turn(f, j):
+        return B(1) + B(2) + vec(math.cos(0.1 * f * j), math.sin(0.1 * f * j), 0.1, 0)
+    def move(f, j):
+        return B(3) + B(2) + vec(1, 0.05 * f, 0, 0) + vec(0.01 * f, 0.1 * j, 0) if j == 0 else B(0)
+    write(t, "bvh-turns", B(0) + skeleton + motion_frames(len(names), 4, turn))
+    write(t, "bvh-root-moves", B(0) + skeleton + motion_frames(len(names), 3, move))
+    write(t, "gltf-turns", B(1) + skeleton + motion_frames(len(names), 4, turn))
+    odd = B(5) + joint(2) + joint(3) + joint(4) + joint(5) + joint(6) + joint(11)  # spaces, braces, end sites
+    write(t, "bvh-odd-names", B(0) + odd + motion_frames(6, 2, turn))
+    write(t, "gltf-odd-names", B(1) + odd + motion_frames(6, 2, turn))
+    nan = B(1) + B(1) + B(1) + B(2) + vec(math.nan, 0, 0, 0) + B(0)
+    write(t, "bvh-nan", B(0) + B(1) + joint(0) + joint(1) + nan)
+    write(t, "gltf-huge", B(1) + B(1) + joint(0) + joint(1) + B(1) + B(1) + B(1) + B(2) + vec(0, 0, 0) + B(0))
+    write(t, "no-frames", B(0) + skeleton + B(1) + B(0))
+    report = B(2) + B(3) + B(1) + B(2) + B(0) + B(2)
+    for i in range(2):
+        report += D(0.1 * i) + B(i) + B(0) + B(2) + D(0.5) + D(1e-5)
+        for h in range(2):
+            report += B(1) + vec(0.1, 1.2, 0.3) + D(0.01) + D(0.5) + B(3)
+    write(t, "csv-names-with-commas", report)
+    write(t, "frames-pattern", B(3) + B(9) + B(0) + B(3) + B(4) + B(2) + B(3) + B(15) + B(16) + B(17) + B(18) +
+          B(20) + B(7))
+
 
 if __name__ == "__main__":
     solve_seeds()
@@ -438,3 +762,7 @@ if __name__ == "__main__":
     swing_twist_seeds()
     csv_seeds()
     xml_seeds()
+    engine_seeds()
+    collision_seeds()
+    asset_seeds()
+    exporter_seeds()

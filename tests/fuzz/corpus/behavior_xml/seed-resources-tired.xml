@@ -141,18 +141,20 @@
     <joint name="clavicle_l" values="0 0 0"/>
   </key>
   <!-- the relaxed hand of the default initial pose (arm 70 deg down, 10 deg
-       forward, elbow bent 15 deg): the slumped stance alone, so a reach
-       that starts from the relaxed arm starts from the idle posture (tired) -->
+       forward, elbow bent 15 deg): the body at rest, as p_init has it, so a
+       reach that starts from the relaxed arm starts from p_init and the
+       slump comes in as the hand leaves it (a slumped key here would drop
+       the pelvis u * 4.5 cm in the first tick) (tired) -->
   <key swing="69.048038367183878 20.605752967425417">
-    <joint name="pelvis.translation" values="0 -0.045 -0.02"/>
-    <joint name="pelvis" values="0 1.72 0"/>
-    <joint name="spine_01" values="0 4.01 0"/>
-    <joint name="spine_02" values="0 4.01 0"/>
-    <joint name="spine_03" values="0 4.01 0"/>
-    <joint name="neck" values="0 6.88 0"/>
-    <joint name="head" values="0 6.88 0"/>
-    <joint name="clavicle_r" values="4.58 0 0"/>
-    <joint name="clavicle_l" values="4.58 0 0"/>
+    <joint name="pelvis.translation" values="0 0 0"/>
+    <joint name="pelvis" values="0 0 0"/>
+    <joint name="spine_01" values="0 0 0"/>
+    <joint name="spine_02" values="0 0 0"/>
+    <joint name="spine_03" values="0 0 0"/>
+    <joint name="neck" values="0 0 0"/>
+    <joint name="head" values="0 0 0"/>
+    <joint name="clavicle_r" values="0 0 0"/>
+    <joint name="clavicle_l" values="0 0 0"/>
   </key>
   <!-- low at the side, beyond the hanging arm: bend to the right, drop the
        pelvis (the knees bend) (tired) -->

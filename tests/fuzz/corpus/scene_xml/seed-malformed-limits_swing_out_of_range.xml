@@ -1,4 +1,4 @@
-<!-- expect: 5: <limits> 'base-swing': each value must be in (0, 180], got 200 -->
+<!-- expect: 5: <limits> 'base-swing': each value must be in (0, 180] degrees, got '200' -->
 <scene version="1">
   <character name="a" asset="${assimp_models}/X/BCN_Epileptic.X">
     <limb kind="right-arm" base="B_UpperArm_Right" mid="B_ForeArm_Right" end="B_Hand_Right">

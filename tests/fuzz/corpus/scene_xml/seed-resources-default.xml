@@ -14,7 +14,11 @@
   <character name="bcn" asset="${assimp_models}/X/BCN_Epileptic.X" ground="true"
              fallback="builtin:default">
     <placement position="0 0 0.15"/>
-    <body-parts fit="mesh"/>
+    <!-- The pony tail is rigid: leaning back to reach up would press it into
+         the upper back, which the body correction would then refuse. -->
+    <body-parts fit="mesh">
+      <ignore a="B_Spine3" b="B_PTail3"/>
+    </body-parts>
     <behavior arm="right" file="${resources}/behaviors/normal.xml"/>
     <behavior arm="left" file="${resources}/behaviors/normal.xml" mirror="true"/>
   </character>
@@ -35,6 +39,5 @@
   </tasks>
 
   <camera eye="1.6 1.7 2.4" target="-0.2 1.1 0.3" up="0 1 0" fov="45"/>
-  <output width="960" height="540" fps="30" duration="6.5"
-          bvh="default.bvh" csv="default.csv" frames="default_%04d.png"/>
+  <output width="960" height="540" fps="30" duration="6.5"/>
 </scene>

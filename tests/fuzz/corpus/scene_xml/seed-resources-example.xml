@@ -185,9 +185,14 @@
 
   <!-- What the demos write: image size (pixels), frames per second, duration
        (s; default: until the last task ends), and files (relative to the
-       working directory; empty or absent: not written): bvh (the motion),
-       csv (the per-frame report), gltf (the animated character), frames
-       (a printf pattern for images). -->
-  <output width="960" height="540" fps="30" duration="4" bvh="example.bvh" csv="example.csv"
-          gltf="example.glb" frames="example_%04d.png"/>
+       working directory; absent: not written, empty: an error): bvh (the motion),
+       csv (the per-frame report), gltf (the animated skeleton, .gltf or
+       .glb), frames (a printf pattern for the images `reach run` keeps:
+       every Nth with its option frames N). reach run writes these besides
+       its own output directory (out/example/ by default, which has a BVH,
+       CSV, .glb and frames of its own): run from the repository root, they
+       land in out/example/named/. -->
+  <output width="960" height="540" fps="30" duration="4"
+          bvh="out/example/named/example.bvh" csv="out/example/named/example.csv"
+          gltf="out/example/named/example.gltf" frames="out/example/named/example_%04d.png"/>
 </scene>

@@ -59,6 +59,5 @@
   </tasks>
 
   <camera eye="0 1.5 4.2" target="0 1.0 0" up="0 1 0" fov="45"/>
-  <output width="1280" height="540" fps="30" duration="7" bvh="figure10.bvh" csv="figure10.csv"
-          frames="figure10_%04d.png"/>
+  <output width="1280" height="540" fps="30" duration="7"/>
 </scene>

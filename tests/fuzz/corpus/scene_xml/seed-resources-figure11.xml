@@ -20,5 +20,5 @@
   </tasks>
 
   <camera eye="-2.2 1.4 1.2" target="0 1.0 0" up="0 1 0" fov="40"/>
-  <output fps="30" duration="5.5" bvh="figure11.bvh" csv="figure11.csv" frames="figure11_%04d.png"/>
+  <output fps="30" duration="5.5"/>
 </scene>
