@@ -603,7 +603,7 @@ class Builder {
   static void CheckMesh(const StaticMesh& mesh, const std::string& path, const SourceLocation& where) {
     for (size_t v = 0; v < mesh.vertices.size(); ++v) {
       const Vector3d& p = mesh.vertices[v];
-      if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
+      if (!p.allFinite() || !(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
         ThrowAt(where, "<mesh> 'file' " + path + ": vertex " + std::to_string(v) + " (" +
                            xml::FormatVector<3>(p) + ", after the scale) is not within +-" +
                            xml::FormatReadable(kMaxCoordinate) + " m");

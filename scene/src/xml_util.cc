@@ -15,6 +15,7 @@
 
 #include <unistd.h>
 
+#include "reach/scene/scene_limits.h"
 #include "reach/scene/scene_xml.h"
 
 namespace reach::xml {
@@ -392,11 +393,72 @@ DecodedText DecodeText(std::string_view bytes, const std::string& file) {
   return d;
 }
 
+namespace {
+
+// Refuses an element of more than kMaxAttributes attributes before
+// tinyxml2 parses it (its duplicate check is quadratic in their number).
+// One pass over the markup: comments, CDATA, declarations and quoted values
+// are skipped, '=' in a tag counted.
+void CheckAttributeCounts(std::string_view text, const std::string& file) {
+  int line = 1;
+  auto skip_to = [&](size_t from, std::string_view end) {
+    const size_t at = text.find(end, from);
+    const size_t stop = at == std::string_view::npos ? text.size() : at + end.size();
+    line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(from),
+                                        text.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+    return stop;
+  };
+  for (size_t i = 0; i < text.size();) {
+    const std::string_view rest = text.substr(i);
+    if (text[i] == '\n') ++line;
+    if (text[i] != '<') {
+      ++i;
+    } else if (rest.rfind("<!--", 0) == 0) {
+      i = skip_to(i + 4, "-->");
+    } else if (rest.rfind("<![CDATA[", 0) == 0) {
+      i = skip_to(i + 9, "]]>");
+    } else if (rest.rfind("<?", 0) == 0) {
+      i = skip_to(i + 2, "?>");
+    } else if (rest.rfind("<!", 0) == 0) {
+      i = skip_to(i + 2, ">");
+    } else {
+      const int tag_line = line;
+      int attributes = 0;
+      char quote = 0;
+      size_t j = i + 1;
+      for (; j < text.size(); ++j) {
+        const char c = text[j];
+        if (c == '\n') ++line;
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '=') {
+          ++attributes;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      if (attributes > kMaxAttributes) {
+        const size_t name_end = text.find_first_of(" \t\r\n/>", i + 1);
+        throw LoadError(file, tag_line,
+                        "<" + std::string(text.substr(i + 1, std::min<size_t>(name_end - i - 1, 40))) + "> has " +
+                            std::to_string(attributes) + " attributes; an element takes at most " +
+                            std::to_string(kMaxAttributes));
+      }
+      i = j + 1;
+    }
+  }
+}
+
+}  // namespace
+
 const tinyxml2::XMLElement* ParseRoot(tinyxml2::XMLDocument* doc, const DecodedText& xml,
                                       const std::string& file, const char* root_tag) {
   const std::string expected = std::string("<") + root_tag + ">";
   if (Trim(xml.text).empty())
     throw LoadError(file, 1, "the file is empty; expected a " + expected + " element");
+  CheckAttributeCounts(xml.text, file);
   if (doc->Parse(xml.text.data(), xml.text.size()) != tinyxml2::XML_SUCCESS) {
     // ErrorStr repeats the id and the line: keep only its detail after them.
     std::string detail = doc->ErrorStr();

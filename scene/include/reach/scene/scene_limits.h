@@ -42,6 +42,10 @@ inline constexpr int64_t kMaxImagePixels = int64_t{3840} * 2160 * 4;
 inline constexpr int kMaxCharacters = 256;
 // Triangles over all mesh obstacles of a scene.
 inline constexpr int64_t kMaxSceneTriangles = 4000000;
+// Attributes of one element (the format's take at most 18): XML parsers
+// check each new attribute against the element's others, so that an
+// element of 100,000 attributes takes a minute to parse.
+inline constexpr int kMaxAttributes = 256;
 // A scene or behavior file, bytes.
 inline constexpr size_t kMaxSceneFileBytes = size_t{64} << 20;
 // A ${variable}'s value, and any path, once expanded, bytes (PATH_MAX).
