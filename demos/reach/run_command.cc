@@ -1,8 +1,10 @@
 #include "run_command.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -68,6 +70,10 @@ Options:
   --samples N        MSAA samples (default 4, 0: none)
   --shadow-map N     shadow map size in pixels (default 1024, 0: no shadows)
   --device D         auto (default), software or gpu
+  --load-seconds S   stop loading a scene whose files take longer than S
+                     seconds to read (default 40, 0: no limit)
+  --load-memory M    the memory, MiB, loading may add (default 3072, 0: no
+                     limit): an asset whose header asks for more fails to load
   --quiet            no progress bar
   -h, --help         show this help
 
@@ -229,6 +235,42 @@ bool MakeParentDirectory(const std::string& path, std::string_view what, std::os
   return true;
 }
 
+// Caps the process's address space (RLIMIT_AS) at its size now plus
+// `extra` bytes for its lifetime, then restores it: an asset whose header
+// asks for terabytes (assimp's own test model invalid/OutOfMemory.off)
+// fails to allocate, a LoadError at once, instead of paging for minutes.
+// Not under AddressSanitizer, whose shadow memory is terabytes of address
+// space; 0: no cap.
+class AddressSpaceCap {
+ public:
+  explicit AddressSpaceCap(uint64_t extra) {
+#if defined(__SANITIZE_ADDRESS__)
+    extra = 0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    extra = 0;
+#endif
+#endif
+    if (extra == 0 || getrlimit(RLIMIT_AS, &saved_) != 0) return;
+    std::ifstream statm("/proc/self/statm");
+    uint64_t pages = 0;
+    if (!(statm >> pages)) return;
+    rlimit cap = saved_;
+    cap.rlim_cur = pages * static_cast<uint64_t>(sysconf(_SC_PAGESIZE)) + extra;
+    if (saved_.rlim_cur != RLIM_INFINITY && saved_.rlim_cur < cap.rlim_cur) return;
+    active_ = setrlimit(RLIMIT_AS, &cap) == 0;
+  }
+  ~AddressSpaceCap() {
+    if (active_) setrlimit(RLIMIT_AS, &saved_);
+  }
+  AddressSpaceCap(const AddressSpaceCap&) = delete;
+  AddressSpaceCap& operator=(const AddressSpaceCap&) = delete;
+
+ private:
+  rlimit saved_{};
+  bool active_ = false;
+};
+
 // CPU time of every thread of the process (llvmpipe rasterises on threads
 // of its own), s.
 double ProcessCpuSeconds() {
@@ -365,6 +407,18 @@ bool ParseRunArgs(std::span<const std::string_view> args, RunConfig* config, std
         r.Fail("option --shadow-map: '" + std::string(v) + "' is not an integer in 0..16384");
         break;
       }
+    } else if (name == "--load-seconds") {
+      if (!r.Value(&v)) break;
+      if (!ParseFinite(v, &config->load_seconds) || config->load_seconds < 0) {
+        r.Fail("option --load-seconds: '" + std::string(v) + "' is not a time >= 0 in seconds");
+        break;
+      }
+    } else if (name == "--load-memory") {
+      if (!r.Value(&v)) break;
+      if (!ParseIntIn(v, 0, 1 << 30, &config->load_memory_mib)) {
+        r.Fail("option --load-memory: '" + std::string(v) + "' is not a size >= 0 in MiB");
+        break;
+      }
     } else if (name == "--device") {
       if (!r.Value(&v)) break;
       RenderDevice device = RenderDevice::kAuto;
@@ -397,7 +451,10 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   // Load.
   std::shared_ptr<const Scene> scene;
   try {
-    scene = std::make_shared<const Scene>(LoadScene(config.scene));
+    XmlReadOptions load;
+    load.max_load_seconds = config.load_seconds;
+    const AddressSpaceCap cap(static_cast<uint64_t>(config.load_memory_mib) << 20);
+    scene = std::make_shared<const Scene>(LoadScene(config.scene, load));
   } catch (const LoadError& e) {
     err << "reach: cannot load the scene: " << e.what() << '\n';
     return kExitFailure;

@@ -29,6 +29,10 @@ struct RunConfig {
   int samples = 4;            // MSAA
   int shadow_map = 1024;      // shadow map size, px; 0: no shadows (2048: ~8 ms/frame more)
   std::string device = "auto";
+  // While the scene loads: its wall time, s (XmlReadOptions::max_load_seconds),
+  // and the address space the load may add, MiB; 0: no limit.
+  double load_seconds = 40;
+  int load_memory_mib = 3072;
   bool progress = true;
   bool help = false;
 };

@@ -1,6 +1,7 @@
 // SceneDesc -> Scene: assets imported, names checked against skeletons,
 // behaviors and postures built, obstacles and tasks resolved.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
@@ -96,7 +97,7 @@ void RerootAtFrame(ImportedCharacter* c, int frame) {
 class Builder {
  public:
   Builder(const SceneDesc& desc, const std::string& file, const XmlReadOptions& options)
-      : desc_(desc), file_(file), options_(options) {
+      : desc_(desc), file_(file), options_(options), start_(std::chrono::steady_clock::now()) {
     variables_ = DefaultVariables(file);
     for (const auto& [k, v] : options.variables) variables_[k] = v;
     // As the reader defines them (xml_read.cc), for descriptions made in code.
@@ -163,7 +164,18 @@ class Builder {
 
   // --- Characters ---
 
+  // A LoadError at `where` once the build has taken max_load_seconds.
+  void CheckTime(const SourceLocation& where, const char* what) {
+    if (!(options_.max_load_seconds > 0)) return;
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (spent <= options_.max_load_seconds) return;
+    ThrowAt(where, std::string(what) + ": the scene has taken " + Rounded(spent) + " s to load by here (" +
+                       std::to_string(imports_) + " assets read); the load stops at " +
+                       Rounded(options_.max_load_seconds) + " s");
+  }
+
   SceneCharacter BuildCharacter(const CharacterDesc& c) {
+    CheckTime(c.where, "<character>");
     SceneCharacter out;
     out.name = c.name;
     const AngleUnit unit = desc_.angles;
@@ -250,7 +262,10 @@ class Builder {
   ImportedCharacter Import(const std::string& path, const ImportOptions& io) {
     const auto key = std::tuple{path, io.scale, static_cast<int>(io.up), io.ground, io.ground_frame};
     auto it = characters_.find(key);
-    if (it == characters_.end()) it = characters_.emplace(key, ImportCharacter(path, io)).first;
+    if (it == characters_.end()) {
+      ++imports_;
+      it = characters_.emplace(key, ImportCharacter(path, io)).first;
+    }
     return it->second;
   }
 
@@ -585,6 +600,8 @@ class Builder {
         s.mesh = cached->second;
         return s;
       }
+      CheckTime(o.where, "<mesh>");
+      ++imports_;
       std::shared_ptr<StaticMesh> mesh;
       try {
         mesh = std::make_shared<StaticMesh>(ImportStaticMesh(path, io));
@@ -676,6 +693,8 @@ class Builder {
   std::string asset_;  // the character being built's asset, resolved, for messages
   std::map<std::tuple<std::string, double, int, bool, int>, ImportedCharacter> characters_;
   std::map<std::tuple<std::string, double, int>, std::shared_ptr<const StaticMesh>> meshes_;
+  std::chrono::steady_clock::time_point start_;
+  int imports_ = 0;  // asset files read (not from the caches)
 };
 
 }  // namespace

@@ -143,6 +143,25 @@ TEST(CountRunSteps, TheEndOfTheLongestSceneDoesNotOverflow) {
   EXPECT_EQ(r.steps, 0);
 }
 
+// The load budget stops at the element where it ran out, saying how far
+// the load got; no budget, no stop.
+TEST(LoadScene, MaxLoadSecondsStopsTheLoadAtAnElement) {
+  const std::string file = REACH_SOURCE_DIR "/tests/demos/data/three_rooms.xml";
+  XmlReadOptions options;
+  options.max_load_seconds = 1e-9;
+  try {
+    LoadScene(file, options);
+    FAIL() << "loaded";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 5) << e.what();  // the first element it checks: the character
+    EXPECT_NE(e.message().find("the load stops at 1e-09 s"), std::string::npos) << e.what();
+  }
+  options.max_load_seconds = 0;
+  EXPECT_EQ(LoadScene(file, options).obstacles.size(), 3u);
+  options.max_load_seconds = 60;
+  EXPECT_EQ(LoadScene(file, options).obstacles.size(), 3u);
+}
+
 TEST(LoadScene, ErrorsOfABehaviorFileNameTheSceneLineThatIncludesIt) {
   const std::string dir = REACH_SOURCE_DIR "/tests/scene/malformed";
   try {

@@ -23,6 +23,12 @@ namespace reach {
 struct XmlReadOptions {
   std::map<std::string, std::string> variables;
   bool check_files = true;  // LoadError for referenced files that do not exist
+  // Wall time BuildScene may take, s; 0: no limit. Checked before each
+  // character and each asset import (an import itself is not interrupted):
+  // past it, a LoadError at that element saying how far the load got. A
+  // scene's own content loads fast within scene_limits.h; this bounds what
+  // the files it names cost (assimp reads some formats for seconds).
+  double max_load_seconds = 0;
 };
 
 // The predefined variables for a file at `file` (scene_dir from its path).
