@@ -42,3 +42,19 @@ if(REACH_BUILD_ENGINE)
                          LABELS tools TIMEOUT 300)
   endif()
 endif()
+
+# Scene files of at most 1 MiB built to cost the most, given to `reach run`:
+# each reaches its first frame (or is refused) within 60 s and 2 GiB.
+if(REACH_BUILD_SCENE AND REACH_BUILD_DEMOS)
+  add_executable(reach_scene_limits scene_limits/main.cc)
+  target_link_libraries(reach_scene_limits PRIVATE reach_warnings)
+  target_compile_definitions(reach_scene_limits PRIVATE REACH_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+  # Not under the sanitizers: their memory and time are not reach's.
+  if(REACH_BUILD_TESTS AND NOT REACH_SANITIZE)
+    add_test(NAME ReachSceneLimits.EveryCaseWithinTimeAndMemory
+             COMMAND reach_scene_limits --reach $<TARGET_FILE:reach>
+                     --dir ${CMAKE_CURRENT_BINARY_DIR}/scene_limits)
+    set_tests_properties(ReachSceneLimits.EveryCaseWithinTimeAndMemory PROPERTIES
+                         LABELS tools TIMEOUT 1800 RUN_SERIAL ON)
+  endif()
+endif()
