@@ -257,6 +257,7 @@ Result Measure(const std::string& reach, const std::string& scene, const std::st
   const std::string err_file = out + ".stderr";
   const std::string frame = out + "/frames/case_0000.png";
   const auto t0 = std::chrono::steady_clock::now();
+  std::fflush(stdout);  // else the child inherits what is buffered and prints it again
   const pid_t pid = fork();
   if (pid == 0) {
     std::freopen(err_file.c_str(), "w", stderr);
