@@ -54,7 +54,7 @@ struct Shared {
   std::array<std::shared_ptr<const BodyBehavior>, 2> behaviors = MakeDefaultBehaviors();
   Pose initial = MakeDefaultInitialPose(*character);
   std::vector<BodyPartDesc> parts = DefaultBodyParts(character->skeleton());
-  ThreadPool pool{1};
+  ThreadPool pool{2};  // the caller and one worker
 };
 
 Shared& Get() {
