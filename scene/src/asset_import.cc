@@ -119,8 +119,8 @@ double Lowest(const ImportedCharacter& c, int frame) {
 
 void CheckScale(const std::string& path, double scale) {
   if (!(scale >= kMinScale && scale <= kMaxScale))
-    Fail(path, "the import scale " + xml::FormatNumber(scale) + " is not in [" + xml::FormatNumber(kMinScale) +
-                   ", " + xml::FormatNumber(kMaxScale) + "]");
+    Fail(path, "the import scale " + xml::FormatNumber(scale) + " is not in [" + xml::FormatReadable(kMinScale) +
+                   ", " + xml::FormatReadable(kMaxScale) + "]");
 }
 
 // Where an asset's bytes are: the file `name`, or `bytes` in memory in the

@@ -195,6 +195,34 @@ TEST(ImportStaticMesh, FromMemoryIsTheSameAsFromTheFile) {
   }
 }
 
+// Why a joint transform is refused is told: NaN in a file's offsets, and
+// an import scale out of range, are not "a singular or mirroring
+// transform".
+TEST(ImportCharacter, NonFiniteOffsetsAndBadScalesSaySo) {
+  const std::string bvh =
+      "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+      "Yrotation\n\tJOINT Spine\n\t{\n\t\tOFFSET nan 10 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 4 0\n\t\t}\n\t}\n}\nMOTION\nFrames: 1\nFrame Time: 0.0333333\n"
+      "0 30 0 0 0 0 0 0 0\n";
+  const std::span bytes(reinterpret_cast<const uint8_t*>(bvh.data()), bvh.size());
+  try {
+    ImportCharacterFromMemory(bytes, "bvh", "nan.bvh");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("joint 'Spine' has a transform with a value that is not finite (NaN or infinity)"),
+              std::string::npos)
+        << e.what();
+  }
+  ImportOptions tiny;
+  tiny.scale = 1e-300;
+  try {
+    ImportCharacter(kBcn, tiny);
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("the import scale 1e-300 is not in [1e-06, 1000000]"), std::string::npos) << e.what();
+  }
+}
+
 // assimp's PLY reader loops for ever on a malformed property line (the
 // asset_import fuzzer's corpus/asset_import/timeout-ply-bad-property; this
 // test hangs without the check, and ctest's timeout fails it): the header
