@@ -199,11 +199,15 @@ if(REACH_BUILD_SCENE)
                  ARGS "run ${_data}/fallback_missing_asset.xml ${_fast} --sheet 0 --frames none --out out"
                  EXIT 0 STDERR "reach: warning: [^\n]*fallback_missing_asset.xml:5: character 'hero': <character> 'asset': file not found: [^\n]*/not_installed.X; the built-in character [(]fallback=.builtin:default.[)] runs instead")
   # What the files a scene names cost is bounded while it loads: memory
-  # (an asset asking for terabytes fails at once) and time.
-  reach_cli_test(ReachRun.AnAssetAskingForTerabytesFailsToLoad
-                 ARGS "run ${_data}/asset_asks_for_terabytes.xml ${_fast} --out out"
-                 EXIT 1 TIMEOUT 30
-                 STDERR "asset_asks_for_terabytes.xml:8: <mesh> 'file': [^\n]*OutOfMemory.off: assimp cannot read the file: std::bad_alloc")
+  # (an asset asking for terabytes fails at once) and time. The memory cap
+  # is off under AddressSanitizer (its shadow is terabytes of address
+  # space), where the asset pages the machine instead: not run there.
+  if(NOT REACH_SANITIZE)
+    reach_cli_test(ReachRun.AnAssetAskingForTerabytesFailsToLoad
+                   ARGS "run ${_data}/asset_asks_for_terabytes.xml ${_fast} --out out"
+                   EXIT 1 TIMEOUT 30
+                   STDERR "asset_asks_for_terabytes.xml:8: <mesh> 'file': [^\n]*OutOfMemory.off: assimp cannot read the file: std::bad_alloc")
+  endif()
   reach_cli_test(ReachRun.LoadSecondsStopsASlowLoad
                  ARGS "run ${_data}/three_rooms.xml ${_fast} --load-seconds 0.000001 --out out"
                  EXIT 1 STDERR "three_rooms.xml:[0-9]+: <[a-z]+>: the scene has taken [0-9.e-]+ s to load by here [(][0-9] assets read[)]; the load stops at 1e-06 s")
