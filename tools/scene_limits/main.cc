@@ -6,7 +6,7 @@
 // when the scene is refused). A case passes when that takes at most
 // --seconds (60) and --memory-mib (2048) of peak resident memory, and the
 // scene is played or refused as the case expects (a refusal with its
-// message). A tool, not a unit test; ctest runs it on a few small cases.
+// message). A tool, not a unit test; ctest runs every case (about 90 s).
 //
 //   reach_scene_limits --reach PATH [--dir DIR] [--only NAME[,NAME...]]
 //                      [--seconds S] [--memory-mib M] [--list]
