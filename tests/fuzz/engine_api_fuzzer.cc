@@ -118,8 +118,13 @@ RandomSetup ReadSetup(FuzzReader& in, Shared& shared) {
       st.fitts.width = in.Any(0, 0.1);
       st.fitts.min_duration = in.Any(0, 1);
     }
+    // FittsLaw's fields as reach_motion.h states them: a, b >= 0; width,
+    // min_duration > 0; all finite.
+    const FittsLaw& f = st.fitts;
+    const bool fitts = IsFinite(f.a) && f.a >= 0 && IsFinite(f.b) && f.b >= 0 && IsFinite(f.width) && f.width > 0 &&
+                       IsFinite(f.min_duration) && f.min_duration > 0;
     r.valid = r.valid && IsFinite(st.right_weight) && st.correction_steps >= 1 && IsFinite(st.swivel_rate) &&
-              st.swivel_rate >= 0 && IsFinite(st.clearance) && st.clearance >= 0;
+              st.swivel_rate >= 0 && IsFinite(st.clearance) && st.clearance >= 0 && fitts;
   }
   if (mask & 32) {
     WeightFunction w;
