@@ -17,6 +17,7 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml2.h>
 
 
 #include "reach/scene/load_error.h"
@@ -196,6 +197,68 @@ void CheckPlyHeader(const std::string& head, const std::string& path) {
   throw LoadError(path, 0, "PLY header: no end_header in its first " + std::to_string(head.size()) + " bytes");
 }
 
+// Every byte of the asset.
+std::string AllBytes(const Source& source) {
+  if (source.memory) return std::string(reinterpret_cast<const char*>(source.bytes.data()), source.bytes.size());
+  std::ifstream in(source.name, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// assimp's Collada reader dereferences a null pointer (a crash) when an
+// <accessor> reads an array that declares no values: every <..._array>
+// holds the count it declares and every <accessor> reads within the array
+// it names, checked first, a LoadError at the element's line. A file that
+// is not well-formed XML is left to assimp, which refuses it.
+void CheckColladaArrays(const std::string& text, const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return;
+  std::map<std::string, int64_t> declared;  // array id -> count
+  std::vector<const tinyxml2::XMLElement*> accessors;
+  std::vector<const tinyxml2::XMLElement*> stack = {doc.RootElement()};
+  while (!stack.empty()) {
+    const tinyxml2::XMLElement* e = stack.back();
+    stack.pop_back();
+    if (e == nullptr) continue;
+    const std::string_view name = e->Name();
+    int64_t count = 0;
+    if (name.ends_with("_array") && e->QueryInt64Attribute("count", &count) == tinyxml2::XML_SUCCESS) {
+      int64_t values = 0;
+      std::string_view body = e->GetText() != nullptr ? e->GetText() : "";
+      for (size_t i = 0; i < body.size();) {
+        while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
+        if (i == body.size()) break;
+        ++values;
+        while (i < body.size() && !std::isspace(static_cast<unsigned char>(body[i]))) ++i;
+      }
+      if (count != values)
+        throw LoadError(path, e->GetLineNum(),
+                        "Collada <" + std::string(name) + "> declares count=\"" + std::to_string(count) +
+                            "\" but holds " + std::to_string(values) + " values");
+      if (const char* id = e->Attribute("id")) declared[id] = count;
+    }
+    if (name == "accessor") accessors.push_back(e);
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
+      stack.push_back(c);
+  }
+  for (const tinyxml2::XMLElement* a : accessors) {
+    const char* source = a->Attribute("source");
+    if (source == nullptr || source[0] != '#') continue;
+    const auto array = declared.find(source + 1);
+    if (array == declared.end()) continue;
+    const int64_t count = a->Int64Attribute("count", 0);
+    const int64_t stride = a->Int64Attribute("stride", 1);
+    const int64_t offset = a->Int64Attribute("offset", 0);
+    constexpr int64_t kMax = int64_t{1} << 40;  // no product below overflows
+    const bool within = count >= 0 && count < kMax && stride >= 1 && stride < kMax / 2 && offset >= 0 &&
+                        offset < kMax && (count == 0 || offset + count * stride <= array->second);
+    if (!within)
+      throw LoadError(path, a->GetLineNum(),
+                      "Collada <accessor source=\"" + std::string(source) + "\"> reads " + std::to_string(count) +
+                          " items of stride " + std::to_string(stride) + " from offset " + std::to_string(offset) +
+                          ", past the " + std::to_string(array->second) + " values of its array");
+  }
+}
+
 const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned flags) {
   const std::string& path = source.name;
   constexpr size_t kPlyHeader = 64 * 1024;
@@ -206,6 +269,7 @@ const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned f
       std::tolower(static_cast<unsigned char>(head[1])) == 'l' &&
       std::tolower(static_cast<unsigned char>(head[2])) == 'y')
     CheckPlyHeader(head, path);
+  if (head.find("<COLLADA") != std::string::npos) CheckColladaArrays(AllBytes(source), path);
   // No stick-figure mesh for bare skeletons (BVH), no FBX pivot helper nodes.
   importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);

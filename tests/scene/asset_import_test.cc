@@ -223,6 +223,45 @@ TEST(ImportCharacter, NonFiniteOffsetsAndBadScalesSaySo) {
   }
 }
 
+// assimp's Collada reader dereferences a null pointer when an accessor
+// reads an array that declares no values (the asset_import fuzzer's
+// corpus/asset_import/crash-collada-accessor-of-an-empty-array; this test
+// crashes without the check): arrays and accessors are checked first.
+TEST(ImportStaticMesh, ColladaArraysAndAccessorsOutOfStepAreErrorsAtTheirLines) {
+  auto dae = [](const std::string& array_count, const std::string& accessor_count) {
+    return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+           "version=\"1.4.1\">\n<library_geometries><geometry id=\"tri\"><mesh>\n<source id=\"p\">\n"
+           "<float_array id=\"pa\" count=\"" +
+           array_count +
+           "\">0 0 0 1 0 0 0 1 0</float_array>\n<technique_common><accessor source=\"#pa\" count=\"" +
+           accessor_count +
+           "\" stride=\"3\">\n<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+           "<param name=\"Z\" type=\"float\"/>\n</accessor></technique_common></source>\n"
+           "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices>\n"
+           "<triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 2</p>"
+           "</triangles>\n</mesh></geometry></library_geometries>\n<library_visual_scenes><visual_scene id=\"s\">"
+           "<node id=\"n\"><instance_geometry url=\"#tri\"/></node></visual_scene></library_visual_scenes>\n"
+           "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
+  };
+  auto error = [](const std::string& text) -> std::string {
+    const std::span bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
+    try {
+      const StaticMesh mesh = ImportStaticMeshFromMemory(bytes, "dae", "tri.dae");
+      EXPECT_EQ(mesh.indices.size(), 3u);
+      return "";
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+  };
+  EXPECT_EQ(error(dae("9", "3")), "");
+  EXPECT_EQ(error(dae("0", "3")), "tri.dae:5: Collada <float_array> declares count=\"0\" but holds 9 values");
+  EXPECT_EQ(error(dae("12", "3")), "tri.dae:5: Collada <float_array> declares count=\"12\" but holds 9 values");
+  EXPECT_EQ(error(dae("9", "4")),
+            "tri.dae:6: Collada <accessor source=\"#pa\"> reads 4 items of stride 3 from offset 0, past the 9 "
+            "values of its array");
+  EXPECT_EQ(error(dae("9", "-1")).find("tri.dae:6: Collada <accessor"), 0u);
+}
+
 // assimp's PLY reader loops for ever on a malformed property line (the
 // asset_import fuzzer's corpus/asset_import/timeout-ply-bad-property; this
 // test hangs without the check, and ctest's timeout fails it): the header
