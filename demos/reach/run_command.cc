@@ -1,8 +1,10 @@
 #include "run_command.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -69,6 +71,10 @@ Options:
   --samples N        MSAA samples (default 4, 0: none)
   --shadow-map N     shadow map size in pixels (default 1024, 0: no shadows)
   --device D         auto (default), software or gpu
+  --load-seconds S   stop loading a scene whose files take longer than S
+                     seconds to read (default 40, 0: no limit)
+  --load-memory M    the memory, MiB, loading may add (default 3072, 0: no
+                     limit): an asset whose header asks for more fails to load
   --quiet            no progress bar
   -h, --help         show this help
 
@@ -230,6 +236,42 @@ bool MakeParentDirectory(const std::string& path, std::string_view what, std::os
   return true;
 }
 
+// Caps the process's address space (RLIMIT_AS) at its size now plus
+// `extra` bytes for its lifetime, then restores it: an asset whose header
+// asks for terabytes (assimp's own test model invalid/OutOfMemory.off)
+// fails to allocate, a LoadError at once, instead of paging for minutes.
+// Not under AddressSanitizer, whose shadow memory is terabytes of address
+// space; 0: no cap.
+class AddressSpaceCap {
+ public:
+  explicit AddressSpaceCap(uint64_t extra) {
+#if defined(__SANITIZE_ADDRESS__)
+    extra = 0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    extra = 0;
+#endif
+#endif
+    if (extra == 0 || getrlimit(RLIMIT_AS, &saved_) != 0) return;
+    std::ifstream statm("/proc/self/statm");
+    uint64_t pages = 0;
+    if (!(statm >> pages)) return;
+    rlimit cap = saved_;
+    cap.rlim_cur = pages * static_cast<uint64_t>(sysconf(_SC_PAGESIZE)) + extra;
+    if (saved_.rlim_cur != RLIM_INFINITY && saved_.rlim_cur < cap.rlim_cur) return;
+    active_ = setrlimit(RLIMIT_AS, &cap) == 0;
+  }
+  ~AddressSpaceCap() {
+    if (active_) setrlimit(RLIMIT_AS, &saved_);
+  }
+  AddressSpaceCap(const AddressSpaceCap&) = delete;
+  AddressSpaceCap& operator=(const AddressSpaceCap&) = delete;
+
+ private:
+  rlimit saved_{};
+  bool active_ = false;
+};
+
 // CPU time of every thread of the process (llvmpipe rasterises on threads
 // of its own), s.
 double ProcessCpuSeconds() {
@@ -237,6 +279,51 @@ double ProcessCpuSeconds() {
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// Every file the run will write can be written (CheckWritable), so that a
+// bad name (too long for the file system, a read-only place) fails before
+// the scene plays. Directories exist by now.
+bool CheckOutputs(const RunConfig& config, const Scene& scene, const fs::path& out_dir,
+                  const std::string& name, int frames, std::ostream& err) {
+  const int count = static_cast<int>(scene.characters.size());
+  std::vector<std::pair<std::string, std::string>> files;  // what, path
+  auto own = [&](const std::string& file) { files.emplace_back("", (out_dir / file).string()); };
+  if (config.video && !FindExecutable("ffmpeg").empty()) {
+    own(name + ".mp4");
+    own(name + ".gif");
+  }
+  own(name + ".csv");
+  own("summary.txt");
+  if (config.sheet > 0) own(name + "_sheet.png");
+  if (config.frame_every > 0) {
+    char file[64];
+    std::snprintf(file, sizeof file, "_%04d.png", frames - 1);  // the longest frame number
+    files.emplace_back("", (out_dir / "frames" / (name + file)).string());
+  }
+  const OutputDesc& named = scene.output;
+  if (!named.csv.empty()) files.emplace_back("csv", named.csv);
+  if (!named.frames.empty() && config.frame_every > 0) files.emplace_back("frames", FramePath(named.frames, frames - 1));
+  for (const SceneCharacter& c : scene.characters) {
+    own(CharacterPath(name + ".bvh", c.name, count));
+    own(CharacterPath(name + ".glb", c.name, count));
+    if (!named.bvh.empty()) files.emplace_back("bvh", CharacterPath(named.bvh, c.name, count));
+    if (!named.gltf.empty()) {
+      const std::string gltf = CharacterPath(named.gltf, c.name, count);
+      files.emplace_back("gltf", gltf);
+      // A .gltf's buffer goes beside it, named by its stem.
+      if (fs::path(gltf).extension() == ".gltf")
+        files.emplace_back("gltf", fs::path(gltf).replace_extension(".bin").string());
+    }
+  }
+  for (const auto& [what, path] : files) {
+    const std::string problem = CheckWritable(path);
+    if (problem.empty()) continue;
+    err << "reach: " << (what.empty() ? std::string() : "<output " + what + ">: ") << problem
+        << " (checked before the run)\n";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -321,6 +408,18 @@ bool ParseRunArgs(std::span<const std::string_view> args, RunConfig* config, std
         r.Fail("option --shadow-map: '" + std::string(v) + "' is not an integer in 0..16384");
         break;
       }
+    } else if (name == "--load-seconds") {
+      if (!r.Value(&v)) break;
+      if (!ParseFinite(v, &config->load_seconds) || config->load_seconds < 0) {
+        r.Fail("option --load-seconds: '" + std::string(v) + "' is not a time >= 0 in seconds");
+        break;
+      }
+    } else if (name == "--load-memory") {
+      if (!r.Value(&v)) break;
+      if (!ParseIntIn(v, 0, 1 << 30, &config->load_memory_mib)) {
+        r.Fail("option --load-memory: '" + std::string(v) + "' is not a size >= 0 in MiB");
+        break;
+      }
     } else if (name == "--device") {
       if (!r.Value(&v)) break;
       RenderDevice device = RenderDevice::kAuto;
@@ -353,7 +452,10 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
   // Load.
   std::shared_ptr<const Scene> scene;
   try {
-    scene = std::make_shared<const Scene>(LoadScene(config.scene));
+    XmlReadOptions load;
+    load.max_load_seconds = config.load_seconds;
+    const AddressSpaceCap cap(static_cast<uint64_t>(config.load_memory_mib) << 20);
+    scene = std::make_shared<const Scene>(LoadScene(config.scene, load));
   } catch (const LoadError& e) {
     err << "reach: cannot load the scene: " << e.what() << '\n';
     return kExitFailure;
@@ -361,6 +463,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     err << "reach: cannot load the scene " << config.scene << ": " << e.what() << '\n';
     return kExitFailure;
   }
+  for (const std::string& warning : scene->warnings) err << "reach: warning: " << warning << '\n';
   const std::string name =
       SafeName(scene->desc.name.empty() ? fs::path(config.scene).stem().string() : scene->desc.name);
   const fs::path out_dir = config.out_dir.empty() ? fs::path("out") / name : fs::path(config.out_dir);
@@ -404,6 +507,19 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     return kExitFailure;
   }
 
+  // Frames: 0 is p_init, then one per step of 1 / fps.
+  const double dt = 1.0 / scene->output.fps;
+  const double end = config.end_time >= 0 ? std::min(config.end_time, scene->end_time) : scene->end_time;
+  const RunSteps counted = CountRunSteps(*scene, end);
+  if (!counted.ok()) {
+    err << "reach: " << scene->file << ": " << counted.error << '\n';
+    return kExitFailure;
+  }
+  int steps = counted.steps;
+  if (config.max_frames > 0) steps = std::min(steps, config.max_frames - 1);
+  const int frames = steps + 1;
+  if (!CheckOutputs(config, *scene, out_dir, name, frames, err)) return kExitFailure;
+
   // Renderer.
   RendererOptions ro;
   ro.width = config.width > 0 ? config.width : scene->output.width;
@@ -421,13 +537,6 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
     return kExitFailure;
   }
   const Camera camera = SceneCamera(*scene);
-
-  // Frames: 0 is p_init, then one per step of 1 / fps.
-  const double dt = 1.0 / scene->output.fps;
-  const double end = config.end_time >= 0 ? std::min(config.end_time, scene->end_time) : scene->end_time;
-  int steps = static_cast<int>(std::ceil(end / dt - 1e-9));
-  if (config.max_frames > 0) steps = std::min(steps, config.max_frames - 1);
-  const int frames = steps + 1;
 
   // Video.
   std::vector<std::unique_ptr<VideoWriter>> videos;

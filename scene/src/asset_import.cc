@@ -1,6 +1,7 @@
 #include "reach/scene/asset_import.h"
 
 #include <algorithm>
+#include <vector>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -10,14 +11,18 @@
 #include <system_error>
 #include <map>
 #include <set>
+#include <span>
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml2.h>
 
 
 #include "reach/scene/load_error.h"
+#include "reach/scene/scene_limits.h"
+#include "xml_util.h"
 
 namespace reach {
 namespace {
@@ -36,15 +41,19 @@ Matrix4d ToEigen(const aiMatrix4x4& m) {
 Vector3d ToEigen(const aiVector3D& v) { return {v.x, v.y, v.z}; }
 
 // The rigid part of an affine matrix: its translation and the rotation
-// nearest its linear part (scale and shear go). False for a singular or
-// mirroring matrix, or non-finite values.
-bool RigidPart(const Matrix4d& m, Transform* out) {
-  if (!m.allFinite()) return false;
+// nearest its linear part (scale and shear go). Empty on success, else why
+// not: non-finite values, a singular or a mirroring matrix.
+std::string RigidPart(const Matrix4d& m, Transform* out) {
+  if (!m.allFinite()) return "a transform with a value that is not finite (NaN or infinity)";
   const Matrix3d a = m.topLeftCorner<3, 3>();
   // Gram-Schmidt: exact for rotation times (uniform or per-axis) scale, the
   // transforms files hold; shear is dropped.
   const double scale = a.colwise().norm().maxCoeff();
-  if (!(scale > 0) || a.determinant() <= 1e-12 * scale * scale * scale) return false;
+  const double det = a.determinant();
+  if (!(scale > 0) || std::abs(det) <= 1e-12 * scale * scale * scale)
+    return "a singular transform (a scale of zero along some axis, largest axis scale " +
+           std::to_string(scale) + ")";
+  if (det < 0) return "a mirroring transform (a negative scale); mirrored joints are not supported";
   const Vector3d x = a.col(0).normalized();
   const Vector3d y = (a.col(1) - x * x.dot(a.col(1))).normalized();
   Matrix3d r;
@@ -53,7 +62,7 @@ bool RigidPart(const Matrix4d& m, Transform* out) {
   r.col(2) = x.cross(y);
   out->rotation = Eigen::Quaterniond(r).normalized();
   out->translation = m.topRightCorner<3, 1>();
-  return true;
+  return {};
 }
 
 Matrix4d Conversion(const ImportOptions& o) {
@@ -109,12 +118,166 @@ double Lowest(const ImportedCharacter& c, int frame) {
   throw LoadError(path, 0, message);
 }
 
-const aiScene* Read(Assimp::Importer* importer, const std::string& path, unsigned flags) {
+void CheckScale(const std::string& path, double scale) {
+  if (!(scale >= kMinScale && scale <= kMaxScale))
+    Fail(path, "the import scale " + xml::FormatNumber(scale) + " is not in [" + xml::FormatReadable(kMinScale) +
+                   ", " + xml::FormatReadable(kMaxScale) + "]");
+}
+
+// Where an asset's bytes are: the file `name`, or `bytes` in memory in the
+// format of the file extension `format`.
+struct Source {
+  std::string name;
+  bool memory = false;
+  std::span<const uint8_t> bytes;
+  std::string format;
+};
+
+// The start of the asset's bytes, up to `size`.
+std::string Head(const Source& source, size_t size) {
+  if (source.memory)
+    return std::string(reinterpret_cast<const char*>(source.bytes.data()), std::min(size, source.bytes.size()));
+  std::ifstream in(source.name, std::ios::binary);
+  std::string head(size, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(size));
+  head.resize(static_cast<size_t>(std::max<std::streamsize>(0, in.gcount())));
+  return head;
+}
+
+// A PLY header read as the format says: assimp's parser loops for ever on
+// a malformed property line. LoadError at the header's line otherwise.
+void CheckPlyHeader(const std::string& head, const std::string& path) {
+  static const std::set<std::string_view> kTypes = {"char",  "uchar",  "short", "ushort",  "int",     "uint",
+                                                    "float", "double", "int8",  "uint8",   "int16",   "uint16",
+                                                    "int32", "uint32", "float32", "float64"};
+  size_t pos = 0;
+  bool element = false;
+  for (int line = 1; pos < head.size(); ++line) {
+    size_t end = head.find('\n', pos);
+    if (end == std::string::npos) break;
+    std::string_view l(head.data() + pos, end - pos);
+    pos = end + 1;
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    std::vector<std::string_view> words;
+    for (size_t i = 0; i < l.size();) {
+      while (i < l.size() && (l[i] == ' ' || l[i] == '\t')) ++i;
+      size_t j = i;
+      while (j < l.size() && l[j] != ' ' && l[j] != '\t') ++j;
+      if (j > i) words.push_back(l.substr(i, j - i));
+      i = j;
+    }
+    auto fail = [&](const std::string& why) {
+      throw LoadError(path, line, "PLY header: " + why + ", got '" + std::string(l.substr(0, 80)) + "'");
+    };
+    auto count = [](std::string_view w) {
+      return !w.empty() && w.size() <= 18 && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    if (line == 1) {
+      if (words.size() != 1 || words[0] != "ply") fail("expected 'ply'");
+    } else if (words.empty() || words[0] == "comment" || words[0] == "obj_info") {
+    } else if (words[0] == "format") {
+      if (words.size() != 3 || (words[1] != "ascii" && words[1] != "binary_little_endian" &&
+                                words[1] != "binary_big_endian"))
+        fail("expected 'format ascii|binary_little_endian|binary_big_endian VERSION'");
+    } else if (words[0] == "element") {
+      if (words.size() != 3 || !count(words[2])) fail("expected 'element NAME COUNT'");
+      element = true;
+    } else if (words[0] == "property") {
+      if (!element) fail("a property before any element");
+      const bool list = words.size() == 5 && words[1] == "list" && kTypes.count(words[2]) != 0 &&
+                        kTypes.count(words[3]) != 0;
+      if (!list && (words.size() != 3 || kTypes.count(words[1]) == 0))
+        fail("expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
+    } else if (words[0] == "end_header") {
+      return;
+    } else {
+      fail("expected comment, obj_info, format, element, property or end_header");
+    }
+  }
+  throw LoadError(path, 0, "PLY header: no end_header in its first " + std::to_string(head.size()) + " bytes");
+}
+
+// Every byte of the asset.
+std::string AllBytes(const Source& source) {
+  if (source.memory) return std::string(reinterpret_cast<const char*>(source.bytes.data()), source.bytes.size());
+  std::ifstream in(source.name, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// assimp's Collada reader dereferences a null pointer (a crash) when an
+// <accessor> reads an array that declares no values: every <..._array>
+// holds the count it declares and every <accessor> reads within the array
+// it names, checked first, a LoadError at the element's line. A file that
+// is not well-formed XML is left to assimp, which refuses it.
+void CheckColladaArrays(const std::string& text, const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return;
+  std::map<std::string, int64_t> declared;  // array id -> count
+  std::vector<const tinyxml2::XMLElement*> accessors;
+  std::vector<const tinyxml2::XMLElement*> stack = {doc.RootElement()};
+  while (!stack.empty()) {
+    const tinyxml2::XMLElement* e = stack.back();
+    stack.pop_back();
+    if (e == nullptr) continue;
+    const std::string_view name = e->Name();
+    int64_t count = 0;
+    if (name.ends_with("_array") && e->QueryInt64Attribute("count", &count) == tinyxml2::XML_SUCCESS) {
+      int64_t values = 0;
+      std::string_view body = e->GetText() != nullptr ? e->GetText() : "";
+      for (size_t i = 0; i < body.size();) {
+        while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
+        if (i == body.size()) break;
+        ++values;
+        while (i < body.size() && !std::isspace(static_cast<unsigned char>(body[i]))) ++i;
+      }
+      if (count != values)
+        throw LoadError(path, e->GetLineNum(),
+                        "Collada <" + std::string(name) + "> declares count=\"" + std::to_string(count) +
+                            "\" but holds " + std::to_string(values) + " values");
+      if (const char* id = e->Attribute("id")) declared[id] = count;
+    }
+    if (name == "accessor") accessors.push_back(e);
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
+      stack.push_back(c);
+  }
+  for (const tinyxml2::XMLElement* a : accessors) {
+    const char* source = a->Attribute("source");
+    if (source == nullptr || source[0] != '#') continue;
+    const auto array = declared.find(source + 1);
+    if (array == declared.end()) continue;
+    const int64_t count = a->Int64Attribute("count", 0);
+    const int64_t stride = a->Int64Attribute("stride", 1);
+    const int64_t offset = a->Int64Attribute("offset", 0);
+    constexpr int64_t kMax = int64_t{1} << 40;  // no product below overflows
+    const bool within = count >= 0 && count < kMax && stride >= 1 && stride < kMax / 2 && offset >= 0 &&
+                        offset < kMax && (count == 0 || offset + count * stride <= array->second);
+    if (!within)
+      throw LoadError(path, a->GetLineNum(),
+                      "Collada <accessor source=\"" + std::string(source) + "\"> reads " + std::to_string(count) +
+                          " items of stride " + std::to_string(stride) + " from offset " + std::to_string(offset) +
+                          ", past the " + std::to_string(array->second) + " values of its array");
+  }
+}
+
+const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned flags) {
+  const std::string& path = source.name;
+  constexpr size_t kPlyHeader = 64 * 1024;
+  const std::string head = Head(source, kPlyHeader);
+  // assimp's PLY reader takes any file whose first three bytes are "ply" in
+  // any case (a binary STL whose header starts so would be refused too).
+  if (head.size() >= 3 && std::tolower(static_cast<unsigned char>(head[0])) == 'p' &&
+      std::tolower(static_cast<unsigned char>(head[1])) == 'l' &&
+      std::tolower(static_cast<unsigned char>(head[2])) == 'y')
+    CheckPlyHeader(head, path);
+  if (head.find("<COLLADA") != std::string::npos) CheckColladaArrays(AllBytes(source), path);
   // No stick-figure mesh for bare skeletons (BVH), no FBX pivot helper nodes.
   importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   importer->SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
-  const aiScene* scene = importer->ReadFile(path, flags);
+  if (source.memory && source.bytes.empty()) Fail(path, "no bytes to read");
+  const aiScene* scene = source.memory ? importer->ReadFileFromMemory(source.bytes.data(), source.bytes.size(),
+                                                                      flags, source.format.c_str())
+                                       : importer->ReadFile(path, flags);
   if (scene == nullptr) Fail(path, std::string("assimp cannot read the file: ") + importer->GetErrorString());
   if (scene->mRootNode == nullptr) Fail(path, "the file has no node hierarchy");
   return scene;
@@ -155,11 +318,14 @@ Matrix3d UpAxisRotation(UpAxis up) {
   return r;
 }
 
-ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& options) {
-  if (!(options.scale > 0) || !std::isfinite(options.scale)) Fail(path, "the scale must be > 0");
+namespace {
+
+ImportedCharacter ImportCharacterFrom(const Source& source, const ImportOptions& options) {
+  const std::string& path = source.name;
+  CheckScale(path, options.scale);
   Assimp::Importer importer;
   const aiScene* scene =
-      Read(&importer, path,
+      Read(&importer, source,
            aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_LimitBoneWeights |
                aiProcess_GenSmoothNormals | aiProcess_SortByPType);
 
@@ -267,9 +433,10 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
 
   auto model_transforms = [&](std::vector<Transform>* model) {
     model->resize(joints.size());
-    for (size_t j = 0; j < joints.size(); ++j)
-      if (!RigidPart(conversion * global(joints[j]), &(*model)[j]))
-        Fail(path, "joint '" + names[j] + "' has a singular or mirroring transform");
+    for (size_t j = 0; j < joints.size(); ++j) {
+      const std::string why = RigidPart(conversion * global(joints[j]), &(*model)[j]);
+      if (!why.empty()) Fail(path, "joint '" + names[j] + "' has " + why);
+    }
   };
   auto locals_from_model = [&](const std::vector<Transform>& model) {
     std::vector<Transform> local(joints.size());
@@ -336,8 +503,9 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
                          "' that is not a joint of the skeleton");
         const int joint = index.at(node_it->second);
         Transform bind;
-        if (!RigidPart(g * ToEigen(bone->mOffsetMatrix).inverse(), &bind))
-          Fail(path, "bone '" + names[static_cast<size_t>(joint)] + "' has a singular offset matrix");
+        const std::string why = RigidPart(g * ToEigen(bone->mOffsetMatrix).inverse(), &bind);
+        if (!why.empty())
+          Fail(path, "bone '" + names[static_cast<size_t>(joint)] + "' has an offset matrix giving " + why);
         sm.bind_model[static_cast<size_t>(joint)] = bind;
         for (unsigned w = 0; w < bone->mNumWeights; ++w) {
           const aiVertexWeight& vw = bone->mWeights[w];
@@ -421,6 +589,17 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
   return out;
 }
 
+}  // namespace
+
+ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& options) {
+  return ImportCharacterFrom(Source{path, false, {}, {}}, options);
+}
+
+ImportedCharacter ImportCharacterFromMemory(std::span<const uint8_t> data, const std::string& format,
+                                            const std::string& name, const ImportOptions& options) {
+  return ImportCharacterFrom(Source{name, true, data, format}, options);
+}
+
 namespace {
 
 bool HasExtension(const std::string& path, const char* ext) {
@@ -437,10 +616,7 @@ bool HasExtension(const std::string& path, const char* ext) {
 // groups, materials) is skipped. Our own reader, not assimp's: assimp's
 // fills a 16 MB line cache on each read, which the first load of a scene
 // pays in page faults (most of its time on a VM).
-StaticMesh ReadObj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail(path, "cannot open the file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+StaticMesh ParseObj(std::string_view text, const std::string& path) {
   StaticMesh out;
   std::vector<int> face;
   int line = 0;
@@ -494,11 +670,19 @@ StaticMesh ReadObj(const std::string& path) {
   return out;
 }
 
-StaticMesh ReadWithAssimp(const std::string& path) {
+StaticMesh ReadObj(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) Fail(path, "cannot open the file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return ParseObj(text, path);
+}
+
+StaticMesh ReadWithAssimp(const Source& source) {
+  const std::string& path = source.name;
   Assimp::Importer importer;
   // No vertex welding: the collision world takes duplicated vertices
   // (closed meshes included), and welding is most of the load time.
-  const aiScene* scene = Read(&importer, path,
+  const aiScene* scene = Read(&importer, source,
                               aiProcess_Triangulate | aiProcess_PreTransformVertices |
                                   aiProcess_SortByPType | aiProcess_ValidateDataStructure);
   StaticMesh out;
@@ -519,9 +703,10 @@ StaticMesh ReadWithAssimp(const std::string& path) {
 
 }  // namespace
 
-StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
-  if (!(options.scale > 0) || !std::isfinite(options.scale)) Fail(path, "the scale must be > 0");
-  StaticMesh out = HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(path);
+namespace {
+
+// The import's scale, up axis and grounding applied to a mesh as read.
+StaticMesh Converted(StaticMesh out, const ImportOptions& options) {
   const Matrix3d c = options.scale * UpAxisRotation(options.up);
   for (Vector3d& v : out.vertices) v = c * v;
   if (options.ground) {
@@ -530,6 +715,22 @@ StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& option
     for (Vector3d& v : out.vertices) v.y() -= lowest;
   }
   return out;
+}
+
+}  // namespace
+
+StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
+  CheckScale(path, options.scale);
+  return Converted(HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(Source{path, false, {}, {}}), options);
+}
+
+StaticMesh ImportStaticMeshFromMemory(std::span<const uint8_t> data, const std::string& format,
+                                      const std::string& name, const ImportOptions& options) {
+  CheckScale(name, options.scale);
+  if (HasExtension("." + format, "obj"))
+    return Converted(ParseObj(std::string_view(reinterpret_cast<const char*>(data.data()), data.size()), name),
+                     options);
+  return Converted(ReadWithAssimp(Source{name, true, data, format}), options);
 }
 
 }  // namespace reach

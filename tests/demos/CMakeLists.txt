@@ -190,9 +190,48 @@ if(REACH_BUILD_SCENE)
                  ARGS "run ${_data}/output_unwritable.xml ${_fast} --out out"
                  EXIT 1 CLEAN ${_unwritable} NO_FILES ${_unwritable}/output_unwritable.csv
                  STDERR "reach: <output bvh=./dev/null/motion.bvh.>: cannot create the directory /dev/null: ")
-  reach_cli_test(ReachRun.OutputNameThatIsADirectoryFails
+  set(_is_a_directory ${CMAKE_CURRENT_BINARY_DIR}/cwd/ReachRun.OutputNameThatIsADirectoryFailsBeforeTheRun/out)
+  reach_cli_test(ReachRun.OutputNameThatIsADirectoryFailsBeforeTheRun
                  ARGS "run ${_data}/output_is_a_directory.xml ${_fast} --out out"
-                 EXIT 1 STDERR "reach: <output csv>: [.]: cannot write the file")
+                 EXIT 1 CLEAN ${_is_a_directory} NO_FILES ${_is_a_directory}/output_is_a_directory.csv
+                 STDERR "reach: <output csv>: cannot write [.]: Is a directory [(]checked before the run[)]")
+  # A fallback runs, with a warning that names the missing file.
+  reach_cli_test(ReachRun.FallbackWarnsNamingTheMissingAsset
+                 ARGS "run ${_data}/fallback_missing_asset.xml ${_fast} --sheet 0 --frames none --out out"
+                 EXIT 0 STDERR "reach: warning: [^\n]*fallback_missing_asset.xml:5: character 'hero': <character> 'asset': file not found: [^\n]*/not_installed.X; the built-in character [(]fallback=.builtin:default.[)] runs instead")
+  # What the files a scene names cost is bounded while it loads: memory
+  # (an asset asking for terabytes fails at once) and time. The memory cap
+  # is off under AddressSanitizer (its shadow is terabytes of address
+  # space), where the asset pages the machine instead: not run there.
+  if(NOT REACH_SANITIZE)
+    reach_cli_test(ReachRun.AnAssetAskingForTerabytesFailsToLoad
+                   ARGS "run ${_data}/asset_asks_for_terabytes.xml ${_fast} --out out"
+                   EXIT 1 TIMEOUT 30
+                   STDERR "asset_asks_for_terabytes.xml:8: <mesh> 'file': [^\n]*OutOfMemory.off: assimp cannot read the file: std::bad_alloc")
+  endif()
+  reach_cli_test(ReachRun.LoadSecondsStopsASlowLoad
+                 ARGS "run ${_data}/three_rooms.xml ${_fast} --load-seconds 0.000001 --out out"
+                 EXIT 1 STDERR "three_rooms.xml:[0-9]+: <[a-z]+>: the scene has taken [0-9.e-]+ s to load by here [(][0-9] assets read[)]; the load stops at 1e-06 s")
+  reach_cli_test(ReachRun.LoadSecondsMustBeATime ARGS "run --load-seconds -1" EXIT 2
+                 STDERR "option --load-seconds: '-1' is not a time >= 0 in seconds")
+  reach_cli_test(ReachRun.LoadMemoryMustBeASize ARGS "run --load-memory 1.5" EXIT 2
+                 STDERR "option --load-memory: '1.5' is not a size >= 0 in MiB")
+  # Times past the scene range: a message at the line, not an abort.
+  reach_cli_test(ReachRun.TaskStartPastTheRangeIsAnError
+                 ARGS "run ${_data}/task_start_too_late.xml ${_fast} --out out"
+                 EXIT 1 STDERR "task_start_too_late.xml:7: <reach> 'start' must be in [[]0, 86400[]] s, got '1e9'")
+  # Names too long for the file system fail before the run: the scene's own,
+  # and the output directory's files of a long scene name.
+  set(_too_long ${CMAKE_CURRENT_BINARY_DIR}/cwd/ReachRun.OutputNameTooLongFailsBeforeTheRun/out)
+  reach_cli_test(ReachRun.OutputNameTooLongFailsBeforeTheRun
+                 ARGS "run ${_data}/output_name_too_long.xml ${_fast} --out out"
+                 EXIT 1 CLEAN ${_too_long} NO_FILES ${_too_long}/output_name_too_long.csv
+                 STDERR "reach: <output bvh>: cannot write m+[.]bvh: File name too long [(]checked before the run[)]")
+  set(_long_scene ${CMAKE_CURRENT_BINARY_DIR}/cwd/ReachRun.LongSceneNameFailsBeforeTheRun/out)
+  reach_cli_test(ReachRun.LongSceneNameFailsBeforeTheRun
+                 ARGS "run ${_data}/long_scene_name.xml ${_fast} --sheet 4 --out out"
+                 EXIT 1 CLEAN ${_long_scene} NO_FILES ${_long_scene}/summary.txt
+                 STDERR "reach: cannot write out/s+_sheet[.]png: File name too long [(]checked before the run[)]")
   reach_cli_test(ReachRun.OutputGltfNeedsGltfOrGlb
                  ARGS "run ${_data}/output_bad_gltf.xml ${_fast} --out out"
                  EXIT 1 STDERR "reach: <output gltf=.motion.fbx.>: glTF export: .motion.fbx. needs the extension .glb or .gltf")

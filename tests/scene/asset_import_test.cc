@@ -2,6 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <span>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -125,6 +129,169 @@ TEST(ImportCharacter, MissingOrUnreadableFileIsALoadError) {
     FAIL() << "no error";
   } catch (const LoadError& e) {
     EXPECT_NE(e.message().find("no skeleton"), std::string::npos) << e.what();
+  }
+}
+
+std::vector<uint8_t> Bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// From memory, the same as from the file: every joint, vertex and frame.
+TEST(ImportCharacter, FromMemoryIsTheSameAsFromTheFile) {
+  for (const auto& [file, format] : {std::pair{kBcn, "x"}, std::pair{kCmu, "bvh"},
+                                     std::pair{kModels + "/FBX/huesitos.fbx", "fbx"}}) {
+    SCOPED_TRACE(file);
+    const ImportedCharacter a = ImportCharacter(file);
+    const ImportedCharacter b = ImportCharacterFromMemory(Bytes(file), format, "in memory");
+    ASSERT_EQ(a.skeleton->joint_count(), b.skeleton->joint_count());
+    for (int j = 0; j < a.skeleton->joint_count(); ++j) {
+      EXPECT_EQ(a.skeleton->name(j), b.skeleton->name(j));
+      EXPECT_TRUE(a.skeleton->rest_local(j).translation == b.skeleton->rest_local(j).translation);
+    }
+    ASSERT_EQ(a.meshes.size(), b.meshes.size());
+    for (size_t m = 0; m < a.meshes.size(); ++m) EXPECT_TRUE(a.meshes[m].vertices == b.meshes[m].vertices);
+    ASSERT_EQ(a.frames.size(), b.frames.size());
+    EXPECT_EQ(a.frame_time, b.frame_time);
+  }
+  try {
+    ImportCharacterFromMemory({}, "x", "nothing");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), "nothing");
+    EXPECT_NE(e.message().find("no bytes to read"), std::string::npos) << e.what();
+  }
+  const std::string text = "not a model at all";
+  try {
+    ImportCharacterFromMemory(std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()), "fbx", "junk");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), "junk");
+    EXPECT_NE(e.message().find("assimp cannot read the file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ImportStaticMesh, FromMemoryIsTheSameAsFromTheFile) {
+  const std::string room = REACH_SOURCE_DIR "/resources/meshes/environment.obj";
+  for (const auto& [file, format] : {std::pair{room, "obj"}, std::pair{kModels + "/STL/Spider_binary.stl", "stl"},
+                                     std::pair{kModels + "/PLY/cube.ply", "ply"}}) {
+    SCOPED_TRACE(file);
+    ImportOptions o;
+    o.scale = 0.5;
+    o.up = UpAxis::kZ;
+    const StaticMesh a = ImportStaticMesh(file, o);
+    const StaticMesh b = ImportStaticMeshFromMemory(Bytes(file), format, "in memory", o);
+    EXPECT_TRUE(a.vertices == b.vertices);
+    EXPECT_TRUE(a.indices == b.indices);
+  }
+  // An OBJ's errors name the memory's name and the line.
+  const std::string obj = "v 0 0 0\nv 1 0 0\nf 1 2 3\n";
+  try {
+    ImportStaticMeshFromMemory(std::span(reinterpret_cast<const uint8_t*>(obj.data()), obj.size()), "obj", "mem.obj");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.file(), "mem.obj");
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
+// Why a joint transform is refused is told: NaN in a file's offsets, and
+// an import scale out of range, are not "a singular or mirroring
+// transform".
+TEST(ImportCharacter, NonFiniteOffsetsAndBadScalesSaySo) {
+  const std::string bvh =
+      "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+      "Yrotation\n\tJOINT Spine\n\t{\n\t\tOFFSET nan 10 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 4 0\n\t\t}\n\t}\n}\nMOTION\nFrames: 1\nFrame Time: 0.0333333\n"
+      "0 30 0 0 0 0 0 0 0\n";
+  const std::span bytes(reinterpret_cast<const uint8_t*>(bvh.data()), bvh.size());
+  try {
+    ImportCharacterFromMemory(bytes, "bvh", "nan.bvh");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("joint 'Spine' has a transform with a value that is not finite (NaN or infinity)"),
+              std::string::npos)
+        << e.what();
+  }
+  ImportOptions tiny;
+  tiny.scale = 1e-300;
+  try {
+    ImportCharacter(kBcn, tiny);
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("the import scale 1e-300 is not in [1e-06, 1000000]"), std::string::npos) << e.what();
+  }
+}
+
+// assimp's Collada reader dereferences a null pointer when an accessor
+// reads an array that declares no values (the asset_import fuzzer's
+// corpus/asset_import/crash-collada-accessor-of-an-empty-array; this test
+// crashes without the check): arrays and accessors are checked first.
+TEST(ImportStaticMesh, ColladaArraysAndAccessorsOutOfStepAreErrorsAtTheirLines) {
+  auto dae = [](const std::string& array_count, const std::string& accessor_count) {
+    return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+           "version=\"1.4.1\">\n<library_geometries><geometry id=\"tri\"><mesh>\n<source id=\"p\">\n"
+           "<float_array id=\"pa\" count=\"" +
+           array_count +
+           "\">0 0 0 1 0 0 0 1 0</float_array>\n<technique_common><accessor source=\"#pa\" count=\"" +
+           accessor_count +
+           "\" stride=\"3\">\n<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+           "<param name=\"Z\" type=\"float\"/>\n</accessor></technique_common></source>\n"
+           "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices>\n"
+           "<triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 2</p>"
+           "</triangles>\n</mesh></geometry></library_geometries>\n<library_visual_scenes><visual_scene id=\"s\">"
+           "<node id=\"n\"><instance_geometry url=\"#tri\"/></node></visual_scene></library_visual_scenes>\n"
+           "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
+  };
+  auto error = [](const std::string& text) -> std::string {
+    const std::span bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
+    try {
+      const StaticMesh mesh = ImportStaticMeshFromMemory(bytes, "dae", "tri.dae");
+      EXPECT_EQ(mesh.indices.size(), 3u);
+      return "";
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+  };
+  EXPECT_EQ(error(dae("9", "3")), "");
+  EXPECT_EQ(error(dae("0", "3")), "tri.dae:5: Collada <float_array> declares count=\"0\" but holds 9 values");
+  EXPECT_EQ(error(dae("12", "3")), "tri.dae:5: Collada <float_array> declares count=\"12\" but holds 9 values");
+  EXPECT_EQ(error(dae("9", "4")),
+            "tri.dae:6: Collada <accessor source=\"#pa\"> reads 4 items of stride 3 from offset 0, past the 9 "
+            "values of its array");
+  EXPECT_EQ(error(dae("9", "-1")).find("tri.dae:6: Collada <accessor"), 0u);
+}
+
+// assimp's PLY reader loops for ever on a malformed property line (the
+// asset_import fuzzer's corpus/asset_import/timeout-ply-bad-property; this
+// test hangs without the check, and ctest's timeout fails it): the header
+// is checked first, an error at its line, whatever the extension.
+TEST(ImportStaticMesh, AMalformedPlyHeaderIsAnErrorAtItsLine) {
+  // The fuzzer's input, as assimp hangs on it.
+  const std::string text =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 2\npropertad\n\t\t{\n\t\t\tOFFSET 0 8 0\n\t\t\tCHANNELS 3 Zrotation Xrotat0 0\n0 1 0\n0 0 1\n"
+      "3 0 1 2\n3 0 2 3\n";
+  for (const char* name : {"reach_bad_header.ply", "reach_bad_header.stl"}) {
+    SCOPED_TRACE(name);
+    const std::string path = (std::filesystem::temp_directory_path() / name).string();
+    std::ofstream(path) << text;
+    try {
+      ImportStaticMesh(path);
+      FAIL() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.line(), 8) << e.what();
+      EXPECT_NE(e.message().find("PLY header: expected comment, obj_info, format, element, property or end_header"),
+                std::string::npos)
+          << e.what();
+    }
+    std::filesystem::remove(path);
+  }
+  try {
+    ImportCharacterFromMemory(std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()), "ply", "mem");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 8) << e.what();
   }
 }
 

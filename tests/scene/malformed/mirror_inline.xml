@@ -1,11 +1,9 @@
-<!-- expect: 5: <search> swivels must lie within +-1000000 rad -->
+<!-- expect: 4: <behavior> 'mirror' is for behaviors read from a 'file' -->
 <scene version="1">
   <character name="a" asset="builtin:default">
-    <behavior arm="right">
-      <search initial="30" min="-1e300" max="130"/>
+    <behavior arm="right" mirror="true">
       <layout>
         <joint name="spine_01" type="ball"/>
-        <joint name="pelvis.translation" type="root_translation"/>
       </layout>
       <key swing="0 90">
         <joint name="spine_01" values="0 3 0"/>
