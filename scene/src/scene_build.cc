@@ -613,7 +613,6 @@ class Builder {
     try {
       mesh = std::make_shared<StaticMesh>(ImportStaticMesh(path, io));
     } catch (const LoadError& e) {
-      if (e.file() == file_) throw;
       ThrowAt(where, "<mesh> 'file': " + std::string(e.what()));
     }
     CheckMesh(*mesh, path, where);

@@ -3,6 +3,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "reach/engine/physics_world.h"
 #include "reach/ik/math.h"
 #include "reach/scene/export.h"
 #include "reach/scene/limb_guess.h"
@@ -67,6 +68,11 @@ Bound ObstacleSize() { return Bound::OpenClosed(0, kMaxObstacleSize, "m"); }
 Bound Scale() { return Bound::Closed(kMinScale, kMaxScale); }
 Bound Time() { return Bound::Closed(0, kMaxSceneTime, "s"); }
 Bound Duration() { return Bound::OpenClosed(0, kMaxSceneTime, "s"); }
+// The physics world's: friction coefficients, gravity (m/s^2) and masses.
+constexpr double kMaxFriction = 100;
+constexpr double kMaxGravity = 1000;
+Bound Friction() { return Bound::Closed(0, kMaxFriction); }
+Bound Mass() { return Bound::Closed(kMinPhysicsMass, kMaxPhysicsMass, "kg"); }
 // A unit quaternion's components, with the unit test's tolerance.
 Bound QuaternionComponent() { return Bound::Symmetric(1 + kUnitTolerance); }
 // A posture joint's values: metres for a root translation, else angles.
@@ -604,12 +610,12 @@ struct SceneReader {
   void ReadPhysics(Element& e, SceneDesc* s) {
     PhysicsDesc p;
     p.where = e.where();
-    p.gravity = e.Vector<3>("gravity").value_or(p.gravity);
+    p.gravity = e.Vector<3>("gravity", Bound::Symmetric(kMaxGravity, "m/s^2")).value_or(p.gravity);
     p.rate = e.Number("rate", Bound::Closed(10, 10000)).value_or(p.rate);
     p.max_substeps = e.Integer("max-substeps", 1, 1000).value_or(p.max_substeps);
     p.solver_iterations = e.Integer("solver-iterations", 1, 1000).value_or(p.solver_iterations);
     p.sleeping = e.Bool("sleeping").value_or(p.sleeping);
-    p.friction = e.Number("friction", Bound::NonNegative()).value_or(p.friction);
+    p.friction = e.Number("friction", Friction()).value_or(p.friction);
     p.restitution = e.Number("restitution", Bound::Closed(0, 1)).value_or(p.restitution);
     e.CheckAttributes();
     e.CheckEmpty();
@@ -622,18 +628,18 @@ struct SceneReader {
     const std::string_view tag = e.tag();
     if (tag == "box") {
       b->shape = BodyShapeKind::kBox;
-      b->half_extents = e.RequireVector<3>("half-extents", Bound::Positive());
+      b->half_extents = e.RequireVector<3>("half-extents", ObstacleSize());
     } else if (tag == "sphere") {
       b->shape = BodyShapeKind::kSphere;
-      b->radius = e.RequireNumber("radius", Bound::Positive());
+      b->radius = e.RequireNumber("radius", ObstacleSize());
     } else if (tag == "capsule") {
       b->shape = BodyShapeKind::kCapsule;
-      b->radius = e.RequireNumber("radius", Bound::Positive());
-      b->half_length = e.RequireNumber("half-length", Bound::NonNegative());
+      b->radius = e.RequireNumber("radius", ObstacleSize());
+      b->half_length = e.RequireNumber("half-length", Bound::Closed(0, kMaxObstacleSize, "m"));
     } else if (tag == "hull") {
       b->shape = BodyShapeKind::kHull;
       if (!e.Has("points")) e.Fail("<hull> needs 'points' (x y z for each point)");
-      const std::vector<double> v = *e.NumberList("points", 3);
+      const std::vector<double> v = *e.NumberList("points", 3, Coordinate());
       if (v.size() < 12)
         e.FailAt("points", "<hull> of body '" + b->name + "' needs at least 4 points, got " +
                                std::to_string(v.size() / 3));
@@ -642,7 +648,7 @@ struct SceneReader {
       b->shape = BodyShapeKind::kMesh;
       if (!e.Has("file")) e.Fail("<mesh> needs 'file'");
       b->file = e.Path("file")->first;
-      b->scale = e.Number("scale", Bound::Positive()).value_or(1.0);
+      b->scale = e.Number("scale", Scale()).value_or(1.0);
       b->up = e.Enum("up", kUpAxes).value_or(UpAxis::kY);
       if (b->motion != MotionType::kStatic)
         e.Fail("a <mesh> body must be static (motion=\"static\"): meshes do not move");
@@ -661,8 +667,8 @@ struct SceneReader {
       PathKeyDesc key;
       key.where = k.where();
       if (!k.Has("time")) k.Fail("<key> needs 'time' (s)");
-      key.time = *k.Number("time", Bound::NonNegative());
-      key.pose = ReadTransform(k);
+      key.time = *k.Number("time", Time());
+      key.pose = ReadTransform(k, unit);
       k.CheckAttributes();
       k.CheckEmpty();
       if (!b->path.empty() && !(key.time > b->path.back().time))
@@ -679,15 +685,15 @@ struct SceneReader {
     b.where = e.where();
     b.name = e.RequireName("name");
     b.motion = e.Enum("motion", kMotions).value_or(MotionType::kDynamic);
-    b.mass = e.Number("mass", b.motion == MotionType::kDynamic ? Bound::Positive() : Bound::NonNegative());
-    b.friction = e.Number("friction", Bound::NonNegative()).value_or(b.friction);
+    b.mass = e.Number("mass", b.motion == MotionType::kDynamic ? Mass() : Bound::Closed(0, kMaxPhysicsMass, "kg"));
+    b.friction = e.Number("friction", Friction()).value_or(b.friction);
     b.restitution = e.Number("restitution", Bound::Closed(0, 1)).value_or(b.restitution);
-    b.rolling_friction = e.Number("rolling-friction", Bound::NonNegative()).value_or(0.0);
+    b.rolling_friction = e.Number("rolling-friction", Friction()).value_or(0.0);
     b.linear_damping = e.Number("linear-damping", Bound::Closed(0, 1)).value_or(0.0);
     b.angular_damping = e.Number("angular-damping", Bound::Closed(0, 1)).value_or(0.0);
-    b.pose = ReadTransform(e);
-    b.velocity = e.Vector<3>("velocity").value_or(Eigen::Vector3d::Zero());
-    b.angular_velocity = e.Vector<3>("angular-velocity").value_or(Eigen::Vector3d::Zero());
+    b.pose = ReadTransform(e, unit);
+    b.velocity = e.Vector<3>("velocity", Bound::Symmetric(kMaxPhysicsSpeed, "m/s")).value_or(Eigen::Vector3d::Zero());
+    b.angular_velocity = e.Vector<3>("angular-velocity", Bound::Symmetric(kMaxPhysicsSpeed, "rad/s")).value_or(Eigen::Vector3d::Zero());
     b.ground = e.Bool("ground").value_or(false);
     e.CheckAttributes();
     if (b.ground && b.motion != MotionType::kStatic)

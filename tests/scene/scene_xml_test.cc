@@ -203,7 +203,7 @@ TEST(SceneXml, RandomScenesRoundTripExactly) {
       body.angular_damping = std::uniform_real_distribution<double>(0, 1)(rng);
       body.pose.position = {u(rng), u(rng), u(rng)};
       body.pose.rotation.kind = RotationDesc::Kind::kEuler;
-      body.pose.rotation.euler = {u(rng), u(rng), u(rng)};
+      body.pose.rotation.euler = {angle(rng), angle(rng), angle(rng)};
       if (body.motion == MotionType::kDynamic) {
         body.velocity = {u(rng), u(rng), u(rng)};
         body.angular_velocity = {u(rng), u(rng), u(rng)};
