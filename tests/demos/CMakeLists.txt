@@ -70,6 +70,15 @@ function(reach_cli_test name)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_reach.cmake WORKING_DIRECTORY ${_cwd})
   set_tests_properties(${name} PROPERTIES LABELS demos TIMEOUT ${T_TIMEOUT})
+  if(REACH_SANITIZE)
+    # GCC 12's LeakSanitizer crashes at the exit of a process that rendered
+    # through EGL ("Tracer caught signal 11" reading the thread-local storage
+    # of the driver's threads) depending on the memory layout, which the
+    # output path alone changes. The reach program runs here with
+    # AddressSanitizer and UBSan but without the leak check; the unit tests
+    # keep it.
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
 endfunction()
 
 # The dispatcher.
