@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fnv1a.h"
 #include "physics_internal.h"
 
 namespace reach {
@@ -154,14 +155,8 @@ int PhysicsWorld::dropped_character_contacts() const { return impl_->dropped_con
 
 uint64_t PhysicsWorld::HashBodies() const {
   // FNV-1a over the bits of every body's state, in slot order.
-  uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void* data, size_t size) {
-    const unsigned char* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < size; ++i) {
-      h ^= p[i];
-      h *= 1099511628211ull;
-    }
-  };
+  engine_detail::Fnv1a h;
+  auto mix = [&](const void* data, size_t size) { h.Mix(data, size); };
   for (const PhysicsBodyId id : impl_->live) {
     BodyState s;
     (void)GetState(id, &s);
@@ -171,7 +166,7 @@ uint64_t PhysicsWorld::HashBodies() const {
     mix(s.linear_velocity_ws.data(), 3 * sizeof(double));
     mix(s.angular_velocity_ws.data(), 3 * sizeof(double));
   }
-  return h;
+  return h.value();
 }
 
 }  // namespace reach

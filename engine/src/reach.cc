@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fnv1a.h"
 #include "reach/ik/assert.h"
 #include "reach/ik/math.h"
 #include "reach_state.h"
@@ -352,14 +353,8 @@ void Tick(World& world, const TickOptions& options) {
 
 uint64_t HashPoses(const World& world) {
   // FNV-1a over the bits of every model transform, in dense order.
-  uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void* data, size_t size) {
-    const unsigned char* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < size; ++i) {
-      h ^= p[i];
-      h *= 1099511628211ull;
-    }
-  };
+  engine_detail::Fnv1a h;
+  auto mix = [&](const void* data, size_t size) { h.Mix(data, size); };
   const std::span<const Entity> entities = world.EntitiesWith<CharacterComponent>();
   for (const Entity e : entities) {
     mix(&e.index, sizeof e.index);
@@ -371,7 +366,7 @@ uint64_t HashPoses(const World& world) {
       mix(v, sizeof v);
     }
   }
-  return h;
+  return h.value();
 }
 
 }  // namespace reach

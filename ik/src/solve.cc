@@ -294,6 +294,19 @@ const char* ToString(LimbStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// A reached solution outside its limits becomes kJointLimit, naming the joint.
+void MarkLimits(const LimbLimits& limits, LimbSolution* sol) {
+  const LimitCheck check = CheckLimits(limits, sol->config);
+  if (check.ok()) return;
+  sol->status = LimbStatus::kJointLimit;
+  sol->joint = check.joint;
+  sol->margin = check.margin;
+}
+
+}  // namespace
+
 LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
                    const SolveOptions& options) {
   // Invalid input first. The orientation is only read (and so only checked)
@@ -409,12 +422,7 @@ LimbSolution Solve(const Limb& limb, const LimbGoal& goal, double swivel,
   sol.config[2] = TwistInRange(limb.limits.base_twist, sol.config[2]);
   sol.config[4] = TwistInRange(limb.limits.mid_twist, sol.config[4]);
   if (sol.status == LimbStatus::kReached && options.check_limits) {
-    const LimitCheck check = CheckLimits(limb.limits, sol.config);
-    if (!check.ok()) {
-      sol.status = LimbStatus::kJointLimit;
-      sol.joint = check.joint;
-      sol.margin = check.margin;
-    }
+    MarkLimits(limb.limits, &sol);
   }
   return sol;
 }
@@ -476,12 +484,7 @@ LimbSolution SolveWithWrist(const Limb& limb, const LimbGoal& goal, const Eigen:
   sol.config[6] = wrist.z();
   if (sol.status == LimbStatus::kReached && options.check_limits) {
     if (!ValidLimits(limb.limits)) return Fail(LimbStatus::kInvalidInput);
-    const LimitCheck check = CheckLimits(limb.limits, sol.config);
-    if (!check.ok()) {
-      sol.status = LimbStatus::kJointLimit;
-      sol.joint = check.joint;
-      sol.margin = check.margin;
-    }
+    MarkLimits(limb.limits, &sol);
   }
   return sol;
 }
