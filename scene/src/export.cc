@@ -76,7 +76,10 @@ void WriteJoint(const Motion& m, const BvhLayout& l, int j, int depth, double sc
            FormatNumber(scale * t.z()) + "\n";
   };
   *out += indent + (s.parent(j) < 0 ? "ROOT " : "JOINT ") + BvhName(s.name(j)) + "\n" + indent + "{\n";
-  *out += indent + "\t" + offset(s.rest_local(j).translation);
+  // A joint with position channels gets OFFSET 0 0 0: readers that replace
+  // the offset by the channels (Blender, assimp) and readers that add them
+  // (three.js) then agree.
+  *out += indent + "\t" + offset(l.positions[u] ? Eigen::Vector3d::Zero() : s.rest_local(j).translation);
   *out += indent + "\t" +
           (l.positions[u] ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
                           : "CHANNELS 3 Zrotation Xrotation Yrotation\n");

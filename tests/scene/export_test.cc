@@ -109,6 +109,159 @@ TEST(WriteBvh, HierarchyHasChannelsForEveryJointAndEndSites) {
   EXPECT_THROW(WriteBvh(Motion{}), std::invalid_argument);
 }
 
+// A BVH file read the two ways readers differ on: position channels as the
+// joint's whole translation (Blender, assimp), or added to its OFFSET
+// (three.js). Joint world positions per frame, by joint in file order.
+struct BvhPositions {
+  std::vector<std::string> names;                    // file order
+  std::vector<std::vector<Eigen::Vector3d>> frames;  // [frame][joint]
+};
+
+struct BvhJoint {
+  std::string name;
+  int parent = -1;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  std::vector<std::string> channels;
+};
+
+BvhPositions ReadBvhPositions(const std::string& text, bool add_offset) {
+  std::istringstream in(text);
+  std::vector<BvhJoint> joints;
+  std::vector<int> open;  // joint of each open brace; -1: an End Site
+  std::string word;
+  while (in >> word && word != "MOTION") {
+    if (word == "ROOT" || word == "JOINT") {
+      BvhJoint j;
+      in >> j.name;
+      j.parent = open.empty() ? -1 : open.back();
+      joints.push_back(j);
+      in >> word;  // {
+      open.push_back(static_cast<int>(joints.size()) - 1);
+    } else if (word == "End") {
+      in >> word >> word;  // Site {
+      open.push_back(-1);
+    } else if (word == "OFFSET") {
+      Eigen::Vector3d o;
+      in >> o.x() >> o.y() >> o.z();
+      if (open.back() >= 0) joints[static_cast<size_t>(open.back())].offset = o;
+    } else if (word == "CHANNELS") {
+      int n = 0;
+      in >> n;
+      for (int k = 0; k < n; ++k) {
+        in >> word;
+        joints[static_cast<size_t>(open.back())].channels.push_back(word);
+      }
+    } else if (word == "}") {
+      open.pop_back();
+    }
+  }
+  int frames = 0;
+  double frame_time = 0;
+  in >> word >> frames >> word >> word >> frame_time;  // Frames: N Frame Time: T
+  BvhPositions out;
+  for (const BvhJoint& j : joints) out.names.push_back(j.name);
+  for (int f = 0; f < frames; ++f) {
+    std::vector<Eigen::Isometry3d> world(joints.size());
+    for (size_t j = 0; j < joints.size(); ++j) {
+      const BvhJoint& b = joints[j];
+      Eigen::Vector3d position = b.offset, channel = Eigen::Vector3d::Zero();
+      bool has_position = false;
+      Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+      for (const std::string& c : b.channels) {
+        double v = 0;
+        in >> v;
+        const int axis = c[0] - 'X';
+        if (c.find("position") != std::string::npos) {
+          channel[axis] = v;
+          has_position = true;
+        } else {
+          rotation = rotation * Eigen::AngleAxisd(Deg(v), Eigen::Vector3d::Unit(axis));
+        }
+      }
+      if (has_position) position = add_offset ? Eigen::Vector3d(b.offset + channel) : channel;
+      Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+      local.translate(position).rotate(rotation);
+      world[j] = b.parent < 0 ? local : world[static_cast<size_t>(b.parent)] * local;
+    }
+    std::vector<Eigen::Vector3d> positions;
+    for (const Eigen::Isometry3d& w : world) positions.push_back(w.translation());
+    out.frames.push_back(std::move(positions));
+  }
+  return out;
+}
+
+// Both readings of the file, and the motion itself, put every joint at the
+// same place in every frame (the root's OFFSET is 0 0 0).
+void ExpectBvhReadersAgree(const Motion& motion) {
+  const std::string text = WriteBvh(motion);
+  EXPECT_NE(text.find("ROOT"), std::string::npos);
+  const BvhPositions absolute = ReadBvhPositions(text, false);
+  const BvhPositions added = ReadBvhPositions(text, true);
+  ASSERT_EQ(absolute.frames.size(), motion.frames.size());
+  ASSERT_EQ(added.frames.size(), motion.frames.size());
+  const Skeleton& s = *motion.skeleton;
+  std::vector<int> joint_of;  // skeleton joint of each file joint
+  for (const std::string& name : absolute.names) {
+    int j = s.Find(name);
+    for (int k = 0; j < 0 && k < s.joint_count(); ++k) {
+      std::string bvh = s.name(k);
+      for (char& c : bvh)
+        if (c == ' ') c = '_';
+      if (bvh == name) j = k;
+    }
+    ASSERT_GE(j, 0) << name;
+    joint_of.push_back(j);
+  }
+  EXPECT_GT(joint_of.size(), 10u);
+  for (size_t f = 0; f < motion.frames.size(); ++f) {
+    std::vector<Transform> model(motion.frames[f].size());
+    for (int j = 0; j < s.joint_count(); ++j) {
+      const Transform& local = motion.frames[f][static_cast<size_t>(j)];
+      model[static_cast<size_t>(j)] = s.parent(j) < 0 ? local : model[static_cast<size_t>(s.parent(j))] * local;
+    }
+    for (size_t i = 0; i < joint_of.size(); ++i) {
+      const Eigen::Vector3d& a = absolute.frames[f][i];
+      ASSERT_LE((a - added.frames[f][i]).norm(), 1e-6) << absolute.names[i] << " frame " << f;
+      ASSERT_LE((a - model[static_cast<size_t>(joint_of[i])].translation).norm(), 1e-6)
+          << absolute.names[i] << " frame " << f;
+    }
+  }
+}
+
+TEST(WriteBvh, ReadersThatAddTheRootOffsetAndReadersThatReplaceItAgree) {
+  ImportOptions o;
+  o.scale = 0.0254 / 0.45;
+  const ImportedCharacter cmu = ImportCharacter(kModels + "/BVH/01_01.bvh", o);
+  // The root's rest offset made the frame-0 stance, as a file that does not
+  // stand its rest skeleton at the origin has it.
+  std::vector<JointDef> joints;
+  for (int j = 0; j < cmu.skeleton->joint_count(); ++j)
+    joints.push_back({cmu.skeleton->name(j), cmu.skeleton->parent(j), cmu.skeleton->rest_local(j)});
+  joints[0].rest.translation = cmu.frames[0][0].translation;
+  Motion m;
+  m.skeleton = std::make_shared<const Skeleton>(std::move(joints));
+  m.frame_time = cmu.frame_time;
+  m.frames.assign(cmu.frames.begin(), cmu.frames.begin() + 120);
+  ASSERT_GT(m.skeleton->rest_local(0).translation.norm(), 0.5);
+  ExpectBvhReadersAgree(m);
+  EXPECT_NE(WriteBvh(m).find("ROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 "), std::string::npos);
+}
+
+// A run of the built-in character: its pelvis, an inner joint 0.95 m above
+// the root at rest, moves with the body behaviors (position channels).
+TEST(WriteBvh, ARunOfTheBuiltInCharacterReadsTheSameBothWays) {
+  auto scene = std::make_shared<const Scene>(LoadScene(kScenes + "/figure10.xml"));
+  const SceneRecording rec = RunScene(scene);
+  ASSERT_EQ(rec.motions.size(), 3u);
+  for (const Motion& m : rec.motions) {
+    const int pelvis = m.skeleton->Find("pelvis");
+    ASSERT_GT(m.skeleton->parent(pelvis), -1);
+    ASSERT_GT(m.skeleton->rest_local(pelvis).translation.norm(), 0.5);
+    ExpectBvhReadersAgree(m);
+    EXPECT_NE(WriteBvh(m).find("JOINT pelvis\n\t{\n\t\tOFFSET 0 0 0\n\t\tCHANNELS 6 "), std::string::npos);
+  }
+}
+
 TEST(RunScene, RecordsMotionAndReportThatExport) {
   auto scene = std::make_shared<const Scene>(LoadScene(kScenes + "/figure11.xml"));
   const SceneRecording rec = RunScene(scene);

@@ -29,12 +29,16 @@ struct Motion {
 // translation and channels "Zrotation Xrotation Yrotation" (degrees,
 // R = Rz Rx Ry) holding its whole local rotation; the root, and any joint
 // whose translation moves during the motion, also gets "Xposition Yposition
-// Zposition" first, holding its whole local translation. Lengths are
-// multiplied by `scale` (1: metres). A leaf joint named "EndSite_<parent>"
-// (assimp's name for a BVH end site) is written as its parent's End Site;
-// other leaves get an End Site along their bone. Spaces in joint names
-// become '_' (BVH names are single words). Throws std::invalid_argument for
-// a motion without frames or with frames of the wrong size.
+// Zposition" first, holding its whole local translation, and OFFSET 0 0 0:
+// readers that add the OFFSET to the position channels (three.js) and
+// readers that replace it by them (Blender, assimp) then agree on every
+// frame. (The rest skeleton the OFFSETs draw has such a joint at its
+// parent's origin.) Lengths are multiplied by `scale` (1: metres). A leaf
+// joint named "EndSite_<parent>" (assimp's name for a BVH end site) is
+// written as its parent's End Site; other leaves get an End Site along their
+// bone. Spaces in joint names become '_' (BVH names are single words).
+// Throws std::invalid_argument for a motion without frames or with frames of
+// the wrong size.
 std::string WriteBvh(const Motion& motion, double scale = 1.0);
 void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);  // + std::runtime_error
 
