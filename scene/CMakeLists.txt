@@ -7,6 +7,7 @@ add_library(reach_scene
   src/behavior_desc.cc
   src/export.cc
   src/gltf_export.cc
+  src/json_writer.cc
   src/limb_guess.cc
   src/load_error.cc
   src/paths.cc

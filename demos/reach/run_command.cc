@@ -591,7 +591,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
       SaveBvh(motions[c], bvh_path);
       written.push_back(fs::path(bvh_path).filename().string());
       const std::string glb_path = CharacterPath(glb, names[c], n);
-      SaveGltf(motions[c], glb_path);
+      SaveGltf(motions[c], glb_path, scene->characters[c].meshes);
       written.push_back(fs::path(glb_path).filename().string());
     }
     if (sheet) {
@@ -620,7 +620,7 @@ int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
       if (!named.gltf.empty()) {
         writing = "gltf";
         const std::string path = CharacterPath(named.gltf, names[c], static_cast<int>(count));
-        SaveGltf(motions[c], path);
+        SaveGltf(motions[c], path, scene->characters[c].meshes);
         named_written.push_back(path);
       }
     }

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string_view>
@@ -13,6 +14,7 @@
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
+#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -118,6 +120,33 @@ const aiScene* Read(Assimp::Importer* importer, const std::string& path, unsigne
   if (scene == nullptr) Fail(path, std::string("assimp cannot read the file: ") + importer->GetErrorString());
   if (scene->mRootNode == nullptr) Fail(path, "the file has no node hierarchy");
   return scene;
+}
+
+// The material's base colour and texture; none for assimp's default
+// material (the file gave the mesh none).
+std::optional<MeshMaterial> ReadMaterial(const aiMaterial& m, const std::string& path) {
+  aiString name;
+  m.Get(AI_MATKEY_NAME, name);
+  if (std::string_view(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME) return std::nullopt;
+  MeshMaterial out;
+  out.name = name.C_Str();
+  aiColor4D color(1, 1, 1, 1);
+  if (m.Get(AI_MATKEY_BASE_COLOR, color) != aiReturn_SUCCESS) m.Get(AI_MATKEY_COLOR_DIFFUSE, color);
+  float opacity = 1;
+  if (m.Get(AI_MATKEY_OPACITY, opacity) == aiReturn_SUCCESS) color.a = std::min(color.a, opacity);
+  out.base_color = Eigen::Vector4d(color.r, color.g, color.b, color.a).cwiseMax(0.0).cwiseMin(1.0);
+  if (!out.base_color.allFinite()) out.base_color = Eigen::Vector4d::Ones();
+  aiString texture;
+  if (m.GetTexture(aiTextureType_BASE_COLOR, 0, &texture) != aiReturn_SUCCESS &&
+      m.GetTexture(aiTextureType_DIFFUSE, 0, &texture) != aiReturn_SUCCESS)
+    return out;
+  const std::string file = texture.C_Str();
+  if (file.empty() || file[0] == '*') return out;  // embedded
+  std::filesystem::path p(file);
+  if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(p, ec)) out.texture = std::filesystem::absolute(p).lexically_normal().string();
+  return out;
 }
 
 void CollectNodes(const aiNode* node, std::vector<const aiNode*>* out) {
@@ -327,6 +356,13 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
         if (face.mNumIndices != 3) continue;
         for (int k = 0; k < 3; ++k) sm.indices.push_back(static_cast<int>(face.mIndices[k]));
       }
+      if (mesh->HasTextureCoords(0)) {
+        sm.uvs.reserve(mesh->mNumVertices);
+        for (unsigned v = 0; v < mesh->mNumVertices; ++v)
+          sm.uvs.emplace_back(mesh->mTextureCoords[0][v].x, mesh->mTextureCoords[0][v].y);
+      }
+      if (mesh->mMaterialIndex < scene->mNumMaterials)
+        sm.material = ReadMaterial(*scene->mMaterials[mesh->mMaterialIndex], path);
       std::vector<std::vector<std::pair<double, int>>> weights(mesh->mNumVertices);
       for (unsigned b = 0; b < mesh->mNumBones; ++b) {
         const aiBone* bone = mesh->mBones[b];

@@ -4,7 +4,9 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <memory>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -94,8 +96,8 @@ TEST(SaveGltf, RandomPosesOfTheDefaultCharacterReimportAsGltfWithItsBuffer) {
   EXPECT_TRUE(fs::exists(bin));
   std::ifstream in(path);
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(json.find("\"version\": \"2.0\""), std::string::npos);
-  EXPECT_NE(json.find("\"path\": \"rotation\""), std::string::npos);
+  EXPECT_NE(json.find("\"version\":\"2.0\""), std::string::npos);
+  EXPECT_NE(json.find("\"path\":\"rotation\""), std::string::npos);
   fs::remove(path);
   fs::remove(bin);
 }
@@ -115,6 +117,160 @@ TEST(SaveGltf, RandomPosesOfBcnEpilepticReimportAndNoAnimatedNodeHasAMatrix) {
   EXPECT_EQ(json.find("\"matrix\""), std::string::npos);
   fs::remove(path);
   fs::remove(TempPath("reach_gltf_bcn.bin"));
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The JSON chunk of a .glb.
+std::string GlbJson(const std::string& path) {
+  const std::string bytes = ReadText(path);
+  EXPECT_GE(bytes.size(), 20u);
+  EXPECT_EQ(bytes.substr(0, 4), "glTF");
+  uint32_t length = 0;
+  for (int k = 0; k < 4; ++k) length |= static_cast<uint32_t>(static_cast<unsigned char>(bytes[12 + k])) << (8 * k);
+  EXPECT_EQ(bytes.substr(16, 4), "JSON");
+  return bytes.substr(20, length);
+}
+
+size_t Count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// BCN's three skinned meshes go out and come back through assimp with the
+// same vertices, normals, uvs, triangles, influences and bind transforms.
+TEST(SaveGltf, BcnEpilepticsSkinnedMeshesReimportTheSame) {
+  const ImportedCharacter bcn = ImportCharacter(std::string(REACH_ASSIMP_MODELS_DIR) + "/X/BCN_Epileptic.X");
+  ASSERT_EQ(bcn.meshes.size(), 3u);
+  const std::string path = TempPath("reach_gltf_bcn_skin.glb");
+  const uint64_t seed = 12;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  SaveGltf(RandomMotion(seed, 4, bcn.skeleton), path, bcn.meshes);
+  const ImportedCharacter back = ImportCharacter(path);
+  const std::string json = GlbJson(path);
+  fs::remove(path);
+  EXPECT_EQ(json.find("extensions"), std::string::npos);
+  EXPECT_EQ(Count(json, "\"inverseBindMatrices\""), 1u);  // the three agree on their binds
+  ASSERT_EQ(back.skeleton->joint_count(), bcn.skeleton->joint_count());
+  ASSERT_EQ(back.meshes.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    const SkinnedMesh& a = bcn.meshes[i];
+    const SkinnedMesh* b = nullptr;
+    for (const SkinnedMesh& m : back.meshes)
+      if (m.name == a.name) b = &m;
+    ASSERT_NE(b, nullptr) << a.name;
+    SCOPED_TRACE(a.name);
+    ASSERT_EQ(b->vertices.size(), a.vertices.size());
+    ASSERT_EQ(b->indices, a.indices);
+    ASSERT_EQ(b->uvs.size(), a.uvs.size());
+    for (size_t v = 0; v < a.vertices.size(); ++v) {
+      ASSERT_LT((a.vertices[v] - b->vertices[v]).norm(), 1e-6) << v;
+      ASSERT_LT((a.normals[v] - b->normals[v]).norm(), 1e-6) << v;
+      ASSERT_LT((a.uvs[v] - b->uvs[v]).norm(), 1e-6) << v;
+      // The same weight per joint (assimp may list them in another order).
+      std::map<std::string, double> wa, wb;
+      for (int k = 0; k < 4; ++k) {
+        if (a.influences[v].bones[k] >= 0 && a.influences[v].weights[k] > 0)
+          wa[bcn.skeleton->name(a.influences[v].bones[k])] += a.influences[v].weights[k];
+        if (b->influences[v].bones[k] >= 0 && b->influences[v].weights[k] > 0)
+          wb[back.skeleton->name(b->influences[v].bones[k])] += b->influences[v].weights[k];
+      }
+      ASSERT_EQ(wa.size(), wb.size()) << v;
+      for (const auto& [joint, w] : wa) ASSERT_NEAR(wb[joint], w, 1e-6) << v << " " << joint;
+    }
+    // The binds come back through float inverse bind matrices, inverted by
+    // the reader.
+    for (int j = 0; j < bcn.skeleton->joint_count(); ++j) {
+      const int k = back.skeleton->Find(bcn.skeleton->name(j));
+      ASSERT_GE(k, 0);
+      EXPECT_LT((a.bind_model[static_cast<size_t>(j)].translation - b->bind_model[static_cast<size_t>(k)].translation).norm(), 1e-5);
+      EXPECT_LT(a.bind_model[static_cast<size_t>(j)].rotation.angularDistance(b->bind_model[static_cast<size_t>(k)].rotation), 1e-5);
+    }
+    EXPECT_FALSE(b->material.has_value() && b->material->base_color.head<3>().isOnes()) << "a base colour";
+  }
+}
+
+// A mesh that binds a joint it uses differently from the others gets a skin
+// of its own; its material's colour and PNG texture go with it.
+TEST(SaveGltf, MeshesThatDisagreeOnABindGetSkinsOfTheirOwnAndTexturesAreEmbedded) {
+  ImportedCharacter bcn = ImportCharacter(std::string(REACH_ASSIMP_MODELS_DIR) + "/X/BCN_Epileptic.X");
+  // A copy of the head, on the same joints as the head.
+  bcn.meshes.push_back(bcn.meshes[0]);
+  SkinnedMesh& moved = bcn.meshes.back();
+  moved.name = "moved";
+  // Bound 10 cm up everywhere: the same mesh, another bind pose.
+  for (Eigen::Vector3d& v : moved.vertices) v.y() += 0.1;
+  for (Transform& t : moved.bind_model) t.translation.y() += 0.1;
+  MeshMaterial material;
+  material.name = "painted";
+  material.base_color = Eigen::Vector4d(0.2, 0.4, 0.6, 1);
+  material.texture = std::string(REACH_ASSIMP_MODELS_DIR) + "/X/test.png";
+  ASSERT_TRUE(fs::exists(material.texture));
+  moved.material = material;
+  const std::string path = TempPath("reach_gltf_two_skins.glb");
+  SaveGltf(RandomMotion(3, 2, bcn.skeleton), path, bcn.meshes);
+  const std::string json = GlbJson(path);
+  const std::string bytes = ReadText(path);
+  const ImportedCharacter back = ImportCharacter(path);
+  fs::remove(path);
+  EXPECT_EQ(Count(json, "\"inverseBindMatrices\""), 2u);
+  EXPECT_NE(json.find("\"mimeType\":\"image/png\""), std::string::npos);
+  EXPECT_NE(json.find("\"baseColorTexture\""), std::string::npos);
+  ASSERT_EQ(back.meshes.size(), 4u);
+  bool found = false;
+  for (const SkinnedMesh& m : back.meshes) {
+    if (m.name != moved.name) continue;
+    found = true;
+    ASSERT_TRUE(m.material.has_value());
+    EXPECT_EQ(m.material->name, "painted");
+    EXPECT_LT((m.material->base_color - material.base_color).norm(), 1e-6);
+    for (size_t v = 0; v < m.vertices.size(); ++v) ASSERT_LT((m.vertices[v] - moved.vertices[v]).norm(), 1e-6);
+  }
+  EXPECT_TRUE(found);
+  // The PNG's bytes are in the file as they are.
+  EXPECT_NE(bytes.find(ReadText(material.texture)), std::string::npos);
+}
+
+// A skeleton without meshes still gets a skin (importers build the armature
+// from skins) and no mesh, material or extension.
+TEST(SaveGltf, ASkeletonWithoutMeshesHasASkinAndNothingElse) {
+  const std::string path = TempPath("reach_gltf_bare.glb");
+  SaveGltf(RandomMotion(4, 3), path);
+  const std::string json = GlbJson(path);
+  fs::remove(path);
+  EXPECT_EQ(Count(json, "\"skins\""), 1u);
+  EXPECT_EQ(json.find("\"meshes\""), std::string::npos);
+  EXPECT_EQ(json.find("\"materials\""), std::string::npos);
+  EXPECT_EQ(json.find("extension"), std::string::npos);
+  // One time accessor for every channel.
+  EXPECT_EQ(Count(json, "\"input\":" + std::to_string(1)), Count(json, "\"input\""));
+}
+
+TEST(SaveGltf, RejectsMeshesThatDoNotFitTheSkeleton) {
+  const ImportedCharacter bcn = ImportCharacter(std::string(REACH_ASSIMP_MODELS_DIR) + "/X/BCN_Epileptic.X");
+  const Motion motion = RandomMotion(5, 2, bcn.skeleton);
+  const std::string path = TempPath("reach_gltf_bad_mesh.glb");
+  auto expect_rejected = [&](const char* why, auto&& spoil) {
+    std::vector<SkinnedMesh> meshes = bcn.meshes;
+    spoil(meshes[0]);
+    EXPECT_THROW(SaveGltf(motion, path, meshes), std::invalid_argument) << why;
+    EXPECT_FALSE(fs::exists(path)) << why;
+  };
+  expect_rejected("index out of range", [](SkinnedMesh& m) { m.indices[4] = static_cast<int>(m.vertices.size()); });
+  expect_rejected("negative index", [](SkinnedMesh& m) { m.indices[0] = -1; });
+  expect_rejected("partial triangle", [](SkinnedMesh& m) { m.indices.pop_back(); });
+  expect_rejected("normals missing", [](SkinnedMesh& m) { m.normals.pop_back(); });
+  expect_rejected("uvs missing", [](SkinnedMesh& m) { m.uvs.resize(3); });
+  expect_rejected("a bone past the skeleton", [](SkinnedMesh& m) { m.influences[2].bones[0] = 999; });
+  expect_rejected("no weight", [](SkinnedMesh& m) { for (double& w : m.influences[2].weights) w = 0; });
+  expect_rejected("NaN weight", [](SkinnedMesh& m) { m.influences[2].weights[0] = std::nan(""); });
+  expect_rejected("NaN vertex", [](SkinnedMesh& m) { m.vertices[1].x() = std::nan(""); });
+  expect_rejected("binds short", [](SkinnedMesh& m) { m.bind_model.pop_back(); });
+  expect_rejected("no triangles", [](SkinnedMesh& m) { m.indices.clear(); });
 }
 
 TEST(SaveGltf, OneFrameIsAnAnimationOfOneKey) {
@@ -181,14 +337,16 @@ TEST(SaveGltf, TheGlbExtensionIsCaseInsensitive) {
   fs::remove(path);
 }
 
-// assimp names the .gltf's buffer by the last ".gltf" in the path,
-// case-sensitively: "walk.GLTF" would get "walk.GLTF.bin".
-TEST(SaveGltf, TheGltfExtensionMustBeLowerCase) {
-  const Motion m = RandomMotion(1, 2);
-  for (const char* name : {"reach_gltf_upper.GLTF", "reach_gltf_upper.glTF"}) {
-    EXPECT_THROW(SaveGltf(m, TempPath(name)), std::invalid_argument) << name;
-    EXPECT_THROW(CheckGltfPath(TempPath(name)), std::invalid_argument) << name;
-    EXPECT_FALSE(fs::exists(TempPath(name))) << name;
+// The JSON form's buffer is "<stem>.bin" whatever the extension's case.
+TEST(SaveGltf, TheGltfExtensionIsCaseInsensitiveAndNamesItsBufferByTheStem) {
+  for (const char* name : {"reach_gltf_upper.GLTF", "reach_gltf_mixed.glTF"}) {
+    const std::string path = TempPath(name);
+    const std::string bin = (fs::path(path).replace_extension(".bin")).string();
+    fs::remove(bin);
+    ExpectGltfRoundTrip(RandomMotion(2, 3), path);
+    EXPECT_TRUE(fs::exists(bin)) << bin;
+    fs::remove(path);
+    fs::remove(bin);
   }
   EXPECT_NO_THROW(CheckGltfPath("a.gltf_x/walk.gltf"));
   EXPECT_NO_THROW(CheckGltfPath("walk.GLB"));

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,18 @@ struct ImportOptions {
   int ground_frame = -1;
 };
 
+// A mesh's surface as the file describes it (glTF's metallic-roughness
+// base colour).
+struct MeshMaterial {
+  std::string name;
+  // Linear RGBA in [0, 1]: the file's base or diffuse colour and opacity.
+  Eigen::Vector4d base_color = Eigen::Vector4d::Ones();
+  // The diffuse/base-colour texture as an absolute path to an existing file;
+  // empty when the file names none, names one that does not exist, or
+  // embeds it.
+  std::string texture;
+};
+
 // One skinned mesh in the bind pose. Skinning (linear blend):
 //   v = sum_i weight_i * pose.model[bone_i] * bind_model[bone_i]^-1 * vertex
 struct SkinnedMesh {
@@ -37,6 +50,11 @@ struct SkinnedMesh {
   std::vector<Eigen::Vector3d> vertices;  // model space, bind pose, m
   std::vector<Eigen::Vector3d> normals;   // model space, unit; one per vertex
   std::vector<int> indices;               // three per triangle
+  // The first texture coordinate set, one per vertex (u right, v up from
+  // the image's bottom-left corner, as OpenGL); empty when the file has none.
+  std::vector<Eigen::Vector2d> uvs;
+  // None when the file gives the mesh no material (assimp's default one).
+  std::optional<MeshMaterial> material;
   // Up to four skeleton joints per vertex, weights summing to 1 (a vertex
   // the file leaves unweighted follows its mesh's joint with weight 1).
   std::vector<VertexInfluences> influences;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "reach/engine/skeleton.h"
 #include "reach/engine/thread_pool.h"
 #include "reach/engine/transform.h"
+#include "reach/scene/asset_import.h"
 #include "reach/scene/scene.h"
 
 namespace reach {
@@ -42,20 +44,36 @@ struct Motion {
 std::string WriteBvh(const Motion& motion, double scale = 1.0);
 void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);  // + std::runtime_error
 
-// glTF 2.0 of the motion, through assimp: the skeleton as a node hierarchy
-// (each node's translation and rotation its joint's rest local transform)
-// under an identity root node "Scene" (with '_' added while a joint has
-// that name), and one animation "motion" with a translation and a rotation
-// channel per joint, key k at k * frame_time s (linear), values as
-// Pose::local. No mesh: the skeleton only. The extension picks the format:
-// ".glb" (any case) one binary file, ".gltf" (lower case: assimp names the
-// buffer by it) the JSON and its buffer in a .bin file beside it
-// ("walk.gltf": "walk.bin"). Values are stored as float.
+// glTF 2.0 of the motion and the meshes skinned to it (a character's
+// SkinnedMesh list, bound to motion.skeleton), with no extensions:
+// - the skeleton as nodes, node j for joint j, its translation and rotation
+//   the joint's rest local transform; the root joint is a root node of the
+//   scene, and so is each mesh's node (no transform: a skinned mesh follows
+//   its joints only);
+// - a skin over every joint, with inverse bind matrices (meshes that differ
+//   on the bind transform of a joint both use get skins of their own);
+//   without meshes the skin is there alone, so that importers still build
+//   an armature;
+// - per mesh one primitive: POSITION, NORMAL, TEXCOORD_0 (when the mesh has
+//   uvs), JOINTS_0 and WEIGHTS_0 (the used influences, weights summing to 1
+//   as floats), indices, and a metallic-roughness material with the mesh's
+//   base colour (a neutral skin tone when it has none) and its texture when
+//   it is a PNG or JPEG file (embedded in the buffer);
+// - one animation "motion": one time accessor (key k at k * frame_time s)
+//   shared by every channel, linear keys; a translation channel per joint
+//   whose translation leaves its rest value, a rotation channel per joint
+//   whose rotation does, the root always with both. Values as Pose::local
+//   (the recorded roots carry the placement).
+// Values are stored as floats. The extension picks the container (any
+// case): ".glb" one binary file, ".gltf" the JSON with its buffer in
+// "<stem>.bin" beside it. A file is written whole or not at all.
 // Throws std::invalid_argument for another extension, a motion without
-// frames, frames of the wrong size or values that are not finite as floats,
-// or a skeleton with more than one root; std::runtime_error when the file
+// frames, frames of the wrong size, values that are not finite as floats,
+// key times that are not distinct as floats, a skeleton with more than one
+// root, or a mesh whose arrays disagree, whose indices or influences point
+// nowhere or whose vertex has no weight; std::runtime_error when the file
 // cannot be written (the directory must exist).
-void SaveGltf(const Motion& motion, const std::string& path);
+void SaveGltf(const Motion& motion, const std::string& path, std::span<const SkinnedMesh> meshes = {});
 // Throws SaveGltf's std::invalid_argument for a path whose extension it does
 // not take, before there is a motion to write.
 void CheckGltfPath(const std::string& path);
