@@ -7,9 +7,13 @@ if(REACH_BUILD_SCENE)
   list(APPEND REACH_CLI_SOURCES
     reach/body_report.cc
     reach/options.cc
+    reach/png_sink.cc
+    reach/render_sink.cc
     reach/run_command.cc
     reach/scene_view.cc
-    reach/swing_plane_command.cc)
+    reach/sheet_sink.cc
+    reach/swing_plane_command.cc
+    reach/video_sink.cc)
 else()
   message(STATUS "REACH_BUILD_SCENE is off: `reach` has only its ik command")
 endif()

@@ -5,12 +5,17 @@ find_package(assimp REQUIRED)
 add_library(reach_scene
   src/asset_import.cc
   src/behavior_desc.cc
+  src/bvh_sink.cc
+  src/csv_sink.cc
   src/export.cc
+  src/file_sink.cc
   src/gltf_export.cc
+  src/gltf_sink.cc
   src/json_writer.cc
   src/limb_guess.cc
   src/load_error.cc
   src/paths.cc
+  src/recorder.cc
   src/scene_build.cc
   src/scene_run.cc
   src/xml_read.cc

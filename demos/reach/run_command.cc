@@ -1,7 +1,5 @@
 #include "run_command.h"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,8 +19,10 @@
 #include "reach/render/progress.h"
 #include "reach/render/renderer.h"
 #include "reach/render/video.h"
+#include "frame_sinks.h"
 #include "reach/scene/export.h"
 #include "reach/scene/load_error.h"
+#include "reach/scene/recorder.h"
 #include "reach/scene/scene.h"
 #include "body_report.h"
 #include "scene_view.h"
@@ -212,31 +212,144 @@ std::string Summary(const Scene& scene, const std::vector<FrameReport>& report, 
 
 bool IsFileDefault(const RunConfig& config) { return config.scene.empty(); }
 
-// Creates the directory of a file the scene's <output> names (relative to the
-// working directory); says which name could not be made.
-// `value`: the attribute's own value, for the message (the frames pattern
-// rather than one frame's file).
-bool MakeParentDirectory(const std::string& path, std::string_view what, std::ostream& err,
-                         std::string_view value = {}) {
-  const fs::path parent = fs::path(path).parent_path();
-  if (parent.empty()) return true;
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec) {
-    err << "reach: <output " << what << "=\"" << (value.empty() ? path : value)
-        << "\">: cannot create the directory " << parent.string() << ": " << ec.message() << '\n';
-    return false;
+std::shared_ptr<const Scene> LoadRunScene(const std::string& path, std::ostream& err) {
+  try {
+    return std::make_shared<const Scene>(LoadScene(path));
+  } catch (const LoadError& e) {
+    err << "reach: cannot load the scene: " << e.what() << '\n';
+  } catch (const std::exception& e) {
+    err << "reach: cannot load the scene " << path << ": " << e.what() << '\n';
+  }
+  return nullptr;
+}
+
+// Where a run writes: out/<name>/ unless --out says.
+struct RunPaths {
+  std::string name;  // the scene's, safe as a file name
+  fs::path dir;
+};
+
+bool MakeOutputDirectory(const RunConfig& config, const Scene& scene, RunPaths* paths, std::ostream& err) {
+  paths->name = SafeName(scene.desc.name.empty() ? fs::path(config.scene).stem().string() : scene.desc.name);
+  paths->dir = config.out_dir.empty() ? fs::path("out") / paths->name : fs::path(config.out_dir);
+  for (const fs::path& dir : {paths->dir, paths->dir / "frames"}) {
+    if (dir != paths->dir && config.frame_every <= 0) continue;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) {
+      err << "reach: cannot create the output directory " << dir.string() << ": " << ec.message() << '\n';
+      return false;
+    }
   }
   return true;
 }
 
-// CPU time of every thread of the process (llvmpipe rasterises on threads
-// of its own), s.
-double ProcessCpuSeconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+RendererOptions RenderOptionsFor(const RunConfig& config, const Scene& scene) {
+  RendererOptions ro;
+  ro.width = config.width > 0 ? config.width : scene.output.width;
+  ro.height = config.height > 0 ? config.height : scene.output.height;
+  ro.samples = config.samples;
+  ro.shadow_map_size = config.shadow_map;
+  ParseRenderDevice(config.device, &ro.device);
+  return ro;
+}
+
+void AddVideoSinks(const Scene& scene, const RunPaths& paths, const RenderSink* render, SceneRecorder* recorder,
+                   std::ostream& err) {
+  if (FindExecutable("ffmpeg").empty()) {
+    err << "reach: ffmpeg is not installed (apt-get install ffmpeg): no video, frames and contact sheet only\n";
+    return;
+  }
+  VideoOptions mp4;
+  mp4.fps = scene.output.fps;
+  recorder->Add(MakeVideoSink(render, (paths.dir / (paths.name + ".mp4")).string(), mp4, &err));
+  VideoOptions gif;
+  gif.fps = scene.output.fps;
+  gif.format = VideoFormat::kGif;
+  gif.gif_width = std::min(render->options().width, 480);
+  gif.gif_fps = std::min(scene.output.fps, 15.0);
+  recorder->Add(MakeVideoSink(render, (paths.dir / (paths.name + ".gif")).string(), gif, &err));
+}
+
+// The sinks of a run, in the order they see each frame and are finished.
+// Returns how many write into the output directory (the rest write the
+// scene's <output> names). A new output is one line here.
+// Where the physics bodies went (BodyReport), watched after every step; its
+// summary is made on the last frame.
+class BodySink : public RecordingSink {
+ public:
+  void Begin(const Scene&, int frames) override { frames_ = frames; }
+  void Frame(const RecordedFrame& frame) override {
+    if (frame.index == 0) {
+      report_.emplace(*frame.run);
+    } else {
+      report_->Observe(*frame.run);
+    }
+    if (frame.index == frames_ - 1) summary_ = report_->Summary(*frame.run);
+  }
+  std::vector<std::string> Finish(const SceneRecording&) override { return {}; }
+  const std::string& summary() const { return summary_; }
+
+ private:
+  int frames_ = 0;
+  std::optional<BodyReport> report_;
+  std::string summary_;
+};
+
+size_t AddSinks(const RunConfig& config, const Scene& scene, const RunPaths& paths, const RenderSink* render,
+                SceneRecorder* recorder, std::ostream& err) {
+  const std::string base = (paths.dir / paths.name).string();
+  if (config.video) AddVideoSinks(scene, paths, render, recorder, err);
+  if (config.sheet > 0) recorder->Add(MakeSheetSink(render, base + "_sheet.png", config.sheet));
+  if (config.progress) recorder->Add(MakeProgressSink());
+  recorder->Add(MakeCsvSink({base + ".csv", ""}));
+  recorder->Add(MakeBvhSink({base + ".bvh", ""}));
+  recorder->Add(MakeGltfSink({base + ".glb", ""}, ExportedSkins(scene)));
+  recorder->Add(MakePngSink(render, (paths.dir / "frames").string(), paths.name, config.frame_every));
+  const size_t own = recorder->sink_count();
+  const OutputDesc& named = scene.output;
+  if (!named.csv.empty()) recorder->Add(MakeCsvSink({named.csv, "csv"}));
+  if (!named.bvh.empty()) recorder->Add(MakeBvhSink({named.bvh, "bvh"}));
+  if (!named.gltf.empty()) recorder->Add(MakeGltfSink({named.gltf, "gltf"}, ExportedSkins(scene)));
+  if (!named.frames.empty()) recorder->Add(MakeNamedFramesSink(render, named.frames, config.frame_every));
+  return own;
+}
+
+std::string RunSummary(const Scene& scene, const RunPaths& paths, const SceneRecorder& recorder,
+                       const SceneRecording& rec, const RenderSink& render, const BodySink& bodies, size_t own,
+                       double wall) {
+  const int steps = recorder.frame_count() - 1;
+  const double dt = recorder.frame_time();
+  const int frames = recorder.frame_count();
+  const size_t count = scene.characters.size();
+  std::ostringstream s;
+  s << "scene " << paths.name << " (" << scene.file << "): " << count
+    << (count == 1 ? " character, " : " characters, ") << scene.tasks.size() << " tasks, "
+    << Fixed(steps * dt, 2) << " s\n";
+  s << Summary(scene, rec.report, steps, steps * dt);
+  s << bodies.summary();
+  const RenderInfo& info = render.info();
+  const RendererOptions& ro = render.options();
+  s << "render: " << frames << " frames at " << ro.width << 'x' << ro.height << " in "
+    << Fixed(render.seconds(), 2) << " s: " << Fixed(frames / std::max(render.seconds(), 1e-9), 1)
+    << " fps (" << info.renderer << ", " << info.samples << "x MSAA, shadow map "
+    << info.shadow_map_size << ", " << render.last_stats().triangles
+    << " triangles; the contact overlay's queries took " << Fixed(render.query_seconds(), 2) << " s of it)\n";
+  s << "render CPU: " << Fixed(1e3 * render.cpu_seconds() / frames, 1)
+    << " ms per frame over all threads (wall time depends on the machine's load)\n";
+  s << "whole run: " << Fixed(wall, 2) << " s, " << Fixed(frames / std::max(wall, 1e-9), 1)
+    << " fps with IK, video encoding and PNG frames\n";
+  s << "wrote " << paths.dir.string() << "/:";
+  for (size_t i = 0; i < own; ++i)
+    for (const std::string& w : recorder.written(i)) s << ' ' << w;
+  s << '\n';
+  if (recorder.sink_count() > own) {
+    s << "wrote the scene's <output> names:";
+    for (size_t i = own; i < recorder.sink_count(); ++i)
+      for (const std::string& w : recorder.written(i)) s << ' ' << w;
+    s << '\n';
+  }
+  return s.str();
 }
 
 }  // namespace
@@ -350,315 +463,35 @@ std::string RunUsage(std::string_view command, std::string_view default_scene, s
 }
 
 int RunScene(const RunConfig& config, std::ostream& out, std::ostream& err) {
-  // Load.
-  std::shared_ptr<const Scene> scene;
-  try {
-    scene = std::make_shared<const Scene>(LoadScene(config.scene));
-  } catch (const LoadError& e) {
-    err << "reach: cannot load the scene: " << e.what() << '\n';
-    return kExitFailure;
-  } catch (const std::exception& e) {
-    err << "reach: cannot load the scene " << config.scene << ": " << e.what() << '\n';
-    return kExitFailure;
-  }
-  const std::string name =
-      SafeName(scene->desc.name.empty() ? fs::path(config.scene).stem().string() : scene->desc.name);
-  const fs::path out_dir = config.out_dir.empty() ? fs::path("out") / name : fs::path(config.out_dir);
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) {
-    err << "reach: cannot create the output directory " << out_dir.string() << ": " << ec.message() << '\n';
-    return kExitFailure;
-  }
-  if (config.frame_every > 0) {
-    fs::create_directories(out_dir / "frames", ec);
-    if (ec) {
-      err << "reach: cannot create " << (out_dir / "frames").string() << ": " << ec.message() << '\n';
-      return kExitFailure;
-    }
-  }
-
-  // The scene's <output> names, besides the output directory's files: their
-  // directories now, so that a bad name fails before the run.
-  const OutputDesc& named = scene->output;
-  if (!named.gltf.empty()) {
-    try {
-      CheckGltfPath(named.gltf);
-    } catch (const std::invalid_argument& e) {
-      err << "reach: <output gltf=\"" << named.gltf << "\">: " << e.what() << '\n';
-      return kExitFailure;
-    }
-  }
-  if (!MakeParentDirectory(named.bvh, "bvh", err) || !MakeParentDirectory(named.csv, "csv", err) ||
-      !MakeParentDirectory(named.gltf, "gltf", err)) {
-    return kExitFailure;
-  }
-  // The pattern was checked when the scene loaded (FramePath throws otherwise).
-  auto named_frame = [&](int frame) {
-    return named.frames.empty() ? std::string() : FramePath(named.frames, frame);
-  };
-  try {
-    if (config.frame_every > 0 && !MakeParentDirectory(named_frame(0), "frames", err, named.frames)) return kExitFailure;
-  } catch (const std::exception& e) {
-    err << "reach: <output frames>: " << e.what() << '\n';
-    return kExitFailure;
-  }
-
-  // Renderer.
-  RendererOptions ro;
-  ro.width = config.width > 0 ? config.width : scene->output.width;
-  ro.height = config.height > 0 ? config.height : scene->output.height;
-  ro.samples = config.samples;
-  ro.shadow_map_size = config.shadow_map;
-  ParseRenderDevice(config.device, &ro.device);
-  std::unique_ptr<Renderer> renderer;
-  std::unique_ptr<SceneView> view;
-  try {
-    renderer = std::make_unique<Renderer>(ro);
-    view = std::make_unique<SceneView>(renderer.get(), *scene);
-  } catch (const std::exception& e) {
-    err << "reach: cannot start the renderer: " << e.what() << '\n';
-    return kExitFailure;
-  }
-  const Camera camera = SceneCamera(*scene);
-
-  // Frames: 0 is p_init, then one per step of 1 / fps.
-  const double dt = 1.0 / scene->output.fps;
-  const double end = config.end_time >= 0 ? std::min(config.end_time, scene->end_time) : scene->end_time;
-  int steps = static_cast<int>(std::ceil(end / dt - 1e-9));
-  if (config.max_frames > 0) steps = std::min(steps, config.max_frames - 1);
-  const int frames = steps + 1;
-
-  // Video.
-  std::vector<std::unique_ptr<VideoWriter>> videos;
-  if (config.video) {
-    if (FindExecutable("ffmpeg").empty()) {
-      err << "reach: ffmpeg is not installed (apt-get install ffmpeg): no video, frames and contact sheet only\n";
-    } else {
-      try {
-        VideoOptions mp4;
-        mp4.fps = scene->output.fps;
-        videos.push_back(std::make_unique<VideoWriter>((out_dir / (name + ".mp4")).string(),
-                                                       ro.width, ro.height, mp4));
-        VideoOptions gif;
-        gif.fps = scene->output.fps;
-        gif.format = VideoFormat::kGif;
-        gif.gif_width = std::min(ro.width, 480);
-        gif.gif_fps = std::min(scene->output.fps, 15.0);
-        videos.push_back(std::make_unique<VideoWriter>((out_dir / (name + ".gif")).string(),
-                                                       ro.width, ro.height, gif));
-      } catch (const std::exception& e) {
-        err << "reach: no video: " << e.what() << '\n';
-        videos.clear();
-      }
-    }
-  }
-
-  // Contact sheet.
-  std::unique_ptr<ContactSheet> sheet;
-  std::vector<int> sheet_slot(static_cast<size_t>(frames), -1);
-  if (config.sheet > 0) {
-    const std::vector<int> picks = ContactSheetFrames(frames, config.sheet);
-    for (size_t i = 0; i < picks.size(); ++i) sheet_slot[static_cast<size_t>(picks[i])] = static_cast<int>(i);
-    ContactSheetOptions so;
-    so.columns = std::min<int>(4, static_cast<int>(picks.size()));
-    so.thumb_width = std::min(320, ro.width);
-    sheet = std::make_unique<ContactSheet>(static_cast<int>(picks.size()), ro.width, ro.height, so);
-  }
-
-  // The run, recorded as RunScene does (scene/export.h).
-  SceneRun run(scene);
-  BodyReport bodies(run);
-  const size_t count = scene->characters.size();
-  std::vector<Motion> motions(count);
-  std::vector<std::string> names;
-  for (size_t c = 0; c < count; ++c) {
-    motions[c].skeleton = scene->characters[c].setup.character->shared_skeleton();
-    motions[c].frame_time = dt;
-    motions[c].frames.reserve(static_cast<size_t>(frames));
-    names.push_back(scene->characters[c].name);
-  }
-  std::vector<FrameReport> report;
-  report.reserve(static_cast<size_t>(steps) * count);
-  auto record = [&]() {
-    for (size_t c = 0; c < count; ++c) {
-      const Entity e = run.entity(static_cast<int>(c));
-      const CharacterComponent* cc = run.world().Get<CharacterComponent>(e);
-      std::vector<Transform> local = cc->pose.local;
-      const Skeleton& s = cc->character->skeleton();
-      for (int j = 0; j < s.joint_count(); ++j) {
-        if (s.parent(j) < 0) local[static_cast<size_t>(j)] = cc->model_to_world * local[static_cast<size_t>(j)];
-      }
-      motions[c].frames.push_back(std::move(local));
-    }
-  };
-
-  ProgressOptions po;
-  po.mode = config.progress ? ProgressOptions::Mode::kAuto : ProgressOptions::Mode::kPlain;
-  std::optional<ProgressBar> progress;
-  if (config.progress) progress.emplace(frames, stderr, po);
-  Image image;
-  double render_seconds = 0, png_seconds = 0, query_seconds = 0, render_cpu = 0;
-  FrameStats stats;
-  int pngs = 0, named_pngs = 0;
+  const std::shared_ptr<const Scene> scene = LoadRunScene(config.scene, err);
+  if (!scene) return kExitFailure;
+  RunPaths paths;
+  if (!MakeOutputDirectory(config, *scene, &paths, err)) return kExitFailure;
+  RecorderOptions options;
+  options.end_time = config.end_time;
+  options.max_frames = config.max_frames;
+  SceneRecorder recorder(scene, options);
+  auto render_sink = std::make_unique<RenderSink>(RenderOptionsFor(config, *scene));
+  const RenderSink* render = render_sink.get();
+  recorder.Add(std::move(render_sink));
+  auto body_sink = std::make_unique<BodySink>();
+  const BodySink* bodies = body_sink.get();
+  recorder.Add(std::move(body_sink));
+  const size_t own = AddSinks(config, *scene, paths, render, &recorder, err);
   const Clock::time_point start = Clock::now();
-  record();
-  for (int i = 0; i < frames; ++i) {
-    if (i > 0) {
-      run.Step(dt);
-      bodies.Observe(run);
-      record();
-      for (size_t c = 0; c < count; ++c) {
-        report.push_back(ReportFrame(run.world(), run.entity(static_cast<int>(c)), static_cast<int>(c), run.time()));
-      }
-    }
-    view->Observe(run);
-    const Clock::time_point r0 = Clock::now();
-    const double cpu0 = ProcessCpuSeconds();
-    try {
-      stats = view->Render(run, camera, &image);
-    } catch (const RenderError& e) {
-      err << "reach: rendering frame " << i << " failed: " << e.what() << '\n';
-      return kExitFailure;
-    }
-    render_seconds += std::chrono::duration<double>(Clock::now() - r0).count();
-    render_cpu += ProcessCpuSeconds() - cpu0;
-    query_seconds += view->last_query_seconds();
-    for (std::unique_ptr<VideoWriter>& v : videos) {
-      if (v && !v->Write(image)) {
-        err << "reach: " << v->path() << ": " << v->error() << " (the video stops here)\n";
-        v.reset();
-      }
-    }
-    if (config.frame_every > 0 && i % config.frame_every == 0) {
-      char file[64];
-      std::snprintf(file, sizeof file, "_%04d.png", i);
-      const Clock::time_point p0 = Clock::now();
-      const std::string png = (out_dir / "frames" / (name + file)).string();
-      try {
-        WritePng(image, png);
-        if (!named.frames.empty()) {
-          // The same PNG again under the scene's name for it.
-          const std::string copy = named_frame(i);
-          if (!MakeParentDirectory(copy, "frames", err, named.frames)) return kExitFailure;
-          // (Unless the name is the output directory's own file.)
-          std::error_code same, copy_error;
-          if (!fs::equivalent(png, copy, same)) {
-            fs::copy_file(png, copy, fs::copy_options::overwrite_existing, copy_error);
-          }
-          if (copy_error) {
-            err << "reach: <output frames=\"" << named.frames << "\">: cannot write " << copy << ": "
-                << copy_error.message() << '\n';
-            return kExitFailure;
-          }
-          ++named_pngs;
-        }
-      } catch (const std::exception& e) {
-        err << "reach: " << e.what() << '\n';
-        return kExitFailure;
-      }
-      png_seconds += std::chrono::duration<double>(Clock::now() - p0).count();
-      ++pngs;
-    }
-    if (sheet && sheet_slot[static_cast<size_t>(i)] >= 0) {
-      sheet->Set(sheet_slot[static_cast<size_t>(i)], image, Fixed(run.time(), 2) + " s");
-    }
-    if (progress) progress->Update(i + 1);
-  }
-  if (progress) progress->Finish();
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-
-  // Outputs.
-  std::vector<std::string> written;
-  for (std::unique_ptr<VideoWriter>& v : videos) {
-    if (!v) continue;
-    if (v->Close()) {
-      written.push_back(fs::path(v->path()).filename().string());
-    } else {
-      err << "reach: " << v->path() << ": ffmpeg failed: " << v->error() << '\n';
-    }
-  }
-  const std::string csv = (out_dir / (name + ".csv")).string();
-  const std::string bvh = (out_dir / (name + ".bvh")).string();
-  const std::string glb = (out_dir / (name + ".glb")).string();
-  std::vector<std::string> named_written;
+  SceneRecording rec;
   try {
-    SaveReportCsv(report, csv, names);
-    written.push_back(fs::path(csv).filename().string());
-    for (size_t c = 0; c < count; ++c) {
-      const int n = static_cast<int>(count);
-      const std::string bvh_path = CharacterPath(bvh, names[c], n);
-      SaveBvh(motions[c], bvh_path);
-      written.push_back(fs::path(bvh_path).filename().string());
-      const std::string glb_path = CharacterPath(glb, names[c], n);
-      SaveGltf(motions[c], glb_path, scene->characters[c].meshes);
-      written.push_back(fs::path(glb_path).filename().string());
-    }
-    if (sheet) {
-      const std::string path = (out_dir / (name + "_sheet.png")).string();
-      WritePng(sheet->image(), path);
-      written.push_back(fs::path(path).filename().string());
-    }
+    rec = recorder.Run();
   } catch (const std::exception& e) {
     err << "reach: " << e.what() << '\n';
     return kExitFailure;
   }
-  const char* writing = "";  // the <output> attribute being written
-  try {
-    if (!named.csv.empty()) {
-      writing = "csv";
-      SaveReportCsv(report, named.csv, names);
-      named_written.push_back(named.csv);
-    }
-    for (size_t c = 0; c < count; ++c) {
-      if (!named.bvh.empty()) {
-        writing = "bvh";
-        const std::string path = CharacterPath(named.bvh, names[c], static_cast<int>(count));
-        SaveBvh(motions[c], path);
-        named_written.push_back(path);
-      }
-      if (!named.gltf.empty()) {
-        writing = "gltf";
-        const std::string path = CharacterPath(named.gltf, names[c], static_cast<int>(count));
-        SaveGltf(motions[c], path, scene->characters[c].meshes);
-        named_written.push_back(path);
-      }
-    }
-  } catch (const std::exception& e) {
-    err << "reach: <output " << writing << ">: " << e.what() << '\n';
-    return kExitFailure;
-  }
-  if (pngs > 0) written.push_back("frames/ (" + std::to_string(pngs) + " PNG)");
-
-  std::ostringstream s;
-  s << "scene " << name << " (" << scene->file << "): " << count
-    << (count == 1 ? " character, " : " characters, ") << scene->tasks.size() << " tasks, "
-    << Fixed(steps * dt, 2) << " s\n";
-  s << Summary(*scene, report, steps, steps * dt);
-  s << bodies.Summary(run);
-  const RenderInfo& info = renderer->info();
-  s << "render: " << frames << " frames at " << ro.width << 'x' << ro.height << " in "
-    << Fixed(render_seconds, 2) << " s: " << Fixed(frames / std::max(render_seconds, 1e-9), 1)
-    << " fps (" << info.renderer << ", " << info.samples << "x MSAA, shadow map "
-    << info.shadow_map_size << ", " << stats.triangles << " triangles; the contact overlay's queries took "
-    << Fixed(query_seconds, 2) << " s of it)\n";
-  s << "render CPU: " << Fixed(1e3 * render_cpu / frames, 1)
-    << " ms per frame over all threads (wall time depends on the machine's load)\n";
-  s << "whole run: " << Fixed(wall, 2) << " s, " << Fixed(frames / std::max(wall, 1e-9), 1)
-    << " fps with IK, video encoding and " << pngs << " PNG (" << Fixed(png_seconds, 2) << " s)\n";
-  s << "wrote " << out_dir.string() << "/:";
-  for (const std::string& w : written) s << ' ' << w;
-  s << '\n';
-  if (named_pngs > 0) named_written.push_back(named.frames + " (" + std::to_string(named_pngs) + " PNG)");
-  if (!named_written.empty()) {
-    s << "wrote the scene's <output> names:";
-    for (const std::string& w : named_written) s << ' ' << w;
-    s << '\n';
-  }
-  out << s.str();
-  std::ofstream summary(out_dir / "summary.txt");
-  summary << s.str();
-  if (!summary || !out.flush()) {
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  const std::string summary = RunSummary(*scene, paths, recorder, rec, *render, *bodies, own, wall);
+  out << summary;
+  std::ofstream file(paths.dir / "summary.txt");
+  file << summary;
+  if (!file || !out.flush()) {
     err << "reach: cannot write the summary\n";
     return kExitFailure;
   }

@@ -98,6 +98,34 @@ const char* ShortStatus(LimbStatus status) {
 
 }  // namespace
 
+std::vector<std::vector<SkinnedMesh>> ExportedSkins(const Scene& scene) {
+  std::vector<std::vector<SkinnedMesh>> out;
+  for (const SceneCharacter& c : scene.characters) {
+    bool drawable = !c.meshes.empty();
+    for (const SkinnedMesh& m : c.meshes) drawable = drawable && Validate(ImportedSkin(m)).empty();
+    if (drawable) {
+      out.push_back(c.meshes);
+      continue;
+    }
+    SkinnedMeshData parts = PartSkin(c);
+    if (parts.mesh.normals.size() != parts.mesh.positions.size()) ComputeSmoothNormals(&parts.mesh);
+    SkinnedMesh m;
+    m.name = "body";
+    m.vertices = std::move(parts.mesh.positions);
+    m.normals = std::move(parts.mesh.normals);
+    m.indices = std::move(parts.mesh.indices);
+    m.influences = std::move(parts.influences);
+    m.bind_model = std::move(parts.bind_model);
+    MeshMaterial material;
+    material.name = "body";
+    const Eigen::Vector3f srgb = BodyPartColor("body");
+    for (int k = 0; k < 3; ++k) material.base_color[k] = std::pow(static_cast<double>(srgb[k]), 2.2);
+    m.material = material;
+    out.push_back({std::move(m)});
+  }
+  return out;
+}
+
 Camera SceneCamera(const Scene& scene) {
   Camera camera;
   camera.eye = scene.camera.eye;

@@ -37,6 +37,11 @@ Camera SceneCamera(const Scene& scene);
 void CharacterBounds(const SceneRun& run, int character, Eigen::Vector3d* lo_ws,
                      Eigen::Vector3d* hi_ws);
 
+// What the view draws of each character, as meshes skinned to its
+// skeleton (for the glTF export): the imported meshes, or the body parts as
+// capsules and boxes when it has none (the built-in character).
+std::vector<std::vector<SkinnedMesh>> ExportedSkins(const Scene& scene);
+
 class SceneView {
  public:
   // Uploads the characters' skins (imported meshes, or capsules from the

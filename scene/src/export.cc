@@ -1,4 +1,4 @@
-// BVH and CSV export, frame file names, and recording a whole scene run.
+// BVH and CSV export, the report of a frame, frame file names.
 #include "reach/scene/export.h"
 
 #include <cmath>
@@ -215,40 +215,6 @@ std::string WriteReportCsv(const std::vector<FrameReport>& report, const std::ve
 void SaveReportCsv(const std::vector<FrameReport>& report, const std::string& path,
                    const std::vector<std::string>& names) {
   xml::WriteTextFile(path, WriteReportCsv(report, names));
-}
-
-SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool) {
-  SceneRecording rec;
-  SceneRun run(scene);
-  const size_t count = scene->characters.size();
-  rec.motions.resize(count);
-  const double dt = 1.0 / scene->output.fps;
-  auto record = [&]() {
-    for (size_t c = 0; c < count; ++c) {
-      const Entity e = run.entity(static_cast<int>(c));
-      const Pose* pose = GetPose(run.world(), e);
-      const CharacterComponent* cc = run.world().Get<CharacterComponent>(e);
-      std::vector<Transform> local = pose->local;
-      const Skeleton& s = cc->character->skeleton();
-      for (int j = 0; j < s.joint_count(); ++j)
-        if (s.parent(j) < 0) local[static_cast<size_t>(j)] = cc->model_to_world * local[static_cast<size_t>(j)];
-      rec.motions[c].frames.push_back(std::move(local));
-    }
-  };
-  for (size_t c = 0; c < count; ++c) {
-    rec.motions[c].skeleton = scene->characters[c].setup.character->shared_skeleton();
-    rec.motions[c].frame_time = dt;
-    rec.names.push_back(scene->characters[c].name);
-  }
-  record();
-  const int steps = static_cast<int>(std::ceil(scene->end_time / dt - 1e-9));
-  for (int i = 0; i < steps; ++i) {
-    run.Step(dt, pool);
-    record();
-    for (size_t c = 0; c < count; ++c)
-      rec.report.push_back(ReportFrame(run.world(), run.entity(static_cast<int>(c)), static_cast<int>(c), run.time()));
-  }
-  return rec;
 }
 
 std::string CharacterPath(const std::string& path, const std::string& name, int count) {

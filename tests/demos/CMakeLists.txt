@@ -11,9 +11,13 @@ if(REACH_BUILD_SCENE)
   list(APPEND _reach_cli_sources
     ${PROJECT_SOURCE_DIR}/demos/reach/body_report.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/options.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/png_sink.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/render_sink.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/run_command.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/scene_view.cc
-    ${PROJECT_SOURCE_DIR}/demos/reach/swing_plane_command.cc)
+    ${PROJECT_SOURCE_DIR}/demos/reach/sheet_sink.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/swing_plane_command.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/video_sink.cc)
 endif()
 add_executable(reach_demos_tests ${_reach_demos_tests} ${_reach_cli_sources})
 target_include_directories(reach_demos_tests PRIVATE ${PROJECT_SOURCE_DIR}/demos/reach)
@@ -192,7 +196,7 @@ if(REACH_BUILD_SCENE)
                  STDERR "reach: <output bvh=./dev/null/motion.bvh.>: cannot create the directory /dev/null: ")
   reach_cli_test(ReachRun.OutputNameThatIsADirectoryFails
                  ARGS "run ${_data}/output_is_a_directory.xml ${_fast} --out out"
-                 EXIT 1 STDERR "reach: <output csv>: [.]: cannot write the file")
+                 EXIT 1 STDERR "reach: <output csv=.[.].>: [.]: cannot write the file")
   reach_cli_test(ReachRun.OutputGltfNeedsGltfOrGlb
                  ARGS "run ${_data}/output_bad_gltf.xml ${_fast} --out out"
                  EXIT 1 STDERR "reach: <output gltf=.motion.fbx.>: glTF export: .motion.fbx. needs the extension .glb or .gltf")

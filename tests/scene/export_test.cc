@@ -1,4 +1,5 @@
 #include "reach/scene/export.h"
+#include "reach/scene/recorder.h"
 
 #include <filesystem>
 #include <cmath>

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "reach/scene/export.h"
+#include "reach/scene/recorder.h"
 #include "reach/scene/scene.h"
 #include "support/office_environment.h"
 #include "support/whole_body.h"

@@ -1,6 +1,6 @@
 // Export of what a scene produces: the motion as BVH (Blender, MotionBuilder
-// and assimp read it) or glTF 2.0, and a per-frame report as CSV. RunScene
-// plays a whole scene and records both.
+// and assimp read it) or glTF 2.0, and a per-frame report as CSV.
+// recorder.h plays a scene and hands what it records to these.
 #pragma once
 
 #include <array>
@@ -13,7 +13,6 @@
 
 #include "reach/engine/reach.h"
 #include "reach/engine/skeleton.h"
-#include "reach/engine/thread_pool.h"
 #include "reach/engine/transform.h"
 #include "reach/scene/asset_import.h"
 #include "reach/scene/scene.h"
@@ -118,17 +117,6 @@ std::string WriteReportCsv(const std::vector<FrameReport>& report,
                            const std::vector<std::string>& names = {});
 void SaveReportCsv(const std::vector<FrameReport>& report, const std::string& path,
                    const std::vector<std::string>& names = {});
-
-struct SceneRecording {
-  std::vector<Motion> motions;      // by character: frame 0 is p_init, then one per tick
-  std::vector<FrameReport> report;  // by tick, then character
-  std::vector<std::string> names;   // the characters'
-};
-
-// Runs the scene from 0 to end_time in steps of 1 / output.fps and records
-// each character's pose after every step. The roots' frames carry the
-// placement (world space), so several characters' motions line up.
-SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool = nullptr);
 
 // `path` for character `name` of a scene with `count` characters: the path
 // itself for one, "<stem>_<name><ext>" for several.

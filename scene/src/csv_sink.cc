@@ -1,0 +1,20 @@
+// The per-frame report as CSV.
+#include "file_sink.h"
+
+namespace reach {
+namespace {
+
+class CsvSink : public sink::FileSink {
+ public:
+  using FileSink::FileSink;
+  std::vector<std::string> Finish(const SceneRecording& rec) override {
+    Labelled([&] { SaveReportCsv(rec.report, target_.path, rec.names); });
+    return {Shown(target_.path)};
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<RecordingSink> MakeCsvSink(const SinkTarget& target) { return std::make_unique<CsvSink>(target); }
+
+}  // namespace reach
