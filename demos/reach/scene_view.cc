@@ -145,22 +145,11 @@ void CharacterBounds(const SceneRun& run, int character, Eigen::Vector3d* lo_ws,
   }
   const SceneCharacter& sc = run.scene().characters[static_cast<size_t>(character)];
   bool any_vertex = false;
+  std::vector<Eigen::Vector3d> skinned;
   for (const SkinnedMesh& m : sc.meshes) {
-    // Linear blend skinning on the CPU, as the renderer does on the GPU.
-    for (size_t v = 0; v < m.vertices.size(); ++v) {
-      Eigen::Vector3d p = Eigen::Vector3d::Zero();
-      double total = 0;
-      for (int k = 0; k < 4; ++k) {
-        const int bone = m.influences[v].bones[k];
-        const double w = m.influences[v].weights[k];
-        if (bone < 0 || w <= 0) continue;
-        const Transform skin = cc->pose.model[static_cast<size_t>(bone)] *
-                               m.bind_model[static_cast<size_t>(bone)].Inverse();
-        p += w * (skin * m.vertices[v]);
-        total += w;
-      }
-      if (total <= 0) continue;
-      p = ToWorld(cc->model_to_world, p / total);
+    // The renderer's skinning, on the CPU.
+    SkinPositions(ImportedSkin(m), cc->pose.model, cc->model_to_world.ToIsometry(), &skinned);
+    for (const Eigen::Vector3d& p : skinned) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
       any_vertex = true;

@@ -7,6 +7,8 @@
 #include <utility>
 #include <numbers>
 
+#include "reach/ik/assert.h"
+
 namespace reach {
 namespace {
 
@@ -499,6 +501,25 @@ int OrientClosedParts(const std::vector<Eigen::Vector3d>& positions, std::vector
   closed.insert(closed.end(), idx.begin() + static_cast<std::ptrdiff_t>(3 * triangles), idx.end());
   idx.swap(closed);
   return count;
+}
+
+void SkinPositions(const SkinnedMeshData& skin, std::span<const Transform> pose_model,
+                   const Eigen::Isometry3d& world_from_model, std::vector<Eigen::Vector3d>* out) {
+  out->resize(skin.mesh.positions.size());
+  for (size_t v = 0; v < skin.mesh.positions.size(); ++v) {
+    const VertexInfluences& in = skin.influences[v];
+    double total = 0;
+    for (int k = 0; k < 4; ++k)
+      if (in.bones[k] >= 0 && in.weights[k] > 0) total += in.weights[k];
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 4; ++k) {
+      if (in.bones[k] < 0 || !(in.weights[k] > 0)) continue;
+      const size_t bone = static_cast<size_t>(in.bones[k]);
+      REACH_ASSERT(bone < pose_model.size() && bone < skin.bind_model.size(), "SkinPositions: a bone past the pose");
+      p += (in.weights[k] / total) * (pose_model[bone] * (skin.bind_model[bone].Inverse() * skin.mesh.positions[v]));
+    }
+    (*out)[v] = world_from_model * p;
+  }
 }
 
 }  // namespace reach

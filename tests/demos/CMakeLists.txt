@@ -7,7 +7,7 @@ set(_reach_demos_tests ik_command_test.cc ik_csv_test.cc)
 set(_reach_cli_sources ${PROJECT_SOURCE_DIR}/demos/reach/ik_command.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/ik_csv.cc)
 if(REACH_BUILD_SCENE)
-  list(APPEND _reach_demos_tests scene_view_test.cc)
+  list(APPEND _reach_demos_tests gltf_reimport_test.cc scene_view_test.cc)
   list(APPEND _reach_cli_sources
     ${PROJECT_SOURCE_DIR}/demos/reach/body_report.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/options.cc
@@ -25,7 +25,9 @@ target_link_libraries(reach_demos_tests PRIVATE reach::ik GTest::gtest GTest::gt
                       reach_warnings)
 target_compile_definitions(reach_demos_tests PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(REACH_BUILD_SCENE)
-  target_link_libraries(reach_demos_tests PRIVATE reach::scene reach::render)
+  # assimp reads the exported .glb back as a third-party reader would.
+  find_package(assimp REQUIRED)
+  target_link_libraries(reach_demos_tests PRIVATE reach::scene reach::render assimp::assimp)
   target_compile_definitions(reach_demos_tests PRIVATE REACH_WITH_RENDER=1)
 endif()
 gtest_discover_tests(reach_demos_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
@@ -228,6 +230,23 @@ if(REACH_BUILD_SCENE)
                  ARGS "swing-plane ${PROJECT_SOURCE_DIR}/resources/scenes/figure10.xml --character tired --query 40,30 --size 200x100 --out ${_out}/swing_scene/tired.png"
                  EXIT 0 CLEAN ${_out}/swing_scene STDOUT "swing plane of tired .*query .40.0, 30.0. deg"
                  FILES ${_out}/swing_scene/tired.png)
+
+  # The Khronos glTF-Validator (Node.js; scripts/deps.sh installs both) on
+  # the .glb of every shipped scene, the whole run at a small size: no error,
+  # no warning.
+  find_program(REACH_NODE NAMES node nodejs)
+  foreach(pair "Default|run" "Figure10|figure10" "Figure11|figure11" "TwoArms|two-arms")
+    string(REPLACE "|" ";" pair "${pair}")
+    list(GET pair 0 _name)
+    list(GET pair 1 _cmd)
+    add_test(NAME GltfValidator.${_name}ExportHasNoErrorOrWarning
+             COMMAND ${CMAKE_COMMAND} -DREACH=$<TARGET_FILE:reach>
+                     "-DARGS=${_cmd} --size 64x48 --samples 0 --shadow-map 0 --quiet --no-video --frames none --sheet 0"
+                     -DOUT_DIR=${_out}/gltf_${_name} -DNODE=${REACH_NODE}
+                     -DVALIDATOR=${PROJECT_SOURCE_DIR}/tools/gltf_validator/validate.mjs
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.cmake)
+    set_tests_properties(GltfValidator.${_name}ExportHasNoErrorOrWarning PROPERTIES LABELS demos TIMEOUT 300)
+  endforeach()
 
   # --help, and usage errors: exit 2, nothing on stdout, and what was wrong.
   foreach(cmd run figure10 figure11 two-arms)

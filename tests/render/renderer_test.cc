@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "reach/engine/skeleton.h"
+#include "reach/render/image.h"
+#include "reach/render/mesh.h"
 #include "render_test_util.h"
 
 namespace reach {
@@ -256,6 +258,75 @@ TEST(Renderer, SkinnedMeshFollowsItsBones) {
   const Eigen::Vector3d expected = *ProjectToPixel(camera, 320, 240, Eigen::Vector3d(-1, 0, 0));
   EXPECT_NEAR(turned.x(), expected.x(), 1.5);
   EXPECT_NEAR(turned.y(), expected.y(), 1.5);
+}
+
+// SkinPositions is the renderer's skinning: a skinned mesh drawn in a pose
+// with blended weights and turned bones, and the same mesh skinned by
+// SkinPositions and drawn as a static mesh, cover the same pixels.
+TEST(Renderer, SkinPositionsAreWhereTheShaderPutsTheVertices) {
+  RendererOptions options = SmallOptions();
+  options.shadow_map_size = 0;
+  options.samples = 0;
+  std::unique_ptr<Renderer> renderer = MakeRenderer(options);
+  ASSERT_NE(renderer, nullptr);
+  FloorStyle floor;
+  floor.visible = false;
+  renderer->SetFloor(floor);
+  const Skeleton skeleton({JointDef{"root", -1, Transform{}},
+                           JointDef{"mid", 0, Transform{Eigen::Vector3d(0, 0.4, 0), Eigen::Quaterniond::Identity()}},
+                           JointDef{"tip", 1, Transform{Eigen::Vector3d(0, 0.4, 0), Eigen::Quaterniond::Identity()}}});
+  SkinnedMeshData skin = MakeCapsuleSkin(skeleton, std::vector<SkinCapsule>{{0, {0, 0, 0}, {0, 0.8, 0}, 0.08}});
+  // Weights by height, as a limb's skin has them: root below 0.4 m fading
+  // into mid, mid into tip above; unnormalised (the shader normalises).
+  for (size_t v = 0; v < skin.influences.size(); ++v) {
+    const double t = std::clamp(skin.mesh.positions[v].y() / 0.4, 0.0, 2.0);
+    VertexInfluences& in = skin.influences[v];
+    in.bones[0] = 0;
+    in.weights[0] = 2 * std::max(0.0, 1 - t);
+    in.bones[1] = 1;
+    in.weights[1] = 2 * (1 - std::abs(1 - t)) + 1e-3;
+    in.bones[2] = 2;
+    in.weights[2] = 2 * std::max(0.0, t - 1);
+  }
+  std::vector<Transform> pose(skeleton.rest_model().begin(), skeleton.rest_model().end());
+  pose[0].rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 0, 1).normalized()));
+  pose[1] = pose[0] * Transform{Eigen::Vector3d(0, 0.4, 0),
+                                Eigen::Quaterniond(Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitZ()))};
+  pose[2] = pose[1] * Transform{Eigen::Vector3d(0, 0.4, 0),
+                                Eigen::Quaterniond(Eigen::AngleAxisd(-0.6, Eigen::Vector3d::UnitX()))};
+  const Eigen::Isometry3d world(Eigen::Translation3d(0.1, 0.4, 0));
+  std::vector<Eigen::Vector3d> cpu;
+  SkinPositions(skin, pose, world, &cpu);
+  MeshData posed = skin.mesh;
+  posed.positions = cpu;
+  const SkinnedMeshId skinned_id = renderer->AddSkinnedMesh(skin);
+  const MeshId posed_id = renderer->AddMesh(posed);
+  Camera camera;
+  camera.eye = Eigen::Vector3d(0, 0.9, 2.2);
+  camera.target = Eigen::Vector3d(0, 0.9, 0);
+  Image gpu, from_cpu;
+  ASSERT_TRUE(renderer->BeginFrame(camera));
+  renderer->DrawSkinnedMesh(skinned_id, world, pose, Style(Rgb(0xff0000)).Lit(false));
+  renderer->EndFrame(&gpu);
+  ASSERT_TRUE(renderer->BeginFrame(camera));
+  renderer->DrawMesh(posed_id, Eigen::Isometry3d::Identity(), Style(Rgb(0xff0000)).Lit(false));
+  renderer->EndFrame(&from_cpu);
+  const RedPixels a = FindRed(gpu), b = FindRed(from_cpu);
+  EXPECT_GT(a.count, 2000);
+  // Float rounding in the shader moves a pixel of the outline at most.
+  long differ = 0;
+  for (int y = 0; y < gpu.height; ++y)
+    for (int x = 0; x < gpu.width; ++x) differ += IsRed(gpu.pixel(x, y)) != IsRed(from_cpu.pixel(x, y)) ? 1 : 0;
+  EXPECT_LE(differ, 10) << a.count << " red pixels";
+  EXPECT_LT((a.centroid - b.centroid).norm(), 0.01);
+  // A pose moved by 4 mm is seen: the comparison can fail.
+  std::vector<Transform> off = pose;
+  for (Transform& t : off) t.translation.x() += 0.004;
+  ASSERT_TRUE(renderer->BeginFrame(camera));
+  renderer->DrawSkinnedMesh(skinned_id, world, off, Style(Rgb(0xff0000)).Lit(false));
+  Image moved;
+  renderer->EndFrame(&moved);
+  EXPECT_GT((FindRed(moved).centroid - b.centroid).norm(), 0.3);
 }
 
 TEST(Renderer, DropsBadInputAndDrawsTheRest) {

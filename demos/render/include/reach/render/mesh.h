@@ -47,6 +47,15 @@ struct SkinnedMeshData {
   std::vector<Transform> bind_model;         // per skeleton joint, model space at bind time
 };
 
+// The world positions the renderer's skinning (its vertex shader) gives the
+// mesh's vertices, on the CPU in double precision: per vertex the used
+// influences (bone >= 0, weight > 0) with their weights normalised,
+//   v = world_from_model * sum_i w_i * pose_model[bone_i] * bind_model[bone_i]^-1 * v_bind.
+// *out gets one position per vertex. REACH_ASSERT: pose_model covers every
+// used bone.
+void SkinPositions(const SkinnedMeshData& skin, std::span<const Transform> pose_model,
+                   const Eigen::Isometry3d& world_from_model, std::vector<Eigen::Vector3d>* out);
+
 // Validate(mesh) plus: one influence per vertex, bones within bind_model,
 // each vertex's weights non-negative with a positive sum (they are
 // normalised on upload), unit bind rotations.
