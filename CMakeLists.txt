@@ -49,14 +49,29 @@ if(REACH_BUILD_TESTS OR REACH_BUILD_BENCH)
 endif()
 add_subdirectory(tools)
 
-# Package export: find_package(ReachIK) gives reach::ik to outside projects.
+# Package export: find_package(ReachIK CONFIG COMPONENTS ik engine scene)
+# gives outside projects reach::ik, reach::engine and reach::scene, one
+# targets file per component (cmake/ReachIKConfig.cmake.in).
 include(CMakePackageConfigHelpers)
-install(EXPORT ReachIKTargets NAMESPACE reach:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ReachIK)
+set(_reach_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ReachIK)
+install(EXPORT ReachIK-ik NAMESPACE reach:: FILE ReachIK-ik-targets.cmake DESTINATION ${_reach_cmake_dir})
+if(REACH_BUILD_ENGINE)
+  install(EXPORT ReachIK-engine NAMESPACE reach:: FILE ReachIK-engine-targets.cmake
+          DESTINATION ${_reach_cmake_dir})
+  install(FILES cmake/ReachBullet.cmake DESTINATION ${_reach_cmake_dir})
+endif()
+if(REACH_BUILD_SCENE)
+  install(EXPORT ReachIK-scene NAMESPACE reach:: FILE ReachIK-scene-targets.cmake
+          DESTINATION ${_reach_cmake_dir})
+else()
+  set(REACH_INSTALL_RESOURCES_DIR ${CMAKE_INSTALL_DATADIR}/reachik/resources)
+endif()
 configure_package_config_file(cmake/ReachIKConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/ReachIKConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ReachIK)
+  INSTALL_DESTINATION ${_reach_cmake_dir}
+  PATH_VARS REACH_INSTALL_RESOURCES_DIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ReachIKConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ReachIKConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/ReachIKConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ReachIK)
+        DESTINATION ${_reach_cmake_dir})

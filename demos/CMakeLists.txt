@@ -21,9 +21,11 @@ add_executable(reach ${REACH_CLI_SOURCES})
 target_link_libraries(reach PRIVATE reach::ik reach_warnings)
 if(REACH_BUILD_SCENE)
   target_link_libraries(reach PRIVATE reach::scene reach::render)
-  target_compile_definitions(reach PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             REACH_WITH_RENDER=1)
+  target_compile_definitions(reach PRIVATE REACH_WITH_RENDER=1)
 endif()
+
+# Installed beside the libraries: it finds share/reachik/resources from bin/.
+install(TARGETS reach RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # game_loop: the embedding example (create a world, add a character, set
 # targets, tick, read poses and outcomes).

@@ -1,21 +1,6 @@
 # reach::engine: ik + Bullet (float64 build). Bullet headers stay in engine/src.
 find_package(Bullet REQUIRED CONFIGS BulletConfig-float64.cmake)
-
-# Debian's Bullet config gives paths relative to its root and a definition we
-# must not forget (BT_USE_DOUBLE_PRECISION): wrap it in a target of our own.
-add_library(reach_bullet INTERFACE)
-add_library(reach::bullet ALIAS reach_bullet)
-set(_reach_bullet_libs)
-foreach(_lib LinearMath BulletCollision BulletDynamics)
-  find_library(_reach_${_lib} NAMES ${_lib}-float64
-               HINTS ${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS} REQUIRED)
-  list(APPEND _reach_bullet_libs ${_reach_${_lib}})
-endforeach()
-target_include_directories(reach_bullet SYSTEM INTERFACE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
-target_compile_definitions(reach_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
-# BulletDynamics needs BulletCollision needs LinearMath: order matters for static links.
-target_link_libraries(reach_bullet INTERFACE ${_reach_BulletDynamics} ${_reach_BulletCollision}
-                      ${_reach_LinearMath})
+include(${PROJECT_SOURCE_DIR}/cmake/ReachBullet.cmake)
 
 find_package(Threads REQUIRED)
 add_library(reach_engine
@@ -39,7 +24,16 @@ add_library(reach_engine
   src/thread_pool.cc
   src/world.cc)
 add_library(reach::engine ALIAS reach_engine)
-target_include_directories(reach_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(reach_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME reach_engine
+                      POSITION_INDEPENDENT_CODE ON)
+target_include_directories(reach_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(reach_engine PUBLIC reach::ik Threads::Threads
-                      PRIVATE reach::bullet reach_warnings)
+                      PRIVATE reach::bullet $<BUILD_INTERFACE:reach_warnings>)
+
+install(TARGETS reach_engine EXPORT ReachIK-engine
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/reach DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -21,7 +21,7 @@ target_include_directories(reach_ik PUBLIC
 target_link_libraries(reach_ik PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:reach_warnings>)
 target_compile_features(reach_ik PUBLIC cxx_std_20)
 
-install(TARGETS reach_ik EXPORT ReachIKTargets
+install(TARGETS reach_ik EXPORT ReachIK-ik
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/reach DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -12,7 +12,8 @@ if(REACH_BUILD_TESTS)
                           reach_warnings)
     target_include_directories(reach_${layer}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(reach_${layer}_tests PRIVATE
-      REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" REACH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+      REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" REACH_BINARY_DIR="${PROJECT_BINARY_DIR}"
+      REACH_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
     gtest_discover_tests(reach_${layer}_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS ${layer})
   endfunction()
@@ -64,16 +65,19 @@ if(REACH_BUILD_TESTS)
     add_subdirectory(demos)
   endif()
 
-  # An outside project finds the installed package and links reach::ik.
-  if(NOT REACH_SANITIZE)
+  # An outside project finds the installed package, its three components,
+  # and uses them from a prefix outside the source tree.
+  if(NOT REACH_SANITIZE AND REACH_BUILD_SCENE)
+    string(MD5 _work "${PROJECT_BINARY_DIR}")
     add_test(NAME ReachIKPackage.ConsumerBuildsAgainstInstall
              COMMAND ${CMAKE_COMMAND}
                -DREACH_BINARY_DIR=${PROJECT_BINARY_DIR}
+               -DREACH_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-               -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+               -DWORK_NAME=reachik_consumer_${_work}
                -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
     set_tests_properties(ReachIKPackage.ConsumerBuildsAgainstInstall PROPERTIES
-                         LABELS package TIMEOUT 300)
+                         LABELS package TIMEOUT 600)
   endif()
 endif()
 

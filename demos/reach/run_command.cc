@@ -23,13 +23,10 @@
 #include "reach/scene/export.h"
 #include "reach/scene/load_error.h"
 #include "reach/scene/recorder.h"
+#include "reach/scene/resources.h"
 #include "reach/scene/scene.h"
 #include "body_report.h"
 #include "scene_view.h"
-
-#ifndef REACH_SOURCE_DIR
-#define REACH_SOURCE_DIR "."
-#endif
 
 namespace reach::cli {
 namespace {
@@ -354,8 +351,8 @@ std::string RunSummary(const Scene& scene, const RunPaths& paths, const SceneRec
 
 }  // namespace
 
-std::string SourcePath(std::string_view relative) {
-  return (fs::path(REACH_SOURCE_DIR) / fs::path(relative)).lexically_normal().string();
+std::string ResourcePath(std::string_view relative) {
+  return (fs::path(ResourcesDir()) / fs::path(relative)).lexically_normal().string();
 }
 
 bool ParseRunArgs(std::span<const std::string_view> args, RunConfig* config, std::string* error) {
@@ -519,13 +516,13 @@ int RunWithDefault(std::string_view command, const std::string& default_scene, s
 }  // namespace
 
 int RunRun(std::span<const std::string_view> args, std::istream&, std::ostream& out, std::ostream& err) {
-  return RunWithDefault("run", SourcePath("resources/scenes/default.xml"),
+  return RunWithDefault("run", ResourcePath("scenes/default.xml"),
                         "The main job: a scene played and rendered.", args, out, err);
 }
 
 int RunFigure10(std::span<const std::string_view> args, std::istream&, std::ostream& out,
                 std::ostream& err) {
-  return RunWithDefault("figure10", SourcePath("resources/scenes/figure10.xml"),
+  return RunWithDefault("figure10", ResourcePath("scenes/figure10.xml"),
                         "The paper's Figure 10: three body behaviors (normal, tired, head and left\n"
                         "arm) side by side reaching the same targets.",
                         args, out, err);
@@ -533,7 +530,7 @@ int RunFigure10(std::span<const std::string_view> args, std::istream&, std::ostr
 
 int RunFigure11(std::span<const std::string_view> args, std::istream&, std::ostream& out,
                 std::ostream& err) {
-  return RunWithDefault("figure11", SourcePath("resources/scenes/figure11.xml"),
+  return RunWithDefault("figure11", ResourcePath("scenes/figure11.xml"),
                         "The paper's Figure 11: the right hand from behind the back to the front,\n"
                         "close to the body; the swivel search avoids self-collision.",
                         args, out, err);
@@ -541,7 +538,7 @@ int RunFigure11(std::span<const std::string_view> args, std::istream&, std::ostr
 
 int RunTwoArms(std::span<const std::string_view> args, std::istream&, std::ostream& out,
                std::ostream& err) {
-  return RunWithDefault("two-arms", SourcePath("demos/scenes/two_arms.xml"),
+  return RunWithDefault("two-arms", ResourcePath("scenes/two_arms.xml"),
                         "Two-arm reaching: both hands at once, their behaviors merged by the\n"
                         "handedness weight, around a table.",
                         args, out, err);

@@ -55,7 +55,7 @@ int RunFigure11(std::span<const std::string_view> args, std::istream& in, std::o
 int RunTwoArms(std::span<const std::string_view> args, std::istream& in, std::ostream& out,
                std::ostream& err);
 
-// Files in this repository (REACH_SOURCE_DIR at build time).
-std::string SourcePath(std::string_view relative);
+// A file of the shipped resources (ResourcesDir(), reach/scene/resources.h).
+std::string ResourcePath(std::string_view relative);
 
 }  // namespace reach::cli

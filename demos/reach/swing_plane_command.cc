@@ -263,7 +263,7 @@ void DrawSwingPlot(const SwingPlot& plot, int x0, int y0, int size, Image* image
 
 int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::ostream& out,
                   std::ostream& err) {
-  const std::string default_behavior = SourcePath("resources/behaviors/normal.xml");
+  const std::string default_behavior = ResourcePath("behaviors/normal.xml");
   std::string file, out_path, character_name, device_name = "auto";
   std::optional<Eigen::Vector2d> query;
   std::optional<Hand> arm;

@@ -1,14 +1,15 @@
 // ${name} variables and path resolution for scene files.
 #include <filesystem>
 
+#include "reach/scene/resources.h"
 #include "reach/scene/scene_xml.h"
 
 namespace reach {
 
 std::map<std::string, std::string> DefaultVariables(const std::string& file) {
   std::map<std::string, std::string> v;
-  v["resources"] = REACH_RESOURCES_DIR;
-  v["assimp_models"] = REACH_ASSIMP_MODELS_DIR;
+  v["resources"] = ResourcesDir();
+  v["assimp_models"] = AssimpModelsDir();
   std::filesystem::path dir = std::filesystem::path(file).parent_path();
   if (dir.empty()) dir = ".";
   v["scene_dir"] = std::filesystem::absolute(dir).lexically_normal().string();

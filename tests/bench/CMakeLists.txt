@@ -36,7 +36,8 @@ endif()
 add_executable(reach_bench ${REACH_BENCH_SOURCES})
 target_link_libraries(reach_bench PRIVATE ${REACH_BENCH_LIBS} ${_reach_kdl_target}
                       benchmark::benchmark benchmark::benchmark_main reach_warnings)
-target_compile_definitions(reach_bench PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(reach_bench PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           REACH_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
 
 # Smoke test: every benchmark runs briefly and its self-checks pass (a
 # benchmark whose setup finds a wrong result reports an error). Never a

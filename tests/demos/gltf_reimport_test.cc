@@ -209,7 +209,7 @@ const std::string kSource = REACH_SOURCE_DIR;
 TEST(GlbReimport, DefaultSceneMatchesTheRunInAssimp) { ExpectGlbMatchesTheRun(kSource + "/resources/scenes/default.xml"); }
 TEST(GlbReimport, Figure10MatchesTheRunInAssimp) { ExpectGlbMatchesTheRun(kSource + "/resources/scenes/figure10.xml"); }
 TEST(GlbReimport, Figure11MatchesTheRunInAssimp) { ExpectGlbMatchesTheRun(kSource + "/resources/scenes/figure11.xml"); }
-TEST(GlbReimport, TwoArmsMatchesTheRunInAssimp) { ExpectGlbMatchesTheRun(kSource + "/demos/scenes/two_arms.xml"); }
+TEST(GlbReimport, TwoArmsMatchesTheRunInAssimp) { ExpectGlbMatchesTheRun(kSource + "/resources/scenes/two_arms.xml"); }
 
 }  // namespace
 }  // namespace reach::cli

@@ -52,6 +52,7 @@
 #include "reach/ik/solve.h"
 #ifdef REACH_CONTINUITY_SCENES  // set by CMake when reach::scene is built
 #include "reach/scene/load_error.h"
+#include "reach/scene/resources.h"
 #include "reach/scene/scene.h"
 #endif
 
@@ -479,7 +480,7 @@ int Main(int argc, char** argv) {
   };
 #ifdef REACH_CONTINUITY_SCENES
   for (const char* f : {"figure10.xml", "figure11.xml", "default.xml"}) {
-    cases.emplace_back(std::string("scene-") + f, SceneCase(std::string(REACH_RESOURCES_DIR) + "/scenes/" + f));
+    cases.emplace_back(std::string("scene-") + f, SceneCase(ResourcesDir() + "/scenes/" + f));
   }
 #endif
   std::printf("continuity: the largest joint-angle change per tick (deg), dt %.4g s; swivel jumps "

@@ -16,8 +16,8 @@
 namespace reach {
 
 // Variables for ${name} in paths. Predefined (and overridable here):
-//   resources      this repository's resources/ (REACH_RESOURCES_DIR)
-//   assimp_models  the assimp-testmodels package (REACH_ASSIMP_MODELS_DIR)
+//   resources      the shipped resources (ResourcesDir(), resources.h)
+//   assimp_models  the assimp-testmodels package (AssimpModelsDir())
 //   scene_dir      the directory of the file being read
 // A relative path (after expansion) is relative to the file's directory.
 struct XmlReadOptions {
