@@ -38,12 +38,7 @@ bool SolvesAnArmGoal() {
 bool ReachesWithTheDefaultCharacter() {
   reach::World world;
   reach::CollisionWorld collision;
-  reach::CharacterSetup setup;
-  setup.character = reach::MakeDefaultCharacter();
-  setup.initial_pose = reach::MakeDefaultInitialPose(*setup.character);
-  setup.behaviors = reach::MakeDefaultBehaviors();
-  setup.parts = reach::DefaultBodyParts(setup.character->skeleton());
-  const reach::Entity hero = reach::AddCharacter(world, setup, &collision);
+  const reach::Entity hero = reach::AddCharacter(world, reach::MakeDefaultCharacterSetup(), &collision);
   reach::HandTarget target;
   target.position_ws = Eigen::Vector3d(-0.25, 1.1, 0.35);
   target.duration = 0.5;
