@@ -17,6 +17,7 @@ add_library(reach_scene
   src/paths.cc
   src/recorder.cc
   src/resources.cc
+  src/retarget.cc
   src/scene_build.cc
   src/scene_run.cc
   src/xml_read.cc

@@ -280,6 +280,14 @@ std::map<std::string, int> GuessRoles(const Skeleton& skeleton,
   const int pelvis = CommonAncestor(skeleton, hips, chest);
   if (pelvis < 0 || pelvis == chest) return roles;
   roles["pelvis"] = pelvis;
+  std::vector<int> spine = SpineJoints(skeleton, pelvis, chest);
+  spine.pop_back();  // the chest
+  if (!spine.empty()) roles["spine_01"] = spine.front();
+  if (spine.size() >= 2) roles["spine_02"] = spine[spine.size() / 2];
+  return roles;
+}
+
+std::vector<int> SpineJoints(const Skeleton& skeleton, int pelvis, int chest) {
   std::vector<int> chain;  // pelvis (exclusive) to chest (exclusive), parents first
   for (int j = skeleton.parent(chest); j >= 0 && j != pelvis; j = skeleton.parent(j))
     chain.insert(chain.begin(), j);
@@ -294,9 +302,8 @@ std::map<std::string, int> GuessRoles(const Skeleton& skeleton,
   std::vector<int> spine;
   for (size_t i = 0; i < chain.size(); ++i)
     if (lengths[i] >= 0.25 * total / static_cast<double>(chain.size())) spine.push_back(chain[i]);
-  if (!spine.empty()) roles["spine_01"] = spine.front();
-  if (spine.size() >= 2) roles["spine_02"] = spine[spine.size() / 2];
-  return roles;
+  spine.push_back(chest);
+  return spine;
 }
 
 }  // namespace reach

@@ -11,6 +11,7 @@
 #include "reach/ik/math.h"
 #include "reach/ik/swivel_search.h"
 #include "reach/scene/limb_guess.h"
+#include "reach/scene/retarget.h"
 #include "reach/scene/scene.h"
 #include "xml_util.h"
 
@@ -184,11 +185,14 @@ class Builder {
       limbs[static_cast<size_t>(k)] = {l.base, l.mid, l.end};
     }
     out.roles = GuessRoles(sk, limbs);
+    std::set<std::string> aliased;
     for (const JointAliasDesc& a : c.aliases) {
       const int j = sk.Find(a.joint);
       if (j < 0) ThrowAt(a.where, NotAJoint(a.joint, c, "<alias> 'joint'"));
       out.roles[a.role] = j;
+      aliased.insert(a.role);
     }
+    out.role_targets = RetargetRoles(sk, out.roles, aliased);
 
     CharacterSetup& setup = out.setup;
     setup.character = character;
@@ -450,18 +454,11 @@ class Builder {
         ThrowAt(r->where, std::string("behavior ") + Quoted(b.name) + " (" + source + ") is for the " +
                               ToString(b.arm) + "; to drive the " + ToString(r->arm) +
                               " with its mirror image, set mirror=\"" + (r->mirror ? "false" : "true") + "\"");
-      std::set<std::string> own;
+      // Onto this rig's joints: roles become joints, spine and neck values
+      // spread over the rig's chains (retarget.h).
+      b = RetargetBehavior(b, sk, sc->role_targets, "character " + Quoted(c.name) + " (" + c.asset + ")");
       for (const LayoutJointDesc& j : b.layout) {
-        std::string resolved = ResolveJointName(j.name, sk, sc->roles);
-        if (resolved.empty())
-          ThrowAt(j.where, "behavior joint " + Quoted(j.name) + " is neither a joint of character " +
-                               Quoted(c.name) + " (" + c.asset + ") nor a role it has (roles: " +
-                               RoleList(sc->roles) + ")");
-        if (j.type == JointType::kRootTranslation && !EndsWith(resolved, kTranslationSuffix))
-          resolved += kTranslationSuffix;
-        if (!own.insert(resolved).second)
-          ThrowAt(j.where, "behavior joint " + Quoted(j.name) + " names the same skeleton joint (" +
-                               resolved + ") as another joint of the <layout>");
+        const std::string& resolved = j.name;
         const auto it = types.find(resolved);
         if (it == types.end()) {
           types.emplace(resolved, std::pair{j.type, j.where});

@@ -110,6 +110,8 @@ TEST(BuildBehavior, NormalBehaviorFileHasTheEngineDefaultKeySwings) {
   for (size_t i = 0; i < a.size(); ++i) EXPECT_LT((fromfile.Swing(a[i]) - reference.Swing(b[i])).norm(), 1e-12);
 }
 
+// BCN has four spine joints and two neck joints: the behavior's three spine
+// roles spread over the four, its neck over the two (retarget.h).
 TEST(BuildBehavior, RolesMapTheDefaultBehaviorOntoBcnEpileptic) {
   const Scene s = LoadScene(kScenes + "/default.xml");
   const SceneCharacter& c = s.characters[0];
@@ -117,9 +119,14 @@ TEST(BuildBehavior, RolesMapTheDefaultBehaviorOntoBcnEpileptic) {
   std::vector<std::string> names;
   for (int j = 0; j < layout.joint_count(); ++j) names.push_back(layout.name(j));
   const std::vector<std::string> expected = {
-      "B_Root_Pelvis_L.translation", "B_Root_Pelvis_L", "B_Spine1", "B_Spine2", "B_Spine4",
-      "B_Root_Neck_T", "B_Neck", "B_Clavicle_Right", "B_Clavicle_Left"};
+      "B_Root_Pelvis_L.translation", "B_Root_Pelvis_L", "B_Spine1", "B_Spine2", "B_Spine3", "B_Spine4",
+      "B_Root_Neck_T", "B_Root_Neck_H", "B_Neck", "B_Clavicle_Right", "B_Clavicle_Left"};
   EXPECT_EQ(names, expected);
+  EXPECT_FALSE(c.role_targets.spine_one_to_one);
+  ASSERT_EQ(c.role_targets.spine.size(), 4u);
+  double shares = 0;
+  for (const RoleShare& r : c.role_targets.roles.at("spine_02")) shares += r.share;
+  EXPECT_NEAR(shares, 1.0, 1e-12);
 }
 
 TEST(LoadScene, TasksResolveToWorldTargets) {

@@ -60,6 +60,11 @@ std::array<LimbJoints, 4> GuessLimbs(const Skeleton& skeleton);
 std::map<std::string, int> GuessRoles(const Skeleton& skeleton,
                                       const std::array<LimbJoints, 4>& limbs);
 
+// The rig's spine: the joints strictly between `pelvis` and `chest` that
+// have a bone of their own (at least a quarter of the chain's mean bone; a
+// joint at its child's place bends nothing visible), then the chest.
+std::vector<int> SpineJoints(const Skeleton& skeleton, int pelvis, int chest);
+
 // A palm centre for a hand joint, in its rest frame (LimbDef::end_offset):
 // half way to the first joint, at least 1 mm away, of its largest child
 // subtree (the fingers); zero when the hand has no children.

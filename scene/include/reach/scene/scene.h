@@ -28,6 +28,7 @@
 #include "reach/ik/weight.h"
 #include "reach/scene/asset_import.h"
 #include "reach/scene/behavior_desc.h"
+#include "reach/scene/retarget.h"
 #include "reach/scene/scene_desc.h"
 #include "reach/scene/scene_xml.h"
 
@@ -40,6 +41,7 @@ struct SceneCharacter {
   // one shared layout), settings, weight, body parts and filter.
   CharacterSetup setup;
   std::map<std::string, int> roles;  // role -> joint (limb_guess.h), aliases applied
+  RoleTargets role_targets;          // where behaviors' role values go (retarget.h)
   std::vector<SkinnedMesh> meshes;   // for renderers; empty for the built-in character
   // The asset's animation (BVH motion), frames of local transforms.
   std::vector<std::vector<Transform>> frames;
