@@ -21,6 +21,7 @@ add_library(reach_engine
   src/reach.cc
   src/self_collision_filter.cc
   src/skeleton.cc
+  src/stance.cc
   src/thread_pool.cc
   src/world.cc)
 add_library(reach::engine ALIAS reach_engine)

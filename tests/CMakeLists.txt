@@ -46,6 +46,7 @@ if(REACH_BUILD_TESTS)
       physics_world_test.cc
       reach_test.cc
       skeleton_test.cc
+      stance_test.cc
       thread_pool_test.cc
       world_test.cc)
   endif()

@@ -3,6 +3,7 @@
 #include <string>
 #include <utility>
 
+#include "reach/engine/stance.h"
 #include "reach/ik/assert.h"
 #include "reach/ik/math.h"
 #include "reach/ik/swivel_search.h"
@@ -99,11 +100,7 @@ namespace {
 
 // The relaxed right arm of MakeDefaultInitialPose: 70 deg down from the
 // T-pose, 10 deg forward, the elbow bent 15 deg.
-LimbConfig RelaxedRightArm() {
-  LimbConfig c;
-  c << Deg(70), Deg(10), 0, Deg(15), 0, 0, 0;
-  return c;
-}
+LimbConfig RelaxedRightArm() { return RelaxedArmConfig(LimbKind::kRightArm); }
 
 // Where the relaxed hand (palm centre) is in the right shoulder's swing
 // plane, for the default character's arm.

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "reach/engine/default_character.h"
+#include "reach/engine/stance.h"
 #include "reach/ik/math.h"
 #include "reach/ik/swivel_search.h"
 #include "reach/scene/limb_guess.h"
@@ -361,19 +362,7 @@ class Builder {
     Pose pose;
     switch (ip.from) {
       case InitialPostureDesc::From::kDefault:
-        if (builtin) {
-          pose = MakeDefaultInitialPose(ch);
-        } else {
-          // The engine default's arms-down stance, in canonical terms (the
-          // same on any rig): 70 deg down, 10 deg forward, elbows bent 15.
-          pose = MakeRestPose(sk);
-          LimbConfig right;
-          right << Deg(70), Deg(10), 0, Deg(15), 0, 0, 0;
-          LimbConfig left = right;
-          left[0] = -left[0];
-          ApplyLimbConfig(ch, ch.limb(LimbKind::kRightArm), right, &pose);
-          ApplyLimbConfig(ch, ch.limb(LimbKind::kLeftArm), left, &pose);
-        }
+        pose = builtin ? MakeDefaultInitialPose(ch) : MakeRestPose(sk);
         break;
       case InitialPostureDesc::From::kRest: pose = MakeRestPose(sk); break;
       case InitialPostureDesc::From::kFrame:
@@ -388,6 +377,16 @@ class Builder {
         break;
     }
     UpdateModel(sk, &pose);
+    // The relaxed standing pose from it (stance.h), then the limbs and joints given.
+    const InitialPostureDesc::Relax relax = ip.relax.value_or(
+        ip.from == InitialPostureDesc::From::kDefault ? InitialPostureDesc::Relax::kAuto
+                                                      : InitialPostureDesc::Relax::kNever);
+    if (relax != InitialPostureDesc::Relax::kNever) {
+      RelaxLimbs which =
+          relax == InitialPostureDesc::Relax::kAlways ? RelaxLimbs{} : LimbsToRelax(MeasureStance(ch, pose));
+      for (const LimbConfigDesc& l : ip.limbs) which[l.kind] = false;  // given: as given
+      pose = RelaxedPose(ch, pose, which);
+    }
     for (const LimbConfigDesc& l : ip.limbs) {
       LimbConfig v;
       for (int i = 0; i < 7; ++i) v[i] = ToRadians(l.values[i], unit);

@@ -40,6 +40,10 @@ const EnumName<InitialPostureDesc::From> kInitialFrom[] = {
     {InitialPostureDesc::From::kDefault, "default"},
     {InitialPostureDesc::From::kRest, "rest"},
     {InitialPostureDesc::From::kFrame, "frame"}};
+const EnumName<InitialPostureDesc::Relax> kInitialRelax[] = {
+    {InitialPostureDesc::Relax::kAuto, "auto"},
+    {InitialPostureDesc::Relax::kAlways, "always"},
+    {InitialPostureDesc::Relax::kNever, "never"}};
 const EnumName<TaskDesc::Space> kSpaces[] = {{TaskDesc::Space::kWorld, "world"},
                                              {TaskDesc::Space::kCharacter, "character"}};
 const EnumName<MotionType> kMotions[] = {{MotionType::kStatic, "static"},
@@ -366,6 +370,7 @@ struct SceneReader {
     p.where = e.where();
     p.from = e.Enum("from", kInitialFrom).value_or(InitialPostureDesc::From::kDefault);
     const std::optional<int> frame = e.Integer("frame", 0, 100000000);
+    p.relax = e.Enum("relax", kInitialRelax);
     e.CheckAttributes();
     if (frame && p.from != InitialPostureDesc::From::kFrame)
       e.FailAt("frame", "<initial-posture> 'frame' needs from=\"frame\"");

@@ -218,11 +218,13 @@ void WriteCharacter(Writer& w, const SceneDesc& scene, const CharacterDesc& c) {
     w.Close();
   }
   const InitialPostureDesc& ip = c.initial;
-  if (ip.from != InitialPostureDesc::From::kDefault || !ip.limbs.empty() || !ip.joints.empty()) {
+  if (ip.from != InitialPostureDesc::From::kDefault || ip.relax || !ip.limbs.empty() || !ip.joints.empty()) {
     w.Open("initial-posture");
     static const char* const kFrom[] = {"default", "rest", "frame"};
+    static const char* const kRelax[] = {"auto", "always", "never"};
     if (ip.from != InitialPostureDesc::From::kDefault) w.Attr("from", kFrom[static_cast<int>(ip.from)]);
     if (ip.from == InitialPostureDesc::From::kFrame) w.Int("frame", ip.frame);
+    if (ip.relax) w.Attr("relax", kRelax[static_cast<int>(*ip.relax)]);
     for (const LimbConfigDesc& l : ip.limbs) {
       w.Open("limb");
       w.Attr("kind", ToString(l.kind));

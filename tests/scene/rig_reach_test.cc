@@ -4,6 +4,8 @@
 // the engine's whole-body checks on seeded random goals in the office.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 
@@ -12,7 +14,10 @@
 #include "reach/scene/export.h"
 #include "reach/scene/recorder.h"
 #include "reach/scene/scene.h"
+#include "reach/engine/stance.h"
+#include "reach/ik/math.h"
 #include "support/office_environment.h"
+#include "support/test_rigs.h"
 #include "support/whole_body.h"
 
 namespace reach {
@@ -57,9 +62,7 @@ void ExpectRigReaches(const std::string& file) {
   desc.output.fps = 30;
   auto scene = std::make_shared<const Scene>(BuildScene(desc, file));
   const SceneRecording rec = RunScene(scene);
-  const PostureLayout& layout = *c.setup.behaviors[0]->layout();
-  const int chest = ch.skeleton().Find(layout.name(4));  // spine_03, the chest
-  ASSERT_GE(chest, 0);
+  const int chest = c.roles.at("spine_03");
   for (size_t i = 0; i < scene->tasks.size(); ++i) {
     const SceneTask& t = scene->tasks[i];
     const double arrived = t.start + t.target.duration + 0.3;  // well into the hold
@@ -74,6 +77,7 @@ void ExpectRigReaches(const std::string& file) {
     EXPECT_LT(h.error, 1e-6);
     EXPECT_LT((h.achieved_ws - t.target.position_ws).norm(), 1e-6);
     EXPECT_LT(at->feet_error, 1e-6);
+    if (!c.setup.behaviors[t.hand]) continue;  // the arm alone: no body behavior for that hand
     EXPECT_GT(at->weight_used, 0.2);  // the body behavior is applied
     // Whole body: the chest turned or leaned from p_init.
     const size_t frame = static_cast<size_t>(std::lround(at->time * 30));
@@ -142,6 +146,69 @@ TEST(RigReach, BcnEpilepticReachesRandomGoalsFreeOfContactsInTheOffice) {
 
 TEST(RigReach, CmuBvhSkeletonReachesItsGoalsWithTheWholeBody) {
   ExpectRigReaches(kScenes + "/cmu_reach.xml");
+}
+
+// A scene of one rig (test_rigs.h) written as BVH, driven by a shipped
+// behavior on the right arm and its mirror image on the left (unless the
+// behavior moves the left arm itself).
+std::string RigScene(const testing::RigShape& shape, const std::string& name, const std::string& behavior) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "reach_rig_reach";
+  std::filesystem::create_directories(dir);
+  const std::string bvh = (dir / (name + ".bvh")).string();
+  testing::SaveRigBvh(testing::MakeHumanRig(shape), bvh);
+  std::string xml = "<scene version=\"1\" name=\"" + name + "\">\n  <character name=\"rig\" asset=\"" + bvh +
+                    "\" ground=\"true\">\n    <behavior arm=\"right\" file=\"${resources}/behaviors/" + behavior +
+                    ".xml\"/>\n";
+  if (behavior != "head_left_arm")
+    xml += "    <behavior arm=\"left\" file=\"${resources}/behaviors/" + behavior + ".xml\" mirror=\"true\"/>\n";
+  xml += "  </character>\n</scene>\n";
+  const std::string file = (dir / (name + "_" + behavior + ".xml")).string();
+  std::ofstream(file) << xml;
+  return file;
+}
+
+// The shipped behaviors, unchanged, on rigs with one to four spine joints,
+// without clavicles, without a neck: every reach arrives with the feet
+// planted and the chest moved.
+TEST(RigReach, TheShippedBehaviorsDriveRigsWithOneToFourSpineJoints) {
+  for (const int spine : {1, 2, 3, 4}) {
+    testing::RigShape shape;
+    shape.spine = spine;
+    for (const char* behavior : {"normal", "tired", "head_left_arm"}) {
+      SCOPED_TRACE(std::to_string(spine) + " spine joints, " + behavior);
+      ExpectRigReaches(RigScene(shape, "spine" + std::to_string(spine), behavior));
+    }
+  }
+}
+
+TEST(RigReach, TheShippedBehaviorsDriveRigsWithoutClaviclesOrNeck) {
+  testing::RigShape shape;
+  shape.clavicles = false;
+  shape.neck = false;
+  for (const char* behavior : {"normal", "tired", "head_left_arm"}) {
+    SCOPED_TRACE(behavior);
+    ExpectRigReaches(RigScene(shape, "bare", behavior));
+  }
+}
+
+// A rig resting in an A-pose with its legs 12 deg apart stands relaxed by
+// default (arms down, legs under the hips) and reaches from there.
+TEST(RigReach, ARigInAnAPoseWithLegsApartStandsRelaxedAndReaches) {
+  testing::RigShape shape;
+  shape.arms_down = 0.7;
+  shape.legs_apart = Deg(12);
+  const std::string file = RigScene(shape, "apose", "normal");
+  const Scene scene = LoadScene(file);
+  const SceneCharacter& c = scene.characters[0];
+  Pose rest = MakeRestPose(c.setup.character->skeleton());
+  UpdateModel(c.setup.character->skeleton(), &rest);
+  const Stance at_rest = MeasureStance(*c.setup.character, rest);
+  EXPECT_EQ(at_rest.arms, ArmStance::kAPose);
+  EXPECT_TRUE(at_rest.legs_apart);
+  const Stance initial = MeasureStance(*c.setup.character, *c.setup.initial_pose);
+  EXPECT_EQ(initial.arms, ArmStance::kDown);
+  EXPECT_FALSE(initial.legs_apart);
+  ExpectRigReaches(file);
 }
 
 }  // namespace

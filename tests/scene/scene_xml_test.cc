@@ -124,6 +124,7 @@ TEST(SceneXml, RandomScenesRoundTripExactly) {
     for (int i = 0; i < 7; ++i) config[i] = u(rng);
     c.initial.limbs.push_back({LimbKind::kLeftLeg, config, {}});
     c.initial.joints.push_back({"pelvis.translation", JointType::kRootTranslation, {u(rng), u(rng), u(rng)}, {}});
+    if (trial % 4 != 3) c.initial.relax = static_cast<InitialPostureDesc::Relax>(trial % 4);
     BehaviorRefDesc r;
     r.arm = LimbKind::kRightArm;
     BehaviorDesc b;

@@ -73,7 +73,7 @@ inline std::vector<JointDef> MakeHumanRig(const RigShape& shape) {
     add(s + "ForeArm", s + "Arm", 0.29 * (out + down));
     add(s + "Hand", s + "ForeArm", 0.26 * (out + down));
     add(s + "HandMiddle1", s + "Hand", 0.09 * (out + down));
-    const Eigen::Vector3d leg = Eigen::AngleAxisd(side * -shape.legs_apart, Eigen::Vector3d::UnitZ()) *
+    const Eigen::Vector3d leg = Eigen::AngleAxisd(side * shape.legs_apart, Eigen::Vector3d::UnitZ()) *
                                 Eigen::Vector3d(0, -1, 0);
     add(s + "UpLeg", "Hips", Eigen::Vector3d(side * 0.09, -0.03, 0));
     add(s + "Leg", s + "UpLeg", 0.43 * leg);

@@ -133,12 +133,20 @@ struct PostureJointDesc {
 
 struct InitialPostureDesc {
   enum class From : uint8_t {
-    kDefault,  // arms down at the sides (the engine's default initial pose)
+    kDefault,  // the engine's default initial pose (built-in), the rest pose (assets)
     kRest,     // the asset's rest (bind) pose
     kFrame,    // a frame of the asset's animation (BVH motion)
   };
+  // The relaxed standing pose (engine/stance.h: arms down, legs under the
+  // hips with soft knees, feet level and at their height) made from it:
+  enum class Relax : uint8_t {
+    kAuto,    // the arms, and the legs when they stand apart (stance.h LimbsToRelax)
+    kAlways,  // all four limbs
+    kNever,   // none
+  };
   From from = From::kDefault;
   int frame = 0;  // kFrame: 0-based
+  std::optional<Relax> relax;  // none: kAuto for kDefault, kNever for kRest and kFrame
   std::vector<LimbConfigDesc> limbs;      // applied next, in order
   std::vector<PostureJointDesc> joints;   // applied last, in order
   SourceLocation where;
