@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -149,6 +150,45 @@ std::optional<MeshMaterial> ReadMaterial(const aiMaterial& m, const std::string&
   return out;
 }
 
+std::string LowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext.empty() ? ext : ext.substr(1);
+}
+
+// The joint and animation counts an IQM file's header declares (uint32 at
+// bytes 68 and 84), or -1 when it is not one.
+std::pair<long, long> IqmDeclares(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char h[88] = {};
+  if (!in.read(reinterpret_cast<char*>(h), sizeof h) || std::memcmp(h, "INTERQUAKEMODEL", 16) != 0) return {-1, -1};
+  auto u32 = [&](int at) {
+    return static_cast<long>(h[at] | (h[at + 1] << 8) | (h[at + 2] << 16) | (static_cast<uint32_t>(h[at + 3]) << 24));
+  };
+  return {u32(68), u32(84)};
+}
+
+// "no skeleton", with what assimp found in the file and why it may have
+// found no joints there.
+std::string NoSkeletonMessage(const std::string& path, const aiScene& scene) {
+  const std::string ext = LowerExtension(path);
+  std::string m = "no skeleton: assimp found " + std::to_string(scene.mNumMeshes) +
+                  (scene.mNumMeshes == 1 ? " mesh" : " meshes") + " without bones and no animated node in it";
+  if (ext == "obj" || ext == "stl" || ext == "ply" || ext == "off")
+    return m + " (a ." + ext + " file holds meshes only: load the rig from glTF, FBX, Collada, .X or BVH, and use " +
+           "this file as a <mesh> obstacle)";
+  if (ext == "iqm") {
+    const auto [joints, anims] = IqmDeclares(path);
+    if (joints > 0)
+      return m + ", though its IQM header declares " + std::to_string(joints) + " joints and " +
+             std::to_string(anims) + (anims == 1 ? " animation" : " animations") +
+             ": assimp's IQM importer reads the meshes only; export the rig to glTF, FBX or BVH with a tool that "
+             "reads IQM skeletons";
+  }
+  return m + " (a static model; or, if the file has joints, assimp's ." + ext +
+         " importer does not read them: assimp reads skeletons from glTF, FBX, Collada, .X and BVH)";
+}
+
 void CollectNodes(const aiNode* node, std::vector<const aiNode*>* out) {
   out->push_back(node);
   for (unsigned i = 0; i < node->mNumChildren; ++i) CollectNodes(node->mChildren[i], out);
@@ -184,6 +224,295 @@ Matrix3d UpAxisRotation(UpAxis up) {
   return r;
 }
 
+namespace {
+
+// ImportCharacter's steps over one assimp scene: the node table, the joints,
+// the skeleton, the skinned meshes, the animation.
+class CharacterImporter {
+ public:
+  CharacterImporter(const std::string& path, const ImportOptions& options, const aiScene* scene)
+      : path_(path), scene_(scene), conversion_(Conversion(options)) {
+    out_.file = path;
+  }
+
+  ImportedCharacter Run() {
+    ReadNodes();
+    FindJoints();
+    BuildSkeleton();
+    for (const aiNode* n : nodes_)
+      for (unsigned i = 0; i < n->mNumMeshes; ++i) ReadMesh(n, scene_->mMeshes[n->mMeshes[i]]);
+    ReadAnimation();
+    return std::move(out_);
+  }
+
+ private:
+  // Every node, parents first, with its parent's position and its matrix.
+  void ReadNodes() {
+    CollectNodes(scene_->mRootNode, &nodes_);
+    for (size_t i = 0; i < nodes_.size(); ++i) node_index_[nodes_[i]] = static_cast<int>(i);
+    node_parent_.assign(nodes_.size(), -1);
+    node_local_.resize(nodes_.size());
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+      if (nodes_[i]->mParent != nullptr) node_parent_[i] = node_index_.at(nodes_[i]->mParent);
+      node_local_[i] = ToEigen(nodes_[i]->mTransformation);
+    }
+    node_global_ = Globals(node_local_);
+    for (const aiNode* n : nodes_) by_name_.emplace(n->mName.C_Str(), n);
+  }
+
+  // Global node matrices (file units, file axes) for a set of local ones.
+  std::vector<Matrix4d> Globals(const std::vector<Matrix4d>& local) const {
+    std::vector<Matrix4d> g(local.size());
+    for (size_t i = 0; i < local.size(); ++i)
+      g[i] = node_parent_[i] < 0 ? local[i] : g[static_cast<size_t>(node_parent_[i])] * local[i];
+    return g;
+  }
+  const Matrix4d& Global(const aiNode* n) const { return node_global_[static_cast<size_t>(node_index_.at(n))]; }
+
+  // Bones: referenced by skinned meshes, or else the animated nodes. Joints
+  // are the bones' lowest common ancestor's subtree, minus mesh-carrying
+  // nodes with no bone at or below them (the meshes' own nodes); pre-order
+  // keeps parents first.
+  void FindJoints() {
+    std::set<const aiNode*> bones;
+    for (unsigned m = 0; m < scene_->mNumMeshes; ++m)
+      for (unsigned b = 0; b < scene_->mMeshes[m]->mNumBones; ++b) {
+        const auto it = by_name_.find(scene_->mMeshes[m]->mBones[b]->mName.C_Str());
+        if (it != by_name_.end()) bones.insert(it->second);
+      }
+    anim_ = scene_->mNumAnimations > 0 ? scene_->mAnimations[0] : nullptr;
+    if (bones.empty() && anim_ != nullptr)
+      for (unsigned c = 0; c < anim_->mNumChannels; ++c) {
+        const auto it = by_name_.find(anim_->mChannels[c]->mNodeName.C_Str());
+        if (it != by_name_.end()) bones.insert(it->second);
+      }
+    if (bones.empty()) Fail(path_, NoSkeletonMessage(path_, *scene_));
+    const aiNode* root = *bones.begin();
+    for (const aiNode* b : bones)
+      while (!IsAncestorNode(root, b)) root = root->mParent;
+    std::vector<const aiNode*> subtree;
+    CollectNodes(root, &subtree);
+    std::set<const aiNode*> keep;
+    for (const aiNode* n : subtree) {
+      bool has_bone = false;
+      for (const aiNode* b : bones) has_bone = has_bone || IsAncestorNode(n, b);
+      bool under_bone = false;
+      for (const aiNode* p = n; p != nullptr && !under_bone; p = p->mParent) {
+        under_bone = bones.count(p) != 0;
+        if (p == root) break;
+      }
+      const bool parent_kept = n == root || keep.count(n->mParent) != 0;
+      if (parent_kept && (has_bone || (under_bone && n->mNumMeshes == 0))) keep.insert(n);
+    }
+    for (const aiNode* n : subtree)
+      if (keep.count(n) != 0) {
+        index_[n] = static_cast<int>(joints_.size());
+        joints_.push_back(n);
+      }
+  }
+
+  // The joints' model transforms for the current node_global_.
+  void ModelTransforms(std::vector<Transform>* model) const {
+    model->resize(joints_.size());
+    for (size_t j = 0; j < joints_.size(); ++j)
+      if (!RigidPart(conversion_ * Global(joints_[j]), &(*model)[j]))
+        Fail(path_, "joint '" + names_[j] + "' has a singular or mirroring transform");
+  }
+
+  std::vector<Transform> LocalsFromModel(const std::vector<Transform>& model) const {
+    std::vector<Transform> local(joints_.size());
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      const int p = j == 0 ? -1 : index_.at(joints_[j]->mParent);
+      local[j] = p < 0 ? model[j] : model[static_cast<size_t>(p)].Inverse() * model[j];
+      local[j].rotation.normalize();
+    }
+    return local;
+  }
+
+  // Unique, non-empty names, then the rest pose.
+  void BuildSkeleton() {
+    std::map<std::string, int> count;
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      std::string name = joints_[j]->mName.C_Str();
+      if (name.empty()) name = "joint_" + std::to_string(j);
+      const int k = ++count[name];
+      if (k > 1) name += "#" + std::to_string(k);
+      names_.push_back(name);
+    }
+    ModelTransforms(&rest_model_);
+    const std::vector<Transform> rest_local = LocalsFromModel(rest_model_);
+    std::vector<JointDef> defs(joints_.size());
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      defs[j].name = names_[j];
+      defs[j].parent = j == 0 ? -1 : index_.at(joints_[j]->mParent);
+      defs[j].rest = rest_local[j];
+    }
+    try {
+      out_.skeleton = std::make_shared<const Skeleton>(std::move(defs));
+    } catch (const std::invalid_argument& e) {
+      Fail(path_, std::string("not a valid skeleton: ") + e.what());
+    }
+  }
+
+  // Offset matrices map mesh space to bone space at bind time, and mesh
+  // space is the mesh node's (glTF, FBX, Collada) or, for some loaders
+  // (.X), the scene's. Take the reading whose bind pose is nearer the rest
+  // pose; a rigid mesh goes through its node. Returns mesh -> model space.
+  Matrix4d MeshSpace(const aiMesh* mesh, const aiNode* n) const {
+    const Matrix4d node = conversion_ * Global(n);
+    if (mesh->mNumBones == 0) return node;
+    double node_error = 0, scene_error = 0;
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+      const auto it = by_name_.find(mesh->mBones[b]->mName.C_Str());
+      if (it == by_name_.end()) continue;
+      const Matrix4d bone = conversion_ * Global(it->second);
+      const Matrix4d inverse_offset = ToEigen(mesh->mBones[b]->mOffsetMatrix).inverse();
+      node_error += (node * inverse_offset - bone).norm();
+      scene_error += (conversion_ * inverse_offset - bone).norm();
+    }
+    return scene_error < node_error ? conversion_ : node;
+  }
+
+  // One triangle mesh: vertices, normals, uvs and material in model space,
+  // bones bound at conversion * offset^-1, up to four influences a vertex.
+  void ReadMesh(const aiNode* n, const aiMesh* mesh) {
+    if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) return;
+    // A mesh without bones follows its node's nearest joint (or the root).
+    int rigid = 0;
+    for (const aiNode* p = n; p != nullptr; p = p->mParent)
+      if (index_.count(p) != 0) {
+        rigid = index_.at(p);
+        break;
+      }
+    const Matrix4d g = MeshSpace(mesh, n);
+    const Matrix3d normal_matrix = g.topLeftCorner<3, 3>().inverse().transpose();
+    SkinnedMesh sm;
+    sm.name = mesh->mName.C_Str();
+    sm.bind_model.assign(rest_model_.begin(), rest_model_.end());
+    sm.vertices.reserve(mesh->mNumVertices);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      sm.vertices.push_back((g * ToEigen(mesh->mVertices[v]).homogeneous()).head<3>());
+      Vector3d normal = Vector3d::UnitY();
+      if (mesh->mNormals != nullptr) normal = normal_matrix * ToEigen(mesh->mNormals[v]);
+      sm.normals.push_back(normal.norm() > 0 ? normal.normalized() : Vector3d::UnitY());
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) sm.indices.push_back(static_cast<int>(face.mIndices[k]));
+    }
+    if (mesh->HasTextureCoords(0)) {
+      sm.uvs.reserve(mesh->mNumVertices);
+      for (unsigned v = 0; v < mesh->mNumVertices; ++v)
+        sm.uvs.emplace_back(mesh->mTextureCoords[0][v].x, mesh->mTextureCoords[0][v].y);
+    }
+    if (mesh->mMaterialIndex < scene_->mNumMaterials)
+      sm.material = ReadMaterial(*scene_->mMaterials[mesh->mMaterialIndex], path_);
+    ReadInfluences(mesh, g, rigid, &sm);
+    out_.meshes.push_back(std::move(sm));
+  }
+
+  void ReadInfluences(const aiMesh* mesh, const Matrix4d& g, int rigid, SkinnedMesh* sm) const {
+    std::vector<std::vector<std::pair<double, int>>> weights(mesh->mNumVertices);
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+      const aiBone* bone = mesh->mBones[b];
+      const auto node_it = by_name_.find(bone->mName.C_Str());
+      if (node_it == by_name_.end() || index_.count(node_it->second) == 0)
+        Fail(path_, "mesh '" + sm->name + "' has a bone '" + bone->mName.C_Str() +
+                        "' that is not a joint of the skeleton");
+      const int joint = index_.at(node_it->second);
+      Transform bind;
+      if (!RigidPart(g * ToEigen(bone->mOffsetMatrix).inverse(), &bind))
+        Fail(path_, "bone '" + names_[static_cast<size_t>(joint)] + "' has a singular offset matrix");
+      sm->bind_model[static_cast<size_t>(joint)] = bind;
+      for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+        const aiVertexWeight& vw = bone->mWeights[w];
+        if (vw.mVertexId < mesh->mNumVertices && vw.mWeight > 0) weights[vw.mVertexId].emplace_back(vw.mWeight, joint);
+      }
+    }
+    sm->influences.resize(mesh->mNumVertices);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      std::vector<std::pair<double, int>>& w = weights[v];
+      std::sort(w.begin(), w.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      if (w.size() > 4) w.resize(4);
+      double total = 0;
+      for (const auto& x : w) total += x.first;
+      VertexInfluences& inf = sm->influences[v];
+      if (w.empty() || !(total > 0)) {
+        inf.bones[0] = rigid;
+        inf.weights[0] = 1;
+        continue;
+      }
+      for (size_t k = 0; k < w.size(); ++k) {
+        inf.bones[k] = w[k].second;
+        inf.weights[k] = w[k].first / total;
+      }
+    }
+  }
+
+  // Animation 0, sampled at the key times of its busiest channel.
+  void ReadAnimation() {
+    if (anim_ == nullptr || anim_->mNumChannels == 0) return;
+    const aiNodeAnim* busiest = anim_->mChannels[0];
+    for (unsigned c = 1; c < anim_->mNumChannels; ++c)
+      if (anim_->mChannels[c]->mNumRotationKeys > busiest->mNumRotationKeys) busiest = anim_->mChannels[c];
+    std::vector<double> times;
+    for (unsigned k = 0; k < busiest->mNumRotationKeys; ++k) times.push_back(busiest->mRotationKeys[k].mTime);
+    if (times.empty())
+      for (unsigned k = 0; k < busiest->mNumPositionKeys; ++k) times.push_back(busiest->mPositionKeys[k].mTime);
+    const double tps = anim_->mTicksPerSecond > 0 ? anim_->mTicksPerSecond : 25.0;
+    out_.frame_time =
+        times.size() > 1 ? (times.back() - times.front()) / static_cast<double>(times.size() - 1) / tps : 0;
+    std::vector<std::pair<const aiNode*, const aiNodeAnim*>> channels;
+    for (unsigned c = 0; c < anim_->mNumChannels; ++c) {
+      const auto it = by_name_.find(anim_->mChannels[c]->mNodeName.C_Str());
+      if (it != by_name_.end()) channels.emplace_back(it->second, anim_->mChannels[c]);
+    }
+    std::vector<Transform> model;
+    std::vector<Matrix4d> local;
+    for (const double t : times) {
+      local = node_local_;
+      for (const auto& [node, ch] : channels) local[static_cast<size_t>(node_index_.at(node))] = SampleNode(*node, *ch, t);
+      node_global_ = Globals(local);
+      ModelTransforms(&model);
+      out_.frames.push_back(LocalsFromModel(model));
+    }
+  }
+
+  static Matrix4d SampleNode(const aiNode& node, const aiNodeAnim& ch, double t) {
+    aiVector3D rest_scale, rest_pos;
+    aiQuaternion rest_rot;
+    node.mTransformation.Decompose(rest_scale, rest_rot, rest_pos);
+    auto lerp = [](const aiVector3D& a, const aiVector3D& b, float u) { return a + (b - a) * u; };
+    const aiVector3D pos = Sample(ch.mPositionKeys, ch.mNumPositionKeys, t, rest_pos, lerp);
+    const aiQuaternion rot = Sample(ch.mRotationKeys, ch.mNumRotationKeys, t, rest_rot,
+                                    [](const aiQuaternion& a, const aiQuaternion& b, float u) {
+                                      aiQuaternion q;
+                                      aiQuaternion::Interpolate(q, a, b, u);
+                                      return q;
+                                    });
+    const aiVector3D scl = Sample(ch.mScalingKeys, ch.mNumScalingKeys, t, rest_scale, lerp);
+    return ToEigen(aiMatrix4x4(scl, rot, pos));
+  }
+
+  const std::string& path_;
+  const aiScene* scene_;
+  const Matrix4d conversion_;
+  std::vector<const aiNode*> nodes_;
+  std::map<const aiNode*, int> node_index_;
+  std::vector<int> node_parent_;
+  std::vector<Matrix4d> node_local_, node_global_;
+  std::map<std::string, const aiNode*> by_name_;
+  const aiAnimation* anim_ = nullptr;
+  std::vector<const aiNode*> joints_;
+  std::map<const aiNode*, int> index_;
+  std::vector<std::string> names_;
+  std::vector<Transform> rest_model_;
+  ImportedCharacter out_;
+};
+
+}  // namespace
+
 ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& options) {
   if (!(options.scale > 0) || !std::isfinite(options.scale)) Fail(path, "the scale must be > 0");
   Assimp::Importer importer;
@@ -191,268 +520,7 @@ ImportedCharacter ImportCharacter(const std::string& path, const ImportOptions& 
       Read(&importer, path,
            aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_LimitBoneWeights |
                aiProcess_GenSmoothNormals | aiProcess_SortByPType);
-
-  // Every node, parents first, with its parent's position and its matrix.
-  std::vector<const aiNode*> nodes;
-  CollectNodes(scene->mRootNode, &nodes);
-  std::map<const aiNode*, int> node_index;
-  for (size_t i = 0; i < nodes.size(); ++i) node_index[nodes[i]] = static_cast<int>(i);
-  std::vector<int> node_parent(nodes.size(), -1);
-  std::vector<Matrix4d> node_local(nodes.size());
-  for (size_t i = 0; i < nodes.size(); ++i) {
-    if (nodes[i]->mParent != nullptr) node_parent[i] = node_index.at(nodes[i]->mParent);
-    node_local[i] = ToEigen(nodes[i]->mTransformation);
-  }
-  // Global node matrices (file units, file axes) for a set of local ones.
-  auto globals = [&](const std::vector<Matrix4d>& local) {
-    std::vector<Matrix4d> g(local.size());
-    for (size_t i = 0; i < local.size(); ++i)
-      g[i] = node_parent[i] < 0 ? local[i] : g[static_cast<size_t>(node_parent[i])] * local[i];
-    return g;
-  };
-  std::vector<Matrix4d> node_global = globals(node_local);
-  auto global = [&](const aiNode* n) { return node_global[static_cast<size_t>(node_index.at(n))]; };
-  std::map<std::string, const aiNode*> by_name;
-  for (const aiNode* n : nodes) by_name.emplace(n->mName.C_Str(), n);
-
-  // Bones: referenced by skinned meshes, or else the animated nodes.
-  std::set<const aiNode*> bones;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-    for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones; ++b) {
-      const auto it = by_name.find(scene->mMeshes[m]->mBones[b]->mName.C_Str());
-      if (it != by_name.end()) bones.insert(it->second);
-    }
-  const aiAnimation* anim = scene->mNumAnimations > 0 ? scene->mAnimations[0] : nullptr;
-  if (bones.empty() && anim != nullptr)
-    for (unsigned c = 0; c < anim->mNumChannels; ++c) {
-      const auto it = by_name.find(anim->mChannels[c]->mNodeName.C_Str());
-      if (it != by_name.end()) bones.insert(it->second);
-    }
-  if (bones.empty()) Fail(path, "no skeleton: the file has neither skinned meshes nor animated nodes");
-
-  // The skeleton's root: the bones' lowest common ancestor.
-  const aiNode* root = *bones.begin();
-  for (const aiNode* b : bones)
-    while (!IsAncestorNode(root, b)) root = root->mParent;
-
-  // Joints: the root's subtree, minus mesh-carrying nodes with no bone at or
-  // below them (the meshes' own nodes). Pre-order keeps parents first.
-  std::vector<const aiNode*> subtree;
-  CollectNodes(root, &subtree);
-  std::set<const aiNode*> keep;
-  for (const aiNode* n : subtree) {
-    bool has_bone = false;
-    for (const aiNode* b : bones) has_bone = has_bone || IsAncestorNode(n, b);
-    bool under_bone = false;
-    for (const aiNode* p = n; p != nullptr && !under_bone; p = p->mParent) {
-      under_bone = bones.count(p) != 0;
-      if (p == root) break;
-    }
-    const bool parent_kept = n == root || keep.count(n->mParent) != 0;
-    if (parent_kept && (has_bone || (under_bone && n->mNumMeshes == 0))) keep.insert(n);
-  }
-  std::vector<const aiNode*> joints;
-  std::map<const aiNode*, int> index;
-  for (const aiNode* n : subtree)
-    if (keep.count(n) != 0) {
-      index[n] = static_cast<int>(joints.size());
-      joints.push_back(n);
-    }
-
-  // Offset matrices map mesh space to bone space at bind time, and mesh
-  // space is the mesh node's (glTF, FBX, Collada) or, for some loaders
-  // (.X), the scene's. Take the reading whose bind pose is nearer the rest
-  // pose; a rigid mesh goes through its node. Returns mesh -> model space
-  // for the conversion c.
-  auto mesh_space = [&](const aiMesh* mesh, const aiNode* n, const Matrix4d& c) {
-    const Matrix4d node = c * global(n);
-    if (mesh->mNumBones == 0) return node;
-    double node_error = 0, scene_error = 0;
-    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
-      const auto it = by_name.find(mesh->mBones[b]->mName.C_Str());
-      if (it == by_name.end()) continue;
-      const Matrix4d bone = c * global(it->second);
-      const Matrix4d inverse_offset = ToEigen(mesh->mBones[b]->mOffsetMatrix).inverse();
-      node_error += (node * inverse_offset - bone).norm();
-      scene_error += (c * inverse_offset - bone).norm();
-    }
-    return scene_error < node_error ? c : node;
-  };
-
-  const Matrix4d conversion = Conversion(options);
-
-  // Unique, non-empty joint names.
-  std::vector<std::string> names;
-  {
-    std::map<std::string, int> count;
-    for (size_t j = 0; j < joints.size(); ++j) {
-      std::string name = joints[j]->mName.C_Str();
-      if (name.empty()) name = "joint_" + std::to_string(j);
-      const int k = ++count[name];
-      if (k > 1) name += "#" + std::to_string(k);
-      names.push_back(name);
-    }
-  }
-
-  auto model_transforms = [&](std::vector<Transform>* model) {
-    model->resize(joints.size());
-    for (size_t j = 0; j < joints.size(); ++j)
-      if (!RigidPart(conversion * global(joints[j]), &(*model)[j]))
-        Fail(path, "joint '" + names[j] + "' has a singular or mirroring transform");
-  };
-  auto locals_from_model = [&](const std::vector<Transform>& model) {
-    std::vector<Transform> local(joints.size());
-    for (size_t j = 0; j < joints.size(); ++j) {
-      const int p = j == 0 ? -1 : index.at(joints[j]->mParent);
-      local[j] = p < 0 ? model[j] : model[static_cast<size_t>(p)].Inverse() * model[j];
-      local[j].rotation.normalize();
-    }
-    return local;
-  };
-
-  std::vector<Transform> rest_model;
-  model_transforms(&rest_model);
-  const std::vector<Transform> rest_local = locals_from_model(rest_model);
-  std::vector<JointDef> defs(joints.size());
-  for (size_t j = 0; j < joints.size(); ++j) {
-    defs[j].name = names[j];
-    defs[j].parent = j == 0 ? -1 : index.at(joints[j]->mParent);
-    defs[j].rest = rest_local[j];
-  }
-  ImportedCharacter out;
-  out.file = path;
-  try {
-    out.skeleton = std::make_shared<const Skeleton>(std::move(defs));
-  } catch (const std::invalid_argument& e) {
-    Fail(path, std::string("not a valid skeleton: ") + e.what());
-  }
-
-  // Skinned meshes: bones bound at conversion * offset^-1.
-  for (const aiNode* n : nodes) {
-    for (unsigned i = 0; i < n->mNumMeshes; ++i) {
-      const aiMesh* mesh = scene->mMeshes[n->mMeshes[i]];
-      if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
-      // A mesh without bones follows its node's nearest joint (or the root).
-      int rigid = 0;
-      for (const aiNode* p = n; p != nullptr; p = p->mParent)
-        if (index.count(p) != 0) {
-          rigid = index.at(p);
-          break;
-        }
-      const Matrix4d g = mesh_space(mesh, n, conversion);
-      const Matrix3d normal_matrix = g.topLeftCorner<3, 3>().inverse().transpose();
-      SkinnedMesh sm;
-      sm.name = mesh->mName.C_Str();
-      sm.bind_model.assign(rest_model.begin(), rest_model.end());
-      sm.vertices.reserve(mesh->mNumVertices);
-      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-        sm.vertices.push_back((g * ToEigen(mesh->mVertices[v]).homogeneous()).head<3>());
-        Vector3d normal = Vector3d::UnitY();
-        if (mesh->mNormals != nullptr) normal = normal_matrix * ToEigen(mesh->mNormals[v]);
-        sm.normals.push_back(normal.norm() > 0 ? normal.normalized() : Vector3d::UnitY());
-      }
-      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-        const aiFace& face = mesh->mFaces[f];
-        if (face.mNumIndices != 3) continue;
-        for (int k = 0; k < 3; ++k) sm.indices.push_back(static_cast<int>(face.mIndices[k]));
-      }
-      if (mesh->HasTextureCoords(0)) {
-        sm.uvs.reserve(mesh->mNumVertices);
-        for (unsigned v = 0; v < mesh->mNumVertices; ++v)
-          sm.uvs.emplace_back(mesh->mTextureCoords[0][v].x, mesh->mTextureCoords[0][v].y);
-      }
-      if (mesh->mMaterialIndex < scene->mNumMaterials)
-        sm.material = ReadMaterial(*scene->mMaterials[mesh->mMaterialIndex], path);
-      std::vector<std::vector<std::pair<double, int>>> weights(mesh->mNumVertices);
-      for (unsigned b = 0; b < mesh->mNumBones; ++b) {
-        const aiBone* bone = mesh->mBones[b];
-        const auto node_it = by_name.find(bone->mName.C_Str());
-        if (node_it == by_name.end() || index.count(node_it->second) == 0)
-          Fail(path, "mesh '" + sm.name + "' has a bone '" + bone->mName.C_Str() +
-                         "' that is not a joint of the skeleton");
-        const int joint = index.at(node_it->second);
-        Transform bind;
-        if (!RigidPart(g * ToEigen(bone->mOffsetMatrix).inverse(), &bind))
-          Fail(path, "bone '" + names[static_cast<size_t>(joint)] + "' has a singular offset matrix");
-        sm.bind_model[static_cast<size_t>(joint)] = bind;
-        for (unsigned w = 0; w < bone->mNumWeights; ++w) {
-          const aiVertexWeight& vw = bone->mWeights[w];
-          if (vw.mVertexId < mesh->mNumVertices && vw.mWeight > 0)
-            weights[vw.mVertexId].emplace_back(vw.mWeight, joint);
-        }
-      }
-      sm.influences.resize(mesh->mNumVertices);
-      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-        std::vector<std::pair<double, int>>& w = weights[v];
-        std::sort(w.begin(), w.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-        if (w.size() > 4) w.resize(4);
-        double total = 0;
-        for (const auto& x : w) total += x.first;
-        VertexInfluences& inf = sm.influences[v];
-        if (w.empty() || !(total > 0)) {
-          inf.bones[0] = rigid;
-          inf.weights[0] = 1;
-          continue;
-        }
-        for (size_t k = 0; k < w.size(); ++k) {
-          inf.bones[k] = w[k].second;
-          inf.weights[k] = w[k].first / total;
-        }
-      }
-      out.meshes.push_back(std::move(sm));
-    }
-  }
-
-  // Animation 0, sampled at the key times of its busiest channel.
-  if (anim != nullptr && anim->mNumChannels > 0) {
-    const aiNodeAnim* busiest = anim->mChannels[0];
-    for (unsigned c = 1; c < anim->mNumChannels; ++c)
-      if (anim->mChannels[c]->mNumRotationKeys > busiest->mNumRotationKeys)
-        busiest = anim->mChannels[c];
-    std::vector<double> times;
-    for (unsigned k = 0; k < busiest->mNumRotationKeys; ++k)
-      times.push_back(busiest->mRotationKeys[k].mTime);
-    if (times.empty())
-      for (unsigned k = 0; k < busiest->mNumPositionKeys; ++k)
-        times.push_back(busiest->mPositionKeys[k].mTime);
-    const double tps = anim->mTicksPerSecond > 0 ? anim->mTicksPerSecond : 25.0;
-    out.frame_time = times.size() > 1 ? (times.back() - times.front()) /
-                                            static_cast<double>(times.size() - 1) / tps
-                                      : 0;
-    std::vector<std::pair<const aiNode*, const aiNodeAnim*>> channels;
-    for (unsigned c = 0; c < anim->mNumChannels; ++c) {
-      const auto it = by_name.find(anim->mChannels[c]->mNodeName.C_Str());
-      if (it != by_name.end()) channels.emplace_back(it->second, anim->mChannels[c]);
-    }
-    std::vector<Transform> model;
-    std::vector<Matrix4d> local;
-    for (const double t : times) {
-      local = node_local;
-      for (const auto& [node, ch] : channels) {
-        aiVector3D rest_scale, rest_pos;
-        aiQuaternion rest_rot;
-        node->mTransformation.Decompose(rest_scale, rest_rot, rest_pos);
-        const aiVector3D pos = Sample(ch->mPositionKeys, ch->mNumPositionKeys, t, rest_pos,
-                                      [](const aiVector3D& a, const aiVector3D& b, float u) {
-                                        return a + (b - a) * u;
-                                      });
-        const aiQuaternion rot = Sample(ch->mRotationKeys, ch->mNumRotationKeys, t, rest_rot,
-                                        [](const aiQuaternion& a, const aiQuaternion& b, float u) {
-                                          aiQuaternion q;
-                                          aiQuaternion::Interpolate(q, a, b, u);
-                                          return q;
-                                        });
-        const aiVector3D scl = Sample(ch->mScalingKeys, ch->mNumScalingKeys, t, rest_scale,
-                                      [](const aiVector3D& a, const aiVector3D& b, float u) {
-                                        return a + (b - a) * u;
-                                      });
-        local[static_cast<size_t>(node_index.at(node))] = ToEigen(aiMatrix4x4(scl, rot, pos));
-      }
-      node_global = globals(local);
-      model_transforms(&model);
-      out.frames.push_back(locals_from_model(model));
-    }
-  }
+  ImportedCharacter out = CharacterImporter(path, options, scene).Run();
   if (options.ground) Lift(&out, -Lowest(out, options.ground_frame));
   return out;
 }

@@ -119,13 +119,31 @@ TEST(ImportCharacter, MissingOrUnreadableFileIsALoadError) {
     EXPECT_EQ(e.file(), "/nonexistent/file.fbx");
     EXPECT_NE(e.message().find("assimp cannot read the file"), std::string::npos) << e.what();
   }
-  // A static mesh has no skeleton.
+}
+
+std::string ImportError(const std::string& file) {
   try {
-    ImportCharacter(kModels + "/OBJ/box.obj");
-    FAIL() << "no error";
+    (void)ImportCharacter(file);
   } catch (const LoadError& e) {
-    EXPECT_NE(e.message().find("no skeleton"), std::string::npos) << e.what();
+    return e.message();
   }
+  return "(no error)";
+}
+
+// A file without a skeleton says what assimp found and why there may be no
+// joints: a format of meshes only, an importer that drops the file's
+// joints (IQM: its header declares them), or a static model.
+TEST(ImportCharacter, AFileWithoutASkeletonSaysWhy) {
+  const std::string obj = ImportError(kModels + "/OBJ/box.obj");
+  EXPECT_NE(obj.find("no skeleton: assimp found 1 mesh without bones and no animated node"), std::string::npos) << obj;
+  EXPECT_NE(obj.find("a .obj file holds meshes only"), std::string::npos) << obj;
+  const std::string iqm = ImportError(kModels + "/IQM/mrfixit.iqm");
+  EXPECT_NE(iqm.find("its IQM header declares 75 joints and 1 animation: assimp's IQM importer reads the meshes only"),
+            std::string::npos) << iqm;
+  const std::string human = ImportError(kModels + "/Collada/human.zae");
+  EXPECT_NE(human.find("2 meshes without bones"), std::string::npos) << human;
+  EXPECT_NE(human.find("a static model; or, if the file has joints, assimp's .zae importer does not read them"),
+            std::string::npos) << human;
 }
 
 // Skinning at the rest pose: each vertex by its joints' rest transforms.
