@@ -135,48 +135,94 @@ std::string MirrorJointName(std::string_view name) {
   return std::string(name);
 }
 
-std::array<LimbJoints, 4> GuessLimbs(const Skeleton& skeleton) {
-  std::array<LimbJoints, 4> out{};
-  const int n = skeleton.joint_count();
-  std::vector<JointNameParts> parts;
-  parts.reserve(static_cast<size_t>(n));
-  for (int j = 0; j < n; ++j) parts.push_back(SplitJointName(skeleton.name(j)));
+namespace {
 
-  for (int kind = 0; kind < 4; ++kind) {
-    const bool arm = kind <= 1;
-    const JointSide side =
-        (kind == 0 || kind == 2) ? JointSide::kRight : JointSide::kLeft;
-    const LimbWords& words = arm ? kArmWords : kLegWords;
-    auto candidates = [&](const std::vector<std::string>& list) {
-      std::vector<std::pair<int, int>> c;  // (rank, joint)
-      for (int j = 0; j < n; ++j) {
-        if (parts[static_cast<size_t>(j)].side != side) continue;
-        const int r = Rank(list, parts[static_cast<size_t>(j)].part);
-        if (r >= 0) c.emplace_back(r, j);
-      }
-      return c;
-    };
-    const auto bases = candidates(words.base);
-    const auto mids = candidates(words.mid);
-    const auto ends = candidates(words.end);
-    // Best total rank, then the shortest chain; ties keep the first joint.
-    long best = std::numeric_limits<long>::max();
-    for (const auto& [rb, b] : bases)
-      for (const auto& [rm, m] : mids) {
-        const int dm = Depth(skeleton, b, m);
-        if (dm <= 0) continue;
-        for (const auto& [re, e] : ends) {
-          const int de = Depth(skeleton, m, e);
-          if (de <= 0) continue;
-          const long score = (static_cast<long>(rb + rm + re) << 16) + dm + de;
-          if (score < best) {
-            best = score;
-            out[static_cast<size_t>(kind)] = {b, m, e};
-          }
-        }
-      }
+// The joints of the limb's side named like its base, mid and end: (rank,
+// joint) each, best word first.
+using Candidates = std::array<std::vector<std::pair<int, int>>, 3>;
+
+Candidates LimbCandidates(const Skeleton& skeleton, LimbKind kind) {
+  const bool arm = kind == LimbKind::kRightArm || kind == LimbKind::kLeftArm;
+  const JointSide side = kind == LimbKind::kRightArm || kind == LimbKind::kRightLeg ? JointSide::kRight : JointSide::kLeft;
+  const LimbWords& words = arm ? kArmWords : kLegWords;
+  Candidates out;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const JointNameParts parts = SplitJointName(skeleton.name(j));
+    if (parts.side != side) continue;
+    const std::vector<std::string>* lists[3] = {&words.base, &words.mid, &words.end};
+    for (size_t role = 0; role < 3; ++role) {
+      const int r = Rank(*lists[role], parts.part);
+      if (r >= 0) out[role].emplace_back(r, j);
+    }
   }
   return out;
+}
+
+// Best total rank, then the shortest chain; ties keep the first joint.
+LimbJoints BestChain(const Skeleton& skeleton, const Candidates& c) {
+  LimbJoints out;
+  long best = std::numeric_limits<long>::max();
+  for (const auto& [rb, b] : c[0])
+    for (const auto& [rm, m] : c[1]) {
+      const int dm = Depth(skeleton, b, m);
+      if (dm <= 0) continue;
+      for (const auto& [re, e] : c[2]) {
+        const int de = Depth(skeleton, m, e);
+        if (de <= 0) continue;
+        const long score = (static_cast<long>(rb + rm + re) << 16) + dm + de;
+        if (score < best) {
+          best = score;
+          out = {b, m, e};
+        }
+      }
+    }
+  return out;
+}
+
+std::string WordList(const std::vector<std::string>& words) {
+  std::string s;
+  for (size_t i = 0; i < words.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
+  return s;
+}
+
+}  // namespace
+
+std::array<LimbJoints, 4> GuessLimbs(const Skeleton& skeleton) {
+  std::array<LimbJoints, 4> out{};
+  for (int kind = 0; kind < 4; ++kind)
+    out[static_cast<size_t>(kind)] = BestChain(skeleton, LimbCandidates(skeleton, static_cast<LimbKind>(kind)));
+  return out;
+}
+
+std::string ExplainLimbGuess(const Skeleton& skeleton, LimbKind kind) {
+  const bool arm = kind == LimbKind::kRightArm || kind == LimbKind::kLeftArm;
+  const bool right = kind == LimbKind::kRightArm || kind == LimbKind::kRightLeg;
+  const std::string side = right ? "right" : "left";
+  const LimbWords& words = arm ? kArmWords : kLegWords;
+  const std::vector<std::string>* lists[3] = {&words.base, &words.mid, &words.end};
+  const char* roles[3] = {"base", "mid", "end"};
+  const char* anatomy[2][3] = {{"shoulder", "elbow", "wrist"}, {"hip", "knee", "ankle"}};
+  const Candidates c = LimbCandidates(skeleton, kind);
+  const LimbJoints found = BestChain(skeleton, c);
+  if (found.found()) {
+    std::string s;
+    const int joints[3] = {found.base, found.mid, found.end};
+    for (size_t r = 0; r < 3; ++r)
+      s += (r == 0 ? "'" : ", '") + skeleton.name(joints[r]) + "' (" + SplitJointName(skeleton.name(joints[r])).part + ")";
+    return s + ": " + side + "-side names, the best-ranked chain";
+  }
+  for (size_t r = 0; r < 3; ++r)
+    if (c[r].empty())
+      return "no joint of the " + side + " side (a word " + side + " or " + side.substr(0, 1) +
+             ") is named like its " + roles[r] + " (the " + anatomy[arm ? 0 : 1][r] + "): " + WordList(*lists[r]);
+  auto names = [&](size_t r) {
+    std::string s;
+    for (const auto& [rank, j] : c[r]) s += (s.empty() ? "'" : ", '") + skeleton.name(j) + "'";
+    return s;
+  };
+  return "the " + side + " side's joints named like its base (" + names(0) + "), mid (" + names(1) + ") and end (" +
+         names(2) + ") do not form a chain (the mid below the base, the end below the mid)";
 }
 
 Eigen::Vector3d GuessPalmOffset(const Skeleton& skeleton, int hand) {

@@ -58,6 +58,12 @@ std::string Rounded(double v) {
   return buf;
 }
 
+std::string JointList(const Skeleton& sk) {
+  std::string s = "its " + std::to_string(sk.joint_count()) + " joints: ";
+  for (int j = 0; j < sk.joint_count(); ++j) s += (j == 0 ? "" : ", ") + sk.name(j);
+  return s;
+}
+
 std::string RoleList(const std::map<std::string, int>& roles) {
   std::string s;
   for (const auto& [role, joint] : roles) s += (s.empty() ? "" : ", ") + role;
@@ -169,14 +175,14 @@ class Builder {
       }
       def.up = Vector3d::UnitY();
       def.forward = c.forward.normalized();
-      BuildLimbs(c, *skeleton, &def);
+      BuildLimbs(c, out.asset, *skeleton, &def);
     }
     const Skeleton& sk = *skeleton;
     std::shared_ptr<const Character> character;
     try {
       character = std::make_shared<const Character>(skeleton, def);
     } catch (const std::invalid_argument& e) {
-      ThrowAt(c.where, "character '" + c.name + "': " + e.what());
+      ThrowAt(c.where, "character '" + c.name + "': " + e.what() + (builtin ? "" : "; " + JointList(*skeleton)));
     }
 
     // Roles from the final limbs, then the aliases.
@@ -210,7 +216,7 @@ class Builder {
            Quoted(c.name) + " (" + c.asset + ")";
   }
 
-  void BuildLimbs(const CharacterDesc& c, const Skeleton& sk, CharacterDef* def) {
+  void BuildLimbs(const CharacterDesc& c, const std::string& asset, const Skeleton& sk, CharacterDef* def) {
     std::array<bool, 4> given{};
     for (const LimbMapDesc& l : c.limbs) {
       LimbDef& d = def->limbs[static_cast<size_t>(l.kind)];
@@ -245,9 +251,10 @@ class Builder {
         ThrowAt(c.where, std::string("character ") + Quoted(c.name) + " needs <limb kind=\"" +
                              ToString(kind) + "\" base=... mid=... end=...> (guess-limbs is false)");
       if (!g.found())
-        ThrowAt(c.where, std::string("cannot guess the ") + ToString(kind) + " of character " +
-                             Quoted(c.name) + " from its joint names; give it with <limb kind=\"" +
-                             ToString(kind) + "\" base=... mid=... end=...>");
+        ThrowAt(c.where, std::string("cannot guess the ") + ToString(kind) + " of character " + Quoted(c.name) +
+                             " from its joint names: " + ExplainLimbGuess(sk, kind) + ". Give it with <limb kind=\"" +
+                             ToString(kind) + "\" base=... mid=... end=...>, three joints in a chain; " +
+                             JointList(sk) + " (reach inspect " + asset + " prints its tree and guesses)");
       LimbDef& d = def->limbs[static_cast<size_t>(k)];
       d.base = sk.name(g.base);
       d.mid = sk.name(g.mid);

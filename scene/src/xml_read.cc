@@ -299,7 +299,8 @@ struct SceneReader {
       e.FailAt("kind", std::string("the ") + ToString(l.kind) + " is already mapped at line " +
                            std::to_string(it->second));
     if (l.base == l.mid || l.mid == l.end || l.base == l.end)
-      e.Fail("<limb> needs three different joints for base, mid and end");
+      e.Fail("<limb> needs three different joints for base, mid and end, in a chain (shoulder, elbow, wrist; "
+             "hip, knee, ankle): a rig without them cannot reach with that limb (reach inspect lists its joints)");
     Once once;
     for (Element& lim : e.Children({"limits"})) {
       once.Check(lim);

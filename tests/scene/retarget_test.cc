@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -12,6 +13,7 @@
 
 #include "reach/scene/limb_guess.h"
 #include "reach/scene/load_error.h"
+#include "reach/scene/scene.h"
 #include "reach/scene/scene_xml.h"
 #include "support/test_rigs.h"
 
@@ -209,6 +211,45 @@ TEST(RetargetBehavior, RefusesUnknownNamesJointsNamedTwiceAndMixedTypes) {
       j.where.line = 92;
     }
   ExpectRefused(b, spread, 92, "is hinge but shares joint");
+}
+
+// A rig without elbows is refused, saying what is missing and listing its
+// joints; a <limb> of repeated joints says a limb needs three.
+TEST(RigRefusal, ARigWithoutElbowsSaysWhatIsMissingAndListsItsJoints) {
+  testing::RigShape shape;
+  shape.elbows = false;
+  const Skeleton s(testing::MakeHumanRig(shape));
+  EXPECT_EQ(ExplainLimbGuess(s, LimbKind::kRightArm),
+            "no joint of the right side (a word right or r) is named like its mid (the elbow): forearm, lowerarm, "
+            "loarm or elbow");
+  EXPECT_EQ(ExplainLimbGuess(s, LimbKind::kLeftLeg), "'LeftUpLeg' (upleg), 'LeftLeg' (leg), 'LeftFoot' (foot): "
+                                                      "left-side names, the best-ranked chain");
+  const std::string bvh = (std::filesystem::temp_directory_path() / "reach_no_elbows.bvh").string();
+  testing::SaveRigBvh(testing::MakeHumanRig(shape), bvh);
+  const std::string xml = "<scene version=\"1\">\n  <character name=\"stiff\" asset=\"" + bvh + "\"/>\n</scene>\n";
+  try {
+    (void)BuildScene(ReadScene(xml, "no_elbows.xml"), "no_elbows.xml");
+    FAIL() << "no LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 2);
+    for (const char* says : {"cannot guess the right-arm of character 'stiff' from its joint names: no joint of the "
+                             "right side", "Give it with <limb kind=\"right-arm\" base=... mid=... end=...>, three "
+                             "joints in a chain; its ", " joints: Hips, Spine, Spine1, Spine2, Neck, Head",
+                             "RightArm, RightHand"})
+      EXPECT_NE(e.message().find(says), std::string::npos) << says << "\n" << e.message();
+  }
+  const std::string limb = "<scene version=\"1\">\n  <character name=\"stiff\" asset=\"" + bvh +
+                           "\">\n    <limb kind=\"right-arm\" base=\"RightArm\" mid=\"RightArm\" end=\"RightHand\"/>\n"
+                           "  </character>\n</scene>\n";
+  try {
+    (void)ReadScene(limb, "limb.xml");
+    FAIL() << "no LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.message().find("a rig without them cannot reach with that limb (reach inspect lists its joints)"),
+              std::string::npos) << e.message();
+  }
+  std::filesystem::remove(bvh);
 }
 
 }  // namespace

@@ -28,6 +28,7 @@ struct RigShape {
   bool neck = true;        // the head hangs from a neck, else from the chest
   double arms_down = 0;    // rad below the horizontal at rest: 0 T-pose, ~0.8 A-pose
   double legs_apart = 0;   // rad each thigh turns out at rest
+  bool elbows = true;      // false: the hand hangs from the upper arm (no forearm joint)
 };
 
 // Joints parents first; x left, y up, z forward, m.
@@ -70,8 +71,12 @@ inline std::vector<JointDef> MakeHumanRig(const RigShape& shape) {
       at += Eigen::Vector3d(side * 0.15, 0.03, -0.03);
     }
     add(s + "Arm", shoulder_parent, at);
-    add(s + "ForeArm", s + "Arm", 0.29 * (out + down));
-    add(s + "Hand", s + "ForeArm", 0.26 * (out + down));
+    if (shape.elbows) {
+      add(s + "ForeArm", s + "Arm", 0.29 * (out + down));
+      add(s + "Hand", s + "ForeArm", 0.26 * (out + down));
+    } else {
+      add(s + "Hand", s + "Arm", 0.55 * (out + down));
+    }
     add(s + "HandMiddle1", s + "Hand", 0.09 * (out + down));
     const Eigen::Vector3d leg = Eigen::AngleAxisd(side * shape.legs_apart, Eigen::Vector3d::UnitZ()) *
                                 Eigen::Vector3d(0, -1, 0);

@@ -55,6 +55,12 @@ struct LimbJoints {
 // could not be found has base = mid = end = -1.
 std::array<LimbJoints, 4> GuessLimbs(const Skeleton& skeleton);
 
+// Why GuessLimbs found the limb or not, in a line: its three joints and the
+// part words that matched them, or what is missing (no joint of that side
+// is named like one of its joints, with the words looked for; or those
+// joints do not form a chain).
+std::string ExplainLimbGuess(const Skeleton& skeleton, LimbKind kind);
+
 // The role names (see the file comment) of the joints found, given the limbs.
 // Limbs that are not found give no roles, nor do roles that depend on them.
 std::map<std::string, int> GuessRoles(const Skeleton& skeleton,
