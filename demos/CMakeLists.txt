@@ -6,6 +6,7 @@ if(REACH_BUILD_SCENE)
   add_subdirectory(render)
   list(APPEND REACH_CLI_SOURCES
     reach/body_report.cc
+    reach/inspect_command.cc
     reach/options.cc
     reach/png_sink.cc
     reach/render_sink.cc

@@ -18,6 +18,7 @@ add_library(reach_scene
   src/recorder.cc
   src/resources.cc
   src/retarget.cc
+  src/rig_inspect.cc
   src/scene_build.cc
   src/scene_run.cc
   src/xml_read.cc

@@ -58,6 +58,7 @@ if(REACH_BUILD_TESTS)
       malformed_test.cc
       resource_scene_test.cc
       retarget_test.cc
+      rig_inspect_test.cc
       rig_reach_test.cc
       scene_test.cc
       scene_xml_test.cc)

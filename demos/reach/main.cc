@@ -9,6 +9,7 @@
 #include "command.h"
 #include "ik_command.h"
 #ifdef REACH_WITH_RENDER
+#include "inspect_command.h"
 #include "run_command.h"
 #include "swing_plane_command.h"
 #endif
@@ -27,6 +28,8 @@ constexpr std::array kCommands = {
     Command{"figure11", "the paper's Figure 11: collision-avoiding reach around the body",
             &RunFigure11},
     Command{"two-arms", "both hands reaching at once around a table", &RunTwoArms},
+    Command{"inspect", "an asset's rig as ReachIK sees it: tree, scale, limbs, roles, stance, XML",
+            &RunInspect},
 #endif
     Command{"ik", "solve limb IK goals read as CSV on stdin (reach ik --help)", &RunIk},
 };

@@ -10,6 +10,7 @@ if(REACH_BUILD_SCENE)
   list(APPEND _reach_demos_tests gltf_reimport_test.cc scene_view_test.cc)
   list(APPEND _reach_cli_sources
     ${PROJECT_SOURCE_DIR}/demos/reach/body_report.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/inspect_command.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/options.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/png_sink.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/render_sink.cc
@@ -247,6 +248,20 @@ if(REACH_BUILD_SCENE)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.cmake)
     set_tests_properties(GltfValidator.${_name}ExportHasNoErrorOrWarning PROPERTIES LABELS demos TIMEOUT 300)
   endforeach()
+
+  # reach inspect: a rig's report; a file without a skeleton; usage errors.
+  set(_models /usr/share/assimp/models)
+  reach_cli_test(ReachInspect.PrintsTheRigOfABvh ARGS "inspect ${_models}/BVH/Boxing_Toes.bvh" EXIT 0 NO_STDERR
+                 STDOUT "Boxing_Toes.bvh: 26 joints.*scale=.0[.]01.*skeleton .*limbs .*roles .*spine of 2 joints.*stance:.*<character name=.Boxing_Toes.")
+  reach_cli_test(ReachInspect.AFileWithoutASkeletonSaysWhy ARGS "inspect ${_models}/IQM/mrfixit.iqm" EXIT 1
+                 STDERR "reach inspect: .*mrfixit.iqm: no skeleton: .*its IQM header declares 75 joints")
+  reach_cli_test(ReachInspect.HelpExitsZero ARGS "inspect --help" EXIT 0 NO_STDERR
+                 STDOUT "usage: reach inspect ASSET .*--scale S.*--up y[|]z.*--forward X,Y,Z")
+  reach_cli_test(ReachInspect.NoAssetIsAUsageError ARGS "inspect" EXIT 2 STDERR "which asset[?]")
+  reach_cli_test(ReachInspect.BadScaleIsAUsageError ARGS "inspect a.bvh --scale -1" EXIT 2
+                 STDERR "--scale: '-1' is not a number > 0")
+  reach_cli_test(ReachInspect.BadForwardIsAUsageError ARGS "inspect a.bvh --forward 0,1,0" EXIT 2
+                 STDERR "--forward: '0,1,0' is not X,Y,Z with Y = 0")
 
   # --help, and usage errors: exit 2, nothing on stdout, and what was wrong.
   foreach(cmd run figure10 figure11 two-arms)
