@@ -118,7 +118,11 @@ std::vector<BodyPartDesc> FitPartsFromMesh(std::span<const int> parents,
     return parts;
   }
   const int bones = static_cast<int>(parents.size());
-  // Each vertex goes to its heaviest bone.
+  // Each vertex goes to its heaviest bone; of bones within a float's
+  // rounding of each other (a vertex shared half and half at a joint), to
+  // the one farther from the root, so that the owner depends neither on the
+  // order of the influences nor on a file storing the weights as floats.
+  constexpr double kTie = 1e-6;
   std::vector<std::vector<Eigen::Vector3d>> owned(parents.size());
   for (size_t v = 0; v < vertices_ms.size(); ++v) {
     if (!vertices_ms[v].allFinite()) return {};
@@ -128,9 +132,12 @@ std::vector<BodyPartDesc> FitPartsFromMesh(std::span<const int> parents,
       const int bone = influences[v].bones[k];
       const double w = influences[v].weights[k];
       if (!std::isfinite(w) || w < 0 || bone < -1 || bone >= bones) return {};
-      if (bone >= 0 && w > best_weight) {
+      if (bone < 0 || !(w > 0)) continue;
+      const bool heavier = w > best_weight * (1 + kTie);
+      const bool tied = !heavier && w >= best_weight * (1 - kTie);
+      if (best < 0 || heavier || (tied && bone > best)) {
         best = bone;
-        best_weight = w;
+        best_weight = std::max(w, best_weight);
       }
     }
     if (best >= 0) owned[static_cast<size_t>(best)].push_back(vertices_ms[v]);

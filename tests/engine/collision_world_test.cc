@@ -1230,6 +1230,31 @@ TEST(FitPartsFromMesh, HullsCollideLikeTheSkin) {
   }
 }
 
+// A vertex shared half and half goes to the same bone (the child) whatever
+// the order of its influences and whatever float rounding its weights took:
+// a rig read from a glTF (float weights) fits the parts its .X fits.
+TEST(FitPartsFromMesh, HalfAndHalfVerticesGoToTheChildInAnyOrderAndRounding) {
+  const StandingHuman h = MakeStandingHuman();
+  SkinnedArm s = MakeSkinnedArm(h, "lowerarm_r", 0.035);
+  for (VertexInfluences& w : s.influences) w.weights[0] = w.weights[1] = 0.5;
+  const std::vector<BodyPartDesc> reference = FitPartsFromMesh(h.parents, h.rest_ms, h.names, s.vertices, s.influences);
+  ASSERT_EQ(reference.size(), 1u);
+  EXPECT_EQ(reference[0].name, "lowerarm_r");
+  SkinnedArm other = s;
+  for (size_t v = 0; v < other.influences.size(); ++v) {
+    VertexInfluences& w = other.influences[v];
+    std::swap(w.bones[0], w.bones[1]);
+    // The float of 0.5 on one side, a float's rounding off on the other.
+    w.weights[v % 2] = static_cast<double>(static_cast<float>(0.5 / 0.99999997)) * 0.99999997;
+  }
+  const std::vector<BodyPartDesc> parts = FitPartsFromMesh(h.parents, h.rest_ms, h.names, other.vertices, other.influences);
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(parts[0].name, reference[0].name);
+  EXPECT_LT((parts[0].a - reference[0].a).norm(), 1e-12);
+  EXPECT_LT((parts[0].b - reference[0].b).norm(), 1e-12);
+  EXPECT_NEAR(parts[0].radius, reference[0].radius, 1e-12);
+}
+
 TEST(FitPartsFromMesh, InvalidInputGivesNoParts) {
   const StandingHuman h = MakeStandingHuman();
   SkinnedArm s = MakeSkinnedArm(h, "upperarm_l", 0.05);

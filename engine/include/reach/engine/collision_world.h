@@ -167,7 +167,8 @@ struct VertexInfluences {
 };
 
 // Parts fitted from a skinned mesh in its rest (bind) pose. Each vertex
-// belongs to the bone with its largest weight. For a bone with at least
+// belongs to the bone with its largest weight (weights within 1e-6 of each
+// other: the higher bone index, farther from the root). For a bone with at least
 // `min_vertices` vertices: the axis runs along the bone (toward its only
 // child; for leaves and bones with several children along the vertices'
 // principal direction) through the vertices' centroid; the radius is the
