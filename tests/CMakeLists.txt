@@ -51,7 +51,10 @@ if(REACH_BUILD_TESTS)
       world_test.cc)
   endif()
   if(REACH_BUILD_SCENE)
-    reach_layer_tests(scene LIBS reach::scene SOURCES
+    # assimp converts a rig to other formats (asset_conversion_test.cc).
+    find_package(assimp REQUIRED)
+    reach_layer_tests(scene LIBS reach::scene assimp::assimp SOURCES
+      asset_conversion_test.cc
       asset_import_test.cc
       export_test.cc
       gltf_export_test.cc

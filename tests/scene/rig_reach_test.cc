@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "reach/scene/export.h"
+#include "reach/scene/load_error.h"
 #include "reach/scene/recorder.h"
 #include "reach/scene/scene.h"
 #include "reach/engine/stance.h"
@@ -146,6 +147,41 @@ TEST(RigReach, BcnEpilepticReachesRandomGoalsFreeOfContactsInTheOffice) {
 
 TEST(RigReach, CmuBvhSkeletonReachesItsGoalsWithTheWholeBody) {
   ExpectRigReaches(kScenes + "/cmu_reach.xml");
+}
+
+// Boxing_Toes.bvh: centimetres, two spine joints, collar bones.
+TEST(RigReach, BoxingToesBvhReachesWithTheShippedBehaviorOnItsTwoSpineJoints) {
+  ExpectRigReaches(kScenes + "/boxing_reach.xml");
+}
+
+// CMU 01_03.bvh from its rest pose (a T-pose, thighs 20 deg out), relaxed.
+TEST(RigReach, CmuBvhFromItsSplayedTPoseStandsRelaxedAndReaches) {
+  const std::string file = kScenes + "/cmu_relaxed_reach.xml";
+  const Scene scene = LoadScene(file);
+  const SceneCharacter& c = scene.characters[0];
+  const Stance initial = MeasureStance(*c.setup.character, *c.setup.initial_pose);
+  EXPECT_EQ(initial.arms, ArmStance::kDown);
+  EXPECT_FALSE(initial.legs_apart) << ToDeg(initial.leg_spread[0]) << " " << ToDeg(initial.leg_spread[1]);
+  ExpectRigReaches(file);
+}
+
+// Rigs that are not humans, refused with why: a four-legged toon (.X) and a
+// chain of bones (FBX).
+TEST(RigReach, RigsWithoutHumanLimbsAreRefusedWithWhy) {
+  for (const auto& [asset, says] :
+       {std::pair{"X/Testwuson.X", "no joint of the right side (a word right or r) is named like its base"},
+        std::pair{"FBX/huesitos.fbx", "no joint of the right side (a word right or r) is named like its base"}}) {
+    const std::string xml = std::string("<scene version=\"1\">\n  <character name=\"x\" asset=\"${assimp_models}/") +
+                            asset + "\"/>\n</scene>\n";
+    try {
+      (void)BuildScene(ReadScene(xml, "refused.xml"), "refused.xml");
+      ADD_FAILURE() << asset << ": no LoadError";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.line(), 2) << asset;
+      EXPECT_NE(e.message().find(says), std::string::npos) << e.message();
+      EXPECT_NE(e.message().find(" joints: "), std::string::npos) << e.message();
+    }
+  }
 }
 
 // A scene of one rig (test_rigs.h) written as BVH, driven by a shipped
