@@ -42,8 +42,10 @@ display or GPU needed) and writes into the output directory:
   <name>.mp4, <name>.gif   the video, when ffmpeg is installed
   <name>.csv               one row per frame and character (status, goals,
                            errors, swivel, weights, IK time)
-  <name>.bvh, <name>.glb   the motion as BVH and as glTF 2.0 (one file each
-                           per character)
+  <name>.bvh               the motion as BVH (one file per character)
+  <name>.glb               the character as glTF 2.0: its skinned mesh (the
+                           body-part capsules when it has none), skeleton
+                           and motion (one file per character)
   frames/<name>_NNNN.png   PNG frames (see --frames)
   <name>_sheet.png         a contact sheet of the run
   summary.txt              the summary table printed on stdout

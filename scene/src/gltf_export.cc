@@ -277,7 +277,8 @@ struct Content {
 int AddMaterial(const SkinnedMesh& m, Document* doc, Content* content) {
   MaterialRecord r;
   r.name = m.material ? m.material->name : "skin";
-  r.color = m.material ? m.material->base_color : Eigen::Vector4d(0.85, 0.78, 0.71, 1.0);
+  // The linear value of the sRGB skin colour reach run draws imported meshes with (d8c8b4).
+  r.color = m.material ? m.material->base_color : Eigen::Vector4d(0.69, 0.58, 0.46, 1.0);
   if (m.material && !m.material->texture.empty() && !m.uvs.empty()) {
     const std::string bytes = ReadBytes(m.material->texture);
     const std::string mime = MimeType(bytes);
