@@ -303,13 +303,13 @@ size_t AddSinks(const RunConfig& config, const Scene& scene, const RunPaths& pat
   if (config.progress) recorder->Add(MakeProgressSink());
   recorder->Add(MakeCsvSink({base + ".csv", ""}));
   recorder->Add(MakeBvhSink({base + ".bvh", ""}));
-  recorder->Add(MakeGltfSink({base + ".glb", ""}, ExportedSkins(scene)));
+  recorder->Add(MakeGltfSink({base + ".glb", ""}, ExportedSkins(scene), ExportedProps(scene)));
   recorder->Add(MakePngSink(render, (paths.dir / "frames").string(), paths.name, config.frame_every));
   const size_t own = recorder->sink_count();
   const OutputDesc& named = scene.output;
   if (!named.csv.empty()) recorder->Add(MakeCsvSink({named.csv, "csv"}));
   if (!named.bvh.empty()) recorder->Add(MakeBvhSink({named.bvh, "bvh"}));
-  if (!named.gltf.empty()) recorder->Add(MakeGltfSink({named.gltf, "gltf"}, ExportedSkins(scene)));
+  if (!named.gltf.empty()) recorder->Add(MakeGltfSink({named.gltf, "gltf"}, ExportedSkins(scene), ExportedProps(scene)));
   if (!named.frames.empty()) recorder->Add(MakeNamedFramesSink(render, named.frames, config.frame_every));
   return own;
 }

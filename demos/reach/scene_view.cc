@@ -126,6 +126,37 @@ std::vector<std::vector<SkinnedMesh>> ExportedSkins(const Scene& scene) {
   return out;
 }
 
+std::vector<GltfProp> ExportedProps(const Scene& scene) {
+  std::vector<GltfProp> out;
+  for (const SceneObstacle& o : scene.obstacles) {
+    MeshData mesh;
+    const Eigen::Isometry3d pose = o.pose_ws;
+    uint32_t color = kSolidColor;
+    switch (o.kind) {
+      case ObstacleDesc::Kind::kBox: mesh = MakeBoxMesh(o.half_extents); break;
+      case ObstacleDesc::Kind::kSphere: mesh = MakeSphereMesh(o.radius); break;
+      case ObstacleDesc::Kind::kCapsule:
+        mesh = MakeCapsuleMesh(Eigen::Vector3d(0, 0, -o.half_length), Eigen::Vector3d(0, 0, o.half_length), o.radius);
+        break;
+      case ObstacleDesc::Kind::kMesh:
+        if (!o.mesh) continue;
+        mesh.positions = o.mesh->vertices;
+        mesh.indices = o.mesh->indices;
+        color = kObstacleColor;
+        break;
+    }
+    GltfProp prop;
+    prop.name = o.name;
+    for (const Eigen::Vector3d& v : mesh.positions) prop.vertices.push_back(pose * v);
+    for (const Eigen::Vector3d& n : mesh.normals) prop.normals.push_back(pose.linear() * n);
+    prop.indices = std::move(mesh.indices);
+    const Eigen::Vector3f srgb = Rgb(color);
+    for (int k = 0; k < 3; ++k) prop.base_color[k] = std::pow(static_cast<double>(srgb[k]), 2.2);
+    out.push_back(std::move(prop));
+  }
+  return out;
+}
+
 Camera SceneCamera(const Scene& scene) {
   Camera camera;
   camera.eye = scene.camera.eye;

@@ -15,6 +15,7 @@
 #include "reach/render/camera.h"
 #include "reach/render/image.h"
 #include "reach/render/renderer.h"
+#include "reach/scene/export.h"
 #include "reach/scene/scene.h"
 
 namespace reach::cli {
@@ -41,6 +42,9 @@ void CharacterBounds(const SceneRun& run, int character, Eigen::Vector3d* lo_ws,
 // skeleton (for the glTF export): the imported meshes, or the body parts as
 // capsules and boxes when it has none (the built-in character).
 std::vector<std::vector<SkinnedMesh>> ExportedSkins(const Scene& scene);
+// The scene's obstacles as the view draws them, in world space, for the
+// glTF export beside each character.
+std::vector<GltfProp> ExportedProps(const Scene& scene);
 
 class SceneView {
  public:

@@ -101,6 +101,21 @@ void CheckMesh(const SkinnedMesh& m, int joints) {
     throw std::invalid_argument(what + "the base colour is not finite");
 }
 
+void CheckProp(const GltfProp& p) {
+  const std::string what = "glTF export: prop '" + p.name + "': ";
+  if (p.vertices.empty() || p.indices.empty() || p.indices.size() % 3 != 0)
+    throw std::invalid_argument(what + "needs vertices and whole triangles");
+  if (!p.normals.empty() && p.normals.size() != p.vertices.size())
+    throw std::invalid_argument(what + "needs one normal per vertex, or none");
+  for (const int i : p.indices)
+    if (i < 0 || static_cast<size_t>(i) >= p.vertices.size()) throw std::invalid_argument(what + "an index is out of range");
+  for (const Eigen::Vector3d& v : p.vertices)
+    if (!FiniteFloat(v)) throw std::invalid_argument(what + "a vertex is not finite");
+  for (const Eigen::Vector3d& n : p.normals)
+    if (!n.allFinite()) throw std::invalid_argument(what + "a normal is not finite");
+  if (!p.base_color.allFinite()) throw std::invalid_argument(what + "the base colour is not finite");
+}
+
 // The joints a mesh's vertices use.
 std::vector<bool> UsedJoints(const SkinnedMesh& m, int joints) {
   std::vector<bool> used(static_cast<size_t>(joints), false);
@@ -258,9 +273,11 @@ struct ImageRecord {
 struct Content {
   std::vector<Skin> skins;
   std::vector<int> skin_ibm;  // accessor per skin
+  // One mesh of one primitive, and its node. -1: no such accessor.
   struct Primitive {
-    int mesh = 0;  // SkinnedMesh index
-    int position = 0, normal = 0, uv = -1, joints = 0, weights = 0, indices = 0, material = 0;
+    std::string name;
+    int skin = -1;  // -1: a static prop
+    int position = 0, normal = -1, uv = -1, joints = -1, weights = -1, indices = 0, material = 0;
   };
   std::vector<Primitive> primitives;
   std::vector<MaterialRecord> materials;
@@ -273,6 +290,15 @@ struct Content {
   int times = 0;
   std::vector<Channel> channels;
 };
+
+int AddMaterial(MaterialRecord r, Content* content) {
+  for (size_t i = 0; i < content->materials.size(); ++i) {
+    const MaterialRecord& o = content->materials[i];
+    if (o.name == r.name && o.color == r.color && o.texture < 0 && r.texture < 0) return static_cast<int>(i);
+  }
+  content->materials.push_back(r);
+  return static_cast<int>(content->materials.size()) - 1;
+}
 
 int AddMaterial(const SkinnedMesh& m, Document* doc, Content* content) {
   MaterialRecord r;
@@ -287,17 +313,32 @@ int AddMaterial(const SkinnedMesh& m, Document* doc, Content* content) {
       r.texture = static_cast<int>(content->images.size()) - 1;
     }
   }
-  for (size_t i = 0; i < content->materials.size(); ++i) {
-    const MaterialRecord& o = content->materials[i];
-    if (o.name == r.name && o.color == r.color && o.texture < 0 && r.texture < 0) return static_cast<int>(i);
-  }
-  content->materials.push_back(r);
-  return static_cast<int>(content->materials.size()) - 1;
+  return AddMaterial(std::move(r), content);
 }
 
-void AddMesh(const SkinnedMesh& m, int index, Document* doc, Content* content) {
+void AddProp(const GltfProp& prop, Document* doc, Content* content) {
   Content::Primitive p;
-  p.mesh = index;
+  p.name = prop.name;
+  std::vector<float> positions, normals;
+  for (const Eigen::Vector3d& v : prop.vertices) PushVector(v, &positions);
+  for (const Eigen::Vector3d& n : prop.normals) {
+    Eigen::Vector3f nf = (n.norm() > 0 ? n.normalized() : Eigen::Vector3d::UnitY()).cast<float>();
+    nf /= nf.norm();
+    normals.insert(normals.end(), {nf.x(), nf.y(), nf.z()});
+  }
+  p.position = doc->AddFloats(positions, 3, "VEC3", kArrayBuffer, true);
+  if (!normals.empty()) p.normal = doc->AddFloats(normals, 3, "VEC3", kArrayBuffer, false);
+  std::vector<uint32_t> indices(prop.indices.begin(), prop.indices.end());
+  p.indices = doc->AddInts(indices.data(), indices.size() * sizeof(uint32_t), kUnsignedInt, indices.size(), "SCALAR",
+                           kElementArrayBuffer);
+  p.material = AddMaterial({prop.name, prop.base_color, -1}, content);
+  content->primitives.push_back(std::move(p));
+}
+
+void AddMesh(const SkinnedMesh& m, int skin, Document* doc, Content* content) {
+  Content::Primitive p;
+  p.name = m.name.empty() ? "mesh_" + std::to_string(content->primitives.size()) : m.name;
+  p.skin = skin;
   std::vector<float> positions, normals, uvs, weights;
   std::vector<uint16_t> joints;
   for (size_t v = 0; v < m.vertices.size(); ++v) {
@@ -389,8 +430,7 @@ void AddAnimation(const Motion& motion, Document* doc, Content* content) {
   }
 }
 
-void WriteNodes(const Motion& motion, std::span<const SkinnedMesh> meshes, const Content& content,
-                json::Writer* w) {
+void WriteNodes(const Motion& motion, const Content& content, json::Writer* w) {
   const Skeleton& s = *motion.skeleton;
   w->Key("nodes");
   w->BeginArray();
@@ -419,39 +459,34 @@ void WriteNodes(const Motion& motion, std::span<const SkinnedMesh> meshes, const
     w->EndObject();
   }
   // One node per mesh at the scene's root, without a transform (a skinned
-  // mesh follows its joints only).
+  // mesh follows its joints only; props are in world space).
   for (size_t i = 0; i < content.primitives.size(); ++i) {
     w->BeginObject();
-    const std::string& name = meshes[static_cast<size_t>(content.primitives[i].mesh)].name;
-    w->Field("name", name.empty() ? "mesh_" + std::to_string(i) : name);
+    w->Field("name", content.primitives[i].name);
     w->Field("mesh", static_cast<int>(i));
-    int skin = 0;
-    for (size_t k = 0; k < content.skins.size(); ++k)
-      for (const size_t m : content.skins[k].meshes)
-        if (static_cast<int>(m) == content.primitives[i].mesh) skin = static_cast<int>(k);
-    w->Field("skin", skin);
+    if (content.primitives[i].skin >= 0) w->Field("skin", content.primitives[i].skin);
     w->EndObject();
   }
   w->EndArray();
 }
 
-void WriteMeshesAndMaterials(std::span<const SkinnedMesh> meshes, const Content& content, json::Writer* w) {
+void WriteMeshesAndMaterials(const Content& content, json::Writer* w) {
   if (!content.primitives.empty()) {
     w->Key("meshes");
     w->BeginArray();
     for (const Content::Primitive& p : content.primitives) {
       w->BeginObject();
-      if (!meshes[static_cast<size_t>(p.mesh)].name.empty()) w->Field("name", meshes[static_cast<size_t>(p.mesh)].name);
+      w->Field("name", p.name);
       w->Key("primitives");
       w->BeginArray();
       w->BeginObject();
       w->Key("attributes");
       w->BeginObject();
       w->Field("POSITION", p.position);
-      w->Field("NORMAL", p.normal);
+      if (p.normal >= 0) w->Field("NORMAL", p.normal);
       if (p.uv >= 0) w->Field("TEXCOORD_0", p.uv);
-      w->Field("JOINTS_0", p.joints);
-      w->Field("WEIGHTS_0", p.weights);
+      if (p.joints >= 0) w->Field("JOINTS_0", p.joints);
+      if (p.weights >= 0) w->Field("WEIGHTS_0", p.weights);
       w->EndObject();
       w->Field("indices", p.indices);
       w->Field("material", p.material);
@@ -600,8 +635,8 @@ void WriteBuffer(const Document& doc, const std::string& uri, json::Writer* w) {
   w->EndArray();
 }
 
-std::string WriteJson(const Motion& motion, std::span<const SkinnedMesh> meshes, const Content& content,
-                      const Document& doc, const std::string& buffer_uri) {
+std::string WriteJson(const Motion& motion, const Content& content, const Document& doc,
+                      const std::string& buffer_uri) {
   const Skeleton& s = *motion.skeleton;
   int root = 0;
   while (s.parent(root) >= 0) ++root;
@@ -623,8 +658,8 @@ std::string WriteJson(const Motion& motion, std::span<const SkinnedMesh> meshes,
   w.EndArray();
   w.EndObject();
   w.EndArray();
-  WriteNodes(motion, meshes, content, &w);
-  WriteMeshesAndMaterials(meshes, content, &w);
+  WriteNodes(motion, content, &w);
+  WriteMeshesAndMaterials(content, &w);
   WriteSkinsAndAnimation(motion, content, &w);
   WriteBuffer(doc, buffer_uri, &w);
   w.EndObject();
@@ -681,11 +716,13 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
 
 void CheckGltfPath(const std::string& path) { GltfContainer(path); }
 
-void SaveGltf(const Motion& motion, const std::string& path, std::span<const SkinnedMesh> meshes) {
+void SaveGltf(const Motion& motion, const std::string& path, std::span<const SkinnedMesh> meshes,
+              std::span<const GltfProp> props) {
   const Container container = GltfContainer(path);
   CheckMotion(motion);
   const Skeleton& s = *motion.skeleton;
   for (const SkinnedMesh& m : meshes) CheckMesh(m, s.joint_count());
+  for (const GltfProp& p : props) CheckProp(p);
   if (s.joint_count() > 65535) throw std::invalid_argument("glTF export: more than 65535 joints");
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw std::runtime_error("glTF export: cannot write " + path + ": a directory");
@@ -694,17 +731,18 @@ void SaveGltf(const Motion& motion, const std::string& path, std::span<const Ski
   Content content;
   content.skins = GroupSkins(s, meshes);
   for (const Skin& skin : content.skins) content.skin_ibm.push_back(AddInverseBinds(skin, &doc));
-  for (const Skin& skin : content.skins)
-    for (const size_t m : skin.meshes) AddMesh(meshes[m], static_cast<int>(m), &doc, &content);
+  for (size_t k = 0; k < content.skins.size(); ++k)
+    for (const size_t m : content.skins[k].meshes) AddMesh(meshes[m], static_cast<int>(k), &doc, &content);
+  for (const GltfProp& p : props) AddProp(p, &doc, &content);
   AddAnimation(motion, &doc, &content);
 
   if (container == Container::kGlb) {
-    WriteFileAtomically(path, Glb(WriteJson(motion, meshes, content, doc, ""), doc.bin));
+    WriteFileAtomically(path, Glb(WriteJson(motion, content, doc, ""), doc.bin));
     return;
   }
   // .gltf: the buffer in "<stem>.bin" beside it.
   const fs::path bin_path = fs::path(path).replace_extension(".bin");
-  const std::string json = WriteJson(motion, meshes, content, doc, json::EncodeUri(bin_path.filename().string()));
+  const std::string json = WriteJson(motion, content, doc, json::EncodeUri(bin_path.filename().string()));
   WriteFileAtomically(bin_path.string(), doc.bin);
   WriteFileAtomically(path, json);
 }

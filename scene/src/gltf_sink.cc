@@ -6,8 +6,8 @@ namespace {
 
 class GltfSink : public sink::FileSink {
  public:
-  GltfSink(const SinkTarget& target, std::vector<std::vector<SkinnedMesh>> meshes)
-      : FileSink(target), meshes_(std::move(meshes)) {}
+  GltfSink(const SinkTarget& target, std::vector<std::vector<SkinnedMesh>> meshes, std::vector<GltfProp> props)
+      : FileSink(target), meshes_(std::move(meshes)), props_(std::move(props)) {}
 
   void Begin(const Scene& scene, int frames) override {
     Labelled([&] { CheckGltfPath(target_.path); });
@@ -22,7 +22,7 @@ class GltfSink : public sink::FileSink {
       const size_t u = static_cast<size_t>(c);
       const std::string path = PathOf(rec.names[u], count);
       const std::vector<SkinnedMesh>& meshes = u < meshes_.size() ? meshes_[u] : scene_->characters[u].meshes;
-      Labelled([&] { SaveGltf(rec.motions[u], path, meshes); });
+      Labelled([&] { SaveGltf(rec.motions[u], path, meshes, props_); });
       written.push_back(Shown(path));
     }
     return written;
@@ -30,13 +30,15 @@ class GltfSink : public sink::FileSink {
 
  private:
   std::vector<std::vector<SkinnedMesh>> meshes_;
+  std::vector<GltfProp> props_;
   const Scene* scene_ = nullptr;
 };
 
 }  // namespace
 
-std::unique_ptr<RecordingSink> MakeGltfSink(const SinkTarget& target, std::vector<std::vector<SkinnedMesh>> meshes) {
-  return std::make_unique<GltfSink>(target, std::move(meshes));
+std::unique_ptr<RecordingSink> MakeGltfSink(const SinkTarget& target, std::vector<std::vector<SkinnedMesh>> meshes,
+                                            std::vector<GltfProp> props) {
+  return std::make_unique<GltfSink>(target, std::move(meshes), std::move(props));
 }
 
 }  // namespace reach

@@ -152,9 +152,11 @@ Worst CompareFile(const std::string& path, const Skeleton& skeleton, const std::
     }
     if (f % kSkinEvery != 0) continue;
     const aiScene* s = file.scene();
-    EXPECT_EQ(s->mNumMeshes, skins.size());
-    for (unsigned m = 0; m < s->mNumMeshes && m < skins.size(); ++m) {
+    unsigned skinned = 0;
+    for (unsigned m = 0; m < s->mNumMeshes; ++m) {
       const aiMesh* mesh = s->mMeshes[m];
+      if (mesh->mNumBones == 0) continue;  // a prop: the scene's obstacles
+      ++skinned;
       size_t k = 0;  // the exported mesh of that name
       while (k < skins.size() && skins[k].name != mesh->mName.C_Str()) ++k;
       EXPECT_LT(k, skins.size()) << mesh->mName.C_Str();
@@ -174,6 +176,7 @@ Worst CompareFile(const std::string& path, const Skeleton& skeleton, const std::
         worst.vertex = std::max(worst.vertex, (v[i] - expected[i]).norm());
       worst.vertices += static_cast<int>(v.size());
     }
+    EXPECT_EQ(skinned, skins.size());
   }
   return worst;
 }
@@ -189,7 +192,7 @@ void ExpectGlbMatchesTheRun(const std::string& scene_file) {
   const Probe* seen = probe.get();
   recorder.Add(std::move(probe));
   const std::string path = (dir / "run.glb").string();
-  recorder.Add(MakeGltfSink({path, ""}, skins));
+  recorder.Add(MakeGltfSink({path, ""}, skins, ExportedProps(*scene)));
   const SceneRecording rec = recorder.Run();
   for (size_t c = 0; c < scene->characters.size(); ++c) {
     const std::string file = CharacterPath(path, rec.names[c], static_cast<int>(rec.names.size()));

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
 
 #include "reach/engine/default_character.h"
@@ -271,6 +273,57 @@ TEST(SaveGltf, RejectsMeshesThatDoNotFitTheSkeleton) {
   expect_rejected("NaN vertex", [](SkinnedMesh& m) { m.vertices[1].x() = std::nan(""); });
   expect_rejected("binds short", [](SkinnedMesh& m) { m.bind_model.pop_back(); });
   expect_rejected("no triangles", [](SkinnedMesh& m) { m.indices.clear(); });
+}
+
+GltfProp Box(const std::string& name) {
+  GltfProp p;
+  p.name = name;
+  for (int k = 0; k < 8; ++k) p.vertices.emplace_back(k & 1 ? 1 : -1, k & 2 ? 1.5 : 0.5, k & 4 ? 1 : -1);
+  p.indices = {0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5};
+  p.base_color = Eigen::Vector4d(0.2, 0.3, 0.4, 1);
+  return p;
+}
+
+// Props (the scene's obstacles) go beside the character: a mesh each on a
+// root node without a skin, with their base colour; read back by assimp at
+// their world positions.
+TEST(SaveGltf, PropsAreStaticMeshesBesideTheSkeleton) {
+  const std::string path = TempPath("reach_gltf_props.glb");
+  const std::vector<GltfProp> props = {Box("table"), Box("shelf")};
+  SaveGltf(RandomMotion(8, 2), path, {}, props);
+  const std::string json = GlbJson(path);
+  EXPECT_EQ(Count(json, "\"skin\":"), 0u);  // no mesh of the bare skeleton is skinned
+  EXPECT_NE(json.find("\"name\":\"table\""), std::string::npos);
+  EXPECT_NE(json.find("\"baseColorFactor\":[0.2,0.3,0.4,1]"), std::string::npos);
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, 0);
+  fs::remove(path);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  ASSERT_EQ(scene->mNumMeshes, 2u);
+  for (unsigned m = 0; m < 2; ++m) {
+    ASSERT_EQ(scene->mMeshes[m]->mNumVertices, 8u);
+    for (unsigned v = 0; v < 8; ++v) {
+      const aiVector3D& a = scene->mMeshes[m]->mVertices[v];
+      EXPECT_LT((Eigen::Vector3d(a.x, a.y, a.z) - props[m].vertices[v]).norm(), 1e-6);
+    }
+  }
+}
+
+TEST(SaveGltf, RejectsPropsThatDoNotHold) {
+  const Motion m = RandomMotion(8, 2);
+  const std::string path = TempPath("reach_gltf_bad_prop.glb");
+  GltfProp bad = Box("b");
+  bad.indices.push_back(99);
+  bad.indices.push_back(0);
+  bad.indices.push_back(1);
+  EXPECT_THROW(SaveGltf(m, path, {}, std::vector<GltfProp>{bad}), std::invalid_argument);
+  bad = Box("b");
+  bad.normals.resize(3, Eigen::Vector3d::UnitY());
+  EXPECT_THROW(SaveGltf(m, path, {}, std::vector<GltfProp>{bad}), std::invalid_argument);
+  bad = Box("b");
+  bad.vertices[2].y() = std::nan("");
+  EXPECT_THROW(SaveGltf(m, path, {}, std::vector<GltfProp>{bad}), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(path));
 }
 
 TEST(SaveGltf, OneFrameIsAnAnimationOfOneKey) {

@@ -43,6 +43,16 @@ struct Motion {
 std::string WriteBvh(const Motion& motion, double scale = 1.0);
 void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);  // + std::runtime_error
 
+// A static mesh beside the character in a glTF file: an obstacle of the
+// scene, already in world space.
+struct GltfProp {
+  std::string name;
+  std::vector<Eigen::Vector3d> vertices;  // world, m
+  std::vector<Eigen::Vector3d> normals;   // one per vertex, or none (faceted)
+  std::vector<int> indices;               // three per triangle
+  Eigen::Vector4d base_color = Eigen::Vector4d(0.6, 0.6, 0.6, 1);  // linear RGBA
+};
+
 // glTF 2.0 of the motion and the meshes skinned to it (a character's
 // SkinnedMesh list, bound to motion.skeleton), with no extensions:
 // - the skeleton as nodes, node j for joint j, its translation and rotation
@@ -62,17 +72,20 @@ void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);
 //   shared by every channel, linear keys; a translation channel per joint
 //   whose translation leaves its rest value, a rotation channel per joint
 //   whose rotation does, the root always with both. Values as Pose::local
-//   (the recorded roots carry the placement).
+//   (the recorded roots carry the placement);
+// - each prop as a mesh of its own on a root node, with a material of its
+//   base colour (double-sided: obstacles' winding is unknown).
 // Values are stored as floats. The extension picks the container (any
 // case): ".glb" one binary file, ".gltf" the JSON with its buffer in
 // "<stem>.bin" beside it. A file is written whole or not at all.
 // Throws std::invalid_argument for another extension, a motion without
 // frames, frames of the wrong size, values that are not finite as floats,
 // key times that are not distinct as floats, a skeleton with more than one
-// root, or a mesh whose arrays disagree, whose indices or influences point
-// nowhere or whose vertex has no weight; std::runtime_error when the file
+// root, or a mesh or prop whose arrays disagree, whose indices or
+// influences point nowhere or whose vertex has no weight; std::runtime_error when the file
 // cannot be written (the directory must exist).
-void SaveGltf(const Motion& motion, const std::string& path, std::span<const SkinnedMesh> meshes = {});
+void SaveGltf(const Motion& motion, const std::string& path, std::span<const SkinnedMesh> meshes = {},
+              std::span<const GltfProp> props = {});
 // Throws SaveGltf's std::invalid_argument for a path whose extension it does
 // not take, before there is a motion to write.
 void CheckGltfPath(const std::string& path);

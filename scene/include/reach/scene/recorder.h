@@ -94,10 +94,12 @@ std::unique_ptr<RecordingSink> MakeCsvSink(const SinkTarget& target);
 // Each character's motion as BVH (WriteBvh).
 std::unique_ptr<RecordingSink> MakeBvhSink(const SinkTarget& target);
 // Each character's motion as glTF 2.0 (SaveGltf) with `meshes[c]` skinned to
-// character c; characters past the end of `meshes` get the scene's meshes
-// (SceneCharacter::meshes). The extension is checked by Begin.
+// character c (characters past the end of `meshes` get the scene's meshes,
+// SceneCharacter::meshes) and `props` beside it in every file. The
+// extension is checked by Begin.
 std::unique_ptr<RecordingSink> MakeGltfSink(const SinkTarget& target,
-                                            std::vector<std::vector<SkinnedMesh>> meshes = {});
+                                            std::vector<std::vector<SkinnedMesh>> meshes = {},
+                                            std::vector<GltfProp> props = {});
 
 // Runs the scene from 0 to end_time and records it (SceneRecorder without
 // sinks).
