@@ -247,6 +247,17 @@ if(REACH_BUILD_SCENE)
                      -DVALIDATOR=${PROJECT_SOURCE_DIR}/tools/gltf_validator/validate.mjs
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.cmake)
     set_tests_properties(GltfValidator.${_name}ExportHasNoErrorOrWarning PROPERTIES LABELS demos TIMEOUT 300)
+    # GCC 12's LeakSanitizer reads a garbage dynamic-TLS range of the EGL
+    # driver's dlopen'ed libraries at exit and crashes ("Tracer caught signal
+    # 11", after "DTLS ... at 0x...112d-0x...222f" with
+    # LSAN_OPTIONS=verbosity=1), depending on the heap's layout: `reach
+    # figure11 --size 64x48 --no-video --frames none --sheet 0 --out <a long
+    # path>` in build-asan. These tests check the file; the ReachRun tests
+    # keep reach under LeakSanitizer.
+    if(REACH_SANITIZE)
+      set_tests_properties(GltfValidator.${_name}ExportHasNoErrorOrWarning PROPERTIES
+                           ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+    endif()
   endforeach()
 
   # reach inspect: a rig's report; a file without a skeleton; usage errors.
