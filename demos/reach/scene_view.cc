@@ -99,6 +99,65 @@ const char* ShortStatus(LimbStatus status) {
 
 }  // namespace
 
+std::vector<std::vector<SkinnedMesh>> ExportedSkins(const Scene& scene) {
+  std::vector<std::vector<SkinnedMesh>> out;
+  for (const SceneCharacter& c : scene.characters) {
+    bool drawable = !c.meshes.empty();
+    for (const SkinnedMesh& m : c.meshes) drawable = drawable && Validate(ImportedSkin(m)).empty();
+    if (drawable) {
+      out.push_back(c.meshes);
+      continue;
+    }
+    SkinnedMeshData parts = PartSkin(c);
+    if (parts.mesh.normals.size() != parts.mesh.positions.size()) ComputeSmoothNormals(&parts.mesh);
+    SkinnedMesh m;
+    m.name = "body";
+    m.vertices = std::move(parts.mesh.positions);
+    m.normals = std::move(parts.mesh.normals);
+    m.indices = std::move(parts.mesh.indices);
+    m.influences = std::move(parts.influences);
+    m.bind_model = std::move(parts.bind_model);
+    MeshMaterial material;
+    material.name = "body";
+    const Eigen::Vector3f srgb = BodyPartColor("body");
+    for (int k = 0; k < 3; ++k) material.base_color[k] = std::pow(static_cast<double>(srgb[k]), 2.2);
+    m.material = material;
+    out.push_back({std::move(m)});
+  }
+  return out;
+}
+
+std::vector<GltfProp> ExportedProps(const Scene& scene) {
+  std::vector<GltfProp> out;
+  for (const SceneObstacle& o : scene.obstacles) {
+    MeshData mesh;
+    const Eigen::Isometry3d pose = o.pose_ws;
+    uint32_t color = kSolidColor;
+    switch (o.kind) {
+      case ObstacleDesc::Kind::kBox: mesh = MakeBoxMesh(o.half_extents); break;
+      case ObstacleDesc::Kind::kSphere: mesh = MakeSphereMesh(o.radius); break;
+      case ObstacleDesc::Kind::kCapsule:
+        mesh = MakeCapsuleMesh(Eigen::Vector3d(0, 0, -o.half_length), Eigen::Vector3d(0, 0, o.half_length), o.radius);
+        break;
+      case ObstacleDesc::Kind::kMesh:
+        if (!o.mesh) continue;
+        mesh.positions = o.mesh->vertices;
+        mesh.indices = o.mesh->indices;
+        color = kObstacleColor;
+        break;
+    }
+    GltfProp prop;
+    prop.name = o.name;
+    for (const Eigen::Vector3d& v : mesh.positions) prop.vertices.push_back(pose * v);
+    for (const Eigen::Vector3d& n : mesh.normals) prop.normals.push_back(pose.linear() * n);
+    prop.indices = std::move(mesh.indices);
+    const Eigen::Vector3f srgb = Rgb(color);
+    for (int k = 0; k < 3; ++k) prop.base_color[k] = std::pow(static_cast<double>(srgb[k]), 2.2);
+    out.push_back(std::move(prop));
+  }
+  return out;
+}
+
 Camera SceneCamera(const Scene& scene) {
   Camera camera;
   camera.eye = scene.camera.eye;
@@ -118,22 +177,11 @@ void CharacterBounds(const SceneRun& run, int character, Eigen::Vector3d* lo_ws,
   }
   const SceneCharacter& sc = run.scene().characters[static_cast<size_t>(character)];
   bool any_vertex = false;
+  std::vector<Eigen::Vector3d> skinned;
   for (const SkinnedMesh& m : sc.meshes) {
-    // Linear blend skinning on the CPU, as the renderer does on the GPU.
-    for (size_t v = 0; v < m.vertices.size(); ++v) {
-      Eigen::Vector3d p = Eigen::Vector3d::Zero();
-      double total = 0;
-      for (int k = 0; k < 4; ++k) {
-        const int bone = m.influences[v].bones[k];
-        const double w = m.influences[v].weights[k];
-        if (bone < 0 || w <= 0) continue;
-        const Transform skin = cc->pose.model[static_cast<size_t>(bone)] *
-                               m.bind_model[static_cast<size_t>(bone)].Inverse();
-        p += w * (skin * m.vertices[v]);
-        total += w;
-      }
-      if (total <= 0) continue;
-      p = ToWorld(cc->model_to_world, p / total);
+    // The renderer's skinning, on the CPU.
+    SkinPositions(ImportedSkin(m), cc->pose.model, cc->model_to_world.ToIsometry(), &skinned);
+    for (const Eigen::Vector3d& p : skinned) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
       any_vertex = true;

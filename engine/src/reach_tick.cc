@@ -203,10 +203,12 @@ bool PlaceBody(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* colli
   bool jumped = false;
   for (int h = 0; h < 2; ++h) {
     const ReachHand& hand = rc.hands[h];
-    jumped = jumped || (b.reaching[h] && (hand.fresh || !hand.has_prev ||
+    // A reach motion starts from the hand: not a jump, seeded or not.
+    const bool unseeded = !hand.has_prev && hand.mode != HandMode::kMotion;
+    jumped = jumped || (b.reaching[h] && (hand.fresh || unseeded ||
                                           (hand.goal_ws.position - hand.prev_goal_ws).norm() > kJump));
   }
-  const double u_top = rc.settings.continuity && rc.last_corrected && rc.last_u < b.u && !jumped
+  const double u_top = rc.settings.continuity && rc.last_u < b.u && !jumped
                            ? std::min(b.u, rc.last_u + kWeightRecovery * dt)
                            : b.u;
   LegResult legs;

@@ -1,4 +1,4 @@
-// BVH and CSV export, frame file names, and recording a whole scene run.
+// BVH and CSV export, the report of a frame, frame file names.
 #include "reach/scene/export.h"
 
 #include <cmath>
@@ -89,7 +89,10 @@ void WriteJoint(const Motion& m, const BvhLayout& l, int j, int depth, double sc
            FormatNumber(scale * t.z()) + "\n";
   };
   *out += indent + (s.parent(j) < 0 ? "ROOT " : "JOINT ") + BvhName(s.name(j)) + "\n" + indent + "{\n";
-  *out += indent + "\t" + offset(s.rest_local(j).translation);
+  // A joint with position channels gets OFFSET 0 0 0: readers that replace
+  // the offset by the channels (Blender, assimp) and readers that add them
+  // (three.js) then agree.
+  *out += indent + "\t" + offset(l.positions[u] ? Eigen::Vector3d::Zero() : s.rest_local(j).translation);
   *out += indent + "\t" +
           (l.positions[u] ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
                           : "CHANNELS 3 Zrotation Xrotation Yrotation\n");
@@ -240,41 +243,6 @@ std::string WriteReportCsv(const std::vector<FrameReport>& report, const std::ve
 void SaveReportCsv(const std::vector<FrameReport>& report, const std::string& path,
                    const std::vector<std::string>& names) {
   xml::WriteTextFile(path, WriteReportCsv(report, names));
-}
-
-SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool) {
-  const RunSteps steps = CountRunSteps(*scene, scene->end_time);
-  if (!steps.ok()) throw std::invalid_argument(scene->file + ": " + steps.error);
-  SceneRecording rec;
-  SceneRun run(scene);
-  const size_t count = scene->characters.size();
-  rec.motions.resize(count);
-  const double dt = 1.0 / scene->output.fps;
-  auto record = [&]() {
-    for (size_t c = 0; c < count; ++c) {
-      const Entity e = run.entity(static_cast<int>(c));
-      const Pose* pose = GetPose(run.world(), e);
-      const CharacterComponent* cc = run.world().Get<CharacterComponent>(e);
-      std::vector<Transform> local = pose->local;
-      const Skeleton& s = cc->character->skeleton();
-      for (int j = 0; j < s.joint_count(); ++j)
-        if (s.parent(j) < 0) local[static_cast<size_t>(j)] = cc->model_to_world * local[static_cast<size_t>(j)];
-      rec.motions[c].frames.push_back(std::move(local));
-    }
-  };
-  for (size_t c = 0; c < count; ++c) {
-    rec.motions[c].skeleton = scene->characters[c].setup.character->shared_skeleton();
-    rec.motions[c].frame_time = dt;
-    rec.names.push_back(scene->characters[c].name);
-  }
-  record();
-  for (int i = 0; i < steps.steps; ++i) {
-    run.Step(dt, pool);
-    record();
-    for (size_t c = 0; c < count; ++c)
-      rec.report.push_back(ReportFrame(run.world(), run.entity(static_cast<int>(c)), static_cast<int>(c), run.time()));
-  }
-  return rec;
 }
 
 std::string CheckWritable(const std::string& path) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "reach/scene/scene_limits.h"
+#include "reach/scene/resources.h"
 #include "reach/scene/scene_xml.h"
 #include "xml_util.h"
 
@@ -10,8 +11,8 @@ namespace reach {
 
 std::map<std::string, std::string> DefaultVariables(const std::string& file) {
   std::map<std::string, std::string> v;
-  v["resources"] = REACH_RESOURCES_DIR;
-  v["assimp_models"] = REACH_ASSIMP_MODELS_DIR;
+  v["resources"] = ResourcesDir();
+  v["assimp_models"] = AssimpModelsDir();
   std::filesystem::path dir = std::filesystem::path(file).parent_path();
   if (dir.empty()) dir = ".";
   v["scene_dir"] = std::filesystem::absolute(dir).lexically_normal().string();

@@ -10,9 +10,11 @@
 #include <tuple>
 
 #include "reach/engine/default_character.h"
+#include "reach/engine/stance.h"
 #include "reach/ik/math.h"
 #include "reach/ik/swivel_search.h"
 #include "reach/scene/limb_guess.h"
+#include "reach/scene/retarget.h"
 #include "reach/scene/scene.h"
 #include "reach/scene/scene_limits.h"
 #include "xml_util.h"
@@ -57,6 +59,12 @@ std::string Rounded(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.10g", v);
   return buf;
+}
+
+std::string JointList(const Skeleton& sk) {
+  std::string s = "its " + std::to_string(sk.joint_count()) + " joints: ";
+  for (int j = 0; j < sk.joint_count(); ++j) s += (j == 0 ? "" : ", ") + sk.name(j);
+  return s;
 }
 
 std::string RoleList(const std::map<std::string, int>& roles) {
@@ -221,14 +229,14 @@ class Builder {
       }
       def.up = Vector3d::UnitY();
       def.forward = c.forward.normalized();
-      BuildLimbs(c, *skeleton, &def);
+      BuildLimbs(c, out.asset, *skeleton, &def);
     }
     const Skeleton& sk = *skeleton;
     std::shared_ptr<const Character> character;
     try {
       character = std::make_shared<const Character>(skeleton, def);
     } catch (const std::invalid_argument& e) {
-      ThrowAt(c.where, "character '" + c.name + "': " + e.what());
+      ThrowAt(c.where, "character '" + c.name + "': " + e.what() + (builtin ? "" : "; " + JointList(*skeleton)));
     }
 
     // Roles from the final limbs, then the aliases.
@@ -238,11 +246,14 @@ class Builder {
       limbs[static_cast<size_t>(k)] = {l.base, l.mid, l.end};
     }
     out.roles = GuessRoles(sk, limbs);
+    std::set<std::string> aliased;
     for (const JointAliasDesc& a : c.aliases) {
       const int j = sk.Find(a.joint);
       if (j < 0) ThrowAt(a.where, NotAJoint(a.joint, c, "<alias> 'joint'"));
       out.roles[a.role] = j;
+      aliased.insert(a.role);
     }
+    out.role_targets = RetargetRoles(sk, out.roles, aliased);
 
     CharacterSetup& setup = out.setup;
     setup.character = character;
@@ -271,7 +282,7 @@ class Builder {
     return it->second;
   }
 
-  void BuildLimbs(const CharacterDesc& c, const Skeleton& sk, CharacterDef* def) {
+  void BuildLimbs(const CharacterDesc& c, const std::string& asset, const Skeleton& sk, CharacterDef* def) {
     std::array<bool, 4> given{};
     for (const LimbMapDesc& l : c.limbs) {
       LimbDef& d = def->limbs[static_cast<size_t>(l.kind)];
@@ -306,9 +317,10 @@ class Builder {
         ThrowAt(c.where, std::string("character ") + Quoted(c.name) + " needs <limb kind=\"" +
                              ToString(kind) + "\" base=... mid=... end=...> (guess-limbs is false)");
       if (!g.found())
-        ThrowAt(c.where, std::string("cannot guess the ") + ToString(kind) + " of character " +
-                             Quoted(c.name) + " from its joint names; give it with <limb kind=\"" +
-                             ToString(kind) + "\" base=... mid=... end=...>");
+        ThrowAt(c.where, std::string("cannot guess the ") + ToString(kind) + " of character " + Quoted(c.name) +
+                             " from its joint names: " + ExplainLimbGuess(sk, kind) + ". Give it with <limb kind=\"" +
+                             ToString(kind) + "\" base=... mid=... end=...>, three joints in a chain; " +
+                             JointList(sk) + " (reach inspect " + asset + " prints its tree and guesses)");
       LimbDef& d = def->limbs[static_cast<size_t>(k)];
       d.base = sk.name(g.base);
       d.mid = sk.name(g.mid);
@@ -429,19 +441,7 @@ class Builder {
     Pose pose;
     switch (ip.from) {
       case InitialPostureDesc::From::kDefault:
-        if (builtin) {
-          pose = MakeDefaultInitialPose(ch);
-        } else {
-          // The engine default's arms-down stance, in canonical terms (the
-          // same on any rig): 70 deg down, 10 deg forward, elbows bent 15.
-          pose = MakeRestPose(sk);
-          LimbConfig right;
-          right << Deg(70), Deg(10), 0, Deg(15), 0, 0, 0;
-          LimbConfig left = right;
-          left[0] = -left[0];
-          ApplyLimbConfig(ch, ch.limb(LimbKind::kRightArm), right, &pose);
-          ApplyLimbConfig(ch, ch.limb(LimbKind::kLeftArm), left, &pose);
-        }
+        pose = builtin ? MakeDefaultInitialPose(ch) : MakeRestPose(sk);
         break;
       case InitialPostureDesc::From::kRest: pose = MakeRestPose(sk); break;
       case InitialPostureDesc::From::kFrame:
@@ -456,6 +456,16 @@ class Builder {
         break;
     }
     UpdateModel(sk, &pose);
+    // The relaxed standing pose from it (stance.h), then the limbs and joints given.
+    const InitialPostureDesc::Relax relax = ip.relax.value_or(
+        ip.from == InitialPostureDesc::From::kDefault ? InitialPostureDesc::Relax::kAuto
+                                                      : InitialPostureDesc::Relax::kNever);
+    if (relax != InitialPostureDesc::Relax::kNever) {
+      RelaxLimbs which =
+          relax == InitialPostureDesc::Relax::kAlways ? RelaxLimbs{} : LimbsToRelax(MeasureStance(ch, pose));
+      for (const LimbConfigDesc& l : ip.limbs) which[l.kind] = false;  // given: as given
+      pose = RelaxedPose(ch, pose, which);
+    }
     for (const LimbConfigDesc& l : ip.limbs) {
       LimbConfig v;
       for (int i = 0; i < 7; ++i) v[i] = ToRadians(l.values[i], unit);
@@ -524,14 +534,11 @@ class Builder {
                               " with its mirror image, set mirror=\"" + (r->mirror ? "false" : "true") + "\"");
       std::set<std::string> own;
       Included(r->where, [&] {
+      // Onto this rig's joints: roles become joints, spine and neck values
+      // spread over the rig's chains (retarget.h).
+      b = RetargetBehavior(b, sk, sc->role_targets, "character " + Quoted(c.name) + " (" + asset_ + ")");
       for (const LayoutJointDesc& j : b.layout) {
-        std::string resolved = ResolveJointName(j.name, sk, sc->roles);
-        if (resolved.empty())
-          ThrowAt(j.where, "behavior joint " + Quoted(j.name) + " is neither a joint of character " +
-                               Quoted(c.name) + " (" + asset_ + ") nor a role it has (roles: " +
-                               RoleList(sc->roles) + ")");
-        if (j.type == JointType::kRootTranslation && !EndsWith(resolved, kTranslationSuffix))
-          resolved += kTranslationSuffix;
+        const std::string& resolved = j.name;
         if (!own.insert(resolved).second)
           ThrowAt(j.where, "behavior joint " + Quoted(j.name) + " names the same skeleton joint (" +
                                resolved + ") as another joint of the <layout>");

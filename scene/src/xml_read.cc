@@ -43,6 +43,10 @@ const EnumName<InitialPostureDesc::From> kInitialFrom[] = {
     {InitialPostureDesc::From::kDefault, "default"},
     {InitialPostureDesc::From::kRest, "rest"},
     {InitialPostureDesc::From::kFrame, "frame"}};
+const EnumName<InitialPostureDesc::Relax> kInitialRelax[] = {
+    {InitialPostureDesc::Relax::kAuto, "auto"},
+    {InitialPostureDesc::Relax::kAlways, "always"},
+    {InitialPostureDesc::Relax::kNever, "never"}};
 const EnumName<TaskDesc::Space> kSpaces[] = {{TaskDesc::Space::kWorld, "world"},
                                              {TaskDesc::Space::kCharacter, "character"}};
 const EnumName<MotionType> kMotions[] = {{MotionType::kStatic, "static"},
@@ -329,7 +333,8 @@ struct SceneReader {
       e.FailAt("kind", std::string("the ") + ToString(l.kind) + " is already mapped at line " +
                            std::to_string(it->second));
     if (l.base == l.mid || l.mid == l.end || l.base == l.end)
-      e.Fail("<limb> needs three different joints for base, mid and end");
+      e.Fail("<limb> needs three different joints for base, mid and end, in a chain (shoulder, elbow, wrist; "
+             "hip, knee, ankle): a rig without them cannot reach with that limb (reach inspect lists its joints)");
     Once once;
     for (Element& lim : e.Children({"limits"})) {
       once.Check(lim);
@@ -413,6 +418,7 @@ struct SceneReader {
     p.where = e.where();
     p.from = e.Enum("from", kInitialFrom).value_or(InitialPostureDesc::From::kDefault);
     const std::optional<int> frame = e.Integer("frame", 0, 100000000);
+    p.relax = e.Enum("relax", kInitialRelax);
     e.CheckAttributes();
     if (frame && p.from != InitialPostureDesc::From::kFrame)
       e.FailAt("frame", "<initial-posture> 'frame' needs from=\"frame\"");

@@ -7,13 +7,18 @@ set(_reach_demos_tests ik_command_test.cc ik_csv_test.cc)
 set(_reach_cli_sources ${PROJECT_SOURCE_DIR}/demos/reach/ik_command.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/ik_csv.cc)
 if(REACH_BUILD_SCENE)
-  list(APPEND _reach_demos_tests scene_view_test.cc)
+  list(APPEND _reach_demos_tests gltf_reimport_test.cc scene_view_test.cc)
   list(APPEND _reach_cli_sources
     ${PROJECT_SOURCE_DIR}/demos/reach/body_report.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/inspect_command.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/options.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/png_sink.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/render_sink.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/run_command.cc
     ${PROJECT_SOURCE_DIR}/demos/reach/scene_view.cc
-    ${PROJECT_SOURCE_DIR}/demos/reach/swing_plane_command.cc)
+    ${PROJECT_SOURCE_DIR}/demos/reach/sheet_sink.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/swing_plane_command.cc
+    ${PROJECT_SOURCE_DIR}/demos/reach/video_sink.cc)
 endif()
 add_executable(reach_demos_tests ${_reach_demos_tests} ${_reach_cli_sources})
 target_include_directories(reach_demos_tests PRIVATE ${PROJECT_SOURCE_DIR}/demos/reach)
@@ -21,7 +26,9 @@ target_link_libraries(reach_demos_tests PRIVATE reach::ik GTest::gtest GTest::gt
                       reach_warnings)
 target_compile_definitions(reach_demos_tests PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(REACH_BUILD_SCENE)
-  target_link_libraries(reach_demos_tests PRIVATE reach::scene reach::render)
+  # assimp reads the exported .glb back as a third-party reader would.
+  find_package(assimp REQUIRED)
+  target_link_libraries(reach_demos_tests PRIVATE reach::scene reach::render assimp::assimp)
   target_compile_definitions(reach_demos_tests PRIVATE REACH_WITH_RENDER=1)
 endif()
 gtest_discover_tests(reach_demos_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
@@ -272,6 +279,48 @@ if(REACH_BUILD_SCENE)
                  ARGS "swing-plane ${PROJECT_SOURCE_DIR}/resources/scenes/figure10.xml --character tired --query 40,30 --size 200x100 --out ${_out}/swing_scene/tired.png"
                  EXIT 0 CLEAN ${_out}/swing_scene STDOUT "swing plane of tired .*query .40.0, 30.0. deg"
                  FILES ${_out}/swing_scene/tired.png)
+
+  # The Khronos glTF-Validator (Node.js; scripts/deps.sh installs both) on
+  # the .glb of every shipped scene, the whole run at a small size: no error,
+  # no warning.
+  find_program(REACH_NODE NAMES node nodejs)
+  foreach(pair "Default|run" "Figure10|figure10" "Figure11|figure11" "TwoArms|two-arms")
+    string(REPLACE "|" ";" pair "${pair}")
+    list(GET pair 0 _name)
+    list(GET pair 1 _cmd)
+    add_test(NAME GltfValidator.${_name}ExportHasNoErrorOrWarning
+             COMMAND ${CMAKE_COMMAND} -DREACH=$<TARGET_FILE:reach>
+                     "-DARGS=${_cmd} --size 64x48 --samples 0 --shadow-map 0 --quiet --no-video --frames none --sheet 0"
+                     -DOUT_DIR=${_out}/gltf_${_name} -DNODE=${REACH_NODE}
+                     -DVALIDATOR=${PROJECT_SOURCE_DIR}/tools/gltf_validator/validate.mjs
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.cmake)
+    set_tests_properties(GltfValidator.${_name}ExportHasNoErrorOrWarning PROPERTIES LABELS demos TIMEOUT 300)
+    # GCC 12's LeakSanitizer reads a garbage dynamic-TLS range of the EGL
+    # driver's dlopen'ed libraries at exit and crashes ("Tracer caught signal
+    # 11", after "DTLS ... at 0x...112d-0x...222f" with
+    # LSAN_OPTIONS=verbosity=1), depending on the heap's layout: `reach
+    # figure11 --size 64x48 --no-video --frames none --sheet 0 --out <a long
+    # path>` in build-asan. These tests check the file; the ReachRun tests
+    # keep reach under LeakSanitizer.
+    if(REACH_SANITIZE)
+      set_tests_properties(GltfValidator.${_name}ExportHasNoErrorOrWarning PROPERTIES
+                           ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+    endif()
+  endforeach()
+
+  # reach inspect: a rig's report; a file without a skeleton; usage errors.
+  set(_models /usr/share/assimp/models)
+  reach_cli_test(ReachInspect.PrintsTheRigOfABvh ARGS "inspect ${_models}/BVH/Boxing_Toes.bvh" EXIT 0 NO_STDERR
+                 STDOUT "Boxing_Toes.bvh: 26 joints.*scale=.0[.]01.*skeleton .*limbs .*roles .*spine of 2 joints.*stance:.*<character name=.Boxing_Toes.")
+  reach_cli_test(ReachInspect.AFileWithoutASkeletonSaysWhy ARGS "inspect ${_models}/IQM/mrfixit.iqm" EXIT 1
+                 STDERR "reach inspect: .*mrfixit.iqm: no skeleton: .*its IQM header declares 75 joints")
+  reach_cli_test(ReachInspect.HelpExitsZero ARGS "inspect --help" EXIT 0 NO_STDERR
+                 STDOUT "usage: reach inspect ASSET .*--scale S.*--up y[|]z.*--forward X,Y,Z")
+  reach_cli_test(ReachInspect.NoAssetIsAUsageError ARGS "inspect" EXIT 2 STDERR "which asset[?]")
+  reach_cli_test(ReachInspect.BadScaleIsAUsageError ARGS "inspect a.bvh --scale -1" EXIT 2
+                 STDERR "--scale: '-1' is not a number > 0")
+  reach_cli_test(ReachInspect.BadForwardIsAUsageError ARGS "inspect a.bvh --forward 0,1,0" EXIT 2
+                 STDERR "--forward: '0,1,0' is not X,Y,Z with Y = 0")
 
   # --help, and usage errors: exit 2, nothing on stdout, and what was wrong.
   foreach(cmd run figure10 figure11 two-arms)

@@ -12,6 +12,7 @@
 #include "reach/ik/math.h"
 #ifdef REACH_CONTINUITY_SCENES  // set by CMake when reach::scene is built
 #include "reach/scene/load_error.h"
+#include "reach/scene/resources.h"
 #include "reach/scene/scene.h"
 #endif
 
@@ -288,7 +289,7 @@ void SceneCase(const std::string& file, int character, const Options& opt, Resul
 
 void SweepBcn(const Options& opt, Result* r) {
   const std::shared_ptr<const Scene> loaded =
-      Load(std::string(REACH_RESOURCES_DIR) + "/scenes/default.xml", r);
+      Load(ResourcesDir() + "/scenes/default.xml", r);
   if (!loaded) return;
   auto scene = std::make_shared<Scene>(*loaded);
   scene->tasks.clear();
@@ -308,7 +309,7 @@ void SweepBcn(const Options& opt, Result* r) {
 std::vector<Case> AllCases() {
   std::vector<Case> cases;
 #ifdef REACH_CONTINUITY_SCENES
-  const std::string res = REACH_RESOURCES_DIR;
+  const std::string res = ResourcesDir();
   const struct {
     const char* name;
     std::string file;
@@ -317,7 +318,7 @@ std::vector<Case> AllCases() {
       {"default", res + "/scenes/default.xml", 1},
       {"figure10", res + "/scenes/figure10.xml", 3},
       {"figure11", res + "/scenes/figure11.xml", 1},
-      {"two-arms", std::string(REACH_SOURCE_DIR) + "/demos/scenes/two_arms.xml", 1},
+      {"two-arms", res + "/scenes/two_arms.xml", 1},
   };
   for (const auto& s : scenes) {
     for (int c = 0; c < s.characters; ++c) {

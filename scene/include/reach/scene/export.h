@@ -1,10 +1,11 @@
 // Export of what a scene produces: the motion as BVH (Blender, MotionBuilder
-// and assimp read it) or glTF 2.0, and a per-frame report as CSV. RunScene
-// plays a whole scene and records both.
+// and assimp read it) or glTF 2.0, and a per-frame report as CSV.
+// recorder.h plays a scene and hands what it records to these.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -12,8 +13,8 @@
 
 #include "reach/engine/reach.h"
 #include "reach/engine/skeleton.h"
-#include "reach/engine/thread_pool.h"
 #include "reach/engine/transform.h"
+#include "reach/scene/asset_import.h"
 #include "reach/scene/scene.h"
 
 namespace reach {
@@ -34,33 +35,66 @@ struct Motion {
 // translation and channels "Zrotation Xrotation Yrotation" (degrees,
 // R = Rz Rx Ry) holding its whole local rotation; the root, and any joint
 // whose translation moves during the motion, also gets "Xposition Yposition
-// Zposition" first, holding its whole local translation. Lengths are
-// multiplied by `scale` (1: metres). A leaf joint named "EndSite_<parent>"
-// (assimp's name for a BVH end site) is written as its parent's End Site;
-// other leaves get an End Site along their bone. Spaces in joint names
-// become '_' (BVH names are single words). Throws std::invalid_argument for
-// a motion without frames, with frames of the wrong size, a frame time
-// outside [kMinFrameTime, kMaxFrameTime], a scale that is not finite and
-// > 0, a translation not finite once scaled, or a rotation that is not a
-// unit quaternion.
+// Zposition" first, holding its whole local translation, and OFFSET 0 0 0:
+// readers that add the OFFSET to the position channels (three.js) and
+// readers that replace it by them (Blender, assimp) then agree on every
+// frame. (The rest skeleton the OFFSETs draw has such a joint at its
+// parent's origin.) Lengths are multiplied by `scale` (1: metres). A leaf
+// joint named "EndSite_<parent>" (assimp's name for a BVH end site) is
+// written as its parent's End Site; other leaves get an End Site along their
+// bone. Spaces in joint names become '_' (BVH names are single words).
+// Throws std::invalid_argument for a motion without frames, with frames of
+// the wrong size, a frame time outside [kMinFrameTime, kMaxFrameTime], a
+// scale that is not finite and > 0, a translation not finite once scaled,
+// or a rotation that is not a unit quaternion.
 std::string WriteBvh(const Motion& motion, double scale = 1.0);
 void SaveBvh(const Motion& motion, const std::string& path, double scale = 1.0);  // + std::runtime_error
 
-// glTF 2.0 of the motion, through assimp: the skeleton as a node hierarchy
-// (each node's translation and rotation its joint's rest local transform)
-// under an identity root node "Scene" (with '_' added while a joint has
-// that name), and one animation "motion" with a translation and a rotation
-// channel per joint, key k at k * frame_time s (linear), values as
-// Pose::local. No mesh: the skeleton only. The extension picks the format:
-// ".glb" (any case) one binary file, ".gltf" (lower case: assimp names the
-// buffer by it) the JSON and its buffer in a .bin file beside it
-// ("walk.gltf": "walk.bin"). Values are stored as float.
+// A static mesh beside the character in a glTF file: an obstacle of the
+// scene, already in world space.
+struct GltfProp {
+  std::string name;
+  std::vector<Eigen::Vector3d> vertices;  // world, m
+  std::vector<Eigen::Vector3d> normals;   // one per vertex, or none (faceted)
+  std::vector<int> indices;               // three per triangle
+  Eigen::Vector4d base_color = Eigen::Vector4d(0.6, 0.6, 0.6, 1);  // linear RGBA
+};
+
+// glTF 2.0 of the motion and the meshes skinned to it (a character's
+// SkinnedMesh list, bound to motion.skeleton), with no extensions:
+// - the skeleton as nodes, node j for joint j, its translation and rotation
+//   the joint's rest local transform; the root joint is a root node of the
+//   scene, and so is each mesh's node (no transform: a skinned mesh follows
+//   its joints only);
+// - a skin over every joint, with inverse bind matrices (meshes that differ
+//   on the bind transform of a joint both use get skins of their own);
+//   without meshes the skin is there alone, so that importers still build
+//   an armature;
+// - per mesh one primitive: POSITION, NORMAL, TEXCOORD_0 (when the mesh has
+//   uvs), JOINTS_0 and WEIGHTS_0 (the used influences, weights summing to 1
+//   as floats), indices, and a metallic-roughness material with the mesh's
+//   base colour (a neutral skin tone when it has none) and its texture when
+//   it is a PNG or JPEG file (embedded in the buffer);
+// - one animation "motion": one time accessor (key k at k * frame_time s)
+//   shared by every channel, linear keys; a translation channel per joint
+//   whose translation leaves its rest value, a rotation channel per joint
+//   whose rotation does, the root always with both. Values as Pose::local
+//   (the recorded roots carry the placement);
+// - each prop as a mesh of its own on a root node, with a material of its
+//   base colour (double-sided: obstacles' winding is unknown).
+// Values are stored as floats. The extension picks the container (any
+// case): ".glb" one binary file, ".gltf" the JSON with its buffer in
+// "<stem>.bin" beside it. A file is written whole or not at all.
 // Throws std::invalid_argument for another extension, a motion without
 // frames, a frame time outside [kMinFrameTime, kMaxFrameTime], frames of the
-// wrong size or values (of the frames or of the skeleton's rest pose) that
-// are not finite as floats, or a skeleton with more than one root; std::runtime_error when the file
+// wrong size, values (of the frames or of the skeleton's rest pose) that are
+// not finite as floats, key times that are not distinct as floats, a
+// skeleton with more than one root, or a mesh or prop whose arrays
+// disagree, whose indices or influences point nowhere or whose vertex has no
+// weight; std::runtime_error when the file
 // cannot be written (the directory must exist).
-void SaveGltf(const Motion& motion, const std::string& path);
+void SaveGltf(const Motion& motion, const std::string& path, std::span<const SkinnedMesh> meshes = {},
+              std::span<const GltfProp> props = {});
 // Throws SaveGltf's std::invalid_argument for a path whose extension it does
 // not take, before there is a motion to write.
 void CheckGltfPath(const std::string& path);
@@ -106,19 +140,6 @@ std::string WriteReportCsv(const std::vector<FrameReport>& report,
                            const std::vector<std::string>& names = {});
 void SaveReportCsv(const std::vector<FrameReport>& report, const std::string& path,
                    const std::vector<std::string>& names = {});
-
-struct SceneRecording {
-  std::vector<Motion> motions;      // by character: frame 0 is p_init, then one per tick
-  std::vector<FrameReport> report;  // by tick, then character
-  std::vector<std::string> names;   // the characters'
-};
-
-// Runs the scene from 0 to end_time in steps of 1 / output.fps and records
-// each character's pose after every step. The roots' frames carry the
-// placement (world space), so several characters' motions line up. Throws
-// std::invalid_argument with CountRunSteps's error for a run past the
-// limits (a scene LoadScene built is within them).
-SceneRecording RunScene(std::shared_ptr<const Scene> scene, ThreadPool* pool = nullptr);
 
 // Whether a file can be written at `path` before there is anything to
 // write: it is opened for writing (an existing file is left as it is; a new
