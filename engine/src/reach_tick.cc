@@ -20,6 +20,9 @@ using Clock = std::chrono::steady_clock;
 constexpr LimbKind kLegs[2] = {LimbKind::kRightLeg, LimbKind::kLeftLeg};
 // How fast a corrected body posture comes back toward its behavior, u per second.
 constexpr double kWeightRecovery = 2.0;
+// s: how long a second hand's posture takes to join the two-arm blend, or a
+// leaving one's to leave it.
+constexpr double kShareTime = 0.25;
 // A goal that moves more than this in one tick has jumped, m (reach_arm.cc).
 constexpr double kJump = 0.05;
 // How fast a slowed motion gets its speed back (and slows down), per second.
@@ -142,16 +145,42 @@ bool BodyFree(const CollisionWorld& collision, ReachComponent& rc,
   return !r.truncated;
 }
 
+// A goal that jumped takes the body with it: no recovery to wait for. A
+// reach motion starts from the hand: not a jump, seeded or not.
+bool GoalJumped(const ReachHand& hand) {
+  const bool unseeded = !hand.has_prev && hand.mode != HandMode::kMotion;
+  return hand.fresh || unseeded || (hand.goal_ws.position - hand.prev_goal_ws).norm() > kJump;
+}
+
 // Step 2: the behaviors at the goals' shoulder swings (paper "Overall Method").
 struct Behaving {
   std::array<bool, 2> reaching{};  // by hand: an arm to solve
-  std::array<bool, 2> sampled{};   // by hand: its behavior gave a posture
-  int count = 0;                   // hands with a behavior posture
-  double u = 0;                    // f_weight(d), the larger of two
+  std::array<bool, 2> sampled{};   // by hand: its behavior gave a posture this tick
+  int count = 0;                   // hands whose posture is in the body's (share > 0)
+  double u = 0;                    // f_weight(d): the larger of the hands' shares of it
 };
-Behaving EvaluateBehaviors(ReachComponent& rc, ReachOutcome* out) {
+
+// Moves each hand's share toward 1 while its behavior gives a posture, and
+// toward 0 when not. Only beside the other hand's posture does it move over
+// kShareTime: that is the switch that would pop. `broken`: no usable posture.
+void UpdateShares(ReachComponent& rc, const Behaving& b, const std::array<bool, 2>& broken,
+                  double dt) {
+  const double prev[2] = {rc.hands[0].share, rc.hands[1].share};
+  for (int h = 0; h < 2; ++h) {
+    ReachHand& hand = rc.hands[h];
+    const double target = b.sampled[h] ? 1.0 : 0.0;
+    const bool beside_other = prev[1 - h] > 0;
+    const bool at_once = !rc.settings.continuity || broken[h] || !beside_other ||
+                         (b.sampled[h] && GoalJumped(hand));
+    const double step = dt / kShareTime;
+    hand.share = at_once ? target
+                         : std::clamp(target, hand.share - step, hand.share + step);
+  }
+}
+
+Behaving EvaluateBehaviors(ReachComponent& rc, double dt, ReachOutcome* out) {
   Behaving b;
-  int behaving[2] = {0, 0};
+  std::array<bool, 2> broken{};
   for (int h = 0; h < 2; ++h) {
     ReachHand& hand = rc.hands[h];
     LimbOutcome& ao = out->arms[h];
@@ -159,6 +188,7 @@ Behaving EvaluateBehaviors(ReachComponent& rc, ReachOutcome* out) {
     if (!hand.active) continue;
     if (!hand.goal_valid) {
       ao.status = LimbStatus::kInvalidInput;
+      broken[h] = true;
       continue;
     }
     b.reaching[h] = true;
@@ -168,23 +198,32 @@ Behaving EvaluateBehaviors(ReachComponent& rc, ReachOutcome* out) {
     Vector2d swing;
     double distance = 0;
     if (!TargetSwing(target_bs, &swing, &distance)) continue;  // at the shoulder
-    if (rc.behaviors[h]->Evaluate(swing, &hand.cursor, &hand.sample) == BehaviorStatus::kInvalidInput)
+    if (rc.behaviors[h]->Evaluate(swing, &hand.cursor, &hand.sample) == BehaviorStatus::kInvalidInput) {
+      broken[h] = true;
       continue;
+    }
     // A weight function AddCharacter accepted fails only for a non-finite
     // distance, and then gives u = 0: the initial posture.
     static_cast<void>(EvaluateWeight(rc.weight, distance, &hand.weight));
     b.sampled[h] = true;
-    behaving[b.count++] = h;
   }
+  UpdateShares(rc, b, broken, dt);
+  // Eased, so the body sets off and settles without a kick.
+  const auto ease = [](double s) { return s * s * (3.0 - 2.0 * s); };
+  const double s0 = ease(rc.hands[0].share), s1 = ease(rc.hands[1].share);
+  b.count = int(s0 > 0) + int(s1 > 0);
+  b.u = std::max(s0 * rc.hands[0].weight, s1 * rc.hands[1].weight);
   if (b.count == 2) {
-    // Two-arm control: joints both set are blended, the others copied.
-    // right_weight is finite (settings are checked), so the merge succeeds.
+    // Two-arm control: joints both set are blended, the others copied; a
+    // hand joining or leaving weighs by its share. right_weight is finite
+    // (settings are checked) and the shares positive, so the merge succeeds.
+    const double w = rc.settings.right_weight;
+    const double right = w * s0, left = (1.0 - w) * s1;
+    const double right_weight = right + left > 0 ? right / (right + left) : w;
     static_cast<void>(MergeArmPostures(rc.hands[1].sample.posture, rc.hands[0].sample.posture,
-                                       rc.settings.right_weight, &rc.merged));
-    b.u = std::max(rc.hands[0].weight, rc.hands[1].weight);
+                                       right_weight, &rc.merged));
   } else if (b.count == 1) {
-    rc.merged = rc.hands[behaving[0]].sample.posture;
-    b.u = rc.hands[behaving[0]].weight;
+    rc.merged = rc.hands[s0 > 0 ? 0 : 1].sample.posture;
   }
   out->weight = b.u;
   return b;
@@ -199,15 +238,8 @@ bool PlaceBody(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* colli
   const bool use_collision = collision != nullptr && rc.body.valid();
   const double max_drift = rc.settings.swivel_rate * dt;
   const int steps = std::max(1, rc.settings.correction_steps);
-  // A goal that jumped takes the body with it: no recovery to wait for.
   bool jumped = false;
-  for (int h = 0; h < 2; ++h) {
-    const ReachHand& hand = rc.hands[h];
-    // A reach motion starts from the hand: not a jump, seeded or not.
-    const bool unseeded = !hand.has_prev && hand.mode != HandMode::kMotion;
-    jumped = jumped || (b.reaching[h] && (hand.fresh || unseeded ||
-                                          (hand.goal_ws.position - hand.prev_goal_ws).norm() > kJump));
-  }
+  for (int h = 0; h < 2; ++h) jumped = jumped || (b.reaching[h] && GoalJumped(rc.hands[h]));
   const double u_top = rc.settings.continuity && rc.last_u < b.u && !jumped
                            ? std::min(b.u, rc.last_u + kWeightRecovery * dt)
                            : b.u;
@@ -405,7 +437,7 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
     out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return;
   }
-  const Behaving b = EvaluateBehaviors(rc, &out);
+  const Behaving b = EvaluateBehaviors(rc, dt, &out);
   const bool body_free = PlaceBody(cc, rc, collision, b, dt, &out);
   SolveArms(cc, rc, collision, b, dt, &out);
   Summarize(body_free, &out);

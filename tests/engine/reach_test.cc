@@ -492,6 +492,50 @@ TEST(ReachTwoArms, BothHandsReachTheirGoals) {
   }
 }
 
+// The body's posture is the merge of both hands' behaviors: a second hand
+// that starts or stops reaching brings its posture in, or takes it out,
+// over a few frames. The head and the chest then move a little each frame.
+TEST(ReachTwoArms, ASecondHandJoiningOrLeavingMovesTheBodyWithoutAJolt) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const Skeleton& sk = cc->character->skeleton();
+  const int watched[] = {sk.Find("head"), sk.Find("spine_03"), sk.Find("pelvis")};
+  HandTarget right;
+  right.position_ws = Vector3d(-0.30, 0.80, 0.45);  // low in front: the body bends
+  right.has_orientation = false;
+  HandTarget left;
+  left.position_ws = Vector3d(0.45, 1.45, 0.30);  // high out to the side: it turns
+  left.has_orientation = false;
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, right), TargetStatus::kOk);
+  for (int k = 0; k < 90; ++k) Tick(world, TickOptions{});
+  ASSERT_EQ(GetOutcome(world, e)->status, LimbStatus::kReached);
+  std::vector<Vector3d> prev;
+  for (int j : watched) prev.push_back(cc->pose.model[j].translation);
+  const Vector3d head_start = prev[0];
+  double max_step = 0, moved = 0;
+  for (int k = 0; k < 180; ++k) {
+    if (k == 0) {
+      ASSERT_EQ(SetReachTarget(world, e, Hand::kLeft, left), TargetStatus::kOk);
+    }
+    if (k == 90) {
+      ASSERT_EQ(ClearReachTarget(world, e, Hand::kLeft), TargetStatus::kOk);
+    }
+    Tick(world, TickOptions{});
+    for (size_t i = 0; i < prev.size(); ++i) {
+      const Vector3d p = cc->pose.model[watched[i]].translation;
+      max_step = std::max(max_step, (p - prev[i]).norm());
+      prev[i] = p;
+    }
+    moved = std::max(moved, (prev[0] - head_start).norm());
+  }
+  EXPECT_GT(moved, 0.03);      // the second hand did move the body
+  EXPECT_EQ(GetOutcome(world, e)->arms[0].status, LimbStatus::kReached);
+  // m per frame at 60 Hz: switching postures in one frame moves the head
+  // 12 cm; the hand's own motion moves it about 1 cm.
+  EXPECT_LT(max_step, 0.02);
+}
+
 TEST(ReachTick, ElbowMovesContinuouslyAlongASmoothPath) {
   World world;
   RigSetup rig = DefaultRig();
