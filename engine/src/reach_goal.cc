@@ -56,6 +56,14 @@ HandState TrackedTarget(const ReachHand& h, double now, double dt) {
   return s;
 }
 
+// A target where the hand is, at rest.
+HandState Held(const HandState& now) {
+  HandState s;
+  s.position = now.position;
+  s.orientation = now.orientation;
+  return s;
+}
+
 // The hand as it is now, world: as achieved by the last tick, or (a hand
 // that has not reached yet) where the pose has it, at rest.
 HandState CurrentHand(const CharacterComponent& cc, const ReachHand& h, Hand hand) {
@@ -110,7 +118,9 @@ void AdvanceGoals(const CharacterComponent& cc, ReachComponent& rc, double dt) {
         break;
       }
       case HandMode::kTrack: {
-        const HandState target = TrackedTarget(hand, before, dt);
+        const HandState target = !hand.riding    ? TrackedTarget(hand, before, dt)
+                                 : hand.ride_known ? hand.ride_from
+                                                   : Held(hand.tracker.state());
         if (dt > 0 && hand.tracker.Step(dt, target, rc.settings.tracking) != ReachMotionStatus::kOk) {
           static_cast<void>(hand.tracker.Reset(target));  // a target the tracker refused: jump to it
         }
@@ -132,8 +142,20 @@ bool StartTarget(const CharacterComponent& cc, ReachComponent& rc, Hand which,
                  const HandTarget& target) {
   ReachHand& h = rc.hands[which];
   const HandState from = CurrentHand(cc, h, which);
-  if (target.track) {
-    if (!h.active || h.mode != HandMode::kTrack) {
+  if (target.body.valid()) {
+    // The same body again keeps what the last physics step said of it.
+    const bool same = h.active && h.riding && h.target.body == target.body;
+    if (!same) {
+      if (h.tracker.Reset(from) != ReachMotionStatus::kOk) return false;
+      StartWrist(cc, h, which);
+      h.ride_known = false;
+    }
+    h.riding = true;
+    h.prev_goal_ws = from.position;  // the tracker sets off from the hand
+    h.mode = HandMode::kTrack;
+    h.moving = false;
+  } else if (target.track) {
+    if (!h.active || h.mode != HandMode::kTrack || h.riding) {
       if (h.tracker.Reset(from) != ReachMotionStatus::kOk) return false;
       h.sample_count = 0;
       StartWrist(cc, h, which);
@@ -175,6 +197,7 @@ bool StartTarget(const CharacterComponent& cc, ReachComponent& rc, Hand which,
     h.mode = HandMode::kDirect;
     h.moving = false;
   }
+  if (!target.body.valid()) h.riding = false;
   h.target = target;
   h.active = true;
   h.releasing = false;
@@ -196,6 +219,7 @@ void ReleaseTarget(ReachComponent& rc, Hand which) {
   h.plan.valid = false;
   h.plan.needed = false;
   h.mode = HandMode::kDirect;
+  h.riding = false;
 }
 
 }  // namespace reach::engine_detail

@@ -72,6 +72,15 @@ struct ReachHand {
   HandTracker tracker;
   std::array<TrackSample, 3> samples{};
   int sample_count = 0;
+  // kTrack on a body (HandTarget::body): the grasp frame where the body is
+  // after this tick's physics step, world, with its velocities, and as it
+  // was at the step's start (what the tracker takes); known from the first
+  // tick with physics on.
+  bool riding = false;
+  bool ride_known = false;
+  HandState ride_ws;
+  HandState ride_from;
+  ObstacleId ride_obstacle;  // the body in the collision world: the hand may touch it
 
   // This tick's goal, world (position, velocity, acceleration, orientation,
   // angular velocity), the wrist of a position-only goal, and the goal in

@@ -287,6 +287,7 @@ struct ArmCollision {
   Eigen::Isometry3d to_world;
   ReachOutcome* out;
   LimbOutcome* ao;
+  ObstacleId held;  // the body the hand reaches for or holds: its hand may touch it
   bool operator()(const LimbSolution& candidate) const {
     const std::span<Transform> chain_ms(rc->chain_ms.data(), arm->chain.size());
     const std::span<BonePlacement> placements(rc->placements.data(), arm->chain.size());
@@ -300,10 +301,22 @@ struct ArmCollision {
     options.self = rc->settings.self_collision;
     options.clearance = rc->settings.clearance;
     options.first_contact_only = true;
-    const CollisionReport r = collision->QueryParts(
+    CollisionReport r = collision->QueryParts(
         rc->body, placements, std::span<Contact>(rc->contacts.data(), 1), options);
     ++out->collision_queries;
     if (r.status != CollisionStatus::kOk) return false;
+    if (r.collides && Excused(rc->contacts[0])) {
+      // The hand on its own object: look past that pair at every contact.
+      options.first_contact_only = false;
+      r = collision->QueryParts(rc->body, placements, rc->contacts, options);
+      ++out->collision_queries;
+      if (r.status != CollisionStatus::kOk) return false;
+      const int n = r.contact_count;
+      int k = 0;
+      while (k < n && Excused(rc->contacts[static_cast<size_t>(k)])) ++k;
+      if (k == n && !r.truncated) return true;
+      if (k < n) rc->contacts[0] = rc->contacts[static_cast<size_t>(k)];
+    }
     if (r.collides) {
       ao->part = rc->contacts[0].part;
       ao->other = rc->contacts[0].other;
@@ -311,6 +324,7 @@ struct ArmCollision {
     }
     return true;
   }
+  bool Excused(const Contact& c) const { return held.valid() && c.obstacle == held && c.bone == arm->end; }
 };
 
 // A released arm blends from where it was back to the body posture's arm,
@@ -341,6 +355,24 @@ void ReleaseArm(const CharacterComponent& cc, ReachComponent& rc, int h, double 
   ApplyLimbConfig(*cc.character, arm, blended.config, pose);
 }
 
+// Where the hand is going in the end, world: the motion's or the direct
+// target, the tracked target as last set, the body's grasp point.
+Vector3d TargetPoint(const ReachHand& hand) {
+  if (hand.mode != HandMode::kTrack) return hand.target.position_ws;
+  if (hand.riding) return hand.ride_known ? hand.ride_ws.position : hand.goal_ws.position;
+  return hand.sample_count > 0 ? hand.samples[0].position : hand.goal_ws.position;
+}
+
+void MeasureRemaining(const ReachComponent& rc, ReachOutcome* out) {
+  for (int h = 0; h < 2; ++h) {
+    const ReachHand& hand = rc.hands[h];
+    LimbOutcome& ao = out->arms[h];
+    ao.remaining = hand.active && hand.has_prev
+                       ? (hand.achieved_ws.position - TargetPoint(hand)).norm()
+                       : 0.0;
+  }
+}
+
 // Step 4: each reaching arm by analytical IK with continuity (reach_arm.cc),
 // the validity predicate being joint limits plus the collision world.
 void SolveArms(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* collision,
@@ -351,8 +383,10 @@ void SolveArms(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* colli
     ReachHand& hand = rc.hands[h];
     LimbOutcome& ao = out->arms[h];
     const LimbAdapter& arm = ch.limb(ArmOf(static_cast<Hand>(h)));
-    const ArmCollision predicate{&ch, &arm, &cc.pose, &rc, collision,
-                                 cc.model_to_world.ToIsometry(), out, &ao};
+    const ArmCollision predicate{&ch,        &arm, &cc.pose, &rc,
+                                 collision,  cc.model_to_world.ToIsometry(),
+                                 out,        &ao,
+                                 hand.riding ? hand.ride_obstacle : ObstacleId{}};
     if (!b.reaching[h]) {
       if (hand.releasing) {
         SwivelPredicate free;
@@ -440,6 +474,7 @@ void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* 
   const Behaving b = EvaluateBehaviors(rc, dt, &out);
   const bool body_free = PlaceBody(cc, rc, collision, b, dt, &out);
   SolveArms(cc, rc, collision, b, dt, &out);
+  MeasureRemaining(rc, &out);
   Summarize(body_free, &out);
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
 }

@@ -103,6 +103,94 @@ TEST(TickWithPhysics, ArmAvoidsAKinematicObstacleWhereItIsEachTick) {
   }
 }
 
+// A box on a kinematic path circling in front of the right shoulder at
+// 1 m/s (0.15 m radius, 6.7 m/s^2 toward the centre): a target on it.
+struct CirclingBox {
+  PhysicsBodyId id;
+  ObstacleId obstacle;
+};
+CirclingBox AddCirclingBox(PhysicsWorld& physics) {
+  constexpr double kRadius = 0.15, kSpeed = 1.0;
+  constexpr int kKeys = 48;
+  const Vector3d centre(-0.22, 1.15, 0.42);
+  PhysicsBodyDesc box;
+  box.name = "box";
+  box.motion = MotionType::kKinematic;
+  box.shape.half_extents = Vector3d(0.03, 0.03, 0.03);
+  const double period = 2 * kPi * kRadius / kSpeed;
+  for (int k = 0; k <= kKeys; ++k) {
+    const double a = 2 * kPi * k / kKeys;
+    box.path.push_back({period * k / kKeys,
+                        At(centre + kRadius * Vector3d(std::cos(a), std::sin(a), 0))});
+  }
+  box.path_end = PathEnd::kLoop;
+  const AddPhysicsBodyResult added = physics.AddBody(box);
+  EXPECT_TRUE(added.ok());
+  return {added.id, added.obstacle};
+}
+
+// The hand's grasp point on the box's near face (the character faces +z).
+HandTarget OnTheBox(PhysicsBodyId box) {
+  HandTarget t;
+  t.body = box;
+  t.position_ws = Vector3d(0, 0, -0.03);  // the box's frame
+  t.has_orientation = false;
+  return t;
+}
+
+// The hand intercepts the box, then stays on its grasp point within 5 mm
+// every tick at 60 Hz, the box's velocity fed forward, with collision tests
+// on (the hand may touch the box it reaches for, nothing else).
+TEST(TickWithPhysics, TargetOnABodyMovingAt1MpsIsInterceptedThenTrackedWithin5mm) {
+  CollisionWorld collision;
+  World world;
+  const Entity e = AddCharacter(world, MakeDefaultCharacterSetup(), &collision);
+  PhysicsWorld physics(collision);
+  const CirclingBox box = AddCirclingBox(physics);
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, OnTheBox(box.id)), TargetStatus::kOk);
+  int intercepted = -1;
+  double worst = 0;
+  for (int k = 0; k < 180; ++k) {
+    ASSERT_EQ(TickWithPhysics(world, physics, TickOptions{}).released, 0);
+    const LimbOutcome& arm = GetOutcome(world, e)->arms[0];
+    ASSERT_TRUE(std::isfinite(arm.remaining)) << k;
+    if (intercepted < 0 && arm.ok() && arm.remaining < 5e-3) intercepted = k;
+    if (intercepted >= 0) {
+      EXPECT_EQ(arm.status, LimbStatus::kReached) << "tick " << k;
+      worst = std::max(worst, arm.remaining);
+    }
+  }
+  ASSERT_GE(intercepted, 0);
+  EXPECT_LT(intercepted, 60);  // within a second
+  EXPECT_LT(worst, 5e-3);
+  // The box's place, as the hand saw it: the grasp point.
+  BodyState s;
+  ASSERT_EQ(physics.GetState(box.id, &s), PhysicsStatus::kOk);
+  EXPECT_LT((GetHandWorld(world, e, Hand::kRight)->effector - s.pose_ws * Vector3d(0, 0, -0.03)).norm(),
+            5e-3);
+}
+
+// A removed body releases the hand riding on it (counted in the result),
+// and a hand on a body holds still through ticks without physics.
+TEST(TickWithPhysics, RemovedTargetBodyReleasesTheHand) {
+  CollisionWorld collision;
+  World world;
+  const Entity e = AddCharacter(world, MakeDefaultCharacterSetup(), &collision);
+  PhysicsWorld physics(collision);
+  const CirclingBox box = AddCirclingBox(physics);
+  const Vector3d start = GetHandWorld(world, e, Hand::kRight)->effector;
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, OnTheBox(box.id)), TargetStatus::kOk);
+  for (int k = 0; k < 10; ++k) Tick(world, TickOptions{});  // no physics: nothing to follow
+  EXPECT_LT((GetHandWorld(world, e, Hand::kRight)->effector - start).norm(), 1e-9);
+  for (int k = 0; k < 20; ++k) ASSERT_EQ(TickWithPhysics(world, physics, TickOptions{}).released, 0);
+  ASSERT_EQ(physics.RemoveBody(box.id), PhysicsStatus::kOk);
+  EXPECT_EQ(TickWithPhysics(world, physics, TickOptions{}).released, 1);
+  EXPECT_FALSE(GetHandGoal(world, e, Hand::kRight)->active);
+  for (int k = 0; k < 30; ++k) ASSERT_EQ(TickWithPhysics(world, physics, TickOptions{}).released, 0);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  for (const Transform& t : cc->pose.model) ASSERT_TRUE(t.translation.allFinite());
+}
+
 // A ball rolled at the character's shins bounces off its legs (kinematic
 // parts) instead of passing through; the contact names the part.
 TEST(TickWithPhysics, BallRolledAtTheLegsBouncesOffAndIsReported) {
@@ -256,6 +344,8 @@ TEST(TickWithPhysics, AllocatesNothing) {
   pusher.shape.half_extents = Vector3d(0.05, 0.05, 0.05);
   pusher.pose_ws = At(Vector3d(-0.3, 1.1, 0.35));
   const PhysicsBodyId k = physics.AddBody(pusher).id;
+  // The left hands ride on the pusher (the hand may touch it).
+  for (Entity e : characters) ASSERT_EQ(SetReachTarget(world, e, Hand::kLeft, OnTheBox(k)), TargetStatus::kOk);
   ThreadPool pool(2);
   TickOptions options;
   std::mt19937_64 rng(8);

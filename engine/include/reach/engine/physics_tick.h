@@ -12,13 +12,17 @@ namespace reach {
 
 struct [[nodiscard]] PhysicsTickResult {
   StepResult physics;
+  // Hands whose target body (HandTarget::body) is no longer in the physics
+  // world: released, as by ClearReachTarget.
+  int released = 0;
   // Wall time, s; not deterministic.
   double physics_seconds = 0;
   double reach_seconds = 0;
 };
 
-// physics.Step(options.dt), then Tick(world, options) with the physics
-// world's collision world (options.collision is replaced by it). Serial and
+// physics.Step(options.dt); the targets on bodies moved to where their
+// bodies are now; then Tick(world, options) with the physics world's
+// collision world (options.collision is replaced by it). Serial and
 // parallel (options.pool) reach ticks give identical poses and bodies.
 // Allocates nothing.
 PhysicsTickResult TickWithPhysics(World& world, PhysicsWorld& physics, const TickOptions& options);

@@ -46,6 +46,7 @@
 #include <Eigen/Geometry>
 
 #include "reach/engine/collision_world.h"
+#include "reach/engine/physics_id.h"
 
 namespace reach {
 
@@ -125,13 +126,6 @@ struct PhysicsBodyDesc {
   PathEnd path_end = PathEnd::kHold;
 };
 
-// index + generation; a default id is invalid.
-struct PhysicsBodyId {
-  uint32_t index = 0;
-  uint32_t generation = 0;  // 0 never names a body
-  bool valid() const { return generation != 0; }
-  friend bool operator==(PhysicsBodyId, PhysicsBodyId) = default;
-};
 
 struct [[nodiscard]] AddPhysicsBodyResult {
   PhysicsStatus status = PhysicsStatus::kInvalidInput;

@@ -41,6 +41,7 @@
 
 #include "reach/engine/character.h"
 #include "reach/engine/collision_world.h"
+#include "reach/engine/physics_id.h"
 #include "reach/engine/pose.h"
 #include "reach/engine/thread_pool.h"
 #include "reach/engine/transform.h"
@@ -90,6 +91,15 @@ struct HandTarget {
   // from the positions set frame by frame.
   bool has_velocity = false;
   Eigen::Vector3d velocity_ws = Eigen::Vector3d::Zero();
+  // The target rides on this body of the PhysicsWorld given to
+  // TickWithPhysics (physics_tick.h): position_ws and orientation_ws are then
+  // the grasp frame in the body's frame, and each tick the hand follows the
+  // body as a tracked target with the body's own velocity fed forward, so a
+  // moving object is intercepted rather than chased (`track`, `animate`,
+  // `duration` and `velocity_ws` are not used). The hand holds still until
+  // the first tick with physics; a removed body releases the hand
+  // (PhysicsTickResult::released). Invalid: a world-space target.
+  PhysicsBodyId body;
 };
 
 struct ReachSettings {
@@ -158,6 +168,10 @@ struct LimbOutcome {
   // and the hand's orientation from the one asked, rad (soft orientation).
   double distance = 0;
   double orientation_error = 0;
+  // Arms: how far the effector is from the target itself, m: the motion's
+  // end, the tracked target as last set, the body's grasp point. What is
+  // left of the reach (`distance` is from this tick's goal on the way).
+  double remaining = 0;
   // Arms: the reach motion's speed this tick as a fraction of its own (< 1:
   // slowed for the elbow to get across, SwivelPlan), and whether the swivel
   // follows a look-ahead plan.
