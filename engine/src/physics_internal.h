@@ -31,12 +31,19 @@ class PairFilter final : public btOverlapFilterCallback {
   bool needBroadphaseCollision(btBroadphaseProxy* a, btBroadphaseProxy* b) const override;
 };
 
+struct BodySlot;
+
 // No narrow phase between two static or kinematic objects (a held body and
 // the table, a character and a kinematic obstacle): nothing would respond.
+// Nor between a character's part and a body whose obstacle the collision
+// world's filter skips for that part (CollisionWorld::SetObstaclePairEnabled:
+// a hand on the object it takes does not push it).
 class Dispatcher final : public btCollisionDispatcher {
  public:
   explicit Dispatcher(btCollisionConfiguration* config) : btCollisionDispatcher(config) {}
   bool needsCollision(const btCollisionObject* a, const btCollisionObject* b) override;
+  const CollisionWorld* collision = nullptr;
+  const std::vector<BodySlot>* slots = nullptr;
 };
 
 struct BodySlot {

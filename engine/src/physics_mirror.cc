@@ -24,6 +24,19 @@ bool PairFilter::needBroadphaseCollision(btBroadphaseProxy* a, btBroadphaseProxy
 
 bool Dispatcher::needsCollision(const btCollisionObject* a, const btCollisionObject* b) {
   if (a->isStaticOrKinematicObject() && b->isStaticOrKinematicObject()) return false;
+  if (collision != nullptr && slots != nullptr) {
+    const bool a_part = a->getUserIndex() == kRoleCharacter;
+    const btCollisionObject* part = a_part ? a : b;
+    const btCollisionObject* body = a_part ? b : a;
+    if (part->getUserIndex() == kRoleCharacter && body->getUserIndex() == kRoleBody) {
+      const auto slot = static_cast<size_t>(body->getUserIndex2());
+      const CharacterBodyId character{static_cast<uint32_t>(part->getUserIndex2())};
+      if (slot < slots->size() &&
+          !collision->ObstaclePairEnabled(character, part->getUserIndex3(), (*slots)[slot].obstacle)) {
+        return false;
+      }
+    }
+  }
   return btCollisionDispatcher::needsCollision(a, b);
 }
 

@@ -9,54 +9,217 @@
 namespace reach {
 namespace {
 
+using Eigen::Isometry3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-// Each hand riding on a body gets its grasp frame where the body is after
-// this step, with the grasp point's velocity (the body origin's plus the
-// turn's) and its acceleration from the last tick's velocity. Returns how
-// many hands lost their body and were released.
-int FollowBodies(World& world, const PhysicsWorld& physics, double dt) {
+// The hand's grasp frame on its body where the body is after this step,
+// with the grasp point's velocity (the body origin's plus the turn's) and its
+// acceleration from the last tick's velocity. False: the body is gone.
+bool FollowBody(const PhysicsWorld& physics, double dt, ReachHand& hand) {
+  BodyState s;
+  if (physics.GetState(hand.target.body, &s) != PhysicsStatus::kOk) return false;
+  hand.ride_obstacle = physics.Obstacle(hand.target.body);
+  HandState& g = hand.ride_ws;
+  const bool known = hand.ride_known;
+  hand.ride_from = g;
+  g.position = s.pose_ws * hand.target.position_ws;
+  g.velocity = s.linear_velocity_ws + s.angular_velocity_ws.cross(g.position - s.pose_ws.translation());
+  g.acceleration = known && dt > 0 ? Vector3d((g.velocity - hand.ride_from.velocity) / dt)
+                                   : Vector3d::Zero();
+  if (hand.target.has_orientation) {
+    g.orientation = (Quaterniond(s.pose_ws.linear()) * hand.target.orientation_ws).normalized();
+    g.angular_velocity = s.angular_velocity_ws;
+  } else {
+    g.orientation = hand.tracker.state().orientation;
+    g.angular_velocity.setZero();
+  }
+  hand.ride_known = IsFinite(g.position) && IsFinite(g.velocity) && IsFinite(g.acceleration) &&
+                    IsFinite(g.angular_velocity);
+  // The step's start: last tick's state, with the acceleration over the
+  // step (the first tick has none: now's).
+  if (!known || !hand.ride_known) hand.ride_from = g;
+  hand.ride_from.acceleration = g.acceleration;
+  return true;
+}
+
+// Whether the parts of the hand (its bone's and those below) meet `obstacle`.
+void SetHandMeets(CollisionWorld& collision, const CharacterComponent& cc, const ReachComponent& rc,
+                  Hand hand, ObstacleId obstacle, bool meets) {
+  const Skeleton& sk = cc.character->skeleton();
+  const int end = cc.character->limb(ArmOf(hand)).end;
+  const int parts = collision.PartCount(rc.body);
+  for (int p = 0; p < parts; ++p) {
+    int bone = collision.PartBone(rc.body, p);
+    while (bone >= 0 && bone != end) bone = sk.parent(bone);
+    if (bone == end) static_cast<void>(collision.SetObstaclePairEnabled(rc.body, p, obstacle, meets));
+  }
+}
+
+// The hand touches the body it rides on or holds without a contact, in the
+// reach's queries and in the simulation (it does not push it away). Let go,
+// it meets the body again once kClear away from it.
+constexpr double kClear = 0.15;  // m, from the hand to the body's origin
+void UpdateTouching(PhysicsWorld& physics, const CharacterComponent& cc, ReachComponent& rc, Hand which) {
+  ReachHand& hand = rc.hands[which];
+  if (!rc.body.valid()) return;
+  CollisionWorld& collision = physics.collision();
+  const PhysicsBodyId want = hand.held.valid() ? hand.held
+                             : hand.active && hand.riding ? hand.target.body
+                                                          : PhysicsBodyId{};
+  if (hand.touching_body == want) return;
+  if (hand.touching_body.valid()) {
+    BodyState s;
+    const bool gone = physics.GetState(hand.touching_body, &s) != PhysicsStatus::kOk;
+    const bool clear = gone || (hand.achieved_ws.position - s.pose_ws.translation()).norm() > kClear;
+    if (!clear && !want.valid()) return;  // still in it: not yet
+    if (!gone) SetHandMeets(collision, cc, rc, which, hand.touching, true);
+    hand.touching_body = {};
+    hand.touching = {};
+  }
+  if (!want.valid()) return;
+  hand.touching_body = want;
+  hand.touching = physics.Obstacle(want);
+  SetHandMeets(collision, cc, rc, which, hand.touching, false);
+}
+
+// The hands' targets on bodies where the bodies are now, and what the hands
+// may touch. Returns how many hands lost their target body and were
+// released.
+int FollowBodies(World& world, PhysicsWorld& physics, double dt) {
   int released = 0;
-  World::IterationLock<ReachComponent> lock(world);
-  for (ReachComponent& rc : world.Components<ReachComponent>()) {
+  World::IterationLock<CharacterComponent, ReachComponent> lock(world);
+  const std::span<const Entity> entities = world.EntitiesWith<ReachComponent>();
+  const std::span<ReachComponent> reach = world.Components<ReachComponent>();
+  for (size_t i = 0; i < entities.size(); ++i) {
+    const CharacterComponent* cc = world.Get<CharacterComponent>(entities[i]);
+    if (cc == nullptr) continue;
+    ReachComponent& rc = reach[i];
     for (int h = 0; h < 2; ++h) {
       ReachHand& hand = rc.hands[h];
-      if (!hand.active || !hand.riding) continue;
-      BodyState s;
-      if (physics.GetState(hand.target.body, &s) != PhysicsStatus::kOk) {
+      if (hand.active && hand.riding && !FollowBody(physics, dt, hand)) {
         engine_detail::ReleaseTarget(rc, static_cast<Hand>(h));
         ++released;
-        continue;
       }
-      hand.ride_obstacle = physics.Obstacle(hand.target.body);
-      HandState& g = hand.ride_ws;
-      const bool known = hand.ride_known;
-      hand.ride_from = g;
-      g.position = s.pose_ws * hand.target.position_ws;
-      g.velocity = s.linear_velocity_ws +
-                   s.angular_velocity_ws.cross(g.position - s.pose_ws.translation());
-      g.acceleration = known && dt > 0 ? Vector3d((g.velocity - hand.ride_from.velocity) / dt)
-                                       : Vector3d::Zero();
-      if (hand.target.has_orientation) {
-        g.orientation = (Quaterniond(s.pose_ws.linear()) * hand.target.orientation_ws).normalized();
-        g.angular_velocity = s.angular_velocity_ws;
-      } else {
-        g.orientation = hand.tracker.state().orientation;
-        g.angular_velocity.setZero();
-      }
-      hand.ride_known = IsFinite(g.position) && IsFinite(g.velocity) && IsFinite(g.acceleration) &&
-                        IsFinite(g.angular_velocity);
-      // The step's start: last tick's state, with the acceleration over the
-      // step (the first tick has none: now's).
-      if (!known || !hand.ride_known) hand.ride_from = g;
-      hand.ride_from.acceleration = g.acceleration;
+      UpdateTouching(physics, *cc, rc, static_cast<Hand>(h));
     }
   }
   return released;
 }
 
+// The hand's bone, world.
+Isometry3d BoneWorld(const CharacterComponent& cc, Hand hand) {
+  const int bone = cc.character->limb(ArmOf(hand)).end;
+  return cc.model_to_world.ToIsometry() * cc.pose.model[static_cast<size_t>(bone)].ToIsometry();
+}
+
+bool HeldByAnyone(World& world, PhysicsBodyId body) {
+  for (const ReachComponent& rc : world.Components<ReachComponent>()) {
+    if (rc.hands[0].held == body || rc.hands[1].held == body) return true;
+  }
+  return false;
+}
+
+// Each held body where its hand's bone carries it now. Returns how many held
+// bodies were gone (removed from the physics world, which detached them).
+int PlaceHeld(World& world, PhysicsWorld& physics) {
+  int dropped = 0;
+  World::IterationLock<CharacterComponent, ReachComponent> lock(world);
+  const std::span<const Entity> entities = world.EntitiesWith<ReachComponent>();
+  const std::span<ReachComponent> reach = world.Components<ReachComponent>();
+  for (size_t i = 0; i < entities.size(); ++i) {
+    const CharacterComponent* cc = world.Get<CharacterComponent>(entities[i]);
+    for (int h = 0; h < 2; ++h) {
+      ReachHand& hand = reach[i].hands[h];
+      if (!hand.held.valid()) continue;
+      if (cc == nullptr || !physics.Contains(hand.held)) {
+        hand.held = {};
+        ++dropped;
+        continue;
+      }
+      // A pose the physics world refuses (not finite) leaves the body where it was.
+      static_cast<void>(physics.SetTransform(hand.held, BoneWorld(*cc, static_cast<Hand>(h)) * hand.held_in_bone));
+    }
+  }
+  return dropped;
+}
+
 }  // namespace
+
+const char* ToString(GraspStatus status) {
+  switch (status) {
+    case GraspStatus::kOk: return "ok";
+    case GraspStatus::kStaleEntity: return "stale_entity";
+    case GraspStatus::kStaleBody: return "stale_body";
+    case GraspStatus::kNotThere: return "not_there";
+    case GraspStatus::kTooHeavy: return "too_heavy";
+    case GraspStatus::kWrongMotion: return "wrong_motion";
+    case GraspStatus::kBusy: return "busy";
+    case GraspStatus::kNotHeld: return "not_held";
+  }
+  return "unknown";
+}
+
+GraspStatus Grasp(World& world, Entity entity, Hand which, PhysicsWorld& physics, PhysicsBodyId body) {
+  ReachComponent* rc = world.Get<ReachComponent>(entity);
+  const CharacterComponent* cc = world.Get<CharacterComponent>(entity);
+  if (rc == nullptr || cc == nullptr || !rc->body.valid()) return GraspStatus::kStaleEntity;
+  BodyState s;
+  if (physics.GetState(body, &s) != PhysicsStatus::kOk) return GraspStatus::kStaleBody;
+  if (s.motion == MotionType::kStatic) return GraspStatus::kWrongMotion;
+  ReachHand& h = rc->hands[which];
+  if (h.held.valid() || HeldByAnyone(world, body)) return GraspStatus::kBusy;
+  if (physics.mass(body) > rc->settings.max_grasp_mass) return GraspStatus::kTooHeavy;
+  if (!h.active || !h.riding || h.target.body != body || !h.ride_known || !h.has_prev ||
+      (h.achieved_ws.position - h.ride_ws.position).norm() > rc->settings.grasp_reach) {
+    return GraspStatus::kNotThere;
+  }
+  const int bone = cc->character->limb(ArmOf(which)).end;
+  const Isometry3d in_bone = BoneWorld(*cc, which).inverse() * s.pose_ws;
+  CollisionWorld& collision = physics.collision();
+  const ObstacleId obstacle = physics.Obstacle(body);
+  if (!collision.AttachObstacle(rc->body, obstacle, bone, in_bone).ok()) return GraspStatus::kStaleEntity;
+  // Kinematic (a path or a kinematic target stops), where it is.
+  if (physics.SetMotionType(body, MotionType::kKinematic) != PhysicsStatus::kOk) {
+    static_cast<void>(collision.DetachObstacle(rc->body, obstacle));
+    return GraspStatus::kWrongMotion;
+  }
+  h.held = body;
+  h.held_in_bone = in_bone;
+  // The hand stays where it took the body until the game moves it.
+  HandTarget here;
+  here.position_ws = h.achieved_ws.position;
+  here.orientation_ws = h.achieved_ws.orientation;
+  here.has_orientation = h.target.has_orientation;
+  here.animate = false;
+  static_cast<void>(engine_detail::StartTarget(*cc, *rc, which, here));  // finite: the hand's own
+  return GraspStatus::kOk;
+}
+
+GraspStatus ReleaseGrasp(World& world, Entity entity, Hand which, PhysicsWorld& physics) {
+  ReachComponent* rc = world.Get<ReachComponent>(entity);
+  if (rc == nullptr || world.Get<CharacterComponent>(entity) == nullptr) return GraspStatus::kStaleEntity;
+  ReachHand& h = rc->hands[which];
+  if (!h.held.valid()) return GraspStatus::kNotHeld;
+  const PhysicsBodyId body = h.held;
+  h.held = {};
+  BodyState s;
+  if (physics.GetState(body, &s) != PhysicsStatus::kOk) return GraspStatus::kStaleBody;
+  static_cast<void>(physics.collision().DetachObstacle(rc->body, physics.Obstacle(body)));
+  if (!(physics.mass(body) > 0)) return GraspStatus::kOk;  // stays kinematic
+  // The body frame's origin moves with the hand (its velocity plus the turn's).
+  const Vector3d w = h.achieved_ws.angular_velocity;
+  const Vector3d v = h.achieved_ws.velocity + w.cross(s.pose_ws.translation() - h.achieved_ws.position);
+  if (physics.SetMotionType(body, MotionType::kDynamic, v, w) != PhysicsStatus::kOk) {
+    static_cast<void>(physics.SetMotionType(body, MotionType::kDynamic));  // speeds beyond the limits: at rest
+  }
+  return GraspStatus::kOk;
+}
+
+PhysicsBodyId HeldBody(const World& world, Entity entity, Hand hand) {
+  const ReachComponent* rc = world.Get<ReachComponent>(entity);
+  return rc == nullptr ? PhysicsBodyId{} : rc->hands[hand].held;
+}
 
 PhysicsTickResult TickWithPhysics(World& world, PhysicsWorld& physics, const TickOptions& options) {
   using Clock = std::chrono::steady_clock;
@@ -68,6 +231,7 @@ PhysicsTickResult TickWithPhysics(World& world, PhysicsWorld& physics, const Tic
   TickOptions reach_options = options;
   reach_options.collision = &physics.collision();
   Tick(world, reach_options);
+  r.dropped = PlaceHeld(world, physics);
   r.physics_seconds = std::chrono::duration<double>(stepped - start).count();
   r.reach_seconds = std::chrono::duration<double>(Clock::now() - stepped).count();
   return r;

@@ -147,6 +147,8 @@ PhysicsWorld::Impl::Impl(CollisionWorld& world, const PhysicsSettings& s)
   dynamics.setGravity(ToBt(settings.gravity_ws));
   dynamics.getSolverInfo().m_numIterations = settings.solver_iterations;
   dynamics.getPairCache()->setOverlapFilterCallback(&pair_filter);
+  dispatcher.collision = collision;
+  dispatcher.slots = &slots;
   physics_detail::InstallEdgeCallback();
   // Bullet's swept tests skip hits whose motion along the normal is less
   // than this (0.04 m by default: more than a small body's whole size).

@@ -75,6 +75,8 @@ const char* SettingsError(const ReachSettings& st) {
   if (!IsValid(st.catch_up)) return "catch_up out of range";
   if (!IsValid(st.tracking)) return "tracking out of range";
   if (!IsFinite(st.release_time) || st.release_time < 0) return "release_time must be finite and >= 0";
+  if (!IsFinite(st.max_grasp_mass) || st.max_grasp_mass <= 0) return "max_grasp_mass must be finite and > 0";
+  if (!IsFinite(st.grasp_reach) || st.grasp_reach < 0) return "grasp_reach must be finite and >= 0";
   return nullptr;
 }
 

@@ -80,7 +80,15 @@ struct ReachHand {
   bool ride_known = false;
   HandState ride_ws;
   HandState ride_from;
-  ObstacleId ride_obstacle;  // the body in the collision world: the hand may touch it
+  ObstacleId ride_obstacle;  // the body in the collision world
+  // The obstacle the hand's parts skip (CollisionWorld::SetObstaclePairEnabled):
+  // the body it rides on or holds, until the hand is clear of it.
+  ObstacleId touching;
+  PhysicsBodyId touching_body;
+  // Grasp: the body the hand holds (kinematic, attached to the hand's bone
+  // in the collision world) and its frame in the bone's.
+  PhysicsBodyId held;
+  Eigen::Isometry3d held_in_bone = Eigen::Isometry3d::Identity();
 
   // This tick's goal, world (position, velocity, acceleration, orientation,
   // angular velocity), the wrist of a position-only goal, and the goal in

@@ -287,7 +287,6 @@ struct ArmCollision {
   Eigen::Isometry3d to_world;
   ReachOutcome* out;
   LimbOutcome* ao;
-  ObstacleId held;  // the body the hand reaches for or holds: its hand may touch it
   bool operator()(const LimbSolution& candidate) const {
     const std::span<Transform> chain_ms(rc->chain_ms.data(), arm->chain.size());
     const std::span<BonePlacement> placements(rc->placements.data(), arm->chain.size());
@@ -301,22 +300,10 @@ struct ArmCollision {
     options.self = rc->settings.self_collision;
     options.clearance = rc->settings.clearance;
     options.first_contact_only = true;
-    CollisionReport r = collision->QueryParts(
+    const CollisionReport r = collision->QueryParts(
         rc->body, placements, std::span<Contact>(rc->contacts.data(), 1), options);
     ++out->collision_queries;
     if (r.status != CollisionStatus::kOk) return false;
-    if (r.collides && Excused(rc->contacts[0])) {
-      // The hand on its own object: look past that pair at every contact.
-      options.first_contact_only = false;
-      r = collision->QueryParts(rc->body, placements, rc->contacts, options);
-      ++out->collision_queries;
-      if (r.status != CollisionStatus::kOk) return false;
-      const int n = r.contact_count;
-      int k = 0;
-      while (k < n && Excused(rc->contacts[static_cast<size_t>(k)])) ++k;
-      if (k == n && !r.truncated) return true;
-      if (k < n) rc->contacts[0] = rc->contacts[static_cast<size_t>(k)];
-    }
     if (r.collides) {
       ao->part = rc->contacts[0].part;
       ao->other = rc->contacts[0].other;
@@ -324,7 +311,6 @@ struct ArmCollision {
     }
     return true;
   }
-  bool Excused(const Contact& c) const { return held.valid() && c.obstacle == held && c.bone == arm->end; }
 };
 
 // A released arm blends from where it was back to the body posture's arm,
@@ -383,10 +369,8 @@ void SolveArms(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* colli
     ReachHand& hand = rc.hands[h];
     LimbOutcome& ao = out->arms[h];
     const LimbAdapter& arm = ch.limb(ArmOf(static_cast<Hand>(h)));
-    const ArmCollision predicate{&ch,        &arm, &cc.pose, &rc,
-                                 collision,  cc.model_to_world.ToIsometry(),
-                                 out,        &ao,
-                                 hand.riding ? hand.ride_obstacle : ObstacleId{}};
+    const ArmCollision predicate{&ch, &arm, &cc.pose, &rc, collision,
+                                 cc.model_to_world.ToIsometry(), out, &ao};
     if (!b.reaching[h]) {
       if (hand.releasing) {
         SwivelPredicate free;

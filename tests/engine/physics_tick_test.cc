@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -129,11 +131,12 @@ CirclingBox AddCirclingBox(PhysicsWorld& physics) {
   return {added.id, added.obstacle};
 }
 
-// The hand's grasp point on the box's near face (the character faces +z).
-HandTarget OnTheBox(PhysicsBodyId box) {
+// The hand's grasp point on a box, in the box's frame: by default its near
+// face (the character faces +z).
+HandTarget OnTheBox(PhysicsBodyId box, const Vector3d& grasp = Vector3d(0, 0, -0.03)) {
   HandTarget t;
   t.body = box;
-  t.position_ws = Vector3d(0, 0, -0.03);  // the box's frame
+  t.position_ws = grasp;
   t.has_orientation = false;
   return t;
 }
@@ -189,6 +192,145 @@ TEST(TickWithPhysics, RemovedTargetBodyReleasesTheHand) {
   for (int k = 0; k < 30; ++k) ASSERT_EQ(TickWithPhysics(world, physics, TickOptions{}).released, 0);
   const CharacterComponent* cc = world.Get<CharacterComponent>(e);
   for (const Transform& t : cc->pose.model) ASSERT_TRUE(t.translation.allFinite());
+}
+
+// A table in front of the character and an 8 cm box on it, dynamic; the
+// right hand goes to the box's top and takes it.
+struct TableScene {
+  CollisionWorld collision;
+  World world;
+  Entity e;
+  std::unique_ptr<PhysicsWorld> physics;
+  PhysicsBodyId box;
+};
+constexpr double kTableTop = 0.95;
+void MakeTableScene(TableScene* t, double box_mass = 0.5) {
+  (void)t->collision.AddBox("table", At(Vector3d(-0.15, kTableTop - 0.02, 0.59)), Vector3d(0.35, 0.02, 0.2));
+  t->e = AddCharacter(t->world, MakeDefaultCharacterSetup(), &t->collision);
+  t->physics = std::make_unique<PhysicsWorld>(t->collision);
+  PhysicsBodyDesc box;
+  box.name = "box";
+  box.motion = MotionType::kDynamic;
+  box.mass = box_mass;
+  box.shape.half_extents = Vector3d(0.04, 0.04, 0.04);
+  box.pose_ws = At(Vector3d(-0.2, kTableTop + 0.04, 0.45));
+  const AddPhysicsBodyResult added = t->physics->AddBody(box);
+  ASSERT_TRUE(added.ok());
+  t->box = added.id;
+}
+
+// Brings the hand above the box (a straight path from the hanging hand
+// would cut the table's edge), then rides on the box's top until within
+// grasp reach of it.
+bool ReachTheBox(TableScene& t) {
+  BodyState s;
+  if (t.physics->GetState(t.box, &s) != PhysicsStatus::kOk) return false;
+  HandTarget above;
+  above.position_ws = s.pose_ws.translation() + Vector3d(0, 0.15, 0);
+  above.has_orientation = false;
+  if (SetReachTarget(t.world, t.e, Hand::kRight, above) != TargetStatus::kOk) return false;
+  for (int k = 0; k < 60; ++k) (void)TickWithPhysics(t.world, *t.physics, TickOptions{});
+  if (SetReachTarget(t.world, t.e, Hand::kRight, OnTheBox(t.box, Vector3d(0, 0.04, 0))) !=
+      TargetStatus::kOk) {
+    return false;
+  }
+  for (int k = 0; k < 120; ++k) {
+    (void)TickWithPhysics(t.world, *t.physics, TickOptions{});
+    const LimbOutcome& arm = GetOutcome(t.world, t.e)->arms[0];
+    if (arm.ok() && arm.remaining < 1e-3) return true;
+  }
+  return false;
+}
+
+Isometry3d RightHandBone(const World& world, Entity e) {
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const int bone = cc->character->limb(LimbKind::kRightArm).end;
+  return cc->model_to_world.ToIsometry() * cc->pose.model[static_cast<size_t>(bone)].ToIsometry();
+}
+
+// Taken, the box is carried up and across, exactly with the hand's bone
+// every tick; let go above the table, it falls, settles within 2 s and then
+// stays within 1 mm.
+TEST(Grasp, AHeldBodyFollowsItsHandThenSettlesWhereItIsLetGo) {
+  TableScene t;
+  MakeTableScene(&t);
+  ASSERT_TRUE(ReachTheBox(t));
+  ASSERT_EQ(Grasp(t.world, t.e, Hand::kRight, *t.physics, t.box), GraspStatus::kOk);
+  EXPECT_EQ(HeldBody(t.world, t.e, Hand::kRight), t.box);
+  BodyState s;
+  ASSERT_EQ(t.physics->GetState(t.box, &s), PhysicsStatus::kOk);
+  EXPECT_EQ(s.motion, MotionType::kKinematic);
+  const Isometry3d in_bone = RightHandBone(t.world, t.e).inverse() * s.pose_ws;
+  HandTarget carry;
+  carry.position_ws = GetHandWorld(t.world, t.e, Hand::kRight)->effector + Vector3d(0.15, 0.12, 0);
+  carry.has_orientation = false;
+  carry.duration = 0.8;
+  ASSERT_EQ(SetReachTarget(t.world, t.e, Hand::kRight, carry), TargetStatus::kOk);
+  double worst = 0, moved = 0;
+  const Vector3d start = s.pose_ws.translation();
+  for (int k = 0; k < 60; ++k) {
+    ASSERT_EQ(TickWithPhysics(t.world, *t.physics, TickOptions{}).dropped, 0);
+    ASSERT_EQ(t.physics->GetState(t.box, &s), PhysicsStatus::kOk);
+    const Isometry3d now = RightHandBone(t.world, t.e).inverse() * s.pose_ws;
+    worst = std::max(worst, (now.translation() - in_bone.translation()).norm());
+    moved = std::max(moved, (s.pose_ws.translation() - start).norm());
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(moved, 0.1);
+  ASSERT_EQ(GetOutcome(t.world, t.e)->arms[0].status, LimbStatus::kReached);
+  ASSERT_EQ(ReleaseGrasp(t.world, t.e, Hand::kRight, *t.physics), GraspStatus::kOk);
+  EXPECT_FALSE(HeldBody(t.world, t.e, Hand::kRight).valid());
+  ASSERT_EQ(ClearReachTarget(t.world, t.e, Hand::kRight), TargetStatus::kOk);
+  for (int k = 0; k < 120; ++k) (void)TickWithPhysics(t.world, *t.physics, TickOptions{});
+  ASSERT_EQ(t.physics->GetState(t.box, &s), PhysicsStatus::kOk);
+  EXPECT_EQ(s.motion, MotionType::kDynamic);
+  const Vector3d settled = s.pose_ws.translation();
+  EXPECT_NEAR(settled.y(), kTableTop + 0.04, 2e-3);  // on the table
+  for (int k = 0; k < 60; ++k) {
+    (void)TickWithPhysics(t.world, *t.physics, TickOptions{});
+    ASSERT_EQ(t.physics->GetState(t.box, &s), PhysicsStatus::kOk);
+    EXPECT_LT((s.pose_ws.translation() - settled).norm(), 1e-3) << k;
+  }
+}
+
+// Every refusal has its status, and none changes the body or the hand.
+TEST(Grasp, RefusalsSayWhy) {
+  TableScene t;
+  MakeTableScene(&t);
+  PhysicsWorld& physics = *t.physics;
+  EXPECT_EQ(Grasp(t.world, t.e, Hand::kRight, physics, t.box), GraspStatus::kNotThere);  // not on its way
+  EXPECT_EQ(Grasp(t.world, t.e, Hand::kRight, physics, PhysicsBodyId{}), GraspStatus::kStaleBody);
+  EXPECT_EQ(Grasp(t.world, Entity{}, Hand::kRight, physics, t.box), GraspStatus::kStaleEntity);
+  EXPECT_EQ(ReleaseGrasp(t.world, t.e, Hand::kRight, physics), GraspStatus::kNotHeld);
+  PhysicsBodyDesc wall;
+  wall.name = "wall";
+  wall.motion = MotionType::kStatic;
+  wall.shape.half_extents = Vector3d(0.1, 0.1, 0.1);
+  wall.pose_ws = At(Vector3d(1.5, 1, 1.5));
+  const PhysicsBodyId fixed = physics.AddBody(wall).id;
+  EXPECT_EQ(Grasp(t.world, t.e, Hand::kRight, physics, fixed), GraspStatus::kWrongMotion);
+  ReachSettings light = *GetReachSettings(t.world, t.e);
+  light.max_grasp_mass = 0.25;
+  ASSERT_EQ(SetReachSettings(t.world, t.e, light), TargetStatus::kOk);
+  ASSERT_TRUE(ReachTheBox(t));
+  EXPECT_EQ(Grasp(t.world, t.e, Hand::kRight, physics, t.box), GraspStatus::kTooHeavy);
+  light.max_grasp_mass = 25;
+  ASSERT_EQ(SetReachSettings(t.world, t.e, light), TargetStatus::kOk);
+  BodyState s;
+  ASSERT_EQ(physics.GetState(t.box, &s), PhysicsStatus::kOk);
+  EXPECT_EQ(s.motion, MotionType::kDynamic);  // the refusals left it alone
+  ASSERT_EQ(Grasp(t.world, t.e, Hand::kRight, physics, t.box), GraspStatus::kOk);
+  EXPECT_EQ(Grasp(t.world, t.e, Hand::kRight, physics, t.box), GraspStatus::kBusy);
+  EXPECT_EQ(Grasp(t.world, t.e, Hand::kLeft, physics, t.box), GraspStatus::kBusy);
+  light.max_grasp_mass = std::nan("");
+  EXPECT_EQ(SetReachSettings(t.world, t.e, light), TargetStatus::kInvalidSettings);
+  // A held body removed: the hand lets it go, counted once.
+  ASSERT_EQ(physics.RemoveBody(t.box), PhysicsStatus::kOk);
+  EXPECT_EQ(TickWithPhysics(t.world, physics, TickOptions{}).dropped, 1);
+  EXPECT_FALSE(HeldBody(t.world, t.e, Hand::kRight).valid());
+  for (int k = 0; k < 30; ++k) ASSERT_EQ(TickWithPhysics(t.world, physics, TickOptions{}).dropped, 0);
+  const CharacterComponent* cc = t.world.Get<CharacterComponent>(t.e);
+  for (const Transform& x : cc->pose.model) ASSERT_TRUE(x.translation.allFinite());
 }
 
 // A ball rolled at the character's shins bounces off its legs (kinematic

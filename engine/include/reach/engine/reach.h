@@ -147,6 +147,10 @@ struct ReachSettings {
   // ClearReachTarget: the arm blends back to the body posture over this
   // long, s, >= 0 (0: at once).
   double release_time = 0.4;
+  // Grasp (physics_tick.h): the heaviest body a hand takes, kg, > 0, and how
+  // near its grasp point the hand must be, m, >= 0.
+  double max_grasp_mass = 25;
+  double grasp_reach = 0.01;
 };
 
 // Which part of the tick an outcome is about.
