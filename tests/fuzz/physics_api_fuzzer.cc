@@ -3,21 +3,28 @@
 // motion, mass, material, pose, velocities and path (NaN, Inf, negative,
 // huge and zero values included), removed (through the physics world or the
 // collision world), moved, switched between kinematic and dynamic, stepped
-// with any dt; a character's body posed anywhere; ids stale or made up.
+// with any dt; a character's body posed anywhere; ids stale or made up; a
+// reaching character (the default one) whose hands ride on bodies, grasp
+// them and let them go, ticked with physics.
 // Checks, after every call:
 //   - a call returns a status, never crashes; AddBody's is CheckBodyDesc's;
 //   - every live body reads back with a rigid pose and finite velocities
 //     (never a NaN pose), and the collision world has its obstacle exactly
 //     where the body is;
 //   - removed and made-up ids are stale (kStaleId) everywhere;
-//   - Step's substeps are within max_substeps, its remainder in [0, fixed_dt).
+//   - Step's substeps are within max_substeps, its remainder in [0, fixed_dt);
+//   - the reaching character's pose stays finite; a hand holds a live,
+//     kinematic body, or none; Grasp and ReleaseGrasp agree with HeldBody.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "fuzz_input.h"
 #include "reach/engine/collision_world.h"
+#include "reach/engine/default_character.h"
+#include "reach/engine/physics_tick.h"
 #include "reach/engine/physics_world.h"
 
 namespace {
@@ -87,6 +94,8 @@ struct Case {
   CharacterBodyId character;
   std::vector<Eigen::Isometry3d> bones;
   std::vector<PhysicsBodyId> live, dead;
+  std::unique_ptr<World> world;  // the reaching character's, made when first used
+  Entity reacher;
 };
 
 void CheckBodies(const Case& c, const PhysicsWorld& physics) {
@@ -156,6 +165,71 @@ void Step(FuzzReader& in, PhysicsWorld& physics) {
   FUZZ_CHECK(std::isfinite(r.dropped) && r.dropped >= 0, "dropped %g", r.dropped);
 }
 
+void CheckReacher(const Case& c, const PhysicsWorld& physics) {
+  const CharacterComponent* cc = c.world->Get<CharacterComponent>(c.reacher);
+  FUZZ_CHECK(cc != nullptr, "the reaching character is gone");
+  for (const Transform& t : cc->pose.model) {
+    FUZZ_CHECK(t.translation.allFinite() && t.rotation.coeffs().allFinite(), "a NaN pose");
+  }
+  for (const Hand h : {Hand::kRight, Hand::kLeft}) {
+    const PhysicsBodyId held = HeldBody(*c.world, c.reacher, h);
+    if (!held.valid()) continue;
+    BodyState s;
+    FUZZ_CHECK(physics.GetState(held, &s) == PhysicsStatus::kOk, "a hand holds a removed body");
+    FUZZ_CHECK(s.motion == MotionType::kKinematic, "a held body is %s", ToString(s.motion));
+  }
+}
+
+// The reaching character: a hand's target on a body (any grasp frame, NaN
+// included), a tick with physics, a grasp, a release.
+void Reach(FuzzReader& in, Case& c, PhysicsWorld& physics) {
+  if (c.world == nullptr) {
+    c.world = std::make_unique<World>();
+    c.reacher = AddCharacter(*c.world, MakeDefaultCharacterSetup(), &c.collision);
+  }
+  World& world = *c.world;
+  const Hand hand = in.Bool() ? Hand::kRight : Hand::kLeft;
+  switch (in.Byte() % 5) {
+    case 0: {
+      HandTarget t;
+      t.body = Pick(in, c);
+      t.position_ws = Vec(in, -0.3, 0.3);
+      t.has_orientation = in.Bool();
+      const Eigen::Quaterniond q(in.Any(-1, 1), in.Any(-1, 1), in.Any(-1, 1), in.Any(-1, 1));
+      t.orientation_ws = q.norm() > 1e-3 && in.Bool() ? q.normalized() : q;
+      (void)SetReachTarget(world, c.reacher, hand, t);
+      break;
+    }
+    case 1:
+    case 2: {
+      TickOptions options;
+      options.dt = in.Any(0, 0.05);
+      if (!std::isfinite(options.dt) || options.dt < 0) options.dt = 1.0 / 60.0;
+      (void)TickWithPhysics(world, physics, options);
+      break;
+    }
+    case 3: {
+      const PhysicsBodyId id = Pick(in, c);
+      const PhysicsBodyId before = HeldBody(world, c.reacher, hand);
+      const GraspStatus s = Grasp(world, c.reacher, hand, physics, id);
+      FUZZ_CHECK((s == GraspStatus::kOk) == (HeldBody(world, c.reacher, hand) == id && before != id),
+                 "Grasp said %s", ToString(s));
+      if (s != GraspStatus::kOk) {
+        FUZZ_CHECK(HeldBody(world, c.reacher, hand) == before, "a refused grasp changed the hand");
+      }
+      break;
+    }
+    default: {
+      const bool held = HeldBody(world, c.reacher, hand).valid();
+      const GraspStatus s = ReleaseGrasp(world, c.reacher, hand, physics);
+      FUZZ_CHECK((s == GraspStatus::kNotHeld) == !held, "ReleaseGrasp said %s", ToString(s));
+      FUZZ_CHECK(!HeldBody(world, c.reacher, hand).valid(), "a released hand still holds");
+      break;
+    }
+  }
+  CheckReacher(c, physics);
+}
+
 void Operate(FuzzReader& in, Case& c, PhysicsWorld& physics) {
   switch (in.Byte() % 12) {
     case 0:
@@ -207,7 +281,12 @@ void Operate(FuzzReader& in, Case& c, PhysicsWorld& physics) {
       Forget(c, id);
       break;
     }
-    default: {  // the character holds, or lets go of, a body's obstacle
+    default: {
+      if (in.Bool()) {
+        Reach(in, c, physics);
+        break;
+      }
+      // The character holds, or lets go of, a body's obstacle.
       if (c.live.empty()) break;
       const ObstacleId ob = physics.Obstacle(c.live[in.Byte() % c.live.size()]);
       if (in.Bool()) {
