@@ -2,11 +2,15 @@
 // collision avoidance, a collision world), add a character from a skeleton,
 // give its hands targets, tick every frame, then read poses and outcomes.
 //
-//   game_loop [frames]     (default 150 frames at 60 Hz; --help)
+//   game_loop [frames]            (default 150 frames at 60 Hz; --help)
+//   game_loop --physics [frames]  (default 480): with a physics world
 //
 // Prints one line per event and per half second: each hand's status, where
 // it is, how far from its target, and the tick's time. Exits 0 when the
-// last frame has every target reached.
+// last frame has every target reached. With --physics, a box rides on a
+// kinematic platform moving past the character: the right hand goes to it,
+// takes it, carries it to the table and lets it go there; exits 0 when the
+// box rests on the table where it was put.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -16,6 +20,8 @@
 
 #include "reach/engine/collision_world.h"
 #include "reach/engine/default_character.h"
+#include "reach/engine/physics_tick.h"
+#include "reach/engine/physics_world.h"
 #include "reach/engine/reach.h"
 #include "reach/engine/thread_pool.h"
 #include "reach/engine/world.h"
@@ -53,10 +59,109 @@ void SetTarget(reach::World& world, Entity hero, Hand hand, const HandTarget& ta
     std::printf("%s hand target refused: %s\n", reach::ToString(hand), reach::ToString(status));
 }
 
+Eigen::Isometry3d At(const Eigen::Vector3d& p) { return Eigen::Isometry3d(Eigen::Translation3d(p)); }
+
+// The physics part: a world the game owns (PhysicsWorld over the collision
+// world), a platform moving past the character with a box on it, the right
+// hand riding on the box, taking it, carrying it to the table, letting go.
+int RunPhysics(int frames) {
+  reach::World world;
+  reach::CollisionWorld collision;
+  constexpr double kTableTop = 0.72;
+  if (!collision.AddBox("table", At({0, kTableTop / 2, 0.75}), {0.6, kTableTop / 2, 0.3}).ok() ||
+      !collision.AddBox("floor", At({0, -0.05, 0}), {3, 0.05, 3}).ok()) {
+    std::fprintf(stderr, "game_loop: the environment was refused\n");
+    return 1;
+  }
+  const Entity hero = reach::AddCharacter(world, reach::MakeDefaultCharacterSetup(), &collision);
+  reach::PhysicsWorld physics(collision);
+
+  // A platform sliding right to left in front of the character at 0.15 m/s
+  // (a kinematic body on a path), and a box on it (dynamic: friction carries it).
+  reach::PhysicsBodyDesc platform;
+  platform.name = "platform";
+  platform.motion = reach::MotionType::kKinematic;
+  platform.shape.half_extents = {0.12, 0.01, 0.08};
+  platform.path = {{0, At({0.25, 0.99, 0.32})}, {4, At({-0.35, 0.99, 0.32})}};
+  reach::PhysicsBodyDesc box;
+  box.name = "box";
+  box.mass = 0.3;
+  box.shape.half_extents = {0.04, 0.04, 0.04};
+  box.pose_ws = At({0.25, 1.04, 0.32});
+  const reach::AddPhysicsBodyResult p = physics.AddBody(platform), b = physics.AddBody(box);
+  if (!p.ok() || !b.ok()) {
+    std::fprintf(stderr, "game_loop: the platform or the box was refused\n");
+    return 1;
+  }
+
+  // The hand comes over the box first (its grasp point 12 cm above the top),
+  // then down onto the top; it takes the box once there.
+  HandTarget over;
+  over.body = b.id;
+  over.position_ws = {0, 0.16, 0};  // in the box's frame
+  over.has_orientation = false;
+  HandTarget top = over;
+  top.position_ws = {0, 0.04, 0};
+  const Eigen::Vector3d place(-0.15, kTableTop + 0.08, 0.55);  // the box 4 cm above the table
+  enum class Phase { kOver, kDown, kCarry, kLetGo, kDone } phase = Phase::kOver;
+  Eigen::Vector3d let_go = Eigen::Vector3d::Zero();  // where the box was when the hand let it go
+  SetTarget(world, hero, Hand::kRight, over);
+  std::printf("right hand -> over the box on the platform\n");
+  reach::TickOptions options;
+  options.dt = 1.0 / 60.0;
+  for (int frame = 1; frame <= frames; ++frame) {
+    const reach::PhysicsTickResult r = reach::TickWithPhysics(world, physics, options);
+    const reach::LimbOutcome& arm = reach::GetOutcome(world, hero)->arms[0];
+    const bool there = arm.ok() && arm.remaining < 0.005;
+    if (phase == Phase::kOver && there) {
+      SetTarget(world, hero, Hand::kRight, top);
+      std::printf("frame %3d  over the box: down onto it\n", frame);
+      phase = Phase::kDown;
+    } else if (phase == Phase::kDown && there) {
+      const reach::GraspStatus g = reach::Grasp(world, hero, Hand::kRight, physics, b.id);
+      std::printf("frame %3d  grasp: %s\n", frame, reach::ToString(g));
+      if (g == reach::GraspStatus::kOk) {
+        HandTarget carry;
+        carry.position_ws = place + Eigen::Vector3d(0, 0.04, 0);  // the hand on the box's top
+        carry.has_orientation = false;
+        carry.duration = 1.2;
+        SetTarget(world, hero, Hand::kRight, carry);
+        phase = Phase::kCarry;
+      }
+    } else if (phase == Phase::kCarry && arm.ok() && arm.arrived) {
+      reach::BodyState held;
+      if (physics.GetState(b.id, &held) == reach::PhysicsStatus::kOk) let_go = held.pose_ws.translation();
+      std::printf("frame %3d  at the table: let go: %s\n", frame,
+                  reach::ToString(reach::ReleaseGrasp(world, hero, Hand::kRight, physics)));
+      (void)reach::ClearReachTarget(world, hero, Hand::kRight);
+      phase = Phase::kLetGo;
+    }
+    reach::BodyState s;
+    if (physics.GetState(b.id, &s) != reach::PhysicsStatus::kOk) return 1;
+    if (frame % 30 == 0 || frame == frames) {
+      const Eigen::Vector3d at = s.pose_ws.translation();
+      std::printf("frame %3d  right hand %s, %.3f m from its target; box at (%+.3f %+.3f %+.3f)%s  %.1f us\n",
+                  frame, arm.active ? reach::ToString(arm.status) : "idle", arm.remaining, at.x(), at.y(), at.z(),
+                  s.sleeping ? " asleep" : "", (r.physics_seconds + r.reach_seconds) * 1e6);
+    }
+    if (phase == Phase::kLetGo && s.linear_velocity_ws.norm() < 1e-3) phase = Phase::kDone;
+  }
+  reach::BodyState s;
+  if (physics.GetState(b.id, &s) != reach::PhysicsStatus::kOk) return 1;
+  const Eigen::Vector3d rest = s.pose_ws.translation();
+  // Dropped 4 cm, it lands under where it was let go and stays.
+  const double off = Eigen::Vector2d(rest.x() - let_go.x(), rest.z() - let_go.z()).norm();
+  const bool placed = phase == Phase::kDone && std::abs(rest.y() - (kTableTop + 0.04)) < 0.005 && off < 0.02;
+  std::printf("%s (%.3f m across from where it was let go)\n",
+              placed ? "the box rests on the table where it was put" : "the box was not placed", off);
+  return placed ? 0 : 1;
+}
+
 }  // namespace
 
 constexpr const char* kUsage =
     "usage: game_loop [frames]\n"
+    "       game_loop --physics [frames]\n"
     "\n"
     "How a game embeds reach::engine: a world and a collision world (a table and\n"
     "the floor), the default character, a reach of the right hand, a retarget in\n"
@@ -64,6 +169,9 @@ constexpr const char* kUsage =
     "Prints each hand's status, position, distance to go and the tick's time.\n"
     "\n"
     "  frames      how many frames to tick (default 150, at most 1000000)\n"
+    "  --physics   a physics world too: a box carried past on a moving platform,\n"
+    "              taken by the right hand and put on the table (default 480\n"
+    "              frames; exit 0 when it rests where it was put)\n"
     "  -h, --help  show this help\n"
     "\n"
     "Exit status: 0 when the last frame has every target reached, 1 when not,\n"
@@ -71,6 +179,13 @@ constexpr const char* kUsage =
 
 int main(int argc, char** argv) {
   int frames = 150;
+  bool with_physics = false;
+  if (argc >= 2 && std::string(argv[1]) == "--physics") {
+    with_physics = true;
+    frames = 480;
+    --argc;
+    ++argv;
+  }
   if (argc > 2) {
     std::fprintf(stderr, "game_loop: one argument at most\n%s", kUsage);
     return 2;
@@ -90,6 +205,7 @@ int main(int argc, char** argv) {
     }
     frames = static_cast<int>(n);
   }
+  if (with_physics) return RunPhysics(frames);
 
   // 1. The worlds: entities and components, and the static environment.
   reach::World world;
