@@ -1,5 +1,6 @@
 #include "reach/engine/physics_tick.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "reach/ik/math.h"
@@ -12,6 +13,39 @@ namespace {
 using Eigen::Isometry3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
+
+// The obstacles the held part touches now (the body's contacts buffer).
+template <typename F>
+void ForEachTouched(const CollisionWorld& collision, ReachComponent& rc, int part, F&& f) {
+  QueryOptions options;
+  options.self = false;
+  const CollisionReport r = collision.QueryBody(rc.body, rc.contacts, options);
+  for (int i = 0; i < r.contact_count; ++i) {
+    const Contact& c = rc.contacts[static_cast<size_t>(i)];
+    if (c.part_index == part && c.obstacle.valid()) f(c.obstacle);
+  }
+}
+
+// A held body's supports (what it touched when taken) are skipped by its
+// part until it is off them: each tick one is tried again, and stays
+// skipped while still touched.
+void UpdateSupports(CollisionWorld& collision, ReachComponent& rc, ReachHand& hand) {
+  for (ObstacleId& s : hand.supports) {
+    if (!s.valid()) continue;
+    if (!hand.held.valid() || hand.held_part < 0 ||
+        collision.SetObstaclePairEnabled(rc.body, hand.held_part, s, true) != CollisionStatus::kOk) {
+      s = {};
+      continue;
+    }
+    bool touched = false;
+    ForEachTouched(collision, rc, hand.held_part, [&](ObstacleId o) { touched = touched || o == s; });
+    if (touched) {
+      static_cast<void>(collision.SetObstaclePairEnabled(rc.body, hand.held_part, s, false));
+    } else {
+      s = {};
+    }
+  }
+}
 
 // The hand's grasp frame on its body where the body is after this step,
 // with the grasp point's velocity (the body origin's plus the turn's) and its
@@ -102,6 +136,7 @@ int FollowBodies(World& world, PhysicsWorld& physics, double dt) {
         ++released;
       }
       UpdateTouching(physics, *cc, rc, static_cast<Hand>(h));
+      UpdateSupports(physics.collision(), rc, hand);
     }
   }
   return released;
@@ -178,7 +213,8 @@ GraspStatus Grasp(World& world, Entity entity, Hand which, PhysicsWorld& physics
   const Isometry3d in_bone = BoneWorld(*cc, which).inverse() * s.pose_ws;
   CollisionWorld& collision = physics.collision();
   const ObstacleId obstacle = physics.Obstacle(body);
-  if (!collision.AttachObstacle(rc->body, obstacle, bone, in_bone).ok()) return GraspStatus::kStaleEntity;
+  const AttachResult attached = collision.AttachObstacle(rc->body, obstacle, bone, in_bone);
+  if (!attached.ok()) return GraspStatus::kStaleEntity;
   // Kinematic (a path or a kinematic target stops), where it is.
   if (physics.SetMotionType(body, MotionType::kKinematic) != PhysicsStatus::kOk) {
     static_cast<void>(collision.DetachObstacle(rc->body, obstacle));
@@ -186,6 +222,15 @@ GraspStatus Grasp(World& world, Entity entity, Hand which, PhysicsWorld& physics
   }
   h.held = body;
   h.held_in_bone = in_bone;
+  h.held_part = attached.part;
+  // What it rests on is no contact of the arm's until the arm lifts it off.
+  h.supports.fill(ObstacleId{});
+  size_t n = 0;
+  ForEachTouched(collision, *rc, attached.part, [&](ObstacleId o) {
+    if (n == h.supports.size() || std::find(h.supports.begin(), h.supports.end(), o) != h.supports.end()) return;
+    h.supports[n++] = o;
+    static_cast<void>(collision.SetObstaclePairEnabled(rc->body, attached.part, o, false));
+  });
   // The hand stays where it took the body until the game moves it.
   HandTarget here;
   here.position_ws = h.achieved_ws.position;
@@ -203,6 +248,11 @@ GraspStatus ReleaseGrasp(World& world, Entity entity, Hand which, PhysicsWorld& 
   if (!h.held.valid()) return GraspStatus::kNotHeld;
   const PhysicsBodyId body = h.held;
   h.held = {};
+  for (ObstacleId& o : h.supports) {
+    if (o.valid()) static_cast<void>(physics.collision().SetObstaclePairEnabled(rc->body, h.held_part, o, true));
+    o = {};
+  }
+  h.held_part = -1;
   BodyState s;
   if (physics.GetState(body, &s) != PhysicsStatus::kOk) return GraspStatus::kStaleBody;
   static_cast<void>(physics.collision().DetachObstacle(rc->body, physics.Obstacle(body)));

@@ -89,6 +89,10 @@ struct ReachHand {
   // in the collision world) and its frame in the bone's.
   PhysicsBodyId held;
   Eigen::Isometry3d held_in_bone = Eigen::Isometry3d::Identity();
+  // What the held body rested on or touched when taken (a table, a
+  // platform): its part skips them until it is off them.
+  int held_part = -1;
+  std::array<ObstacleId, 4> supports{};
 
   // This tick's goal, world (position, velocity, acceleration, orientation,
   // angular velocity), the wrist of a position-only goal, and the goal in

@@ -364,10 +364,11 @@ endif()
 if(REACH_BUILD_ENGINE)
   add_test(NAME GameLoop.ReachesEveryTarget COMMAND game_loop)
   set_tests_properties(GameLoop.ReachesEveryTarget PROPERTIES LABELS demos TIMEOUT 120)
-  # With a physics world: a box off a moving platform, carried to the table.
+  # With a physics world: a box off a moving platform (never held back by the
+  # platform it rested on), carried to the table.
   add_test(NAME GameLoop.PhysicsPutsTheBoxOnTheTable COMMAND game_loop --physics)
   set_tests_properties(GameLoop.PhysicsPutsTheBoxOnTheTable PROPERTIES LABELS demos TIMEOUT 120
-                       PASS_REGULAR_EXPRESSION "grasp: ok.*the box rests on the table where it was put")
+                       PASS_REGULAR_EXPRESSION "grasp: ok.*held back 0 frames.*the box rests on the table where it was put")
   add_test(NAME GameLoop.HelpSaysHowToUseIt COMMAND game_loop --help)
   set_tests_properties(GameLoop.HelpSaysHowToUseIt PROPERTIES LABELS demos
                        PASS_REGULAR_EXPRESSION "usage: game_loop \\[frames\\]")

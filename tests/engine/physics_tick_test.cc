@@ -248,9 +248,9 @@ Isometry3d RightHandBone(const World& world, Entity e) {
   return cc->model_to_world.ToIsometry() * cc->pose.model[static_cast<size_t>(bone)].ToIsometry();
 }
 
-// Taken, the box is carried up and across, exactly with the hand's bone
-// every tick; let go above the table, it falls, settles within 2 s and then
-// stays within 1 mm.
+// Taken, the box is carried up off the table and across, exactly with the
+// hand's bone every tick; let go above the table, it falls, settles within
+// 2 s and then stays within 1 mm.
 TEST(Grasp, AHeldBodyFollowsItsHandThenSettlesWhereItIsLetGo) {
   TableScene t;
   MakeTableScene(&t);
@@ -270,6 +270,7 @@ TEST(Grasp, AHeldBodyFollowsItsHandThenSettlesWhereItIsLetGo) {
   const Vector3d start = s.pose_ws.translation();
   for (int k = 0; k < 60; ++k) {
     ASSERT_EQ(TickWithPhysics(t.world, *t.physics, TickOptions{}).dropped, 0);
+    EXPECT_EQ(GetOutcome(t.world, t.e)->arms[0].status, LimbStatus::kReached) << "tick " << k;
     ASSERT_EQ(t.physics->GetState(t.box, &s), PhysicsStatus::kOk);
     const Isometry3d now = RightHandBone(t.world, t.e).inverse() * s.pose_ws;
     worst = std::max(worst, (now.translation() - in_bone.translation()).norm());
