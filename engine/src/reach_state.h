@@ -107,8 +107,8 @@ struct ReachHand {
   BehaviorSample sample;  // sized at setup
   double weight = 0;      // f_weight(d) this tick
   // 0..1: how much of `sample.posture` is in the body's posture. A hand
-  // joining or leaving the other hand's blend moves it over kShareTime; a
-  // lone hand's is 0 or 1 (u's own limit smooths its rise).
+  // joining the other hand's blend, or leaving, moves it gradually; a
+  // lone hand joins at once (u's own limit smooths its rise).
   double share = 0;
 
   // The arm as the last tick left it (model space): has_prev once the arm

@@ -20,9 +20,11 @@ using Clock = std::chrono::steady_clock;
 constexpr LimbKind kLegs[2] = {LimbKind::kRightLeg, LimbKind::kLeftLeg};
 // How fast a corrected body posture comes back toward its behavior, u per second.
 constexpr double kWeightRecovery = 2.0;
-// s: how long a second hand's posture takes to join the two-arm blend, or a
-// leaving one's to leave it.
+// s: how long a second hand's posture takes to join the two-arm blend, and
+// a leaving hand's to leave the body's posture (slower: the body may come
+// back from a deep bend).
 constexpr double kShareTime = 0.25;
+constexpr double kLeaveTime = 0.5;
 // A goal that moves more than this in one tick has jumped, m (reach_arm.cc).
 constexpr double kJump = 0.05;
 // How fast a slowed motion gets its speed back (and slows down), per second.
@@ -161,20 +163,24 @@ struct Behaving {
 };
 
 // Moves each hand's share toward 1 while its behavior gives a posture, and
-// toward 0 when not. Only beside the other hand's posture does it move over
-// kShareTime: that is the switch that would pop. `broken`: no usable posture.
+// toward 0 when not, over kShareTime and kLeaveTime. A lone hand joins at
+// once, its rise left to u's own limit; a leaving one fades, so the last
+// hand let go takes the body back to p_init gradually. A jumped goal takes
+// the body at once, and every share with it. `broken`: no usable posture
+// (it goes at once).
 void UpdateShares(ReachComponent& rc, const Behaving& b, const std::array<bool, 2>& broken,
                   double dt) {
   const double prev[2] = {rc.hands[0].share, rc.hands[1].share};
+  const bool jumped =
+      (b.sampled[0] && GoalJumped(rc.hands[0])) || (b.sampled[1] && GoalJumped(rc.hands[1]));
   for (int h = 0; h < 2; ++h) {
     ReachHand& hand = rc.hands[h];
-    const double target = b.sampled[h] ? 1.0 : 0.0;
-    const bool beside_other = prev[1 - h] > 0;
-    const bool at_once = !rc.settings.continuity || broken[h] || !beside_other ||
-                         (b.sampled[h] && GoalJumped(hand));
-    const double step = dt / kShareTime;
-    hand.share = at_once ? target
-                         : std::clamp(target, hand.share - step, hand.share + step);
+    const bool joining = b.sampled[h];
+    const bool at_once =
+        !rc.settings.continuity || broken[h] || jumped || (joining && prev[1 - h] == 0);
+    hand.share = at_once   ? (joining ? 1.0 : 0.0)
+                 : joining ? std::min(1.0, hand.share + dt / kShareTime)
+                           : std::max(0.0, hand.share - dt / kLeaveTime);
   }
 }
 

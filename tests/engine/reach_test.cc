@@ -494,7 +494,9 @@ TEST(ReachTwoArms, BothHandsReachTheirGoals) {
 
 // The body's posture is the merge of both hands' behaviors: a second hand
 // that starts or stops reaching brings its posture in, or takes it out,
-// over a few frames. The head and the chest then move a little each frame.
+// over a few frames, and the last hand's leaving takes the body back to its
+// initial posture as gradually. The head and the chest move a little each
+// frame.
 TEST(ReachTwoArms, ASecondHandJoiningOrLeavingMovesTheBodyWithoutAJolt) {
   World world;
   const Entity e = AddCharacter(world, DefaultRig().setup);
@@ -514,12 +516,16 @@ TEST(ReachTwoArms, ASecondHandJoiningOrLeavingMovesTheBodyWithoutAJolt) {
   for (int j : watched) prev.push_back(cc->pose.model[j].translation);
   const Vector3d head_start = prev[0];
   double max_step = 0, moved = 0;
-  for (int k = 0; k < 180; ++k) {
+  for (int k = 0; k < 270; ++k) {
     if (k == 0) {
       ASSERT_EQ(SetReachTarget(world, e, Hand::kLeft, left), TargetStatus::kOk);
     }
     if (k == 90) {
       ASSERT_EQ(ClearReachTarget(world, e, Hand::kLeft), TargetStatus::kOk);
+    }
+    if (k == 180) {
+      ASSERT_EQ(GetOutcome(world, e)->arms[0].status, LimbStatus::kReached);
+      ASSERT_EQ(ClearReachTarget(world, e, Hand::kRight), TargetStatus::kOk);  // and the last one
     }
     Tick(world, TickOptions{});
     for (size_t i = 0; i < prev.size(); ++i) {
@@ -530,9 +536,9 @@ TEST(ReachTwoArms, ASecondHandJoiningOrLeavingMovesTheBodyWithoutAJolt) {
     moved = std::max(moved, (prev[0] - head_start).norm());
   }
   EXPECT_GT(moved, 0.03);      // the second hand did move the body
-  EXPECT_EQ(GetOutcome(world, e)->arms[0].status, LimbStatus::kReached);
   // m per frame at 60 Hz: switching postures in one frame moves the head
-  // 12 cm; the hand's own motion moves it about 1 cm.
+  // 12 cm (the second hand) to 25 cm (the last hand let go); the hand's own
+  // motion moves it about 1 cm.
   EXPECT_LT(max_step, 0.02);
 }
 
