@@ -163,11 +163,18 @@ inline SegmentTriangle ClosestSegmentTriangle(const Eigen::Vector3d& p, const Ei
   return out;
 }
 
-// A unit vector perpendicular to v (v != 0).
+// A unit vector perpendicular to v (finite, != 0; otherwise unit y). v is
+// scaled to a largest component of 1 first: the axis is then chosen by v's
+// direction, not its length (a short x-ish v against x gave 0), and the
+// cross product's squared norm stays in [0.36, 2] (a v of 1e300 overflowed
+// to inf and normalized to 0).
 inline Eigen::Vector3d AnyPerpendicular(const Eigen::Vector3d& v) {
-  const Eigen::Vector3d axis = std::abs(v.x()) < 0.6 ? Eigen::Vector3d::UnitX()
+  const double largest = v.cwiseAbs().maxCoeff();
+  if (!(largest > 0) || !std::isfinite(largest)) return Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d u = v / largest;
+  const Eigen::Vector3d axis = std::abs(u.x()) < 0.6 ? Eigen::Vector3d::UnitX()
                                                      : Eigen::Vector3d::UnitY();
-  return v.cross(axis).normalized();
+  return u.cross(axis).normalized();
 }
 
 // Ray o + t d (t in (0, length]) against triangle abc (Moller-Trumbore).

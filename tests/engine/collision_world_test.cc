@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -222,6 +223,37 @@ TEST(CollisionWorld, SphereAndCapsuleObstacles) {
   ASSERT_EQ(r.contact_count, 1);
   EXPECT_EQ(out[0].other, "pipe");
   EXPECT_NEAR(out[0].depth, 0.02, 1e-12);
+}
+
+// A capsule whose axis runs through a sphere's centre has no closest
+// direction: the normal is any perpendicular of the axis, unit for a short
+// axis along x and for one of 1e200 m (whose squared length overflows)
+// ending at the centre.
+TEST(CollisionWorld, CapsuleThroughASphereCentreHasAUnitNormalAtAnyLength) {
+  for (const double length : {1e-6, 0.6, 1e200}) {
+    CollisionWorld world;
+    ASSERT_TRUE(world.AddSphere("ball", Vector3d(0, 1, 0), 0.2).ok());
+    Probe probe;
+    BodyPartDesc part;
+    part.name = "probe";
+    part.bone = 0;
+    part.b = Vector3d(length, 0, 0);
+    part.radius = 0.1;
+    const AddBodyResult added = world.AddBody(probe.parents, probe.rest, std::span(&part, 1));
+    ASSERT_TRUE(added.ok()) << ToString(added.status);
+    probe.id = added.id;
+    std::array<Contact, 2> out;
+    for (const Eigen::Matrix3d& turn : {Eigen::Matrix3d(Eigen::Matrix3d::Identity()),
+                                        Rot(1.0, Vector3d(0.2, 1, 3))}) {
+      // The capsule's middle (or, for the long one, its end a) on the centre.
+      const Vector3d on_centre = length > 1 ? Vector3d::Zero() : Vector3d(length / 2, 0, 0);
+      const CollisionReport r = QueryAt(world, probe, At(Vector3d(0, 1, 0) - turn * on_centre, turn), out);
+      ASSERT_EQ(r.contact_count, 1) << length;
+      EXPECT_NEAR(out[0].normal_ws.norm(), 1, 1e-12) << length;
+      EXPECT_NEAR(out[0].normal_ws.dot(turn * Vector3d::UnitX()), 0, 1e-12) << length;
+      EXPECT_NEAR(out[0].depth, 0.3, 1e-12) << length;
+    }
+  }
 }
 
 TEST(CollisionWorld, HullPartsAgainstBoxesAndMeshes) {
@@ -1445,6 +1477,24 @@ TEST(CollisionGeometry, SegmentTriangleDistanceMatchesDenseSampling) {
       EXPECT_EQ(d, 0.0);
     }
   }
+}
+
+TEST(CollisionGeometry, AnyPerpendicularIsUnitAndPerpendicularAtEveryScale) {
+  const uint64_t seed = 23;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0, 1);
+  std::uniform_int_distribution<int> exponent(-300, 300);
+  std::vector<Vector3d> cases = {Vector3d(1e-6, 0, 0), Vector3d(4.7e-62, -0.12, -1e300), Vector3d(0, 0, 1e-300),
+                                 Vector3d(1, 1, 1), Vector3d(-1e308, 1e308, 0)};
+  for (int i = 0; i < 2000; ++i) cases.push_back(Vector3d(n(rng), n(rng), n(rng)) * std::pow(10.0, exponent(rng)));
+  for (const Vector3d& v : cases) {
+    const Vector3d p = collision_detail::AnyPerpendicular(v);
+    EXPECT_NEAR(p.norm(), 1, 1e-15) << v.transpose();
+    EXPECT_NEAR(p.dot(v / v.cwiseAbs().maxCoeff()), 0, 1e-15) << v.transpose();
+  }
+  EXPECT_EQ(collision_detail::AnyPerpendicular(Vector3d::Zero()), Vector3d::UnitY());
+  EXPECT_EQ(collision_detail::AnyPerpendicular(Vector3d(kNaN, 0, 0)), Vector3d::UnitY());
 }
 
 }  // namespace
