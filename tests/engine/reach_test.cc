@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "reach/engine/default_character.h"
+#include "reach/ik/math.h"
 #include "support/office_environment.h"
 #include "support/whole_body.h"
 #include "allocation_counter.h"
@@ -383,6 +384,39 @@ TEST(ReachWorld, StaleCharacterIdsAreRejected) {
   EXPECT_FALSE(GetHandWorld(world, first, Hand::kRight).has_value());
   EXPECT_EQ(SetReachTarget(world, second, Hand::kRight, t), TargetStatus::kOk);
   EXPECT_NE(GetPose(world, second), nullptr);
+}
+
+// The API takes a quaternion within kUnitTolerance of unit; the collision
+// body then gets its bones and placement as orthonormal matrices, at
+// AddCharacter and at every tick.
+TEST(ReachWorld, PlacementsWithinTheUnitToleranceTakeACollisionBody) {
+  const uint64_t seed = 17;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0, 1);
+  std::uniform_real_distribution<double> off(-kUnitTolerance, kUnitTolerance);
+  auto near_unit = [&](double scale) {
+    Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+    q.coeffs() *= scale / q.norm();
+    return q;
+  };
+  CollisionWorld collision;
+  World world;
+  RigSetup rig = DefaultRig();
+  for (int i = 0; i < 20; ++i) {
+    // Both ends of the tolerance, then values within it.
+    const double ends = 0.999 * kUnitTolerance;
+    const double scale = i == 0 ? 1 - ends : i == 1 ? 1 + ends : 1 + off(rng);
+    rig.setup.model_to_world = Transform{Vector3d(i, 0, 0), near_unit(scale)};
+    ASSERT_TRUE(IsUnit(rig.setup.model_to_world.rotation));
+    const Entity e = AddCharacter(world, rig.setup, &collision);
+    world.Get<CharacterComponent>(e)->model_to_world.rotation = near_unit(1 + off(rng));
+  }
+  TickOptions options;
+  options.collision = &collision;
+  Tick(world, options);
+  for (const Entity e : world.EntitiesWith<ReachComponent>())
+    EXPECT_NE(GetOutcome(world, e)->status, LimbStatus::kInvalidInput);
 }
 
 TEST(ReachMotion, HandFollowsAStraightPathAndArrives) {

@@ -1,5 +1,7 @@
 #include "reach/engine/skeleton.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -8,6 +10,7 @@
 
 #include "reach/engine/default_character.h"
 #include "reach/engine/pose.h"
+#include "reach/ik/math.h"
 #include "test_rig.h"
 
 namespace reach {
@@ -28,6 +31,28 @@ std::vector<JointDef> Chain() {
   j[1] = {"b", 0, {Vector3d(0, 2, 0), Quaterniond::Identity()}};
   j[2] = {"c", 1, {Vector3d(0, 0, 3), Quaterniond::Identity()}};
   return j;
+}
+
+// ToIsometry gives an orthonormal rotation, within the collision world's
+// 1e-6, for every quaternion IsUnit takes.
+TEST(Transform, ToIsometryIsOrthonormalForEveryQuaternionIsUnitTakes) {
+  const uint64_t seed = 11;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> off(-1, 1);
+  double worst = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const double scale = 1 + 0.999 * kUnitTolerance * (i == 0 ? -1.0 : i == 1 ? 1.0 : off(rng));
+    Transform t;
+    t.rotation = RandomRotation(rng);
+    t.rotation.coeffs() *= scale;
+    ASSERT_TRUE(IsUnit(t.rotation));
+    const Eigen::Matrix3d r = t.ToIsometry().linear();
+    worst = std::max(worst, (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff());
+    EXPECT_GT(r.determinant(), 0);
+    EXPECT_TRUE(r.isApprox(t.rotation.normalized().toRotationMatrix(), 1e-15));
+  }
+  EXPECT_LT(worst, 1e-14);
 }
 
 TEST(Skeleton, ComposesRestModelTransformsParentsFirst) {

@@ -24,9 +24,12 @@ struct Transform {
     const Eigen::Quaterniond inv = rotation.conjugate();
     return {-(inv * translation), inv};
   }
+  // The rotation is normalized first: a quaternion IsUnit accepts (| |q| - 1 |
+  // up to 1e-6) gives a matrix up to ~8e-6 off orthonormal, which the
+  // collision world's rigidity check (1e-6) refuses.
   Eigen::Isometry3d ToIsometry() const {
     Eigen::Isometry3d iso = Eigen::Isometry3d::Identity();
-    iso.linear() = rotation.toRotationMatrix();
+    iso.linear() = rotation.normalized().toRotationMatrix();
     iso.translation() = translation;
     return iso;
   }
