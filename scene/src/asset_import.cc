@@ -615,9 +615,32 @@ class CharacterImporter {
     }
   }
 
+  // Key times finite and never decreasing: the frames are sampled at one
+  // channel's keys and interpolated between the others', and the frame time
+  // is their mean step. Assimp only warns about keys out of order.
+  template <typename Key>
+  void CheckKeyTimes(const aiNodeAnim& ch, const char* what, const Key* keys, unsigned count, double tps) const {
+    for (unsigned k = 0; k < count; ++k) {
+      const double t = keys[k].mTime;
+      const std::string where = "animation channel '" + std::string(ch.mNodeName.C_Str()) + "': " + what + " key " +
+                                std::to_string(k) + " at " + xml::FormatNumber(t / tps) + " s";
+      if (!std::isfinite(t)) Fail(path_, where + ": its time is not finite");
+      if (k > 0 && t < keys[k - 1].mTime)
+        Fail(path_, where + " comes before key " + std::to_string(k - 1) + " at " +
+                        xml::FormatNumber(keys[k - 1].mTime / tps) + " s: key times must not decrease");
+    }
+  }
+
   // Animation 0, sampled at the key times of its busiest channel.
   void ReadAnimation() {
     if (anim_ == nullptr || anim_->mNumChannels == 0) return;
+    const double tps = anim_->mTicksPerSecond > 0 ? anim_->mTicksPerSecond : 25.0;
+    for (unsigned c = 0; c < anim_->mNumChannels; ++c) {
+      const aiNodeAnim& ch = *anim_->mChannels[c];
+      CheckKeyTimes(ch, "position", ch.mPositionKeys, ch.mNumPositionKeys, tps);
+      CheckKeyTimes(ch, "rotation", ch.mRotationKeys, ch.mNumRotationKeys, tps);
+      CheckKeyTimes(ch, "scaling", ch.mScalingKeys, ch.mNumScalingKeys, tps);
+    }
     const aiNodeAnim* busiest = anim_->mChannels[0];
     for (unsigned c = 1; c < anim_->mNumChannels; ++c)
       if (anim_->mChannels[c]->mNumRotationKeys > busiest->mNumRotationKeys) busiest = anim_->mChannels[c];
@@ -625,9 +648,11 @@ class CharacterImporter {
     for (unsigned k = 0; k < busiest->mNumRotationKeys; ++k) times.push_back(busiest->mRotationKeys[k].mTime);
     if (times.empty())
       for (unsigned k = 0; k < busiest->mNumPositionKeys; ++k) times.push_back(busiest->mPositionKeys[k].mTime);
-    const double tps = anim_->mTicksPerSecond > 0 ? anim_->mTicksPerSecond : 25.0;
     out_.frame_time =
         times.size() > 1 ? (times.back() - times.front()) / static_cast<double>(times.size() - 1) / tps : 0;
+    if (!std::isfinite(out_.frame_time))
+      Fail(path_, "animation keys from " + xml::FormatNumber(times.front() / tps) + " s to " +
+                      xml::FormatNumber(times.back() / tps) + " s: the time between frames is not finite");
     std::vector<std::pair<const aiNode*, const aiNodeAnim*>> channels;
     for (unsigned c = 0; c < anim_->mNumChannels; ++c) {
       const auto it = by_name_.find(anim_->mChannels[c]->mNodeName.C_Str());

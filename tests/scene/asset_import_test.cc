@@ -1,5 +1,7 @@
 #include "reach/scene/asset_import.h"
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -186,6 +188,62 @@ TEST(ImportCharacter, FromMemoryIsTheSameAsFromTheFile) {
   } catch (const LoadError& e) {
     EXPECT_EQ(e.file(), "junk");
     EXPECT_NE(e.message().find("assimp cannot read the file"), std::string::npos) << e.what();
+  }
+}
+
+// A binary glTF of a hip and a knee whose rotation is animated with keys at
+// `times` (s), turning about x by 0, 0.1, 0.2... rad.
+std::vector<uint8_t> AnimatedGlb(const std::vector<float>& times) {
+  std::vector<float> blob(times);
+  for (size_t k = 0; k < times.size(); ++k) {
+    const float half = 0.05f * static_cast<float>(k);
+    blob.insert(blob.end(), {std::sin(half), 0, 0, std::cos(half)});
+  }
+  const size_t n = times.size(), bytes = blob.size() * sizeof(float);
+  std::string json =
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+      R"("nodes":[{"name":"hip","children":[1]},{"name":"knee","translation":[0,-0.4,0]}],)"
+      R"("animations":[{"samplers":[{"input":0,"output":1,"interpolation":"LINEAR"}],)"
+      R"("channels":[{"sampler":0,"target":{"node":1,"path":"rotation"}}]}],)"
+      R"("buffers":[{"byteLength":)" + std::to_string(bytes) + R"(}],"bufferViews":[)"
+      R"({"buffer":0,"byteOffset":0,"byteLength":)" + std::to_string(4 * n) + R"(},)"
+      R"({"buffer":0,"byteOffset":)" + std::to_string(4 * n) + R"(,"byteLength":)" + std::to_string(16 * n) + R"(}],)"
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":)" + std::to_string(n) +
+      R"(,"type":"SCALAR","min":[0],"max":[1]},{"bufferView":1,"componentType":5126,"count":)" +
+      std::to_string(n) + R"(,"type":"VEC4"}]})";
+  json.resize((json.size() + 3) / 4 * 4, ' ');
+  std::vector<uint8_t> glb;
+  auto u32 = [&glb](uint32_t v) {
+    for (int i = 0; i < 4; ++i) glb.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  };
+  glb.insert(glb.end(), {'g', 'l', 'T', 'F'});
+  u32(2);
+  u32(static_cast<uint32_t>(12 + 8 + json.size() + 8 + bytes));
+  u32(static_cast<uint32_t>(json.size()));
+  glb.insert(glb.end(), {'J', 'S', 'O', 'N'});
+  glb.insert(glb.end(), json.begin(), json.end());
+  u32(static_cast<uint32_t>(bytes));
+  glb.insert(glb.end(), {'B', 'I', 'N', 0});
+  const auto* raw = reinterpret_cast<const uint8_t*>(blob.data());
+  glb.insert(glb.end(), raw, raw + bytes);
+  return glb;
+}
+
+TEST(ImportCharacter, AnimationKeysMustNotGoBackInTime) {
+  const ImportedCharacter ok = ImportCharacterFromMemory(AnimatedGlb({0, 0.5f, 1}), "glb", "ok.glb");
+  ASSERT_EQ(ok.frames.size(), 3u);
+  EXPECT_NEAR(ok.frame_time, 0.5, 1e-6);
+  // Keys going back by a second, and by a subnormal float (-6.3e-44 s).
+  for (const float back : {-1.0f, -6.3e-44f}) {
+    try {
+      const ImportedCharacter c = ImportCharacterFromMemory(AnimatedGlb({0, back}), "glb", "back.glb");
+      ADD_FAILURE() << "no error for " << back << " s; frame time " << c.frame_time << " s";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.file(), "back.glb");
+      EXPECT_NE(e.message().find("animation channel 'knee': rotation key 1 at"), std::string::npos) << e.what();
+      EXPECT_NE(e.message().find("comes before key 0 at 0 s: key times must not decrease"), std::string::npos)
+          << e.what();
+    }
   }
 }
 
