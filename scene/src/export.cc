@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
@@ -18,8 +19,6 @@ namespace reach {
 namespace {
 
 using xml::FormatNumber;
-
-bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
 // A CSV field as RFC 4180 writes it: quoted, quotes doubled, when it holds a
 // comma, a quote or a line break (a character named "a, b").
@@ -45,6 +44,7 @@ Eigen::Vector3d EulerZxy(const Eigen::Quaterniond& q) {
 struct BvhLayout {
   std::vector<std::vector<int>> children;
   std::vector<bool> end_site;    // written as its parent's End Site
+  std::vector<bool> tip;         // a leaf given an End Site of its own
   std::vector<bool> positions;   // has position channels
   std::vector<int> order;        // joints with channels, in file order
 };
@@ -56,6 +56,9 @@ BvhLayout Plan(const Motion& m) {
   l.children.resize(static_cast<size_t>(n));
   l.end_site.assign(static_cast<size_t>(n), false);
   l.positions.assign(static_cast<size_t>(n), false);
+  l.tip.assign(static_cast<size_t>(n), false);
+  std::set<std::string> names;
+  for (int j = 0; j < n; ++j) names.insert(BvhName(s.name(j)));
   int roots = 0;
   for (int j = 0; j < n; ++j) {
     if (s.parent(j) < 0) ++roots;
@@ -73,9 +76,16 @@ BvhLayout Plan(const Motion& m) {
       turns = turns || f[u].rotation.angularDistance(Eigen::Quaterniond::Identity()) > 1e-6;
     }
     l.positions[u] = moves;
+    // Readers name an End Site "EndSite_<parent>" (assimp): a leaf of that
+    // name is one, and reads back as itself; a leaf of another joint gets
+    // one half a bone along, unless that name is a joint's elsewhere (it
+    // would read back twice).
     const int p = s.parent(j);
+    const std::string read_back = "EndSite_" + BvhName(s.name(j));
     l.end_site[u] = p >= 0 && l.children[u].empty() && !moves && !turns &&
-                    StartsWith(s.name(j), "EndSite_") && l.children[static_cast<size_t>(p)].size() == 1;
+                    BvhName(s.name(j)) == "EndSite_" + BvhName(s.name(p)) &&
+                    l.children[static_cast<size_t>(p)].size() == 1;
+    l.tip[u] = l.children[u].empty() && names.count(read_back) == 0;
   }
   return l;
 }
@@ -106,7 +116,7 @@ void WriteJoint(const Motion& m, const BvhLayout& l, int j, int depth, double sc
     }
     wrote_child = true;
   }
-  if (!wrote_child) {
+  if (!wrote_child && l.tip[u]) {
     // A leaf: an End Site half a bone further along its own bone.
     const Transform& rest = s.rest_local(j);
     Eigen::Vector3d along = rest.rotation.conjugate() * rest.translation;

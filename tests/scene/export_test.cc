@@ -5,8 +5,10 @@
 #include <fstream>
 #include <cmath>
 #include <random>
+#include <span>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -109,6 +111,44 @@ TEST(WriteBvh, HierarchyHasChannelsForEveryJointAndEndSites) {
   EXPECT_EQ(text.find("EndSite_"), std::string::npos);  // end sites are not joints
   EXPECT_NE(text.find("Frames: 2\n"), std::string::npos);
   EXPECT_THROW(WriteBvh(Motion{}), std::invalid_argument);
+}
+
+// Every joint reads back by its name where it was: a leaf is an End Site
+// only when its name is the one readers give it, "EndSite_<parent>", and
+// a leaf's own End Site is left out when a joint elsewhere has that name.
+TEST(WriteBvh, EndSitesReadBackUnderTheirOwnNames) {
+  const std::vector<std::pair<const char*, int>> tree = {
+      {"root", -1}, {"arm", 0}, {"EndSite_hip", 1}, {"hip", 0}, {"Left Hand", 0}, {"EndSite_Left Hand", 4}};
+  std::vector<JointDef> joints(tree.size());
+  for (size_t j = 0; j < tree.size(); ++j) {
+    joints[j].name = tree[j].first;
+    joints[j].parent = tree[j].second;
+    joints[j].rest.translation = {0.1 * static_cast<double>(j), 0.3, -0.05};
+  }
+  Motion m;
+  m.skeleton = std::make_shared<const Skeleton>(joints);
+  m.frame_time = 1.0 / 30;
+  const std::span<const Transform> rest = m.skeleton->rest_local();
+  m.frames.assign(2, std::vector<Transform>(rest.begin(), rest.end()));
+  m.frames[1][1].rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+  const std::string text = WriteBvh(m);
+  EXPECT_NE(text.find("JOINT EndSite_hip\n"), std::string::npos) << text;  // not arm's End Site
+  EXPECT_EQ(text.find("JOINT EndSite_Left_Hand"), std::string::npos) << text;  // Left Hand's End Site
+  const ImportedCharacter back = ImportCharacterFromMemory(
+      std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()), "bvh", "end_sites.bvh");
+  for (size_t j = 0; j < tree.size(); ++j) {
+    std::string name = tree[j].first;
+    for (char& c : name)
+      if (c == ' ') c = '_';
+    const int k = back.skeleton->Find(name);
+    ASSERT_GE(k, 0) << name << "\n" << text;
+    for (size_t f = 0; f < m.frames.size(); ++f) {
+      const Transform& a = m.frames[f][j];
+      const Transform& b = back.frames[f][static_cast<size_t>(k)];
+      EXPECT_LE((a.translation - b.translation).norm(), 1e-6) << name << " frame " << f << "\n" << text;
+      EXPECT_LE(a.rotation.angularDistance(b.rotation), 1e-6) << name << " frame " << f;
+    }
+  }
 }
 
 // What a BVH reader could not read back is refused, not written as "nan"
