@@ -15,6 +15,7 @@ add_library(reach_scene
   src/limb_guess.cc
   src/load_error.cc
   src/paths.cc
+  src/ply_check.cc
   src/recorder.cc
   src/resources.cc
   src/retarget.cc

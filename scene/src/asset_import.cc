@@ -24,6 +24,7 @@
 
 
 #include "reach/scene/load_error.h"
+#include "ply_check.h"
 #include "reach/scene/scene_limits.h"
 #include "xml_util.h"
 
@@ -147,59 +148,6 @@ std::string Head(const Source& source, size_t size) {
   return head;
 }
 
-// A PLY header read as the format says: assimp's parser loops for ever on
-// a malformed property line. LoadError at the header's line otherwise.
-void CheckPlyHeader(const std::string& head, const std::string& path) {
-  static const std::set<std::string_view> kTypes = {"char",  "uchar",  "short", "ushort",  "int",     "uint",
-                                                    "float", "double", "int8",  "uint8",   "int16",   "uint16",
-                                                    "int32", "uint32", "float32", "float64"};
-  size_t pos = 0;
-  bool element = false;
-  for (int line = 1; pos < head.size(); ++line) {
-    size_t end = head.find('\n', pos);
-    if (end == std::string::npos) break;
-    std::string_view l(head.data() + pos, end - pos);
-    pos = end + 1;
-    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
-    std::vector<std::string_view> words;
-    for (size_t i = 0; i < l.size();) {
-      while (i < l.size() && (l[i] == ' ' || l[i] == '\t')) ++i;
-      size_t j = i;
-      while (j < l.size() && l[j] != ' ' && l[j] != '\t') ++j;
-      if (j > i) words.push_back(l.substr(i, j - i));
-      i = j;
-    }
-    auto fail = [&](const std::string& why) {
-      throw LoadError(path, line, "PLY header: " + why + ", got '" + std::string(l.substr(0, 80)) + "'");
-    };
-    auto count = [](std::string_view w) {
-      return !w.empty() && w.size() <= 18 && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
-    };
-    if (line == 1) {
-      if (words.size() != 1 || words[0] != "ply") fail("expected 'ply'");
-    } else if (words.empty() || words[0] == "comment" || words[0] == "obj_info") {
-    } else if (words[0] == "format") {
-      if (words.size() != 3 || (words[1] != "ascii" && words[1] != "binary_little_endian" &&
-                                words[1] != "binary_big_endian"))
-        fail("expected 'format ascii|binary_little_endian|binary_big_endian VERSION'");
-    } else if (words[0] == "element") {
-      if (words.size() != 3 || !count(words[2])) fail("expected 'element NAME COUNT'");
-      element = true;
-    } else if (words[0] == "property") {
-      if (!element) fail("a property before any element");
-      const bool list = words.size() == 5 && words[1] == "list" && kTypes.count(words[2]) != 0 &&
-                        kTypes.count(words[3]) != 0;
-      if (!list && (words.size() != 3 || kTypes.count(words[1]) == 0))
-        fail("expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
-    } else if (words[0] == "end_header") {
-      return;
-    } else {
-      fail("expected comment, obj_info, format, element, property or end_header");
-    }
-  }
-  throw LoadError(path, 0, "PLY header: no end_header in its first " + std::to_string(head.size()) + " bytes");
-}
-
 // Every byte of the asset.
 std::string AllBytes(const Source& source) {
   if (source.memory) return std::string(reinterpret_cast<const char*>(source.bytes.data()), source.bytes.size());
@@ -264,14 +212,9 @@ void CheckColladaArrays(const std::string& text, const std::string& path) {
 
 const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned flags) {
   const std::string& path = source.name;
-  constexpr size_t kPlyHeader = 64 * 1024;
-  const std::string head = Head(source, kPlyHeader);
-  // assimp's PLY reader takes any file whose first three bytes are "ply" in
-  // any case (a binary STL whose header starts so would be refused too).
-  if (head.size() >= 3 && std::tolower(static_cast<unsigned char>(head[0])) == 'p' &&
-      std::tolower(static_cast<unsigned char>(head[1])) == 'l' &&
-      std::tolower(static_cast<unsigned char>(head[2])) == 'y')
-    CheckPlyHeader(head, path);
+  constexpr size_t kHead = 64 * 1024;
+  const std::string head = Head(source, kHead);
+  if (ply::LooksLikePly(head)) ply::CheckPly(AllBytes(source), path);
   if (head.find("<COLLADA") != std::string::npos) CheckColladaArrays(AllBytes(source), path);
   // No stick-figure mesh for bare skeletons (BVH), no FBX pivot helper nodes.
   importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);

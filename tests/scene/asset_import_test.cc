@@ -1,5 +1,6 @@
 #include "reach/scene/asset_import.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <utility>
 #include <vector>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -386,6 +388,86 @@ double RestSkinningError(const ImportedCharacter& c) {
       worst = std::max(worst, (p - m.vertices[v]).norm());
     }
   return worst;
+}
+
+// A PLY body that is not what its header says is a LoadError before assimp
+// reads it: a face of no vertices made assimp's triangulation abort the
+// process, in ASCII and in binary.
+TEST(ImportStaticMesh, AMalformedPlyBodyIsAnErrorAtItsLine) {
+  auto header = [](const char* format) {
+    return std::string("ply\nformat ") + format +
+           " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+           "element face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  };
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  auto import = [](const std::string& bytes) {
+    return ImportStaticMeshFromMemory(std::span(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), "ply",
+                                      "body.ply");
+  };
+  EXPECT_EQ(import(header("ascii") + vertices + "3 0 1 2\n\n3 0 2 3\r\n").indices.size(), 6u);
+  struct Case {
+    std::string body;
+    int line;
+    const char* words;
+  };
+  const std::vector<Case> cases = {
+      {vertices + "3 0 1 2\n0\n", 15, "PLY face 1: a face of no vertices, got '0'"},
+      // The fuzzer's input: a face line of stray bytes.
+      {vertices + "3\x06\x01v 0 0 v 0 1 2\n\n0 \n", 14, "face 0: '3\x06\x01v' is not a number"},
+      {vertices + "3 0 1 2 7\n3 0 2 3\n", 14, "face 0: more values than its properties"},
+      {vertices + "3 0 1\n3 0 2 3\n", 14, "face 0: fewer values than its properties"},
+      {vertices + "-3 0 1 2\n3 0 2 3\n", 14, "face 0: a list count must be a whole number >= 0"},
+      {vertices + "3 0 1 2\n", 14, "the file ends after 1 of its 2 face elements"},
+      {"0 0 0\n1 0 0\n0 1 0\n", 12, "the file ends after 3 of its 4 vertex elements"},
+      {"0 0 0\n1 0 zero\n", 11, "vertex 1: 'zero' is not a number"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.body);
+    try {
+      import(header("ascii") + c.body);
+      ADD_FAILURE() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(e.message().find(c.words), std::string::npos) << e.what();
+    }
+  }
+  // Binary, both byte orders: four vertices, then faces of 3 and of 0.
+  for (const bool big : {false, true}) {
+    std::string body;
+    auto put = [&body, big](const void* p, size_t n) {
+      std::string bytes(static_cast<const char*>(p), n);
+      if (big) std::reverse(bytes.begin(), bytes.end());
+      body += bytes;
+    };
+    for (const float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f}) put(&v, 4);
+    const std::string good_face = [&] {
+      std::string saved = body;
+      const uint8_t n = 3;
+      put(&n, 1);
+      for (const int32_t i : {0, 1, 2}) put(&i, 4);
+      std::string face = body.substr(saved.size());
+      body = saved;
+      return face;
+    }();
+    const std::string format = big ? "binary_big_endian" : "binary_little_endian";
+    EXPECT_EQ(import(header(format.c_str()) + body + good_face + good_face).indices.size(), 6u);
+    const size_t start = header(format.c_str()).size();
+    const size_t face1 = start + body.size() + good_face.size();
+    const std::vector<std::tuple<std::string, std::string, const char*>> bad = {
+        {body + good_face + std::string(1, '\0'), "PLY face 1 at byte " + std::to_string(face1), "a face of no vertices"},
+        {body + good_face + good_face.substr(0, 9), "PLY face 1 at byte " + std::to_string(face1 + 1),
+         "the file ends within its list of 3"},
+        {body.substr(0, 4), "PLY vertex 0 at byte " + std::to_string(start + 4), "the file ends within it"}};
+    for (const auto& [tail, where, words] : bad) {
+      try {
+        import(header(format.c_str()) + tail);
+        ADD_FAILURE() << "no error: " << words;
+      } catch (const LoadError& e) {
+        EXPECT_EQ(e.line(), 0) << e.what();
+        EXPECT_NE(e.message().find(where + ": " + words), std::string::npos) << e.what();
+      }
+    }
+  }
 }
 
 TEST(ImportCharacter, ReadsSkinnedGltfFbxAndCollada) {
