@@ -37,6 +37,12 @@ Container GltfContainer(const std::string& path) {
   throw std::invalid_argument("glTF export: '" + path + "' needs the extension .glb or .gltf");
 }
 
+// q's unit rotation, scaled by its largest component first: a finite q
+// whose norm overflows still has one.
+Eigen::Quaterniond Unit(const Eigen::Quaterniond& q) {
+  return Eigen::Quaterniond(q.coeffs() / q.coeffs().cwiseAbs().maxCoeff()).normalized();
+}
+
 // Finite as the float the file stores, with a rotation that normalizes.
 bool Finite(const Transform& t) {
   constexpr double kMax = std::numeric_limits<float>::max();
@@ -243,7 +249,7 @@ void PushVector(const Eigen::Vector3d& v, std::vector<float>* out) {
 // q normalized as floats, on the side of `previous` (linear keys then turn
 // the short way).
 Eigen::Vector4f FloatQuaternion(const Eigen::Quaterniond& q, const Eigen::Vector4f* previous) {
-  Eigen::Vector4f x = q.normalized().coeffs().cast<float>();  // x y z w, glTF's order
+  Eigen::Vector4f x = Unit(q).coeffs().cast<float>();  // x y z w, glTF's order
   x /= x.norm();
   if (previous != nullptr && x.dot(*previous) < 0) x = -x;
   return x;
@@ -447,7 +453,7 @@ void WriteNodes(const Motion& motion, const Content& content, json::Writer* w) {
     w->BeginArray();
     for (int k = 0; k < 3; ++k) w->Number(rest.translation[k]);
     w->EndArray();
-    const Eigen::Quaterniond q = rest.rotation.normalized();
+    const Eigen::Quaterniond q = Unit(rest.rotation);
     w->Key("rotation");
     w->BeginArray();
     for (const double c : {q.x(), q.y(), q.z(), q.w()}) w->Number(c);

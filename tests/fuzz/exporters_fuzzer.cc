@@ -247,17 +247,6 @@ void Gltf(FuzzReader& in) {
   }
   FUZZ_CHECK(v.gltf, "SaveGltf wrote a motion it should refuse");
   if (!Tame(m) || !UniqueAs(*skeleton, false)) return;
-  // Open (tests/fuzz/open/exporters/crash-gltf-rotation-whose-norm-overflows):
-  // SaveGltf normalizes a finite rotation whose norm overflows (a component
-  // above ~1.3e154) to zero, which does not read back. Skipped: any rotation
-  // of the motion whose norm is not finite.
-  if (SkipOpenFindings()) {
-    for (const std::vector<Transform>& f : m.frames)
-      for (const Transform& t : f)
-        if (!std::isfinite(t.rotation.norm())) return;
-    for (const Transform& t : skeleton->rest_local())
-      if (!std::isfinite(t.rotation.norm())) return;
-  }
   ImportedCharacter back;
   try {
     back = ImportCharacter(path);

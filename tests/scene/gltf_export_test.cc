@@ -332,6 +332,22 @@ TEST(SaveGltf, OneFrameIsAnAnimationOfOneKey) {
   fs::remove(path);
 }
 
+// A rotation is its direction: one whose norm overflows (finite components,
+// one of -3.2e163: the exporters fuzzer's) is written as its unit rotation.
+TEST(SaveGltf, ARotationWhoseNormOverflowsIsWrittenAsItsUnitRotation) {
+  const std::string path = TempPath("reach_gltf_huge_rotation.glb");
+  Motion m = RandomMotion(5, 2);
+  const Eigen::Quaterniond unit = Eigen::Quaterniond(-1, 0.25, 0, 0.5).normalized();
+  m.frames[1][3].rotation = Eigen::Quaterniond(unit.coeffs() * 3.2e163);
+  ASSERT_FALSE(std::isfinite(m.frames[1][3].rotation.norm()));
+  SaveGltf(m, path);
+  const ImportedCharacter back = ImportCharacter(path);
+  const int k = back.skeleton->Find(m.skeleton->name(3));
+  ASSERT_GE(k, 0);
+  EXPECT_LE(unit.angularDistance(back.frames[1][static_cast<size_t>(k)].rotation), 1e-5);
+  fs::remove(path);
+}
+
 TEST(SaveGltf, RejectsAMotionWithoutFrames) {
   Motion m = RandomMotion(1, 2);
   m.frames.clear();
