@@ -8,7 +8,7 @@
 # never in the working directory (libFuzzer's default).
 # scripts/test.sh runs it last, with the CI budget of 60 s per target (11
 # targets, 2 at a time: about 6 min after the build); locally run longer,
-# e.g. 600 s for the 10-minute run:
+# e.g. a 10-minute run:
 #   FUZZ_SECONDS=600 FUZZ_SEED=0 scripts/fuzz.sh
 #
 #   FUZZ_SECONDS          fuzzing time per target, whole s (default 60; 0: replay only)

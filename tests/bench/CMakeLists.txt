@@ -23,7 +23,7 @@ else()
 endif()
 
 # A benchmark of a layer is built when that layer is.
-set(REACH_BENCH_SOURCES behavior_bench.cc limb_bench.cc)
+set(REACH_BENCH_SOURCES bench_context.cc behavior_bench.cc limb_bench.cc)
 set(REACH_BENCH_LIBS reach::ik)
 if(REACH_BUILD_ENGINE)
   list(APPEND REACH_BENCH_SOURCES collision_bench.cc engine_bench.cc)
@@ -34,10 +34,17 @@ if(REACH_BUILD_SCENE)
   list(APPEND REACH_BENCH_LIBS reach::scene reach::render)
 endif()
 add_executable(reach_bench ${REACH_BENCH_SOURCES})
+target_include_directories(reach_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(reach_bench PRIVATE ${REACH_BENCH_LIBS} ${_reach_kdl_target}
                       benchmark::benchmark benchmark::benchmark_main reach_warnings)
+# The build type and its flags, for the JSON's context (bench_context.cc).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _reach_build_type)
+string(REGEX REPLACE " +" " " _reach_bench_flags
+       "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_reach_build_type}}")
+string(STRIP "${_reach_bench_flags}" _reach_bench_flags)
 target_compile_definitions(reach_bench PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           REACH_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
+                           REACH_ASSIMP_MODELS_DIR="/usr/share/assimp/models"
+                           REACH_BENCH_BUILD_FLAGS="${_reach_bench_flags}")
 
 # Smoke test: every benchmark runs briefly and its self-checks pass (a
 # benchmark whose setup finds a wrong result reports an error). Never a

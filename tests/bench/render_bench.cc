@@ -1,5 +1,5 @@
-// reach::render frames per second of the default scene at 640x480 (issue 6:
-// "the default scene renders at 640x480 at 30 fps or more on llvmpipe"):
+// reach::render frames per second of the default scene at 640x480 (the
+// target: 30 fps or more on llvmpipe):
 // resources/scenes/default.xml loaded by reach::scene's LoadScene (its
 // character's skinned mesh, or the built-in character's capsule skin, and
 // its room of mesh obstacles), played once by SceneRun beforehand to record

@@ -1,4 +1,4 @@
-// Scene loading (issue 5: the default scene loads in under 200 ms): the whole
+// Scene loading (the target: the default scene loads in under 200 ms): the whole
 // LoadScene of resources/scenes/default.xml (XML, BCN_Epileptic.X through
 // assimp, limbs, roles, mesh-fitted parts, behaviors, the 13,584-triangle
 // room), and its parts alone: the XML, the character import, the room's OBJ.

@@ -1,7 +1,6 @@
-// Image checks of the default character as the demos draw it (issue 6,
-// item 4): its pixels lie where its projected bounding box says, the image
-// is not blank, and a small golden frame of a whole demo scene matches
-// within a tolerance.
+// Image checks of the default character as the demos draw it: its pixels
+// lie where its projected bounding box says, the image is not blank, and a
+// small golden frame of a whole demo scene matches within a tolerance.
 //
 // The golden frame is tests/render/golden/character_scene.png (160x120,
 // llvmpipe, 4x MSAA). After an intended change of the look, rewrite it with

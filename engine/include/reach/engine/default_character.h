@@ -6,7 +6,7 @@
 //   spine_03 > clavicle_{r,l} > upperarm > lowerarm > hand
 //   pelvis > thigh_{r,l} > calf > foot > ball
 // Hands have an end offset to the palm centre, feet to the sole under the
-// ankle. Later issues load other characters from assets (scene/).
+// ankle. reach::scene loads other characters from assets.
 #pragma once
 
 #include <array>

@@ -47,37 +47,30 @@ bool IsValid(const SwivelSearch& search);
 // within limits. Returns true when valid. Called at most max_tests times.
 using SwivelPredicate = FunctionRef<bool(const LimbSolution&)>;
 
-// Solves at search.initial, then at initial + d_k and initial - d_k (in that
-// order) for k = 1, 2, ... with d_k = k step + growth k (k - 1) / 2, within
-// [min, max]: a side that passes its bound (or comes within 1e-9 rad of it)
-// tries the bound itself once and stops; the search ends when both sides
-// stopped or after max_tests candidates. A candidate is valid when Solve
-// reaches the goal within the limits and `predicate` (if any) accepts it.
-// Returns the first valid candidate (kReached): the valid swivel closest to
-// `initial` among those tried.
-//
-// `tests` counts candidates that were solved and checked (limits, then the
-// predicate if within limits); the predicate is called at most that often.
-// Without use_limit_intervals that is every candidate up to the answer. With
-// it, once the initial candidate fails, ComputeSwivelIntervals' sets are
-// computed and candidates they prove out of limits are skipped: not tested,
-// not shown to the predicate, but still counted against max_tests, so the
-// answer is identical to the plain search. (Skipped candidates are not solved
-// either, unless no candidate is valid: then those whose joint the sets'
-// closed forms cannot name for sure are solved to name it as the plain
-// search does.)
-//
-// When no candidate is valid: the status that blocked most candidates
-// (skipped ones count as kJointLimit; ties go to kJointLimit over
-// kCollision), and for kJointLimit the joint that was most often the first
-// violated (CheckLimits' joint; ties to the earlier joint in v0..v6). The
-// pose, swivel and margin are those of the first candidate (closest to
-// initial) blocked by that reason. Goals that are unreachable, degenerate or
-// invalid at the initial swivel (such a status does not depend on the
-// swivel) return Solve's result at once with tests = 0, as do invalid search
-// parameters (kInvalidInput: non-finite values, min > max, min or max beyond
-// kMaxSearchSwivel, step <= 0, growth < 0, max_tests < 1, initial outside
-// [min, max]). Allocates nothing.
+// The paper's search for the valid swivel closest to search.initial:
+// - Candidates: initial, then initial + d_k and initial - d_k for k = 1, 2,
+//   ... with d_k = k step + growth k (k - 1) / 2, within [min, max]; a side
+//   that passes its bound (or comes within 1e-9 rad of it) tries the bound
+//   once and stops. The search ends when both sides stopped or after
+//   max_tests candidates.
+// - Valid: Solve reaches the goal within the limits and `predicate` (if any)
+//   accepts it. The first valid candidate is returned (kReached).
+// - `tests`: candidates solved and checked; the predicate is called at most
+//   that often. With use_limit_intervals, once the initial candidate fails,
+//   candidates that ComputeSwivelIntervals' sets prove out of limits are
+//   skipped (not solved, tested or shown to the predicate, but counted
+//   against max_tests): the answer is the plain search's.
+// - No valid candidate: the status that blocked most candidates (skipped
+//   ones count as kJointLimit; ties to kJointLimit over kCollision), for
+//   kJointLimit the joint most often first violated (CheckLimits' joint;
+//   ties to the earlier joint), with the pose, swivel and margin of the
+//   first candidate that reason blocked. Skipped candidates whose joint the
+//   sets cannot name for sure are solved then, to name it as the plain
+//   search does.
+// - A goal unreachable, degenerate or invalid at the initial swivel (such a
+//   status does not depend on the swivel) returns Solve's result with
+//   tests = 0; invalid search parameters (see IsValid) give kInvalidInput.
+// Allocates nothing.
 LimbSolution SolveWithSearch(const Limb& limb, const LimbGoal& goal, const SwivelSearch& search,
                              SwivelPredicate predicate = {});
 
