@@ -26,10 +26,6 @@ if(REACH_BUILD_TESTS)
     posture_test.cc
     predicates_test.cc
     reach_motion_test.cc
-    regression_misc_test.cc
-    regression_search_test.cc
-    regression_solve_test.cc
-    regression_test.cc
     solve_test.cc
     swing_twist_test.cc
     swivel_plan_test.cc

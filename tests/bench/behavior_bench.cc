@@ -27,25 +27,15 @@
 #include "reach/ik/limb.h"
 #include "reach/ik/math.h"
 #include "reach/ik/posture.h"
+#include "support/postures.h"
 
 namespace reach {
 namespace {
 
+using testing::BodyLayout;
+
 constexpr uint64_t kSeed = 20080101;
 constexpr int kQueryCount = 4096;
-
-std::shared_ptr<const PostureLayout> BodyLayout() {
-  std::vector<JointSpec> joints = {{"root", JointType::kRootTranslation}};
-  for (const char* ball : {"pelvis", "spine1", "spine2", "spine3", "neck", "head", "l_clavicle",
-                           "l_shoulder", "l_wrist", "r_clavicle", "r_shoulder", "r_wrist",
-                           "l_hip", "l_ankle", "r_hip", "r_ankle"}) {
-    joints.push_back({ball, JointType::kBall});
-  }
-  joints.push_back({"l_elbow", JointType::kEuler2});
-  joints.push_back({"r_elbow", JointType::kEuler2});
-  joints.push_back({"l_knee", JointType::kHinge});
-  return PostureLayout::Create(std::move(joints));
-}
 
 Posture RandomPosture(const std::shared_ptr<const PostureLayout>& layout, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> value(-0.5, 0.5);

@@ -54,9 +54,12 @@
 #include "reach/ik/math.h"
 #include "reach/ik/solve.h"
 #include "reach/ik/swivel_search.h"
+#include "support/random.h"
 
 namespace reach {
 namespace {
+
+using testing::Uniform;
 
 constexpr int kGoalCount = 1024;  // power of two: the index wraps with a mask
 constexpr uint64_t kSeed = 0x6b616c6c6d616e6eULL;
@@ -78,10 +81,6 @@ struct ArmCases {
   std::vector<PoseCase> in_search;  // swivel within [search.min, search.max]
   std::vector<PoseCase> blocked;    // no swivel of the search within limits
 };
-
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
 
 Eigen::Vector2d InEllipse(std::mt19937_64& rng, const SwingEllipse& e) {
   const double r = kLimitShrink * std::sqrt(Uniform(rng, 0, 1));  // uniform over the area

@@ -21,7 +21,8 @@ if(REACH_BUILD_SCENE)
     ${PROJECT_SOURCE_DIR}/demos/reach/video_sink.cc)
 endif()
 add_executable(reach_demos_tests ${_reach_demos_tests} ${_reach_cli_sources})
-target_include_directories(reach_demos_tests PRIVATE ${PROJECT_SOURCE_DIR}/demos/reach)
+target_include_directories(reach_demos_tests PRIVATE ${PROJECT_SOURCE_DIR}/demos/reach
+                           ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(reach_demos_tests PRIVATE reach::ik GTest::gtest GTest::gtest_main
                       reach_warnings)
 target_compile_definitions(reach_demos_tests PRIVATE REACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,9 +14,12 @@
 #include "command.h"
 #include "ik_csv.h"
 #include "reach/ik/math.h"
+#include "support/random.h"
 
 namespace reach::cli {
 namespace {
+
+using testing::Uniform;
 
 struct RunResult {
   int exit_code = -1;
@@ -76,10 +79,6 @@ std::string GoalLine(const Eigen::Vector3d& p, const Eigen::Quaterniond* q, cons
   line += ",";
   if (swivel != nullptr) line += FormatNumber(*swivel);
   return line + "\n";
-}
-
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
 // A configuration inside 90% of every limit, the arm never straight.

@@ -9,10 +9,13 @@
 #include "reach/engine/default_character.h"
 #include "reach/engine/pose.h"
 #include "reach/ik/swing_twist.h"
+#include "support/random.h"
 #include "test_rig.h"
 
 namespace reach {
 namespace {
+
+using testing::AngleBetween;
 
 using Eigen::Matrix3d;
 using Eigen::Quaterniond;
@@ -32,10 +35,6 @@ std::vector<Rig> Rigs() {
   const test::TestRig t = test::MakeTestRig();
   return {{"default", MakeDefaultCharacter(), BehaviorJointNames{}},
           {"test-rig", t.character, t.behavior_names}};
-}
-
-double AngleBetween(const Quaterniond& a, const Quaterniond& b) {
-  return Eigen::AngleAxisd(a.conjugate() * b).angle();
 }
 
 // A configuration well inside the limits (70% of each range, swings inside

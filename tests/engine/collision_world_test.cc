@@ -12,6 +12,7 @@
 
 #include "engine/allocation_counter.h"
 #include "support/office_environment.h"
+#include "support/transforms.h"
 // White-box oracle for the BVH culling test below (Eigen only, no Bullet).
 #include "../../engine/src/collision_geometry.h"
 
@@ -20,24 +21,15 @@ namespace {
 
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
+using testing::At;
 using testing::MakeOfficeEnvironment;
 using testing::MakeStandingHuman;
 using testing::OfficeEnvironment;
+using testing::Rot;
 using testing::StandingHuman;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-Isometry3d At(const Vector3d& p, const Eigen::Matrix3d& r = Eigen::Matrix3d::Identity()) {
-  Isometry3d t = Isometry3d::Identity();
-  t.linear() = r;
-  t.translation() = p;
-  return t;
-}
-
-Eigen::Matrix3d Rot(double angle, const Vector3d& axis) {
-  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
-}
 
 // A one-bone body carrying one capsule along its local x axis.
 struct Probe {

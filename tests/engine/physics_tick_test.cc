@@ -453,6 +453,12 @@ Hashes RunDynamicsScene(int workers, uint64_t seed) {
   return {HashPoses(world), physics.HashBodies()};
 }
 
+// HashPoses and HashBodies of RunDynamicsScene(_, 21) after its 1,000 ticks.
+// Any change to what a tick or a physics step computes changes them: when a
+// change means to, run this test, check the scene (reach run), and paste the
+// hashes it prints here in the same commit.
+constexpr Hashes kDynamicsSceneHashes = {0x9bd209c42ff8ddde, 0x8d58aaa41306f972};
+
 TEST(TickWithPhysics, SerialAndParallelTicksHashAlikeRunAfterRun) {
   const Hashes serial = RunDynamicsScene(0, 21);
   const Hashes again = RunDynamicsScene(0, 21);
@@ -465,6 +471,8 @@ TEST(TickWithPhysics, SerialAndParallelTicksHashAlikeRunAfterRun) {
   std::printf("after 1000 ticks: pose hash %016llx, body hash %016llx\n",
               static_cast<unsigned long long>(serial.poses),
               static_cast<unsigned long long>(serial.bodies));
+  EXPECT_EQ(serial, kDynamicsSceneHashes)
+      << "the reference scene moved: if on purpose, pin the hashes printed above";
 }
 
 TEST(TickWithPhysics, AllocatesNothing) {

@@ -14,26 +14,18 @@
 #include "support/physics_scene.h"
 // White-box: the mass frames against closed forms and sampling.
 #include "../../engine/src/physics_shapes.h"
+#include "support/transforms.h"
 
 namespace reach {
 namespace {
 
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
+using testing::At;
+using testing::Rot;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDt = 1.0 / 60.0;
-
-Isometry3d At(const Vector3d& p, const Eigen::Matrix3d& r = Eigen::Matrix3d::Identity()) {
-  Isometry3d t = Isometry3d::Identity();
-  t.linear() = r;
-  t.translation() = p;
-  return t;
-}
-
-Eigen::Matrix3d Rot(double angle, const Vector3d& axis) {
-  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
-}
 
 PhysicsBodyDesc Box(const Vector3d& at, const Vector3d& half, double mass = 1) {
   PhysicsBodyDesc d;

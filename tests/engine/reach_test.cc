@@ -24,7 +24,7 @@ namespace {
 using Eigen::Quaterniond;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
-using testing::Angle;
+using testing::AngleBetween;
 using testing::ExpectNoContacts;
 using testing::ExpectWholeBodyReach;
 using testing::Goal;
@@ -314,7 +314,7 @@ TEST(ReachOutcome, AWristThatCannotBendThatFarReachesThePositionAndSaysHowFarOff
   const LimbEnd hand = *GetHandWorld(world, e, Hand::kRight);
   EXPECT_LE((hand.effector - t.position_ws).norm(), 1e-9);
   EXPECT_GT(o->arms[0].orientation_error, 0.5);
-  EXPECT_NEAR(Angle(hand.orientation, t.orientation_ws), o->arms[0].orientation_error, 1e-9);
+  EXPECT_NEAR(AngleBetween(hand.orientation, t.orientation_ws), o->arms[0].orientation_error, 1e-9);
   // Every joint within its limits.
   const CharacterComponent* cc = world.Get<CharacterComponent>(e);
   const LimbAdapter& arm = cc->character->limb(LimbKind::kRightArm);
@@ -742,6 +742,12 @@ uint64_t RunTenCharacterScene(int workers, uint64_t seed) {
   return HashPoses(world);
 }
 
+// HashPoses of RunTenCharacterScene(_, 9) after its 1,000 ticks. Any change
+// to what a tick computes changes it: when a change means to move the poses,
+// run this test, check the motion (reach run, reach_continuity), and paste
+// the hash it prints here in the same commit.
+constexpr uint64_t kTenCharacterScenePoseHash = 0x99e3a2964897c628;
+
 TEST(ReachDeterminism, TenCharacterSceneHashesAlikeSerialAndParallel) {
   const uint64_t serial = RunTenCharacterScene(0, 9);
   const uint64_t again = RunTenCharacterScene(0, 9);
@@ -751,6 +757,8 @@ TEST(ReachDeterminism, TenCharacterSceneHashesAlikeSerialAndParallel) {
   // The hash does see the poses: another scene gives another hash.
   EXPECT_NE(serial, RunTenCharacterScene(0, 10));
   std::printf("pose hash after 1000 ticks: %016llx\n", static_cast<unsigned long long>(serial));
+  EXPECT_EQ(serial, kTenCharacterScenePoseHash)
+      << "the reference scene moved: if on purpose, pin the hash printed above";
 }
 
 // And in another process: nothing in a tick depends on addresses, thread

@@ -8,19 +8,16 @@
 
 #include "reach/engine/default_character.h"
 #include "reach/engine/pose.h"
+#include "support/random.h"
 #include "test_rig.h"
 
 namespace reach {
 namespace {
 
+using testing::RandomRotation;
+
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
-
-Quaterniond RandomRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  return q.normalized();
-}
 
 std::vector<JointDef> Chain() {
   std::vector<JointDef> j(3);

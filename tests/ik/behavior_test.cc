@@ -4,45 +4,28 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include "reach/ik/limb.h"
+#include "reach/ik/limits.h"
+#include "reach/ik/math.h"
+#include "reach/ik/posture.h"
+#include "reach/ik/swing_twist.h"
 #include "reach/ik/two_arm.h"
 #include "reach/ik/weight.h"
+#include "support/postures.h"
 
 namespace reach {
 namespace {
 
-// A realistic body: 20 joints, 52 values.
-std::shared_ptr<const PostureLayout> BodyLayout() {
-  std::vector<JointSpec> joints = {{"root", JointType::kRootTranslation}};
-  for (const char* ball : {"pelvis", "spine1", "spine2", "spine3", "neck", "head", "l_clavicle",
-                           "l_shoulder", "l_wrist", "r_clavicle", "r_shoulder", "r_wrist",
-                           "l_hip", "l_ankle", "r_hip", "r_ankle"}) {
-    joints.push_back({ball, JointType::kBall});
-  }
-  joints.push_back({"l_elbow", JointType::kEuler2});
-  joints.push_back({"r_elbow", JointType::kEuler2});
-  joints.push_back({"l_knee", JointType::kHinge});
-  return PostureLayout::Create(std::move(joints));
-}
-
-Posture RandomPosture(const std::shared_ptr<const PostureLayout>& layout, std::mt19937_64& rng,
-                      double p_set = 1.0) {
-  std::uniform_real_distribution<double> value(-1.0, 1.0);
-  std::bernoulli_distribution set(p_set);
-  Posture p(layout);
-  for (int j = 0; j < layout->joint_count(); ++j) {
-    if (!set(rng)) continue;
-    std::vector<double> v(static_cast<size_t>(layout->size(j)));
-    for (double& x : v) x = value(rng);
-    p.SetValues(j, v);
-  }
-  return p;
-}
+using testing::BodyLayout;
+using testing::RandomPosture;
 
 const SwingEllipse kShoulder = DefaultLimits(LimbKind::kRightArm).base_swing;
 
@@ -674,6 +657,166 @@ TEST(EvaluateTwoArms, EvaluatesEachArmOnItsOwnSwingThenMerges) {
                             &cursor, &sample),
             BehaviorStatus::kInvalidInput);
   EXPECT_TRUE(sample.posture.values().allFinite());
+}
+
+// open/ik_swing_twist/crash-target-swing-longer-than-pi and -norm-underflow:
+// TargetSwing took norms from squares; a target a hair off -z gave a swing
+// 6.7e-10 longer than pi, and a target of components ~1e-158 a direction
+// 1.5e-8 off.
+TEST(TargetSwing, TinyComponentsKeepTheSwingWithinPiAndOnTheDirection) {
+  const Eigen::Vector3d targets[] = {
+      {1e-160, 0, -1}, {0, -3e-170, -2}, {8.85e-159, 8.85e-159, 8.85e-159},
+      {-1e-300, 2e-300, 5e-301}, {1e200, -3e199, 2e200}, {4e-155, 0, -1e-150}};
+  for (const Eigen::Vector3d& target : targets) {
+    SCOPED_TRACE(::testing::Message() << target.transpose());
+    Eigen::Vector2d swing;
+    double distance = 0;
+    ASSERT_TRUE(TargetSwing(target, &swing, &distance));
+    EXPECT_LE(std::hypot(swing.x(), swing.y()), kPi * (1 + 1e-15));
+    const double big = target.cwiseAbs().maxCoeff();
+    const Eigen::Vector3d dir = (target / big).normalized();
+    EXPECT_NEAR(distance / (big * (target / big).norm()), 1.0, 1e-15);
+    EXPECT_LT((SwingQuat(swing) * Eigen::Vector3d::UnitZ() - dir).norm(), 1e-12);
+  }
+}
+
+std::shared_ptr<const PostureLayout> SpineLayout() {
+  return PostureLayout::Create({{"pelvis", JointType::kRootTranslation}, {"spine", JointType::kBall}});
+}
+
+Posture SpinePosture(const std::shared_ptr<const PostureLayout>& layout, double value) {
+  Posture p(layout);
+  p.SetValues(0, std::vector<double>{0, value, 0});
+  p.SetValues(1, std::vector<double>{0.1, 0.2, 0.3});
+  return p;
+}
+
+// open/ik_behavior/crash-huge-swivel-params and crash-huge-key-values: keys
+// whose swivel params (min -DBL_MAX, max DBL_MAX) or values (~1e308) were
+// finite were accepted, and Evaluate's blend of them overflowed: a NaN
+// search initial, a non-finite posture. Such keys are now refused.
+TEST(BodyBehavior, RefusesSwivelParamsAndValuesWhoseBlendWouldOverflow) {
+  const auto layout = SpineLayout();
+  const SwingEllipse range = DefaultLimits(LimbKind::kRightArm).base_swing;
+  BodyBehavior b(range, SpinePosture(layout, 0));
+  const double big = std::numeric_limits<double>::max();
+  const Eigen::Vector2d swing(0.2, 0.3);
+  EXPECT_EQ(b.AddKey(swing, SpinePosture(layout, 0.1), SwivelParams{0, -big, big}).status,
+            BehaviorEditStatus::kInvalidInput);
+  EXPECT_EQ(b.AddKey(swing, SpinePosture(layout, 1e300)).status, BehaviorEditStatus::kInvalidInput);
+  EXPECT_EQ(b.SetSwivel(0, SwivelParams{0, -2e6, 1}), BehaviorEditStatus::kInvalidInput);
+  EXPECT_EQ(b.SetPosture(1, SpinePosture(layout, -1e151)), BehaviorEditStatus::kInvalidInput);
+  EXPECT_EQ(b.KeyCount(), kFrameVertexCount);  // nothing was added
+
+  // At the bounds, every blend stays finite.
+  for (KeyId corner = 0; corner < kFrameVertexCount; ++corner) {
+    const double sign = corner % 2 == 0 ? 1.0 : -1.0;
+    ASSERT_EQ(b.SetPosture(corner, SpinePosture(layout, sign * kMaxKeyValue)), BehaviorEditStatus::kOk);
+    ASSERT_EQ(b.SetSwivel(corner, SwivelParams{0, -kMaxSwivelParam, kMaxSwivelParam}),
+              BehaviorEditStatus::kOk);
+  }
+  const AddKeyResult added =
+      b.AddKey(swing, SpinePosture(layout, kMaxKeyValue), SwivelParams{kMaxSwivelParam, 0, kMaxSwivelParam});
+  ASSERT_EQ(added.status, BehaviorEditStatus::kOk);
+  BehaviorSample sample = b.MakeSample();
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(0.1, 0.25), Eigen::Vector2d(-1.5, 1.7), swing}) {
+    SCOPED_TRACE(::testing::Message() << q.transpose());
+    ASSERT_EQ(b.Evaluate(q, nullptr, &sample), BehaviorStatus::kOk);
+    EXPECT_TRUE(sample.posture.AllFinite());
+    EXPECT_TRUE(std::isfinite(sample.search.initial) && std::isfinite(sample.search.min) &&
+                std::isfinite(sample.search.max));
+    EXPECT_LE(sample.search.min, sample.search.initial);
+    EXPECT_LE(sample.search.initial, sample.search.max);
+  }
+}
+
+// Found by a 60 s ik_swing_twist run once its TargetSwing skip was gone: a
+// target whose x or y is a subnormal fraction of the rest, a hair off -z,
+// made angle / sin(angle) = pi / 1e-320 overflow: a swing of (-inf, NaN).
+TEST(TargetSwing, SubnormalOffsetFromMinusZGivesASwingOfPi) {
+  for (const Eigen::Vector3d& target :
+       {Eigen::Vector3d(0, 1e-320, -1), Eigen::Vector3d(-4e-321, 0, -1.7e308),
+        Eigen::Vector3d(1e-320, 1e-320, -2)}) {
+    SCOPED_TRACE(::testing::Message() << "target " << target.transpose());
+    Eigen::Vector2d swing;
+    double distance = 0;
+    ASSERT_TRUE(TargetSwing(target, &swing, &distance));
+    EXPECT_TRUE(swing.allFinite()) << swing.transpose();
+    EXPECT_NEAR(swing.norm(), kPi, 1e-12);
+    EXPECT_LE(swing.norm(), kPi);
+  }
+  // Ordinary targets keep their swing.
+  Eigen::Vector2d swing;
+  double distance = 0;
+  ASSERT_TRUE(TargetSwing(Eigen::Vector3d(0, 1, 0), &swing, &distance));
+  EXPECT_EQ(swing, Eigen::Vector2d(-0.5 * kPi, 0));
+}
+
+// corpus/ik_behavior/crash-cursor-jump-huge-key-values: the fuzzer's
+// cursor-continuity oracle was wrong, not the behavior. The swing s = 0 lies
+// on the edge between a key at y = 5e-62 (value 0) and one at y = -3e-31
+// (value 3.5e72), 1.5e-31 of the way: the triangle on one side weights the
+// far key 1.5e-31 (the exact barycentric weight), the other 0 (Locate's
+// orientations are exact only to a tolerance of the triangle's area). Both
+// are the blend of their weights, and they differ by 5e41: a 1.5e-31
+// fraction of the keys' values, though the output (~0) is small. Continuity
+// across cursors holds relative to the located keys' values, which is what
+// the fuzzer now checks; this pins that property of the library (with the
+// fuzzer's frame and edit history, the cursors reach both triangles: the
+// outputs here are 0 and 5.3e41). No library change, so it passes before
+// and after the oracle's fix.
+TEST(BodyBehavior, CursorsAgreeRelativeToTheLocatedKeysValues) {
+  const std::shared_ptr<const PostureLayout> layout =
+      PostureLayout::Create({{"pelvis.translation", JointType::kRootTranslation}});
+  Posture neutral(layout);
+  const double zero[3] = {0, 0, 0};
+  neutral.SetValues(0, zero);
+  BodyBehavior b(SwingEllipse{0x1.b333333333333p+0, 0x1.e666666666666p+0}, neutral,
+                 DefaultSearch(LimbKind::kRightArm), 0x1.12ae6d3f94fp-6);
+  Posture near_key(layout), far_key(layout), side_key(layout);
+  const double big[3] = {3.5e72, -2e70, 1};
+  const double side[3] = {0.5, 0.25, -1};
+  near_key.SetValues(0, zero);
+  far_key.SetValues(0, big);
+  side_key.SetValues(0, side);
+  const Eigen::Vector2d near_swing(0, 0x1.333333333p-204), far_swing(0, -0x1.9p-102);
+  // The fuzzer's edit history: a key at s itself, added first and removed.
+  const AddKeyResult at_s = b.AddKey(Eigen::Vector2d::Zero(), near_key);
+  ASSERT_EQ(at_s.status, BehaviorEditStatus::kOk);
+  ASSERT_EQ(b.AddKey(near_swing, near_key).status, BehaviorEditStatus::kOk);
+  ASSERT_EQ(b.AddKey(far_swing, far_key).status, BehaviorEditStatus::kOk);
+  ASSERT_EQ(b.RemoveKey(at_s.key), BehaviorEditStatus::kOk);
+  ASSERT_EQ(b.AddKey(Eigen::Vector2d(-0x1.535b4d03b4f6ep+0, 0x1.921fb54442d18p+0), side_key).status,
+            BehaviorEditStatus::kOk);
+  const Eigen::Vector2d s(0, 0);
+  BehaviorSample sample = b.MakeSample();
+  std::vector<Posture> results;
+  std::vector<double> far_weights;
+  for (int start = -1; start < b.triangulation().TriangleCount(); ++start) {
+    BehaviorCursor cursor;
+    cursor.triangle = start;
+    ASSERT_EQ(b.Evaluate(s, &cursor, &sample), BehaviorStatus::kOk);
+    double far_weight = 0;
+    double scale = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Posture& key = b.KeyPosture(sample.keys[static_cast<size_t>(k)]);
+      for (double v : key.values(0)) scale = std::max(scale, std::abs(v));
+      if (b.Swing(sample.keys[static_cast<size_t>(k)]) == far_swing) {
+        far_weight = sample.weights[k];
+      }
+    }
+    // The blend of its own weights, to 1e-9 of the located keys' values.
+    EXPECT_NEAR(sample.posture.values(0)[0], far_weight * big[0], 1e-9 * scale) << start;
+    results.push_back(sample.posture);
+    far_weights.push_back(far_weight);
+  }
+  const double keys_scale = 3.5e72;
+  for (size_t i = 1; i < results.size(); ++i) {
+    for (size_t c = 0; c < 3; ++c) {
+      EXPECT_NEAR(results[i].values(0)[c], results[0].values(0)[c], 1e-9 * keys_scale)
+          << "cursor " << i << ", far weights " << far_weights[i] << " and " << far_weights[0];
+    }
+  }
 }
 
 }  // namespace

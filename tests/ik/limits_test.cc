@@ -210,7 +210,7 @@ TEST(TwistInRange, IsTheAliasWithinTheRange) {
 
 TEST(CheckLimits, TakesTwistRangesAsArcs) {
   for (const int i : {2, 4}) {
-    SCOPED_TRACE(testing::Message() << "v" << i);
+    SCOPED_TRACE(::testing::Message() << "v" << i);
     const LimbJoint joint = i == 2 ? LimbJoint::kBaseTwist : LimbJoint::kMidTwist;
     LimbLimits l = TestLimits();
     Range& r = i == 2 ? l.base_twist : l.mid_twist;
@@ -287,6 +287,135 @@ TEST(CheckLimits, TwistAgreesWithItsAliases) {
     }
   }
   EXPECT_GT(inside, 2000);
+}
+
+// corpus/ik_solve/crash-ellipse-overflow-margin: a swing ellipse with a
+// semi-axis of 1e-300 made E of eq. 7 overflow, and the margin of a finite
+// config came out infinite instead of the radial excess |s| (1 - 1/sqrt(E)),
+// which is |s| there.
+TEST(CheckLimits, TinySemiAxisGivesTheFiniteRadialExcess) {
+  LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
+  limits.base_swing = {1.7, 1e-300};
+  LimbConfig config = LimbConfig::Zero();
+  config[0] = -3.0;
+  config[1] = 5e-4;
+  const LimitCheck check = CheckLimits(limits, config);
+  EXPECT_EQ(check.joint, LimbJoint::kBaseSwing);
+  EXPECT_TRUE(std::isfinite(check.margin));
+  EXPECT_DOUBLE_EQ(check.margin, std::hypot(-3.0, 5e-4));
+
+  limits = DefaultLimits(LimbKind::kRightArm);
+  limits.end_swing = {1e-200, 0.5};
+  config.setZero();
+  config[3] = 1.0;
+  config[5] = 0.25;
+  const LimitCheck end = CheckLimits(limits, config);
+  EXPECT_EQ(end.joint, LimbJoint::kEndSwing);
+  EXPECT_DOUBLE_EQ(end.margin, 0.25);
+}
+
+// open/ik_swing_twist/crash-swing-norm-overflow and -underflow: eq. 7's radial
+// excess took |s| from squares. A swing of 1.1e283 got an infinite margin; a
+// swing of (1e-300, 1e-300) outside semi-axes of 1e-300 (E = 2) got |s| = 0,
+// a zero margin, so the base swing passed and the mid flexion was named.
+TEST(CheckLimits, SwingNormNeitherOverflowsNorUnderflows) {
+  LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
+  LimbConfig config = LimbConfig::Zero();
+  config[0] = 1.1e283;
+  LimitCheck check = CheckLimits(limits, config);
+  EXPECT_EQ(check.joint, LimbJoint::kBaseSwing);
+  EXPECT_TRUE(std::isfinite(check.margin));
+  EXPECT_GT(check.margin, 1e283);
+
+  limits.base_swing = {1e-300, 1e-300};
+  limits.mid_flexion = {1, 2};  // config[3] = 0 is outside: named only if the swing passes
+  config.setZero();
+  config[0] = 1e-300;
+  config[1] = 1e-300;
+  check = CheckLimits(limits, config);
+  EXPECT_EQ(check.joint, LimbJoint::kBaseSwing);
+  EXPECT_GT(check.margin, 0);
+  EXPECT_NEAR(check.margin, std::hypot(1e-300, 1e-300) * (1 - 1 / std::sqrt(2.0)), 1e-315);
+}
+
+// open/ik_swing_twist/crash-range-excess-overflow: a finite flexion (or
+// twist) limit and a finite config value more than DBL_MAX apart made
+// RangeExcess's difference overflow: an infinite margin for a finite config.
+// The margin saturates at the largest double; NaN stays infinitely outside.
+TEST(CheckLimits, RangeExcessOfFiniteValuesIsFinite) {
+  const double big = std::numeric_limits<double>::max();
+  LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
+  for (const double v : {-big, big}) {
+    SCOPED_TRACE(::testing::Message() << "flexion " << v);
+    // The limit on the far side: |v - limit| is 1.5 DBL_MAX.
+    limits.mid_flexion = v < 0 ? Range{0.5 * big, 0.75 * big} : Range{-0.75 * big, -0.5 * big};
+    LimbConfig config = LimbConfig::Zero();
+    config[3] = v;
+    const LimitCheck check = CheckLimits(limits, config);
+    EXPECT_EQ(check.joint, LimbJoint::kMidFlexion);
+    EXPECT_TRUE(std::isfinite(check.margin) && check.margin > 0) << check.margin;
+  }
+  // A twist range this far out and narrower than 2 pi is compared as it is
+  // (a wider one would hold every twist: limits.h TwistInRange).
+  limits.base_twist = Range{-big, -big};
+  LimbConfig config = LimbConfig::Zero();
+  config[2] = big;
+  const LimitCheck twist = CheckLimits(limits, config);
+  EXPECT_EQ(twist.joint, LimbJoint::kBaseTwist);
+  EXPECT_EQ(twist.margin, big);
+  // Normal values keep their plain difference.
+  limits = DefaultLimits(LimbKind::kRightArm);
+  config = LimbConfig::Zero();
+  config[3] = limits.mid_flexion.max + 0.25;
+  EXPECT_EQ(CheckLimits(limits, config).margin, config[3] - limits.mid_flexion.max);
+  config[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(CheckLimits(limits, config).margin, std::numeric_limits<double>::infinity());
+}
+
+constexpr double kMax = std::numeric_limits<double>::max();
+
+// corpus/ik_swing_twist/crash-swing-hypot-overflow: a base swing of
+// (DBL_MAX, DBL_MAX) has |s| beyond DBL_MAX; hypot gave Inf and the margin of
+// a finite config was infinite. It is now the excess computed from s / 2,
+// saturated at DBL_MAX like a range's.
+TEST(CheckLimits, HugeFiniteSwingHasAFiniteMargin) {
+  const LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
+  LimbConfig config = LimbConfig::Zero();
+  config[0] = kMax;
+  config[1] = kMax;
+  LimitCheck check = CheckLimits(limits, config);
+  EXPECT_EQ(check.joint, LimbJoint::kBaseSwing);
+  EXPECT_EQ(check.margin, kMax);  // the true excess, ~1.41 DBL_MAX, saturates
+  // The fuzzer's limits: semi-axes 1.047 and DBL_MAX.
+  LimbLimits fuzzed = limits;
+  fuzzed.base_swing = {0x1.0c152382d7365p+0, kMax};
+  check = CheckLimits(fuzzed, config);
+  EXPECT_EQ(check.joint, LimbJoint::kBaseSwing);
+  EXPECT_EQ(check.margin, kMax);
+
+  config.setZero();
+  config[5] = -kMax;
+  config[6] = kMax;
+  check = CheckLimits(limits, config);
+  EXPECT_EQ(check.joint, LimbJoint::kEndSwing);
+  EXPECT_EQ(check.margin, kMax);
+
+  // |s| beyond DBL_MAX but the excess within: a 1e308 circle. The excess in
+  // long double (wider range) is |s| (1 - 1/sqrt(E)).
+  LimbLimits wide = limits;
+  wide.base_swing = {1e308, 1e308};
+  config.setZero();
+  config[0] = kMax;
+  config[1] = kMax;
+  check = CheckLimits(wide, config);
+  EXPECT_EQ(check.joint, LimbJoint::kBaseSwing);
+  const long double s = kMax, r = 1e308L;
+  const long double norm = std::sqrt(2.0L) * s;
+  const long double want = norm * (1.0L - r / norm);
+  EXPECT_NEAR(check.margin / static_cast<double>(want), 1.0, 1e-12) << check.margin;
+  // A non-finite swing is still infinitely far outside.
+  config[0] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(std::isinf(CheckLimits(wide, config).margin));
 }
 
 }  // namespace

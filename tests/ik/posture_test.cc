@@ -8,30 +8,18 @@
 
 #include <gtest/gtest.h>
 
+#include "support/postures.h"
+
 namespace reach {
 namespace {
+
+using testing::RandomPosture;
 
 std::shared_ptr<const PostureLayout> SmallLayout() {
   return PostureLayout::Create({{"root", JointType::kRootTranslation},
                                 {"spine", JointType::kBall},
                                 {"l_elbow", JointType::kEuler2},
                                 {"l_knee", JointType::kHinge}});
-}
-
-// A posture with every value drawn from `rng` and each joint set with
-// probability `p_set`.
-Posture RandomPosture(const std::shared_ptr<const PostureLayout>& layout, std::mt19937_64& rng,
-                      double p_set) {
-  std::uniform_real_distribution<double> value(-1.0, 1.0);
-  std::bernoulli_distribution set(p_set);
-  Posture p(layout);
-  for (int j = 0; j < layout->joint_count(); ++j) {
-    if (!set(rng)) continue;
-    std::vector<double> v(static_cast<size_t>(layout->size(j)));
-    for (double& x : v) x = value(rng);
-    p.SetValues(j, v);
-  }
-  return p;
 }
 
 TEST(PostureLayout, GivesOffsetsInOrderAndFindsNames) {

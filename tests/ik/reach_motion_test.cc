@@ -1,33 +1,34 @@
 #include "reach/ik/reach_motion.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <string>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+
+#include "reach/ik/math.h"
+#include "support/random.h"
 
 namespace reach {
 namespace {
+
+using testing::AngleBetween;
+using testing::RandomRotation;
 
 Eigen::Vector3d RandomPoint(std::mt19937_64& rng, double scale) {
   std::uniform_real_distribution<double> u(-scale, scale);
   return Eigen::Vector3d(u(rng), u(rng), u(rng));
 }
 
-Eigen::Quaterniond RandomRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized();
-}
-
 HandState At(const ReachMotion& m, double t) {
   HandState s;
   EXPECT_EQ(m.Evaluate(t, &s), ReachMotionStatus::kOk) << "t " << t;
   return s;
-}
-
-double Angle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  return a.angularDistance(b);
 }
 
 struct Case {
@@ -66,7 +67,7 @@ TEST(ReachMotion, StartsAndEndsAtRestOnItsEndpointsExactly) {
     EXPECT_EQ(s0.acceleration, Eigen::Vector3d::Zero());
     EXPECT_EQ(s1.velocity, Eigen::Vector3d::Zero());
     EXPECT_EQ(s1.acceleration, Eigen::Vector3d::Zero());
-    EXPECT_LE(Angle(s0.orientation, c.q_from), 1e-15);
+    EXPECT_LE(AngleBetween(s0.orientation, c.q_from), 1e-15);
     EXPECT_EQ(s1.orientation.coeffs(), c.q_to.coeffs());  // the target, exactly
     EXPECT_FALSE(s0.done);
     EXPECT_TRUE(s1.done);
@@ -159,7 +160,7 @@ TEST(ReachMotion, SlerpsTheOrientationWithTheMinimumJerkTiming) {
       const double tau = i / 20.0;
       const double s = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
       const HandState st = At(m, c.t0 + tau * c.duration);
-      EXPECT_LE(Angle(st.orientation, c.q_from.slerp(s, c.q_to)), 1e-12) << "tau " << tau;
+      EXPECT_LE(AngleBetween(st.orientation, c.q_from.slerp(s, c.q_to)), 1e-12) << "tau " << tau;
       EXPECT_NEAR(st.orientation.norm(), 1.0, 1e-15);
     }
   }
@@ -200,7 +201,7 @@ TEST(ReachMotion, RetargetsWithContinuousPositionVelocityAndAcceleration) {
       EXPECT_EQ(new_at.position, old_at.position);
       EXPECT_LE((new_at.velocity - old_at.velocity).norm(), 1e-12 * scale);
       EXPECT_LE((new_at.acceleration - old_at.acceleration).norm(), 1e-10 * scale);
-      EXPECT_LE(Angle(new_at.orientation, old_at.orientation), 1e-14);
+      EXPECT_LE(AngleBetween(new_at.orientation, old_at.orientation), 1e-14);
       EXPECT_LE((new_at.angular_velocity - old_at.angular_velocity).norm(),
                 1e-12 * (1 + old_at.angular_velocity.norm()));
       // No jump across the retarget: the step over 2e-7 s is about v * 2e-7.
@@ -210,7 +211,7 @@ TEST(ReachMotion, RetargetsWithContinuousPositionVelocityAndAcceleration) {
       const HandState end = At(m, tr + duration);
       EXPECT_EQ(end.position, target);
       EXPECT_EQ(end.velocity, Eigen::Vector3d::Zero());
-      EXPECT_LE(Angle(end.orientation, q_target), 1e-15);
+      EXPECT_LE(AngleBetween(end.orientation, q_target), 1e-15);
       EXPECT_TRUE(end.done);
     }
   }
@@ -230,7 +231,7 @@ TEST(ReachMotion, RetargetFromRestIsTheStraightMinimumJerkMotion) {
     const double t = t1 + 0.08 * i;
     const HandState a = At(m, t), b = At(fresh, t);
     EXPECT_LE((a.position - b.position).norm(), 1e-15) << "i " << i;
-    EXPECT_LE(Angle(a.orientation, b.orientation), 1e-15) << "i " << i;
+    EXPECT_LE(AngleBetween(a.orientation, b.orientation), 1e-15) << "i " << i;
   }
 }
 
@@ -318,8 +319,223 @@ TEST(ReachMotion, ZeroDistanceStillTurnsTheHand) {
   ASSERT_EQ(m.Start(0, p, q0, p, q1, 1.0), ReachMotionStatus::kOk);
   const HandState mid = At(m, 0.5);
   EXPECT_EQ(mid.position, p);
-  EXPECT_NEAR(Angle(mid.orientation, q0), 1.0, 1e-12);
+  EXPECT_NEAR(AngleBetween(mid.orientation, q0), 1.0, 1e-12);
   EXPECT_NEAR(mid.angular_velocity.y(), 2.0 * 1.875, 1e-12);
+}
+
+// corpus/ik_motion/crash-fitts-overflow: D / W overflowed (D = DBL_MAX m)
+// and FittsDuration said ok with an infinite duration.
+TEST(FittsDuration, IsFiniteOrRefusedWhenTheRatioOverflows) {
+  const FittsLaw law;  // a 0.25 s, b 0.15 s/bit, W 0.02 m
+  double t = -1;
+  ASSERT_EQ(FittsDuration(law, std::numeric_limits<double>::max(), &t), ReachMotionStatus::kOk);
+  EXPECT_TRUE(std::isfinite(t));
+  // log2(D / W) = 1024 - log2(0.02) bits, to rounding.
+  EXPECT_NEAR(t, law.a + law.b * (1024.0 - std::log2(law.width)), 1e-9);
+
+  FittsLaw tiny = law;
+  tiny.width = std::numeric_limits<double>::denorm_min();  // 2^-1074
+  ASSERT_EQ(FittsDuration(tiny, 1.0, &t), ReachMotionStatus::kOk);
+  EXPECT_NEAR(t, law.a + law.b * 1074.0, 1e-9);
+
+  // a + b bits itself beyond the double range: refused, *duration untouched.
+  FittsLaw huge = law;
+  huge.b = std::numeric_limits<double>::max();
+  t = -1;
+  EXPECT_EQ(FittsDuration(huge, 1.0, &t), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(t, -1);
+  // Ordinary distances keep their value (the formula is unchanged there).
+  ASSERT_EQ(FittsDuration(law, 0.5, &t), ReachMotionStatus::kOk);
+  EXPECT_DOUBLE_EQ(t, law.a + law.b * std::log2(1.0 + 0.5 / law.width));
+}
+
+// open/ik_motion/crash-duration-lost-in-start-time and
+// crash-tiny-duration-overflow: a duration lost in its start time (3.7e40 +
+// 0.5 == 3.7e40) made Evaluate(start) the end, and a duration of 1.8e-307 over
+// 8.5e62 m an infinite speed; both were kOk.
+TEST(ReachMotion, RefusesMotionsThatDoublesCannotHold) {
+  const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  const Eigen::Vector3d from(0.1, 0.2, 0.3), to(0.4, 0.1, 0.5);
+  ReachMotion m;
+  ASSERT_EQ(m.Start(1.0, from, q, to, q, 0.8), ReachMotionStatus::kOk);
+  EXPECT_EQ(m.Start(3.7e40, from, q, to, q, 0.5), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Start(0, from, q, Eigen::Vector3d(0, -8.5e62, 1.2), q, 1.8e-307),
+            ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Start(0, from, q, to, q, 0.5 * kMinDuration), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Retarget(1.5, to, q, 1e-200), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Retarget(3.7e40, to, q, 0.5), ReachMotionStatus::kInvalidInput);
+  // The refusals left the first motion as it was.
+  EXPECT_EQ(m.start_time(), 1.0);
+  EXPECT_EQ(m.duration(), 0.8);
+
+  // A short but representable motion is finite everywhere.
+  EXPECT_EQ(m.Start(2.0, from, q, to, q, 1e-100), ReachMotionStatus::kInvalidInput);  // 2 + T == 2
+  ASSERT_EQ(m.Start(0.0, from, q, to, q, 1e-100), ReachMotionStatus::kOk);
+  for (const double t : {0.0, 2.5e-101, 5e-101, 1.0}) {
+    HandState s;
+    static_cast<void>(m.Evaluate(t, &s));
+    EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration)) << t;
+  }
+}
+
+// open/ik_motion/crash-start-time-and-near-unit-target: a Fitts law with
+// min_duration 4.5e279 gave a duration whose square overflows; Set's a0 T^2
+// was 0 * Inf and every state of the accepted motion NaN. Durations beyond
+// kMaxDuration are refused, by Start and Retarget, law or not.
+TEST(ReachMotion, RefusesDurationsWhoseSquareOverflows) {
+  const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  const Eigen::Vector3d from(1.4, 0, 0.4), to(-1.2, 1, 1);
+  FittsLaw law;
+  law.min_duration = 4.5e279;
+  ReachMotion m;
+  EXPECT_EQ(m.Start(0, from, q, to, q, law), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.Start(0, from, q, to, q, 2 * kMaxDuration), ReachMotionStatus::kInvalidInput);
+  ASSERT_EQ(m.Start(0, from, q, to, q, kMaxDuration), ReachMotionStatus::kOk);
+  for (const double t : {0.0, 0.5 * kMaxDuration}) {
+    HandState s;
+    static_cast<void>(m.Evaluate(t, &s));
+    EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration)) << t;
+  }
+  EXPECT_EQ(m.Retarget(1.0, from, q, 1e200), ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.duration(), kMaxDuration);
+}
+
+// open/ik_motion/crash-retarget-carries-huge-angular-velocity: a 2.6 rad turn
+// in 5.6e-120 s (the hand does not move, so it was representable), then a
+// 0.64 s retarget inside it: the carried angular velocity, ~1e119 rad/s,
+// made r ~ 1e119 rad, and RightJacobianTimes' r x (r x v) overflowed while
+// (t - sin t) / t^3 underflowed: a NaN angular velocity. A retarget also
+// refuses a carried velocity or acceleration its duration cannot hold.
+TEST(ReachMotion, RetargetCarryingAHugeTurnStaysFinite) {
+  const Eigen::Vector3d p(-1.5707963267948966, -1.5707963267948966, -1.5707963267948966);
+  const Eigen::Quaterniond from =
+      Eigen::Quaterniond(0.44415, 0.44415, -0.77812, 0).normalized();
+  const Eigen::Quaterniond id = Eigen::Quaterniond::Identity();
+  const double t0 = 5.6047473384692256e-120, duration = 5.6047473384692256e-120;
+  ReachMotion m;
+  ASSERT_EQ(m.Start(t0, p, from, p, id, duration), ReachMotionStatus::kOk);
+  const double t = t0 + 0.5 * duration;
+  HandState old;
+  static_cast<void>(m.Evaluate(t, &old));
+  ASSERT_TRUE(IsFinite(old.angular_velocity));
+  ASSERT_GT(old.angular_velocity.norm(), 1e100);
+  const Eigen::Quaterniond half = Eigen::Quaterniond(-0.5, -0.5, -0.5, -0.5);
+  ASSERT_EQ(m.Retarget(t, Eigen::Vector3d(-0.7, -0.7, -0.7), half, 0.64), ReachMotionStatus::kOk);
+  for (const double u : {0.0, 0.1, 0.25, 0.5, 0.9}) {
+    HandState s;
+    static_cast<void>(m.Evaluate(t + u * 0.64, &s));
+    EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration) &&
+                IsFinite(s.orientation.coeffs()) && IsFinite(s.angular_velocity))
+        << "tau " << u;
+  }
+  // A hand accelerating at ~3e238 m/s^2 (a 0.5 m reach in 1e-119 s, at a
+  // fifth of it) cannot be retargeted over 1e40 s: a0 T^2 overflows (the
+  // path alone over T^2 is finite, so this was kOk and the motion NaN).
+  ASSERT_EQ(m.Start(0, Eigen::Vector3d::Zero(), id, Eigen::Vector3d(0.5, 0, 0), id, 1e-119),
+            ReachMotionStatus::kOk);
+  static_cast<void>(m.Evaluate(0.2e-119, &old));
+  ASSERT_GT(old.acceleration.norm(), 1e238);
+  EXPECT_EQ(m.Retarget(0.2e-119, Eigen::Vector3d(0.5, 0, 0), id, 1e40),
+            ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.duration(), 1e-119);
+  EXPECT_EQ(m.Retarget(0.2e-119, Eigen::Vector3d(0.5, 0, 0), id, 1e-119),
+            ReachMotionStatus::kOk);
+}
+
+// corpus/ik_motion/crash-huge-turn-over-huge-duration: a retarget over
+// 3.6e88 s carrying a ~1e119 rad/s turn was accepted (kMotionCarry |omega| T
+// was finite); the rotation vector reached ~1e207 rad, whose norm from
+// squares overflows, and Evaluate gave a NaN orientation. Such a turn (beyond
+// kMaxTurn) is now refused.
+TEST(ReachMotion, RefusesARetargetCarryingAHugeTurn) {
+  const Eigen::Vector3d p(-0x1.921fb54442d18p+0, -0x1.921fb54442d18p+0, -0x1.921fb54442d18p+0);
+  const Eigen::Quaterniond from(0x1.c6ce696a8d418p-2, 0x1.c6ce696a8d418p-2,
+                                -0x1.8e65744d8e27bp-1, 0x0.00000000000c7p-1022);
+  ReachMotion m;
+  ASSERT_EQ(m.Start(0x1.727272727p-397, p, from, p, Eigen::Quaterniond::Identity(),
+                    0x1.7272727272727p-397),
+            ReachMotionStatus::kOk);
+  const double t = 0x1.cf21a76049f94p-397;
+  HandState mid;
+  ASSERT_EQ(m.Evaluate(t, &mid), ReachMotionStatus::kOk);
+  const double omega = mid.angular_velocity.cwiseAbs().maxCoeff();
+  ASSERT_GT(omega, 1e118);
+  const ReachMotion before = m;
+  const Eigen::Vector3d to(-0x1.6d6d6d6d6d6d6p-1, -0x1.6d6d6d6d6d6d6p-1, -0x1.6d6d6d6d6d6d6p-1);
+  const double huge = 0x1.25252d4p+294;  // 3.6e88 s
+  ASSERT_TRUE(std::isfinite(kMotionCarry * omega * huge));  // what the old bound allowed
+  EXPECT_FALSE(IsRepresentableMotion(t, huge, mid, to - mid.position));
+  EXPECT_EQ(m.Retarget(t, to, Eigen::Quaterniond::Identity(), huge),
+            ReachMotionStatus::kInvalidInput);
+  EXPECT_EQ(m.duration(), before.duration());
+  EXPECT_EQ(m.start_time(), before.start_time());
+  HandState s;
+  for (double f : {0.0, 0.5, 0.99}) {
+    ASSERT_EQ(m.Evaluate(m.start_time() + f * m.duration(), &s), ReachMotionStatus::kOk);
+    EXPECT_TRUE(IsFinite(s.orientation) && IsFinite(s.angular_velocity)) << f;
+  }
+
+  // A turn within kMaxTurn is accepted and evaluates finite and unit.
+  const double within = 0.5 * kMaxTurn / omega;
+  EXPECT_TRUE(IsRepresentableMotion(t, within, mid, to - mid.position));
+  ASSERT_EQ(m.Retarget(t, to, Eigen::Quaterniond::Identity(), within), ReachMotionStatus::kOk);
+  for (double f : {0.0, 1e-9, 0.1, 0.5, 0.9, 1.0}) {
+    SCOPED_TRACE(f);
+    ASSERT_EQ(m.Evaluate(t + f * within, &s), ReachMotionStatus::kOk);
+    EXPECT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration) &&
+                IsFinite(s.angular_velocity));
+    EXPECT_NEAR(s.orientation.norm(), 1.0, kUnitTolerance);
+  }
+}
+
+// Retargets in mid-motion carrying turns |omega| T from 1 rad to 1e200 rad
+// (log-uniform): Retarget accepts exactly what IsRepresentableMotion does
+// (turns up to kMaxTurn), and every state of an accepted motion is finite,
+// its orientation unit (beyond ~1e154 rad the rotation vector's norm
+// overflowed).
+TEST(ReachMotion, RetargetsAcceptExactlyTheRepresentableTurns) {
+  const uint64_t seed = 20261213;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int accepted = 0, refused = 0;
+  for (int i = 0; i < 300; ++i) {
+    SCOPED_TRACE(::testing::Message() << "seed " << seed << " case " << i);
+    ReachMotion m;
+    const double fast = std::pow(10.0, -150 + 140 * unit(rng));  // s
+    ASSERT_EQ(m.Start(0, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(),
+                      Eigen::Vector3d::Zero(),
+                      Eigen::Quaterniond(Eigen::AngleAxisd(
+                          3.1 * unit(rng), Eigen::Vector3d(unit(rng), unit(rng), 1).normalized())),
+                      fast),
+              ReachMotionStatus::kOk);
+    const double t = fast * (0.1 + 0.8 * unit(rng));
+    HandState now;
+    ASSERT_EQ(m.Evaluate(t, &now), ReachMotionStatus::kOk);
+    const double omega = now.angular_velocity.cwiseAbs().maxCoeff();
+    ASSERT_GT(omega, 0);
+    const double turn = std::pow(10.0, 200 * unit(rng));
+    const double duration = std::clamp(turn / omega, kMinDuration, kMaxDuration);
+    const Eigen::Vector3d to(unit(rng), unit(rng), unit(rng));
+    const bool representable = IsRepresentableMotion(t, duration, now, to - now.position);
+    EXPECT_EQ(representable, omega * duration <= kMaxTurn) << omega * duration;
+    const ReachMotionStatus st = m.Retarget(t, to, Eigen::Quaterniond::Identity(), duration);
+    ASSERT_EQ(st == ReachMotionStatus::kOk, representable) << "turn " << omega * duration;
+    if (st != ReachMotionStatus::kOk) {
+      ++refused;
+      continue;
+    }
+    ++accepted;
+    for (double f : {0.0, 0.1, 0.3, 0.5, 0.7, 0.99}) {
+      HandState s;
+      ASSERT_EQ(m.Evaluate(m.start_time() + f * m.duration(), &s), ReachMotionStatus::kOk);
+      ASSERT_TRUE(IsFinite(s.position) && IsFinite(s.velocity) && IsFinite(s.acceleration) &&
+                  IsFinite(s.angular_velocity) && IsFinite(s.orientation))
+          << "at " << f << " of a turn of " << omega * duration << " rad";
+      ASSERT_NEAR(s.orientation.norm(), 1.0, kUnitTolerance);
+    }
+  }
+  EXPECT_GT(accepted, 50);
+  EXPECT_GT(refused, 50);
 }
 
 }  // namespace

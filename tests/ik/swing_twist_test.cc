@@ -7,18 +7,18 @@
 #include <gtest/gtest.h>
 
 #include "reach/ik/math.h"
+#include "support/random.h"
 
 namespace reach {
 namespace {
+
+using testing::AngleBetween;
+using testing::RandomRotation;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Angle of the rotation taking a to b (q and -q are the same rotation).
-double RotationDistance(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  return a.angularDistance(b);
-}
-
 Eigen::Vector3d RandomUnit(std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
   Eigen::Vector3d v;
@@ -26,12 +26,6 @@ Eigen::Vector3d RandomUnit(std::mt19937_64& rng) {
     v = Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
   } while (v.norm() < 1e-3);
   return v.normalized();
-}
-
-Eigen::Quaterniond RandomRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> normal;
-  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
-  return q.normalized();
 }
 
 // A 2D swing of angle in [0, max_angle], uniform direction.
@@ -65,7 +59,7 @@ TEST(ExpMap, MatchesAngleAxis) {
     const Eigen::Vector3d axis = RandomUnit(rng);
     const double a = angle(rng);
     const Eigen::Quaterniond expected(Eigen::AngleAxisd(a, axis));
-    EXPECT_LE(RotationDistance(ExpMap(a * axis), expected), 1e-14) << "seed 11 case " << i;
+    EXPECT_LE(AngleBetween(ExpMap(a * axis), expected), 1e-14) << "seed 11 case " << i;
   }
 }
 
@@ -143,14 +137,14 @@ TEST(SwingQuat, RotatesAboutAnAxisInTheXYPlane) {
     EXPECT_EQ(q.z(), 0.0);
     const Eigen::Quaterniond expected(
         Eigen::AngleAxisd(s.norm(), Eigen::Vector3d(s.x(), s.y(), 0).normalized()));
-    EXPECT_LE(RotationDistance(q, expected), 1e-14) << "seed 14 case " << i;
+    EXPECT_LE(AngleBetween(q, expected), 1e-14) << "seed 14 case " << i;
   }
 }
 
 TEST(TwistQuat, RotatesAboutZ) {
   for (double t : {-3.0, -1.0, 0.0, 0.5, 3.1}) {
     const Eigen::Quaterniond expected(Eigen::AngleAxisd(t, Eigen::Vector3d::UnitZ()));
-    EXPECT_LE(RotationDistance(TwistQuat(t), expected), 1e-15);
+    EXPECT_LE(AngleBetween(TwistQuat(t), expected), 1e-15);
   }
 }
 
@@ -175,7 +169,7 @@ TEST(DecomposeSwingTwist, RecomposesEveryRotation) {
   for (int i = 0; i < 20000; ++i) {
     const Eigen::Quaterniond q = RandomRotation(rng);
     const SwingTwistResult r = DecomposeSwingTwist(q);
-    EXPECT_LE(RotationDistance(ComposeSwingTwist(r.value), q), 1e-13) << "seed 16 case " << i;
+    EXPECT_LE(AngleBetween(ComposeSwingTwist(r.value), q), 1e-13) << "seed 16 case " << i;
     EXPECT_LE(r.value.swing.norm(), kPi + 1e-15);
     // The swing takes z to where q takes it: the twist does not move z.
     const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
@@ -221,7 +215,7 @@ TEST(DecomposeTwistSwing, RecomposesEveryRotationWhateverItsSign) {
     const Eigen::Quaterniond q = RandomRotation(rng);
     const SwingTwistResult r = DecomposeTwistSwing(q);
     const Eigen::Quaterniond back = TwistQuat(r.value.twist) * SwingQuat(r.value.swing);
-    EXPECT_LE(RotationDistance(back, q), 1e-13) << "seed 19 case " << i;
+    EXPECT_LE(AngleBetween(back, q), 1e-13) << "seed 19 case " << i;
   }
 }
 
@@ -235,7 +229,7 @@ TEST(DecomposeTwistSwing, ReportsTheSingularityAndStaysFinite) {
     EXPECT_TRUE(r.near_singularity);
     EXPECT_TRUE(r.value.swing.allFinite());
     EXPECT_TRUE(std::isfinite(r.value.twist));
-    EXPECT_LE(RotationDistance(TwistQuat(r.value.twist) * SwingQuat(r.value.swing), q), 1e-9);
+    EXPECT_LE(AngleBetween(TwistQuat(r.value.twist) * SwingQuat(r.value.swing), q), 1e-9);
   }
   const SwingTwistResult exact = DecomposeTwistSwing(Eigen::Quaterniond(0, 0.6, 0.8, 0));
   EXPECT_TRUE(exact.near_singularity);
@@ -255,7 +249,7 @@ TEST(DecomposeSwingTwist, ReportsTheSingularityWithZeroTwist) {
   const SwingTwistResult near = DecomposeSwingTwist(ComposeSwingTwist({{0, kPi - 1e-9}, -2.0}));
   EXPECT_TRUE(near.near_singularity);
   EXPECT_TRUE(near.value.swing.allFinite());
-  EXPECT_LE(RotationDistance(ComposeSwingTwist(near.value),
+  EXPECT_LE(AngleBetween(ComposeSwingTwist(near.value),
                              ComposeSwingTwist({{0, kPi - 1e-9}, -2.0})),
             1e-9);
 }
@@ -268,10 +262,10 @@ TEST(DecomposeSwingTwist, RecomposesRotationsWhoseSquaresUnderflow) {
     SCOPED_TRACE(tiny);
     const SwingTwistResult st = DecomposeSwingTwist(q);
     EXPECT_TRUE(st.near_singularity);
-    EXPECT_LE(RotationDistance(ComposeSwingTwist(st.value), q), 1e-15);
+    EXPECT_LE(AngleBetween(ComposeSwingTwist(st.value), q), 1e-15);
     const SwingTwistResult ts = DecomposeTwistSwing(q);
     EXPECT_TRUE(ts.near_singularity);
-    EXPECT_LE(RotationDistance(TwistQuat(ts.value.twist) * SwingQuat(ts.value.swing), q), 1e-15);
+    EXPECT_LE(AngleBetween(TwistQuat(ts.value.twist) * SwingQuat(ts.value.swing), q), 1e-15);
   }
 }
 
@@ -287,6 +281,27 @@ TEST(DecomposeSwingTwist, NeverReturnsNaN) {
       EXPECT_TRUE(r.value.swing.allFinite()) << "seed 20 case " << i;
       EXPECT_TRUE(std::isfinite(r.value.twist)) << "seed 20 case " << i;
     }
+  }
+}
+
+// corpus/ik_swing_twist/crash-underflow-near-pi: within ~1e-150 of a swing of
+// pi, qz^2 + qw^2 underflowed to 0 while atan2(qz, qw) still gave a twist;
+// the swing was computed for twist 0, so swing * twist was 2.2 rad off q.
+TEST(DecomposeSwingTwist, ComposesBackWhenTheSwingIsWithin1e150OfPi) {
+  const Eigen::Quaterniond cases[] = {
+      Eigen::Quaterniond(2.6e-300, -1.0, 1.8e-316, 5.2e-300),
+      Eigen::Quaterniond(1e-160, 0.6, -0.8, -2e-160),  // squares subnormal
+      Eigen::Quaterniond(-3e-155, 0.0, 1.0, 4e-155),
+  };
+  for (const Eigen::Quaterniond& q : cases) {
+    SCOPED_TRACE(::testing::Message() << "q " << q.coeffs().transpose());
+    const SwingTwistResult st = DecomposeSwingTwist(q);
+    EXPECT_TRUE(st.near_singularity);
+    EXPECT_LE(AngleBetween(ComposeSwingTwist(st.value), q.normalized()), 1e-12);
+    const SwingTwistResult ts = DecomposeTwistSwing(q);
+    EXPECT_TRUE(ts.near_singularity);
+    EXPECT_LE(AngleBetween(TwistQuat(ts.value.twist) * SwingQuat(ts.value.swing), q.normalized()),
+              1e-12);
   }
 }
 

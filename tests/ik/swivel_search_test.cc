@@ -3,10 +3,11 @@
 // intervals against a dense plain check.
 #include "reach/ik/swivel_search.h"
 
-#include <gtest/gtest.h>
-
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
@@ -14,24 +15,24 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include "reach/ik/limb.h"
 #include "reach/ik/limits.h"
 #include "reach/ik/math.h"
 #include "reach/ik/solve.h"
+#include "support/random.h"
 
 namespace reach {
 namespace {
+
+using testing::Uniform;
 
 constexpr LimbKind kKinds[] = {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg,
                                LimbKind::kLeftLeg};
 
 // Limits that bind no pose of these tests.
 constexpr LimbLimits kLoose{{3, 3}, {-kPi, kPi}, {0, kPi}, {-kPi, kPi}, {3, 3}};
-
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
 
 // A random limb with its default limits, lengths in [0.2, 0.45] m.
 Limb RandomLimb(std::mt19937_64& rng) {
@@ -305,7 +306,7 @@ TEST(SwivelSearch, MatchesExhaustiveScanOnRandomGoals) {
       const Reference ref = ExhaustiveScan(limb, goal, base, pred);
       int plain_tests = -1;
       for (const bool intervals : {false, true}) {
-        SCOPED_TRACE(testing::Message() << "seed " << kSeed << " trial " << trial << " "
+        SCOPED_TRACE(::testing::Message() << "seed " << kSeed << " trial " << trial << " "
                                         << ToString(limb.kind) << " predicate " << with_predicate
                                         << " intervals " << intervals);
         SwivelSearch s = base;
@@ -477,7 +478,7 @@ TEST(SwivelSearch, GoalFailuresPassThroughAtOnce) {
   };
   for (const Case& c : cases) {
     for (const bool intervals : {false, true}) {
-      SCOPED_TRACE(testing::Message() << ToString(c.expected) << " intervals " << intervals);
+      SCOPED_TRACE(::testing::Message() << ToString(c.expected) << " intervals " << intervals);
       LimbGoal goal;
       goal.position = c.position;
       goal.orientation = c.orientation;
@@ -599,7 +600,7 @@ TEST(SwivelIntervals, AreConservativeAndTightOnRandomGoals) {
     const LimbStatus status = ComputeSwivelIntervals(limb, goal, s, &set);
     if (status != LimbStatus::kReached) continue;
     ++goals;
-    SCOPED_TRACE(testing::Message() << "seed " << kSeed << " trial " << trial << " "
+    SCOPED_TRACE(::testing::Message() << "seed " << kSeed << " trial " << trial << " "
                                     << ToString(limb.kind));
     // Sorted, disjoint, within the range.
     for (int i = 0; i < set.count; ++i) {
@@ -678,6 +679,899 @@ TEST(SwivelIntervals, WholeRangeWithoutLimitsThatBind) {
   ASSERT_EQ(set.count, 1);
   EXPECT_EQ(set.items[0].lo, s.min);
   EXPECT_EQ(set.items[0].hi, s.max);
+}
+
+// The same input through the search: its joint_limit answer carries that margin.
+TEST(SolveWithSearch, JointLimitMarginIsFiniteForATinySemiAxis) {
+  Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  limb.limits.base_swing = {1.7453292519943295, 1e-300};
+  limb.limits.base_twist = {-1.5707963267948966, 3.1415926535897931};
+  limb.limits.mid_flexion = {0, 0};
+  limb.limits.end_swing = {1.3089969389957472, 1.1772407365705294e-104};
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0, 4.0901082867476709e-05, -0.55999999850634041);
+  goal.orientation = Eigen::Quaterniond(3.6518824013169694e-05, -0.99999999933318773, 0, 0);
+  ASSERT_TRUE(IsUnit(goal.orientation));
+  for (bool intervals : {true, false}) {
+    SCOPED_TRACE(intervals ? "with intervals" : "without intervals");
+    SwivelSearch search = DefaultSearch(LimbKind::kRightArm);
+    search.use_limit_intervals = intervals;
+    const LimbSolution sol = SolveWithSearch(limb, goal, search);
+    EXPECT_EQ(sol.status, LimbStatus::kJointLimit);
+    EXPECT_EQ(sol.joint, LimbJoint::kBaseSwing);
+    EXPECT_TRUE(std::isfinite(sol.margin)) << sol.margin;
+    EXPECT_GT(sol.margin, 0);
+  }
+}
+
+// corpus/ik_solve/crash-intervals-drop-range-end: the default arm, a
+// position-only goal in the y-z plane where the base swing meets its limit
+// tangentially at swivel 0. Over [0, 2 pi] the set held 2 pi (the same pose)
+// but not 0, though Solve at 0 is within limits: a search starting there
+// would have skipped a valid swivel.
+TEST(ComputeSwivelIntervals, AFullTurnHoldsBothEndsWhenItHoldsOne) {
+  const Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  SwivelSearch search = DefaultSearch(LimbKind::kRightArm);
+  search.min = 0;
+  search.max = 2 * kPi;
+  search.initial = kPi;
+  // The fuzzer's goal (found with clang), then goals in and near the y-z
+  // plane around it, where the limits are met tangentially at swivel 0.
+  std::vector<Eigen::Vector3d> goals = {
+      {2.3713714109262034e-315, -0.55875968839932855, -0.037250645893288553}};
+  const uint64_t seed = 11;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> y(-0.56, -0.2), z(-0.3, 0.3);
+  for (int i = 0; i < 2000; ++i) {
+    const double x = i % 3 == 0 ? 0.0 : (i % 3 == 1 ? 1e-300 : -4e-320);
+    goals.emplace_back(x, y(rng), z(rng));
+  }
+  int both = 0;
+  for (const Eigen::Vector3d& position : goals) {
+    SCOPED_TRACE(::testing::Message() << "seed 11 goal " << position.transpose());
+    LimbGoal goal;
+    goal.position = position;
+    goal.for_effector = true;
+    SwivelIntervalSet set;
+    if (ComputeSwivelIntervals(limb, goal, search, &set) != LimbStatus::kReached) continue;
+    for (const double phi : {0.0, 2 * kPi}) {
+      if (Solve(limb, goal, phi).status == LimbStatus::kReached) {
+        EXPECT_TRUE(set.Contains(phi)) << "swivel " << phi << " is within limits";
+      }
+    }
+    EXPECT_EQ(set.Contains(0.0), set.Contains(2 * kPi));
+    both += set.Contains(0.0) ? 1 : 0;
+  }
+  EXPECT_GT(both, 100);  // the ends are valid often enough for the check to mean something
+}
+
+// open/ik_solve/timeout-tiny-semi-axis-scan: with a semi-axis of 1e-300 the
+// interval scan's curvature bound overflowed, no cell ever settled and every
+// one was halved down to 1e-10 rad (billions of evaluations). The scan now
+// keeps what its budget cannot settle, and stays conservative.
+TEST(ComputeSwivelIntervals, TinySemiAxesEndAndKeepEveryValidSwivel) {
+  for (const double r : {1e-300, 1e-150, 1e-9}) {
+    SCOPED_TRACE(r);
+    Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+    limb.limits.base_swing = {1.2, r};
+    LimbGoal goal;
+    goal.position = Eigen::Vector3d(0.25, -0.3, 0.2);
+    SwivelSearch search = DefaultSearch(LimbKind::kRightArm);
+    search.min = -kPi;
+    search.max = kPi;
+    search.initial = 0;
+    SwivelIntervalSet set;
+    ASSERT_EQ(ComputeSwivelIntervals(limb, goal, search, &set), LimbStatus::kReached);
+    for (int i = 0; i <= 720; ++i) {
+      const double phi = -kPi + i * (2 * kPi / 720);
+      if (Solve(limb, goal, phi).status == LimbStatus::kReached) {
+        EXPECT_TRUE(set.Contains(phi)) << phi;
+      }
+    }
+  }
+}
+
+// corpus/ik_solve/crash-intervals-exclude-a-valid-swivel: a limb of two equal
+// bones folded onto a goal 4e-8 from the base with the identity orientation.
+// Near phi = pi/2 the end swing is within 1e-8 of pi, where the closed form
+// of the mid twist, (M10 - M01, M00 + M11) ~ cos^2(swing / 2), is all
+// rounding: the analysis found no swivel within the mid twist's range, while
+// the solver's quaternion resolves v4 = 0 at pi/2 (valid only within ~1e-8
+// rad of it). The search with the intervals skipped the valid lattice point
+// and reported joint_limit.
+TEST(SolveWithSearch, IntervalsKeepAValidSwivelWhereTheEndSwingNearsPi) {
+  Limb limb = MakeLimb(LimbKind::kRightArm, 2, 2);
+  limb.end_offset = Eigen::Vector3d(-0.19843750009276848, 8.9123823220541437e-313, -0.2);
+  limb.limits = {{1.7453292519943295, 1},
+                 {-1.5707963267948966, 4},
+                 {0, 4},
+                 {-1.5707963267948966, 1.5707963267948966},
+                 {1.3089969389957472, 4}};
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(4.0000000000000001e-08, 4.0000000000000001e-300,
+                                  3.853712037561723e-321);
+  goal.orientation = Eigen::Quaterniond::Identity();
+  goal.has_orientation = true;
+  SwivelSearch search = DefaultSearch(limb.kind);
+  search.initial = 0.52359877559829882;
+  search.min = -0.26179938779914941;
+  search.max = 2.2689280275926285;
+  search.step = 0.034906585039886591;
+
+  const double valid = kPi / 2;  // a lattice point: initial + 30 steps
+  ASSERT_EQ(Solve(limb, goal, valid).status, LimbStatus::kReached);
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, search, &set), LimbStatus::kReached);
+  EXPECT_TRUE(set.Contains(valid));
+
+  const LimbSolution with = SolveWithSearch(limb, goal, search);
+  search.use_limit_intervals = false;
+  const LimbSolution without = SolveWithSearch(limb, goal, search);
+  ASSERT_EQ(without.status, LimbStatus::kReached);
+  EXPECT_EQ(with.status, LimbStatus::kReached);
+  EXPECT_EQ(with.swivel, without.swivel);
+  EXPECT_EQ(with.config, without.config);
+}
+
+// corpus/ik_solve/crash-intervals-huge-search-range: a search of the one
+// swivel -DBL_MAX. The interval scan's midpoint (lo + hi) / 2 overflowed to
+// -Inf, whose cos is NaN: kReached with no interval although Solve at
+// -DBL_MAX is within limits. Such ends are now refused (kMaxSearchSwivel).
+TEST(ComputeSwivelIntervals, RefusesSearchEndsBeyondTheBound) {
+  const Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0.43938676366194274, 0.1467698981489263, 0.21435040554456289);
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  SwivelSearch search = DefaultSearch(limb.kind);
+  search.initial = search.min = search.max = -DBL_MAX;
+  search.step = 1;
+  search.max_tests = 123;
+  ASSERT_EQ(Solve(limb, goal, -DBL_MAX).status, LimbStatus::kReached);
+  SwivelIntervalSet set;
+  EXPECT_EQ(ComputeSwivelIntervals(limb, goal, search, &set), LimbStatus::kInvalidInput);
+  EXPECT_EQ(set.count, 0);
+  const LimbSolution sol = SolveWithSearch(limb, goal, search);
+  EXPECT_EQ(sol.status, LimbStatus::kInvalidInput);
+  EXPECT_EQ(sol.tests, 0);
+
+  // Either end just past the bound is refused; the bound itself is a search.
+  const double past = std::nextafter(kMaxSearchSwivel, DBL_MAX);
+  for (const double end : {past, -past}) {
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.initial = s.min = s.max = end;
+    EXPECT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kInvalidInput) << end;
+    s.min = std::min(end, 0.0);
+    s.max = std::max(end, 0.0);
+    s.initial = 0;
+    EXPECT_EQ(SolveWithSearch(limb, goal, s).status, LimbStatus::kInvalidInput) << end;
+  }
+  for (const double end : {kMaxSearchSwivel, -kMaxSearchSwivel}) {
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.initial = s.min = s.max = end;
+    ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached) << end;
+    EXPECT_EQ(set.Contains(end), Solve(limb, goal, end).ok()) << end;
+  }
+}
+
+// At the bound the intervals stay conservative: their roots are placed by
+// ~1.6e5 turns of 2 pi and rounded to doubles of 1e6 (ulp 1.2e-10), which
+// the range's pad covers.
+TEST(ComputeSwivelIntervals, ConservativeNearTheBound) {
+  Limb limb = MakeLimb(LimbKind::kLeftArm, 0.3, 0.26);
+  LimbConfig config;
+  config << 0.4, -0.3, 0.2, 1.2, 0.3, 0.2, -0.1;
+  const LimbPose pose = ForwardKinematics(limb, config);
+  LimbGoal goal;
+  goal.position = pose.end;
+  goal.orientation = pose.end_rotation;
+  SwivelSearch s;
+  s.max = kMaxSearchSwivel;
+  s.min = s.max - 2 * kPi;
+  s.initial = s.min;
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  ASSERT_GT(set.count, 0);
+  int valid = 0, invalid = 0;
+  for (int k = 0; k <= 4000; ++k) {
+    const double phi = s.min + (s.max - s.min) * k / 4000;
+    const bool ok = Solve(limb, goal, phi).ok();
+    (ok ? valid : invalid)++;
+    if (ok) {
+      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    }
+  }
+  EXPECT_GT(valid, 0);
+  EXPECT_GT(invalid, 0);  // the limits bind: the set has bounds to get right
+}
+
+// corpus/ik_solve/crash-intervals-bound-at-range-end (a 120 s run after the
+// fixes above): a goal at full reach whose base twist is -pi/2 - phi, on its
+// bound -pi/2 at phi = 0, and a search from min = 1e-300. Solve at 1e-300
+// rounds v2 to -pi/2 exactly (within limits), but the bound's root, computed
+// a hair below 0, fell outside the range, which was analysed before the pad:
+// the valid set [root - pad, root] was never formed and the intervals came
+// out empty. The sets are now computed over the range widened by the pad.
+TEST(ComputeSwivelIntervals, KeepAValidSetThatEndsJustOutsideTheRange) {
+  const Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
+  LimbGoal goal;
+  goal.position =
+      Eigen::Vector3d(2.3713714109262034e-315, -0.55875968839932855, -0.037250645893288553);
+  goal.has_orientation = false;
+  SwivelSearch s = DefaultSearch(limb.kind);
+  s.min = 1e-300;
+  ASSERT_EQ(Solve(limb, goal, s.min).status, LimbStatus::kReached);
+  ASSERT_EQ(Solve(limb, goal, 1e-9).status, LimbStatus::kJointLimit);  // only the very end
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  EXPECT_TRUE(set.Contains(s.min));
+  ASSERT_EQ(set.count, 1);  // and no more than the end itself
+  EXPECT_LT(set.items[0].hi, 1e-9);
+}
+
+// corpus/ik_solve/crash-intervals-exclude-a-swivel-at-1.95 (the seeded 30 s
+// run of the test command): a right leg's goal in its x-z plane (y =
+// -2.4e-106) with v3 = pi/2 has v2 = 0 at every swivel, and 0 is the base
+// twist's lower bound. Solve's v2 and the closed form's are both rounding
+// (|v2| < 4e-16) of unrelated signs, so the bound's roots fell wherever the
+// closed form's noise crossed 0 and the set kept only [1.12, 1.57], while
+// Solve is within limits at 1.9516 and elsewhere. The twist sets now take
+// each bound kTwistSlack wider in value.
+TEST(ComputeSwivelIntervals, KeepATwistThatRunsAlongItsBound) {
+  Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+  limb.limits = {{1.0471975511965976, 1.9198621771937625},
+                 {0, 0.78539816339744828},
+                 {0, 3.9373904727253572},
+                 {-0.52359877559829882, 0.52359877559829882},
+                 {0.52359877559829882, 0.78539816339744828}};
+  LimbGoal goal;
+  goal.position =
+      Eigen::Vector3d(0.26000000000000006, -2.3603700531400247e-106, -0.30000000000000004);
+  goal.has_orientation = false;
+  goal.for_effector = true;
+  SwivelSearch s = DefaultSearch(limb.kind);
+  s.initial = 1.5707963267948966;
+  s.min = 0.52359877559829882;
+  s.max = 2.6179938779914944;
+  s.step = 0.034906585039886591;
+
+  const double valid = 1.951595436320932;
+  ASSERT_EQ(Solve(limb, goal, valid).status, LimbStatus::kReached);
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  EXPECT_TRUE(set.Contains(valid));
+  // Every swivel whose plain solve is within limits, across the range.
+  for (int k = 0; k <= 600; ++k) {
+    const double phi = s.min + (s.max - s.min) * k / 600;
+    const LimbSolution sol = Solve(limb, goal, phi);
+    EXPECT_LT(std::abs(sol.config[2]), 1e-15) << "phi " << phi;  // v2 on its bound
+    if (sol.ok()) {
+      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    }
+  }
+  const LimbSolution with = SolveWithSearch(limb, goal, s);
+  s.use_limit_intervals = false;
+  const LimbSolution without = SolveWithSearch(limb, goal, s);
+  EXPECT_EQ(with.status, without.status);
+  EXPECT_EQ(with.swivel, without.swivel);
+  EXPECT_EQ(with.config, without.config);
+}
+
+// corpus/ik_solve/crash-twist-at-pi-intervals-change-the-answer (CI's seeded
+// 60 s run in a clean clone of 2979c75): the goal of the test above turned to
+// x < 0, which puts v2 at pi at every swivel, on a base twist range of
+// [-pi, pi/4]. Which side of the cut atan2 gave was rounding: Solve's -pi was
+// within limits for swivels in [-2.0, -1.13], the closed form's pi past
+// -pi/2 was not, and the search with the intervals answered -pi/2 where the
+// plain one answered -1.15. A twist range is now an arc (TwistInRange).
+TEST(ComputeSwivelIntervals, KeepATwistOnItsBoundAtPi) {
+  // The 10-minute run on the fix found the same goal with the range's min at
+  // -1e300 (crash-twist-at-pi-whole-range-*), beyond kMaxTwistAngle, which
+  // was then compared as it is: the range now holds every angle.
+  for (const double min : {-kPi, -1e300}) {
+    SCOPED_TRACE(::testing::Message() << "base twist min " << min);
+    Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+    limb.limits = {{1.0471975511965976, 1.9198621771937625},
+                   {min, 0.78539816339744828},
+                   {0, 3.9373904727253572},
+                   {-0.52359877559829882, 0.52359877559829882},
+                   {0.52359877559829882, 0.78539816339744828}};
+    LimbGoal goal;
+    goal.position =
+        Eigen::Vector3d(-0.25999999999999995, -3.1840816777831187e-17, -0.30000000000000004);
+    goal.has_orientation = false;
+    goal.for_effector = true;
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.initial = 1.5707963267948966;
+    s.min = -3.8684709538321371;
+    s.max = 2.6179938779914944;
+    s.step = 0.034906585039886591;
+    s.max_tests = 226;
+
+    SwivelIntervalSet set;
+    ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+    int reached = 0;
+    for (int k = 0; k <= 600; ++k) {
+      const double phi = s.min + (s.max - s.min) * k / 600;
+      const LimbSolution sol = Solve(limb, goal, phi);
+      if (sol.ok()) {
+        ++reached;
+        // On the cut, as the alias within the range.
+        EXPECT_GE(sol.config[2], -kPi) << "phi " << phi;
+        EXPECT_NEAR(sol.config[2], -kPi, 1e-14) << "phi " << phi;
+        EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+      }
+    }
+    EXPECT_GT(reached, 50);
+    const LimbSolution with = SolveWithSearch(limb, goal, s);
+    s.use_limit_intervals = false;
+    const LimbSolution without = SolveWithSearch(limb, goal, s);
+    EXPECT_EQ(with.status, LimbStatus::kReached);
+    EXPECT_EQ(with.status, without.status);
+    EXPECT_EQ(with.swivel, without.swivel);
+    EXPECT_EQ(with.config, without.config);
+  }
+}
+
+// corpus/ik_solve/crash-intervals-base-swing-along-its-bound (the 10-minute
+// run on 674c7d0): a left leg's oriented goal at exactly full reach whose
+// direction is a swing of 0.04 rad about x, and base_swing.rx = 0.04. The mid
+// direction is the same at every swivel and sits on the ellipse: Solve's v0
+// is 0.04 = rx (eq. 7's left side 1), within limits for swivels in
+// [pi/3, 2pi/3], while SwingSet's closed form of G, constant over phi, came
+// out a rounding above 0 and the intervals were empty. The swing sets now
+// take each semi-axis kSwingSlack wider.
+TEST(ComputeSwivelIntervals, KeepABaseSwingThatRunsAlongItsBound) {
+  Limb limb = MakeLimb(LimbKind::kLeftLeg, 0.47659301722342917, 0.040000000000000001);
+  limb.limits = {{0.040000000000000001, 1.9198621771937625},
+                 {-0.78539816339744828, 0.69813170079773179},
+                 {0, 2.530727415391778},
+                 {-0.52359877559829882, 0.52359877559829882},
+                 {0.040000000000000001, 0.78539816339744828}};
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0, -0.020658210804229367, 0.51617979790996682);
+  goal.orientation = Eigen::Quaterniond(0.99980000666657776, 0.01999866669333308, 0, 0);
+  goal.has_orientation = true;
+  SwivelSearch s = DefaultSearch(limb.kind);
+  s.initial = 1.5707963267948966;
+  s.min = 0.52359877559829882;
+  s.max = 2.6179938779914944;
+  s.step = 0.034906585039886591;
+
+  const double valid = 1.0947974398873521;
+  ASSERT_EQ(Solve(limb, goal, valid).status, LimbStatus::kReached);
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  EXPECT_TRUE(set.Contains(valid));
+  int reached = 0;
+  for (int k = 0; k <= 600; ++k) {
+    const double phi = s.min + (s.max - s.min) * k / 600;
+    const LimbSolution sol = Solve(limb, goal, phi);
+    const Eigen::Vector2d swing(sol.config[0], sol.config[1]);
+    EXPECT_NEAR(EllipseValue(limb.limits.base_swing, swing), 1.0, 1e-14) << "phi " << phi;
+    if (sol.ok()) {
+      ++reached;
+      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    }
+  }
+  EXPECT_GT(reached, 100);
+  // Still tight: the valid swivels are [pi/3, 2pi/3] (the base twist).
+  ASSERT_EQ(set.count, 1);
+  EXPECT_NEAR(set.items[0].lo, kPi / 3, 1e-9);
+  EXPECT_NEAR(set.items[0].hi, 2 * kPi / 3, 1e-9);
+}
+
+// corpus/ik_solve/crash-intervals-end-swing-along-its-bound (the 10-minute
+// run on 00045f9): the same on the end swing, with no unusual numbers. A
+// right leg with its default limits, the goal (0.396, 0, 0.396) at full
+// reach with the identity orientation: v6 = -0.785 = -end_swing.ry at every
+// swivel. Solve is within limits for swivels in [pi/3, 2pi/3], the intervals
+// were empty, and the search with them reported joint_limit (end_swing)
+// where the one without them reached the goal.
+TEST(SolveWithSearch, IntervalsKeepAnEndSwingThatRunsAlongItsBound) {
+  const Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
+  LimbGoal goal;
+  goal.position = Eigen::Vector3d(0.39597979746446665, 0, 0.39597979746446665);
+  goal.orientation = Eigen::Quaterniond::Identity();
+  goal.has_orientation = true;
+  SwivelSearch s = DefaultSearch(limb.kind);
+
+  SwivelIntervalSet set;
+  ASSERT_EQ(ComputeSwivelIntervals(limb, goal, s, &set), LimbStatus::kReached);
+  int reached = 0;
+  for (int k = 0; k <= 600; ++k) {
+    const double phi = s.min + (s.max - s.min) * k / 600;
+    const LimbSolution sol = Solve(limb, goal, phi);
+    EXPECT_NEAR(sol.config[6], -limb.limits.end_swing.ry, 1e-15) << "phi " << phi;
+    if (sol.ok()) {
+      ++reached;
+      EXPECT_TRUE(set.Contains(phi)) << "phi " << phi;
+    }
+  }
+  EXPECT_GT(reached, 50);  // of ~200 in [pi/3, 2pi/3]: CheckLimits refuses some by rounding
+  ASSERT_EQ(set.count, 1);
+  EXPECT_NEAR(set.items[0].lo, kPi / 3, 1e-9);
+  EXPECT_NEAR(set.items[0].hi, 2 * kPi / 3, 1e-9);
+
+  const LimbSolution with = SolveWithSearch(limb, goal, s);
+  s.use_limit_intervals = false;
+  const LimbSolution without = SolveWithSearch(limb, goal, s);
+  ASSERT_EQ(without.status, LimbStatus::kReached);
+  EXPECT_EQ(with.status, without.status);
+  EXPECT_EQ(with.swivel, without.swivel);
+  EXPECT_EQ(with.config, without.config);
+}
+
+// ---------------------------------------------------------------------------
+// Conservativeness over random limbs, limits and goals.
+
+// Any limits the solver accepts: semi-axes from tiny to past pi, twist and
+// flexion ranges narrow or wide, anywhere in [-4, 4].
+LimbLimits RandomLimits(std::mt19937_64& rng) {
+  auto axis = [&] {
+    return Uniform(rng, 0, 1) < 0.1 ? Uniform(rng, 1e-3, 0.05) : Uniform(rng, 0.05, 4);
+  };
+  auto range = [&](double lo, double hi) {
+    double a = Uniform(rng, lo, hi), b = Uniform(rng, lo, hi);
+    if (a > b) std::swap(a, b);
+    return Range{a, b};
+  };
+  LimbLimits l;
+  l.base_swing = {axis(), axis()};
+  l.base_twist = range(-4, 4);
+  l.mid_flexion = Uniform(rng, 0, 1) < 0.5 ? Range{0, 4} : range(0, kPi);
+  l.mid_twist = range(-4, 4);
+  l.end_swing = {axis(), axis()};
+  return l;
+}
+
+// A swing of angle near pi (within 10^-k, k in [1, 9]) or anywhere.
+Eigen::Vector2d RandomSwing(std::mt19937_64& rng) {
+  const double a = Uniform(rng, -kPi, kPi);
+  const double r = Uniform(rng, 0, 1) < 0.25 ? kPi - std::pow(10.0, -Uniform(rng, 1, 9))
+                                             : Uniform(rng, 0, 3);
+  return Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+}
+
+// Folded, extended or bent; a few flexions a hair off a bound.
+double RandomFlexion(std::mt19937_64& rng) {
+  const double u = Uniform(rng, 0, 1);
+  if (u < 0.15) return kPi - std::pow(10.0, -Uniform(rng, 1, 7));
+  if (u < 0.25) return std::pow(10.0, -Uniform(rng, 1, 7));
+  return Uniform(rng, 0.05, kPi - 0.05);
+}
+
+struct RandomCase {
+  Limb limb;
+  LimbConfig config;  // the goal's pose
+  LimbGoal goal;
+};
+
+// A random limb (two equal bones half the time, which fold onto the base),
+// random limits, and the goal of a random configuration whose swings come
+// near pi a quarter of the time. Most limits are then widened to hold that
+// configuration, so that the goal has valid swivels for the limits to bound.
+RandomCase MakeRandomCase(std::mt19937_64& rng) {
+  RandomCase c;
+  const LimbKind kind = kKinds[std::uniform_int_distribution<int>(0, 3)(rng)];
+  c.limb = MakeLimb(kind, Uniform(rng, 0.1, 2), Uniform(rng, 0.1, 2));
+  if (Uniform(rng, 0, 1) < 0.5) c.limb.lower = c.limb.upper;
+  if (Uniform(rng, 0, 1) < 0.3) {
+    c.limb.end_offset = Eigen::Vector3d(Uniform(rng, -0.2, 0.2), Uniform(rng, -0.2, 0.2),
+                                        Uniform(rng, -0.2, 0.2));
+  }
+  LimbLimits& l = c.limb.limits;
+  l = RandomLimits(rng);
+  const Eigen::Vector2d base = RandomSwing(rng), end = RandomSwing(rng);
+  c.config << base.x(), base.y(), Uniform(rng, -kPi, kPi), RandomFlexion(rng),
+      Uniform(rng, -kPi, kPi), end.x(), end.y();
+  if (Uniform(rng, 0, 1) < 0.7) {
+    auto hold = [&](Range* r, double v) {
+      r->min = std::min(r->min, v - Uniform(rng, 0, 0.2));
+      r->max = std::max(r->max, v + Uniform(rng, 0, 0.2));
+    };
+    auto hold_swing = [&](SwingEllipse* e, const Eigen::Vector2d& sw) {
+      const double k = std::hypot(sw.x() / e->rx, sw.y() / e->ry) * (1 + Uniform(rng, 0, 0.1));
+      if (k > 1) {
+        e->rx *= k;
+        e->ry *= k;
+      }
+    };
+    hold_swing(&l.base_swing, base);
+    hold(&l.base_twist, c.config[2]);
+    hold(&l.mid_flexion, c.config[3]);
+    hold(&l.mid_twist, c.config[4]);
+    hold_swing(&l.end_swing, end);
+  }
+  const LimbPose pose = ForwardKinematics(c.limb, c.config);
+  c.goal.position = pose.end;
+  c.goal.orientation = pose.end_rotation.normalized();
+  const double what = Uniform(rng, 0, 1);
+  if (what < 0.15) {
+    c.goal.has_orientation = false;
+  } else if (what < 0.3) {
+    c.goal.for_effector = true;
+    c.goal.position = pose.effector;
+    c.goal.has_orientation = Uniform(rng, 0, 1) < 0.5;
+  }
+  return c;
+}
+
+// The case in full, for a failure message.
+std::string Describe(const Limb& limb, const LimbGoal& goal, const SwivelSearch& s) {
+  const LimbLimits& l = limb.limits;
+  char text[1024];
+  std::snprintf(text, sizeof(text),
+                "%s upper %.17g lower %.17g offset (%.17g, %.17g, %.17g) limits {{%.17g, %.17g}, "
+                "{%.17g, %.17g}, {%.17g, %.17g}, {%.17g, %.17g}, {%.17g, %.17g}} goal (%.17g, "
+                "%.17g, %.17g) wxyz (%.17g, %.17g, %.17g, %.17g) orientation %d effector %d "
+                "search [%.17g, %.17g] from %.17g",
+                ToString(limb.kind), limb.upper, limb.lower, limb.end_offset.x(),
+                limb.end_offset.y(), limb.end_offset.z(), l.base_swing.rx, l.base_swing.ry,
+                l.base_twist.min, l.base_twist.max, l.mid_flexion.min, l.mid_flexion.max,
+                l.mid_twist.min, l.mid_twist.max, l.end_swing.rx, l.end_swing.ry,
+                goal.position.x(), goal.position.y(), goal.position.z(), goal.orientation.w(),
+                goal.orientation.x(), goal.orientation.y(), goal.orientation.z(),
+                goal.has_orientation, goal.for_effector, s.min, s.max, s.initial);
+  return text;
+}
+
+// Searches with and without the intervals and expects the same answer
+// (status, swivel, joint); returns the answer with them.
+LimbSolution ExpectSameAnswer(const Limb& limb, const LimbGoal& goal, SwivelSearch s) {
+  s.use_limit_intervals = true;
+  const LimbSolution with = SolveWithSearch(limb, goal, s);
+  s.use_limit_intervals = false;
+  const LimbSolution without = SolveWithSearch(limb, goal, s);
+  SCOPED_TRACE(Describe(limb, goal, s));
+  EXPECT_EQ(with.status, without.status);
+  EXPECT_EQ(with.swivel, without.swivel);
+  EXPECT_EQ(with.joint, without.joint);
+  EXPECT_LE(with.tests, without.tests);
+  return with;
+}
+
+TEST(SwivelIntervals, ContainEverySwivelWithinRandomLimits) {
+  constexpr uint64_t kSeed = 0x436f6e73657276ULL;
+  constexpr int kScan = 400;
+  std::mt19937_64 rng(kSeed);
+  int goals = 0, partial = 0, singular = 0;
+  for (int trial = 0; trial < 2500; ++trial) {
+    SCOPED_TRACE(::testing::Message() << "seed " << kSeed << " trial " << trial);
+    const RandomCase c = MakeRandomCase(rng);
+    const Limb& limb = c.limb;
+    const LimbGoal& goal = c.goal;
+    const LimbConfig& config = c.config;
+    const bool near_pi =
+        std::hypot(config[0], config[1]) > 3 || std::hypot(config[5], config[6]) > 3;
+    SwivelSearch s = DefaultSearch(limb.kind);
+    const double range = Uniform(rng, 0, 1);
+    if (range < 0.3) {  // more than a full turn: WrapTurns
+      s.min = Uniform(rng, -2 * kPi, -kPi);
+      s.max = Uniform(rng, kPi, 2 * kPi);
+    } else if (range < 0.6) {
+      s.min = Uniform(rng, -kPi, 0);
+      s.max = Uniform(rng, 0, kPi);
+    }
+    if (Uniform(rng, 0, 1) < 0.2) {  // anywhere up to the bound, where ulps are 1e-10
+      const double shift = Uniform(rng, -kMaxSearchSwivel - s.min, kMaxSearchSwivel - s.max);
+      s.min += shift;
+      s.max += shift;
+    }
+    s.initial = Uniform(rng, s.min, s.max);
+    SwivelIntervalSet set;
+    if (ComputeSwivelIntervals(limb, goal, s, &set) != LimbStatus::kReached) continue;
+    ++goals;
+    for (int i = 0; i < set.count; ++i) {
+      const SwivelInterval& it = set.items[static_cast<size_t>(i)];
+      ASSERT_LE(it.lo, it.hi);
+      ASSERT_GE(it.lo, s.min);
+      ASSERT_LE(it.hi, s.max);
+      if (i > 0) {
+        ASSERT_GT(it.lo, set.items[static_cast<size_t>(i - 1)].hi);
+      }
+    }
+    // A fine scan, points just outside the bounds, and the generating pose's
+    // own swivel (near-pi swings are valid only within ~1e-8 rad of it) and
+    // points around it.
+    std::vector<double> phis;
+    for (int k = 0; k <= kScan; ++k) {
+      phis.push_back(std::min(s.max, s.min + (s.max - s.min) * k / kScan));  // no ulp past max
+    }
+    // Just outside each bound (by an ulp up to 1e-9 rad): invalid unless the
+    // bound is off by more than its pad.
+    for (int i = 0; i < set.count; ++i) {
+      const SwivelInterval& it = set.items[static_cast<size_t>(i)];
+      for (const double d : {0.0, 1e-11, 1e-10, 3e-10, 1e-9}) {
+        const double below = std::nextafter(it.lo - d, -DBL_MAX);
+        const double above = std::nextafter(it.hi + d, DBL_MAX);
+        if (below >= s.min) phis.push_back(below);
+        if (above <= s.max) phis.push_back(above);
+      }
+    }
+    double own = 0;
+    if (SwivelOf(limb, config, &own)) {
+      for (const double turn : {-2 * kPi, 0.0, 2 * kPi}) {
+        for (const double d : {0.0, -1e-9, 1e-9, -1e-7, 1e-7, -1e-5, 1e-5}) {
+          if (own + turn + d >= s.min && own + turn + d <= s.max) phis.push_back(own + turn + d);
+        }
+      }
+    }
+    int valid = 0, invalid = 0;
+    for (const double phi : phis) {
+      const LimbSolution sol = Solve(limb, goal, phi);
+      if (sol.ok()) {
+        ++valid;
+        ASSERT_TRUE(set.Contains(phi))
+            << "phi " << phi << " is within limits but excluded; config "
+            << sol.config.transpose() << "\n" << Describe(limb, goal, s);
+      } else {
+        ++invalid;
+      }
+    }
+    if (valid > 0 && invalid > 0) ++partial;
+    if (near_pi && valid > 0) ++singular;
+  }
+  RecordProperty("goals", std::to_string(goals));
+  RecordProperty("partial", std::to_string(partial));
+  RecordProperty("singular", std::to_string(singular));
+  // Most goals are analysed, many with limits that bind on part of the range,
+  // and swings past kBetaCap are well represented.
+  EXPECT_GT(goals, 2000);
+  EXPECT_GT(partial, 400);
+  EXPECT_GT(singular, 500);
+}
+
+// A swing (v0, v1 or v5, v6) that a goal at full reach needs at every swivel,
+// and an ellipse through it: about x or y alone with that semi-axis equal
+// to the swing, a circle of its radius, or any ellipse scaled onto it. Swing
+// angles from 1e-6 to 2.9 rad.
+Eigen::Vector2d SwingOnItsBound(std::mt19937_64& rng, SwingEllipse* e) {
+  const double r = std::pow(10.0, Uniform(rng, -6, std::log10(2.9)));
+  const double a = Uniform(rng, -kPi, kPi);
+  const double sign = Uniform(rng, 0, 1) < 0.5 ? -1.0 : 1.0;
+  const double u = Uniform(rng, 0, 1);
+  if (u < 0.25) {
+    *e = {r, Uniform(rng, 0.05, 3)};
+    return Eigen::Vector2d(sign * r, 0);
+  }
+  if (u < 0.5) {
+    *e = {Uniform(rng, 0.05, 3), r};
+    return Eigen::Vector2d(0, sign * r);
+  }
+  const Eigen::Vector2d sw(r * std::cos(a), r * std::sin(a));
+  if (u < 0.65) {
+    *e = {r, r};
+    return sw;
+  }
+  *e = {Uniform(rng, 0.05, 3), Uniform(rng, 0.05, 3)};
+  const double k = std::sqrt(EllipseValue(*e, sw));
+  e->rx *= k;
+  e->ry *= k;
+  return sw;
+}
+
+// The class of crash-intervals-{base,end}-swing-along-its-bound: at full
+// reach (v3 = 0) the mid direction and the end's swing are the same at every
+// swivel, and here one or both sit on their ellipse, so CheckLimits accepts
+// or refuses each swivel by rounding alone. The other limits hold every
+// swivel. Conservative: every swivel Solve accepts is in the intervals.
+// Tight: with the ellipse 1e-10 rad narrower (more for tiny ones) no swivel
+// is kept.
+TEST(SwivelIntervals, KeepASwingThatRunsAlongItsBoundAtFullReach) {
+  constexpr uint64_t kSeed = 0x5377696e67ULL;
+  std::mt19937_64 rng(kSeed);
+  int goals = 0, accepted = 0, refused = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    SCOPED_TRACE(::testing::Message() << "seed " << kSeed << " trial " << trial);
+    const LimbKind kind = kKinds[std::uniform_int_distribution<int>(0, 3)(rng)];
+    Limb limb = MakeLimb(kind, Uniform(rng, 0.1, 2), Uniform(rng, 0.1, 2));
+    LimbLimits& l = limb.limits;
+    l = {{3.5, 3.5}, {-4, 4}, {0, 4}, {-4, 4}, {3.5, 3.5}};
+    const int which = std::uniform_int_distribution<int>(0, 2)(rng);  // base, end, both
+    Eigen::Vector2d base(Uniform(rng, -1, 1), Uniform(rng, -1, 1));
+    Eigen::Vector2d end(Uniform(rng, -1, 1), Uniform(rng, -1, 1));
+    if (which != 1) base = SwingOnItsBound(rng, &l.base_swing);
+    if (which != 0) end = SwingOnItsBound(rng, &l.end_swing);
+    LimbConfig config;
+    config << base.x(), base.y(), Uniform(rng, -kPi, kPi), 0, Uniform(rng, -kPi, kPi), end.x(),
+        end.y();
+    const LimbPose pose = ForwardKinematics(limb, config);
+    // FK's end lands on |e| = upper + lower only to rounding, and one ulp
+    // short of it already bends the limb by ~1e-8: past it by less than
+    // Solve's kReachSlack, the goal is solved at v3 = 0 exactly.
+    LimbGoal goal;
+    goal.position = pose.end * (1 + 4e-13);
+    goal.orientation = pose.end_rotation.normalized();
+    goal.has_orientation = true;
+    SwivelSearch s = DefaultSearch(limb.kind);
+    if (trial % 2 == 1) {
+      s.min = -kPi - 0.5;
+      s.max = kPi + 0.5;
+      s.initial = Uniform(rng, s.min, s.max);
+    }
+    SwivelIntervalSet set;
+    if (ComputeSwivelIntervals(limb, goal, s, &set) != LimbStatus::kReached) continue;
+    ++goals;
+    SCOPED_TRACE(Describe(limb, goal, s));
+    for (int k = 0; k <= 200; ++k) {
+      const double phi = s.min + (s.max - s.min) * k / 200;
+      const LimbSolution sol = Solve(limb, goal, phi);
+      if (sol.ok()) {
+        ++accepted;
+        ASSERT_TRUE(set.Contains(phi)) << "phi " << phi << " is within limits but excluded";
+      } else {
+        ++refused;
+        ASSERT_EQ(sol.status, LimbStatus::kJointLimit) << "phi " << phi;
+        ASSERT_EQ(sol.config[3], 0.0);
+      }
+    }
+    // Narrower by 1e-10 rad, and by pz's resolution in angle below 1e-5 rad
+    // (an ulp of cos b near 1 is ~1e-16 / b in b, and the sets read b <= rmin
+    // from pz >= cos(rmin)).
+    Limb narrower = limb;
+    SwingEllipse& e = which != 1 ? narrower.limits.base_swing : narrower.limits.end_swing;
+    const double d = 1e-10 + 1e-15 / std::min(e.rx, e.ry);
+    e.rx -= d;
+    e.ry -= d;
+    ASSERT_EQ(ComputeSwivelIntervals(narrower, goal, s, &set), LimbStatus::kReached);
+    EXPECT_EQ(set.count, 0) << "[" << set.items[0].lo << ", " << set.items[0].hi << "]";
+  }
+  RecordProperty("goals", std::to_string(goals));
+  RecordProperty("accepted", std::to_string(accepted));
+  RecordProperty("refused", std::to_string(refused));
+  // Most goals are solved at full reach, and CheckLimits goes both ways.
+  EXPECT_GT(goals, 500);
+  EXPECT_GT(accepted, 10000);
+  EXPECT_GT(refused, 10000);
+}
+
+// The search gives the same answer (status, swivel, first violated joint)
+// with and without the intervals, on the same random cases.
+TEST(SolveWithSearch, IntervalsChangeNoAnswerWithinRandomLimits) {
+  constexpr uint64_t kSeed = 0x53616d65ULL;
+  std::mt19937_64 rng(kSeed);
+  int reached = 0, limited = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    SCOPED_TRACE(::testing::Message() << "seed " << kSeed << " trial " << trial);
+    const RandomCase c = MakeRandomCase(rng);
+    const Limb& limb = c.limb;
+    const LimbGoal& goal = c.goal;
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.min = Uniform(rng, -kPi, 0);
+    s.max = Uniform(rng, 0, kPi);
+    s.initial = Uniform(rng, s.min, s.max);
+    s.step = Deg(Uniform(rng, 0.5, 4));
+    s.max_tests = 200;
+    // Half the time the generating swivel is a lattice point past the
+    // initial one (near-pi swings are valid only within ~1e-8 rad of it).
+    double own = 0;
+    if (Uniform(rng, 0, 1) < 0.5 && SwivelOf(limb, c.config, &own) && own >= s.min &&
+        own <= s.max) {
+      const double before = own - std::uniform_int_distribution<int>(1, 6)(rng) * s.step;
+      if (before >= s.min) s.initial = before;
+    }
+    const LimbSolution with = ExpectSameAnswer(limb, goal, s);
+    if (with.ok()) ++reached;
+    if (with.status == LimbStatus::kJointLimit) ++limited;
+  }
+  RecordProperty("reached", std::to_string(reached));
+  RecordProperty("limited", std::to_string(limited));
+  EXPECT_GT(reached, 100);
+  EXPECT_GT(limited, 1000);
+}
+
+// Twists on the cut at pi, where which side atan2 gives is rounding: goals
+// whose v2 is 0 or pi at every swivel (the family of the fuzz case) and goals
+// of random configurations, with twist ranges that end at -pi or pi, or cross
+// it. The search gives the same answer with the intervals as without, and
+// the intervals hold every swivel the plain solve reaches within limits.
+TEST(SolveWithSearch, IntervalsChangeNoAnswerForTwistsAtPi) {
+  constexpr uint64_t kSeed = 0x63757421ULL;
+  constexpr int kScan = 200;
+  std::mt19937_64 rng(kSeed);
+  auto at_pi = [&](double half) {  // a range that ends at -pi or pi, or crosses it
+    switch (std::uniform_int_distribution<int>(0, 4)(rng)) {
+      case 4: return Range{Uniform(rng, 0, 1) < 0.5 ? -1e300 : -kPi, Uniform(rng, -3, 3)};
+      case 0: return Range{-kPi, -kPi + Uniform(rng, 0.1, 2 * half)};
+      case 1: return Range{kPi - Uniform(rng, 0.1, 2 * half), kPi};
+      case 2: return Range{kPi - Uniform(rng, 0, half), kPi + Uniform(rng, 0.1, half)};
+      default: return Range{-kPi - Uniform(rng, 0.1, half), -kPi + Uniform(rng, 0, half)};
+    }
+  };
+  int reached = 0, scanned_valid = 0, scanned_family = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    SCOPED_TRACE(::testing::Message() << "seed " << kSeed << " trial " << trial);
+    RandomCase c = MakeRandomCase(rng);
+    Limb& limb = c.limb;
+    LimbGoal& goal = c.goal;
+    limb.limits.base_twist = at_pi(1.5);
+    if (Uniform(rng, 0, 1) < 0.5) limb.limits.mid_twist = at_pi(1.5);
+    if (trial % 2 == 0) {
+      // A position-only goal whose orbit circle passes through -z (the mid
+      // joint at -upper z is one of its solutions), in the base x-z plane or
+      // a rounding off it: v2 is then 0 at every swivel, or pi where the goal
+      // has x < 0, as in the fuzz case.
+      if (Uniform(rng, 0, 1) < 0.5) {
+        limb.limits = DefaultLimits(limb.kind);
+        limb.limits.base_twist = at_pi(1.5);
+      }
+      limb.limits.mid_flexion = {0, kPi};
+      const double b = Uniform(rng, -kPi, kPi);
+      const double y = Uniform(rng, 0, 1) < 0.3 ? 0.0 : Uniform(rng, -2e-16, 2e-16);
+      goal = LimbGoal{};
+      goal.position = Eigen::Vector3d(0, 0, -limb.upper) +
+                      limb.lower * Eigen::Vector3d(std::sin(b), y, std::cos(b));
+      goal.has_orientation = false;
+      goal.for_effector = Uniform(rng, 0, 1) < 0.5;
+      if (goal.for_effector) limb.end_offset.setZero();
+    }
+    SwivelSearch s = DefaultSearch(limb.kind);
+    s.min = Uniform(rng, -kPi, 0);
+    s.max = Uniform(rng, 0, kPi);
+    s.initial = Uniform(rng, s.min, s.max);
+    s.step = Deg(Uniform(rng, 0.5, 4));
+    s.max_tests = 200;
+    SCOPED_TRACE(Describe(limb, goal, s));
+    SwivelIntervalSet set;
+    if (ComputeSwivelIntervals(limb, goal, s, &set) == LimbStatus::kReached) {
+      for (int k = 0; k <= kScan; ++k) {
+        const double phi = std::min(s.min + (s.max - s.min) * k / kScan, s.max);
+        const LimbSolution sol = Solve(limb, goal, phi);
+        if (!sol.ok()) continue;
+        ++scanned_valid;
+        if (trial % 2 == 0) ++scanned_family;
+        ASSERT_TRUE(set.Contains(phi)) << "phi " << phi;
+        ASSERT_GE(sol.config[2], limb.limits.base_twist.min);
+        ASSERT_LE(sol.config[2], limb.limits.base_twist.max);
+      }
+    }
+    if (ExpectSameAnswer(limb, goal, s).ok()) ++reached;
+  }
+  RecordProperty("reached", std::to_string(reached));
+  RecordProperty("scanned_valid", std::to_string(scanned_valid));
+  RecordProperty("scanned_family", std::to_string(scanned_family));
+  EXPECT_GT(reached, 100);
+  EXPECT_GT(scanned_valid, 5000);
+}
+
+// corpus/ik_solve/crash-intervals-tiny-limb-base-swing-not-unit (the
+// 10-minute run on 5b82b16): a right arm of bones 8.8e-159 m at full reach
+// along z, with semi-axes of 8.9e-159 rad. ComputeLimitSets formed the
+// orbit axis n in metres, where the squares of the goal are subnormal: n
+// came out 1e-10 short of unit, so the mid direction's z fell below the
+// cosine of the tiny ellipse's semi-axis, and the base swing set was empty
+// while Solve's swing was 0. The search named base_swing where the plain one
+// named base_twist. Its class: random cases scaled down and up, with the
+// same answer with and without the intervals.
+TEST(SolveWithSearch, IntervalsChangeNoAnswerAtTinyAndHugeScales) {
+  constexpr uint64_t kSeed = 0x7363616cULL;
+  std::mt19937_64 rng(kSeed);
+  int limited = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    SCOPED_TRACE(::testing::Message() << "seed " << kSeed << " trial " << trial);
+    RandomCase c = MakeRandomCase(rng);
+    const double scale = trial % 2 == 0 ? 1e-155 : 1e150;
+    c.limb.upper *= scale;
+    c.limb.lower *= scale;
+    c.limb.end_offset *= scale;
+    c.goal.position *= scale;
+    if (trial % 4 == 0) {
+      // At full reach along z, where the swing is 0 at every swivel, within a
+      // base swing ellipse of semi-axes 1e-9 to 1e-6 rad.
+      c.goal.position = Eigen::Vector3d(0, 0, c.limb.upper + c.limb.lower);
+      c.goal.for_effector = false;
+      c.limb.limits.base_swing = {std::pow(10.0, Uniform(rng, -9, -6)),
+                                  std::pow(10.0, Uniform(rng, -9, -6))};
+    }
+    SwivelSearch s = DefaultSearch(c.limb.kind);
+    s.min = Uniform(rng, -kPi, 0);
+    s.max = Uniform(rng, 0, kPi);
+    s.initial = Uniform(rng, s.min, s.max);
+    if (ExpectSameAnswer(c.limb, c.goal, s).status == LimbStatus::kJointLimit) ++limited;
+  }
+  RecordProperty("limited", std::to_string(limited));
+  EXPECT_GT(limited, 300);
 }
 
 }  // namespace

@@ -4,14 +4,19 @@
 #include "reach/ik/triangulation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "reach/ik/predicates.h"
 
 namespace reach {
 namespace {
@@ -551,6 +556,92 @@ TEST(SwingTriangulationLocate, CoherentQueriesTakeFewSteps) {
     total += r.steps;
   }
   EXPECT_LT(static_cast<double>(total) / queries, 1.5);
+}
+
+// corpus/ik_behavior/crash-sliver-barycentric: keys 2^-52 rad apart make a
+// sliver triangle with a far frame vertex; its area, computed relative to
+// that vertex, cancelled, and Locate's weights were 1.4% off (they rebuilt
+// (-0.0102, -0.0102) for the query (0, 0)).
+TEST(SwingTriangulation, LocateWeightsRebuildTheQueryOnASliverTriangle) {
+  SwingTriangulation t(0x1.7ab82f9d27c6ap-1, 0x1.7ab82f9d27c68p-1);
+  ASSERT_EQ(t.Insert(Eigen::Vector2d(0, 0x1p-52)).status, TriangulationStatus::kOk);
+  ASSERT_EQ(t.Insert(Eigen::Vector2d(0x1p-52, 0)).status, TriangulationStatus::kOk);
+  const Eigen::Vector2d p(0, 0);
+  const LocateResult r = t.Locate(p, nullptr);
+  ASSERT_EQ(r.status, TriangulationStatus::kOk);
+  Eigen::Vector2d rebuilt = Eigen::Vector2d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    rebuilt += r.barycentric[k] * t.Position(r.vertices[static_cast<size_t>(k)]);
+    if (SwingTriangulation::IsFrameVertex(r.vertices[static_cast<size_t>(k)])) {
+      EXPECT_LE(r.barycentric[k], 1e-15);  // the far vertex: 2^-53 / 1.48 of the way
+    }
+  }
+  EXPECT_LE((rebuilt - p).norm(), 1e-15);
+  EXPECT_NEAR(r.barycentric.sum(), 1.0, 1e-15);
+}
+
+// open/ik_behavior/crash-subnormal-swings-insert and -not-delaunay: key
+// swings with a coordinate below 2^-250 are beyond the exact range of
+// Orient2d/InCircle; one tripped InsertAt's assertion (an abort), another
+// left a vertex inside a circumcircle. Insert and Move now refuse them.
+TEST(SwingTriangulation, RefusesCoordinatesBeyondThePredicatesExactRange) {
+  SwingTriangulation t(1.5, 1.5);
+  EXPECT_EQ(t.Insert(Eigen::Vector2d(1e-80, 0.2)).status, TriangulationStatus::kInvalidInput);
+  EXPECT_EQ(t.Insert(Eigen::Vector2d(0.3, -4.9e-324)).status, TriangulationStatus::kInvalidInput);
+  const InsertResult a = t.Insert(Eigen::Vector2d(0, 0.2));
+  ASSERT_EQ(a.status, TriangulationStatus::kOk);
+  EXPECT_EQ(t.Move(a.vertex, Eigen::Vector2d(0.1, -1e-300)), TriangulationStatus::kInvalidInput);
+  EXPECT_EQ(t.Position(a.vertex), Eigen::Vector2d(0, 0.2));
+  // From kMinCoordinate up, points are taken, and the triangulation stays Delaunay.
+  ASSERT_EQ(t.Insert(Eigen::Vector2d(kMinCoordinate, kMinCoordinate)).status, TriangulationStatus::kOk);
+  ASSERT_EQ(t.Insert(Eigen::Vector2d(-kMinCoordinate, 2 * kMinCoordinate)).status, TriangulationStatus::kOk);
+  ASSERT_EQ(t.Insert(Eigen::Vector2d(3 * kMinCoordinate, -kMinCoordinate)).status, TriangulationStatus::kOk);
+  ASSERT_EQ(t.Move(a.vertex, Eigen::Vector2d(kMinCoordinate, 0)), TriangulationStatus::kOk);
+  for (int i = 0; i < t.TriangleCount(); ++i) {
+    const std::array<VertexId, 3> v = t.Triangle(i);
+    for (VertexId w = 0; w < t.VertexIdEnd(); ++w) {
+      if (!t.IsAlive(w) || w == v[0] || w == v[1] || w == v[2]) continue;
+      EXPECT_LE(InCircle(t.Position(v[0]), t.Position(v[1]), t.Position(v[2]), t.Position(w)), 0)
+          << "vertex " << w << " inside triangle " << i << "'s circumcircle";
+    }
+  }
+}
+
+// open/ik_behavior/crash-locate-weights-off (-2, -3): near-duplicate keys
+// (2^-52 apart) make sliver triangles reaching to far vertices; a query on
+// or near the line to one of those gets determinants whose floating-point
+// error is far beyond their sum, the area, and the weights rebuilt a point
+// 10% off the query. Random slivers and queries along their long sides.
+TEST(SwingTriangulation, LocateWeightsRebuildQueriesAlongSliverTriangles) {
+  const uint64_t seed = 5;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1), along(0.01, 0.99);
+  std::uniform_int_distribution<int> ulps(1, 8);
+  double worst = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    SCOPED_TRACE(::testing::Message() << "seed 5 trial " << trial);
+    const double half = 1.8;
+    SwingTriangulation t(half, half);
+    const Eigen::Vector2d base(trial % 2 == 0 ? 0.0 : 0.5 * u(rng), trial % 3 == 0 ? 0.0 : 0.5 * u(rng));
+    ASSERT_EQ(t.Insert(base).status, TriangulationStatus::kOk);
+    const double step = ulps(rng) * std::numeric_limits<double>::epsilon();
+    const Eigen::Vector2d twin = base + Eigen::Vector2d(step, trial % 4 == 0 ? step : 0.0);
+    ASSERT_EQ(t.Insert(twin).status, TriangulationStatus::kOk);
+    for (int k = 0; k < 3; ++k) static_cast<void>(t.Insert(Eigen::Vector2d(1.5 * u(rng), 1.5 * u(rng))));
+    for (VertexId far = 0; far < t.VertexIdEnd(); ++far) {
+      if (!t.IsAlive(far)) continue;
+      for (const Eigen::Vector2d& from : {base, twin}) {
+        const Eigen::Vector2d q = from + along(rng) * (t.Position(far) - from);
+        const LocateResult r = t.Locate(q, nullptr);
+        ASSERT_EQ(r.status, TriangulationStatus::kOk);
+        Eigen::Vector2d rebuilt = Eigen::Vector2d::Zero();
+        for (int k = 0; k < 3; ++k) rebuilt += r.barycentric[k] * t.Position(r.vertices[static_cast<size_t>(k)]);
+        worst = std::max(worst, (rebuilt - q).norm());
+        EXPECT_LE((rebuilt - q).norm(), 1e-12) << "query " << q.transpose();
+      }
+    }
+  }
+  RecordProperty("worst_rebuild_error", std::to_string(worst));
 }
 
 }  // namespace

@@ -149,5 +149,36 @@ TEST(InterpBehavior, BlendsTheBehaviorIntoTheInitialPostureByTheWeight) {
   EXPECT_EQ(out.values(), init.values());
 }
 
+// corpus/ik_behavior/crash-weight-tiny-arm-length: with an arm length whose
+// square underflows, k d^2 / a^2 was 0 / 0 and the weight NaN. k (d / a)^2
+// is the same f_weight for every valid arm length.
+TEST(EvaluateWeight, QuadraticIsExactForArmLengthsWhoseSquareUnderflows) {
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  for (double a : {1e-150, 1e-170, 1e-200, 1e-300, std::numeric_limits<double>::min(), 4 * tiny}) {
+    SCOPED_TRACE(a);
+    WeightFunction f;
+    f.kind = WeightKind::kQuadratic;
+    f.arm_length = a;
+    f.k = 0.8;
+    ASSERT_TRUE(IsValid(f));
+    double u = -1;
+    ASSERT_EQ(EvaluateWeight(f, 0.5 * a, &u), WeightStatus::kOk);
+    EXPECT_DOUBLE_EQ(u, 0.8 * 0.25);
+    ASSERT_EQ(EvaluateWeight(f, a, &u), WeightStatus::kOk);
+    EXPECT_DOUBLE_EQ(u, 0.8);  // f(a) = k
+    ASSERT_EQ(EvaluateWeight(f, 0.0, &u), WeightStatus::kOk);
+    EXPECT_EQ(u, 0.0);
+    ASSERT_EQ(EvaluateWeight(f, 1.0, &u), WeightStatus::kOk);
+    EXPECT_EQ(u, 1.0);
+    EXPECT_TRUE(std::isfinite(QuadraticWeight(0.25 * a, a, 0.8)));
+  }
+  // The fuzzer's input: a, k and d all the smallest subnormal, f = k (d / a)^2 = k.
+  WeightFunction f;
+  f.arm_length = f.k = tiny;
+  double u = -1;
+  ASSERT_EQ(EvaluateWeight(f, tiny, &u), WeightStatus::kOk);
+  EXPECT_EQ(u, tiny);
+}
+
 }  // namespace
 }  // namespace reach

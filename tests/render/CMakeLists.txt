@@ -9,6 +9,7 @@ add_executable(reach_render_tests
   progress_test.cc
   renderer_test.cc
   video_test.cc)
+target_include_directories(reach_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(reach_render_tests PRIVATE reach::render GTest::gtest GTest::gtest_main
                       reach_warnings)
 target_compile_definitions(reach_render_tests PRIVATE

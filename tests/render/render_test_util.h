@@ -7,6 +7,7 @@
 #include <string>
 
 #include "reach/render/renderer.h"
+#include "support/temp_path.h"
 
 namespace reach::test {
 
@@ -30,11 +31,7 @@ inline RendererOptions SmallOptions(int width = 320, int height = 240) {
   return options;
 }
 
-// A path in the test temporary directory, unique per test.
-inline std::string TempPath(const std::string& name) {
-  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return ::testing::TempDir() + "reach_render_" + info->test_suite_name() + "_" + info->name() + "_" + name;
-}
+using reach::testing::TempPath;
 
 // Saturated red: well apart from the grey/blue background and floor.
 inline bool IsRed(const uint8_t* p) { return p[0] > 90 && p[0] - std::max(p[1], p[2]) > 50; }

@@ -15,16 +15,15 @@
 #include "reach/scene/asset_import.h"
 #include "reach/scene/load_error.h"
 #include "reach/scene/scene_xml.h"
+#include "support/temp_path.h"
 
 namespace reach {
 namespace {
 
+using testing::TempPath;
+
 const std::string kModels = REACH_ASSIMP_MODELS_DIR;
 const std::string kScenes = REACH_SOURCE_DIR "/resources/scenes";
-
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / name).string();
-}
 
 // Writes the motion as BVH, reads it back through assimp and checks every
 // joint's local transform in every frame: the same joint values, <= 1e-6.

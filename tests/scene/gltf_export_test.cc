@@ -17,13 +17,14 @@
 
 #include "reach/engine/default_character.h"
 #include "reach/scene/asset_import.h"
+#include "support/temp_path.h"
 
 namespace reach {
 namespace {
 
-namespace fs = std::filesystem;
+using testing::TempPath;
 
-std::string TempPath(const std::string& name) { return (fs::temp_directory_path() / name).string(); }
+namespace fs = std::filesystem;
 
 // The built-in character over `frames` frames: a uniformly random rotation
 // on every joint, a moving root and a moving inner joint (translations that

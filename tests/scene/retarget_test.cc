@@ -15,10 +15,13 @@
 #include "reach/scene/load_error.h"
 #include "reach/scene/scene.h"
 #include "reach/scene/scene_xml.h"
+#include "support/temp_path.h"
 #include "support/test_rigs.h"
 
 namespace reach {
 namespace {
+
+using testing::TempPath;
 
 struct Rig {
   std::shared_ptr<const Skeleton> skeleton;
@@ -224,7 +227,7 @@ TEST(RigRefusal, ARigWithoutElbowsSaysWhatIsMissingAndListsItsJoints) {
             "loarm or elbow");
   EXPECT_EQ(ExplainLimbGuess(s, LimbKind::kLeftLeg), "'LeftUpLeg' (upleg), 'LeftLeg' (leg), 'LeftFoot' (foot): "
                                                       "left-side names, the best-ranked chain");
-  const std::string bvh = (std::filesystem::temp_directory_path() / "reach_no_elbows.bvh").string();
+  const std::string bvh = TempPath("reach_no_elbows.bvh");
   testing::SaveRigBvh(testing::MakeHumanRig(shape), bvh);
   const std::string xml = "<scene version=\"1\">\n  <character name=\"stiff\" asset=\"" + bvh + "\"/>\n</scene>\n";
   try {

@@ -15,9 +15,12 @@
 
 #include "reach/scene/load_error.h"
 #include "reach/scene/scene_limits.h"
+#include "support/temp_path.h"
 
 namespace reach {
 namespace {
+
+using testing::TempPath;
 
 const std::string kResources = REACH_SOURCE_DIR "/resources";
 
@@ -61,7 +64,7 @@ TEST(SceneXml, SaveThenLoadFromDiskGivesTheSameScene) {
   const std::string file = kResources + "/scenes/example.xml";
   const SceneDesc a = ReadSceneFile(file);
   // Saved next to nothing: the paths use variables, so they still resolve.
-  const std::string out = (std::filesystem::temp_directory_path() / "reach_scene_roundtrip.xml").string();
+  const std::string out = TempPath("reach_scene_roundtrip.xml");
   XmlReadOptions options;
   options.variables["scene_dir"] = kResources + "/scenes";
   SaveScene(a, out);
@@ -408,7 +411,7 @@ TEST(SceneXmlFile, AMissingFileSaysSo) {
 }
 
 TEST(SceneXmlFile, AnEmptyFileSaysSo) {
-  const std::string path = (std::filesystem::temp_directory_path() / "reach_empty_scene.xml").string();
+  const std::string path = TempPath("reach_empty_scene.xml");
   std::ofstream(path).close();
   const LoadError e = ReadFileError(path);
   EXPECT_EQ(e.line(), 1);
@@ -418,7 +421,7 @@ TEST(SceneXmlFile, AnEmptyFileSaysSo) {
 
 // A FIFO would block a reader for ever: it is refused without being opened.
 TEST(SceneXmlFile, AFifoIsRefusedWithoutWaiting) {
-  const std::string path = (std::filesystem::temp_directory_path() / "reach_scene_fifo.xml").string();
+  const std::string path = TempPath("reach_scene_fifo.xml");
   std::filesystem::remove(path);
   ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
   const LoadError e = ReadFileError(path);
@@ -428,7 +431,7 @@ TEST(SceneXmlFile, AFifoIsRefusedWithoutWaiting) {
 
 TEST(SceneXmlFile, AnUnreadableFileSaysWhy) {
   if (::geteuid() == 0) GTEST_SKIP() << "root reads any file";
-  const std::string path = (std::filesystem::temp_directory_path() / "reach_unreadable_scene.xml").string();
+  const std::string path = TempPath("reach_unreadable_scene.xml");
   std::ofstream(path) << "<scene version=\"1\"/>";
   std::filesystem::permissions(path, std::filesystem::perms::none);
   const LoadError e = ReadFileError(path);
@@ -437,7 +440,7 @@ TEST(SceneXmlFile, AnUnreadableFileSaysWhy) {
 }
 
 TEST(SceneXmlFile, AFileLargerThanTheLimitIsNotRead) {
-  const std::string path = (std::filesystem::temp_directory_path() / "reach_huge_scene.xml").string();
+  const std::string path = TempPath("reach_huge_scene.xml");
   std::ofstream(path).close();
   std::filesystem::resize_file(path, kMaxSceneFileBytes + 1);  // sparse: no disk used
   const LoadError e = ReadFileError(path);

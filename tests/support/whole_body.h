@@ -19,12 +19,9 @@
 #include "reach/engine/reach.h"
 #include "reach/ik/limits.h"
 #include "reach/ik/math.h"
+#include "support/random.h"
 
 namespace reach::testing {
-
-inline double Angle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  return Eigen::AngleAxisd(a.conjugate() * b).angle();
-}
 
 // A configuration well inside the limits with the elbow bent, for goals.
 inline LimbConfig RandomGoalConfig(const LimbLimits& l, std::mt19937_64& rng,
@@ -80,7 +77,7 @@ inline void ExpectWholeBodyReach(const World& world, Entity e, Hand hand, const 
   const std::optional<LimbEnd> h = GetHandWorld(world, e, hand);
   ASSERT_TRUE(h.has_value());
   EXPECT_LE((h->effector - goal.position_ws).norm(), 1e-6) << ToString(hand);
-  EXPECT_LE(Angle(h->orientation, goal.orientation_ws), 1e-6) << ToString(hand);
+  EXPECT_LE(AngleBetween(h->orientation, goal.orientation_ws), 1e-6) << ToString(hand);
   const Character& ch = *cc->character;
   for (int i = 0; i < 2; ++i) {
     const LimbAdapter& leg = ch.limb(i == 0 ? LimbKind::kRightLeg : LimbKind::kLeftLeg);
@@ -89,7 +86,7 @@ inline void ExpectWholeBodyReach(const World& world, Entity e, Hand hand, const 
     const Transform& m2w = cc->model_to_world;
     EXPECT_LE((m2w * foot.end - anchor.end).norm(), 1e-6) << ToString(leg.kind);
     EXPECT_LE((m2w * foot.effector - anchor.effector).norm(), 1e-6) << ToString(leg.kind);
-    EXPECT_LE(Angle(m2w.rotation * foot.orientation, anchor.orientation), 1e-6) << ToString(leg.kind);
+    EXPECT_LE(AngleBetween(m2w.rotation * foot.orientation, anchor.orientation), 1e-6) << ToString(leg.kind);
   }
   for (LimbKind kind :
        {LimbKind::kRightArm, LimbKind::kLeftArm, LimbKind::kRightLeg, LimbKind::kLeftLeg}) {
