@@ -9,6 +9,8 @@ add_library(reach_ik
   src/solve.cc
   src/swing_twist.cc
   src/swivel_plan.cc
+  src/swivel_interval_set.cc
+  src/swivel_intervals.cc
   src/swivel_search.cc
   src/tracking.cc
   src/triangulation.cc
