@@ -139,6 +139,85 @@ std::string IkUsage() {
   return usage;
 }
 
+// Reads the value of one of the options that take one into `raw`.
+bool ReadIkValue(std::string_view name, const std::string& option, std::string_view value,
+                 RawArgs* raw, std::string* error) {
+  std::string why;
+  if (name == "--limb") {
+    if (!ParseLimbKind(value, &raw->kind)) {
+      *error = "option --limb: '" + std::string(value) +
+               "' is not one of right-arm, left-arm, right-leg, left-leg";
+      return false;
+    }
+  } else if (name == "--upper" || name == "--lower") {
+    double length = 0;
+    if (!ParseNumber(value, &length, &why)) {
+      *error = "option " + option + ": " + why;
+      return false;
+    }
+    if (!(length > 0)) {
+      *error = "option " + option + ": length must be > 0, got " + FormatNumber(length);
+      return false;
+    }
+    (name == "--upper" ? raw->upper : raw->lower) = length;
+  } else if (name == "--max-tests") {
+    int n = 0;
+    if (!ParseInt(value, &n) || n < 1) {
+      *error = "option --max-tests: '" + std::string(value) + "' is not an integer >= 1";
+      return false;
+    }
+    raw->max_tests = n;
+  } else {
+    double angle = 0;
+    if (!ParseAngle(value, &angle, &why)) {
+      *error = "option " + option + ": " + why;
+      return false;
+    }
+    if (name == "--initial") raw->initial = angle;
+    if (name == "--min") raw->min = angle;
+    if (name == "--max") raw->max = angle;
+    if (name == "--step") raw->step = angle;
+    if (name == "--growth") raw->growth = angle;
+  }
+  return true;
+}
+
+// The limb and the search `raw` asks for, checked as SolveWithSearch takes them.
+bool MakeIkConfig(const RawArgs& raw, IkConfig* config, std::string* error) {
+  const bool leg = IsLeg(raw.kind);
+  config->limb = MakeLimb(raw.kind, raw.upper.value_or(leg ? kDefaultLegUpper : kDefaultArmUpper),
+                          raw.lower.value_or(leg ? kDefaultLegLower : kDefaultArmLower));
+  SwivelSearch& s = config->search;
+  s = DefaultSearch(raw.kind);
+  s.initial = raw.initial.value_or(s.initial);
+  s.min = raw.min.value_or(s.min);
+  s.max = raw.max.value_or(s.max);
+  s.step = raw.step.value_or(s.step);
+  s.growth = raw.growth.value_or(s.growth);
+  s.max_tests = raw.max_tests.value_or(s.max_tests);
+  s.use_limit_intervals = s.use_limit_intervals && !raw.no_intervals;
+
+  if (!(s.min <= s.max)) {
+    *error = "search range is empty: --min " + FormatNumber(s.min) + " > --max " +
+             FormatNumber(s.max) + " (rad)";
+    return false;
+  }
+  if (!(s.min <= s.initial && s.initial <= s.max)) {
+    *error = "--initial " + FormatNumber(s.initial) + " is outside the search range [" +
+             FormatNumber(s.min) + ", " + FormatNumber(s.max) + "] (rad)";
+    return false;
+  }
+  if (!(s.step > 0)) {
+    *error = "option --step: must be > 0, got " + FormatNumber(s.step);
+    return false;
+  }
+  if (!(s.growth >= 0)) {
+    *error = "option --growth: must be >= 0, got " + FormatNumber(s.growth);
+    return false;
+  }
+  return true;
+}
+
 bool ParseIkArgs(std::span<const std::string_view> args, IkConfig* config, std::string* error) {
   RawArgs raw;
   *config = IkConfig{};
@@ -198,77 +277,9 @@ bool ParseIkArgs(std::span<const std::string_view> args, IkConfig* config, std::
       return false;
     }
 
-    std::string why;
-    if (name == "--limb") {
-      if (!ParseLimbKind(value, &raw.kind)) {
-        *error = "option --limb: '" + std::string(value) +
-                 "' is not one of right-arm, left-arm, right-leg, left-leg";
-        return false;
-      }
-    } else if (name == "--upper" || name == "--lower") {
-      double length = 0;
-      if (!ParseNumber(value, &length, &why)) {
-        *error = "option " + option + ": " + why;
-        return false;
-      }
-      if (!(length > 0)) {
-        *error = "option " + option + ": length must be > 0, got " + FormatNumber(length);
-        return false;
-      }
-      (name == "--upper" ? raw.upper : raw.lower) = length;
-    } else if (name == "--max-tests") {
-      int n = 0;
-      if (!ParseInt(value, &n) || n < 1) {
-        *error = "option --max-tests: '" + std::string(value) + "' is not an integer >= 1";
-        return false;
-      }
-      raw.max_tests = n;
-    } else {
-      double angle = 0;
-      if (!ParseAngle(value, &angle, &why)) {
-        *error = "option " + option + ": " + why;
-        return false;
-      }
-      if (name == "--initial") raw.initial = angle;
-      if (name == "--min") raw.min = angle;
-      if (name == "--max") raw.max = angle;
-      if (name == "--step") raw.step = angle;
-      if (name == "--growth") raw.growth = angle;
-    }
+    if (!ReadIkValue(name, option, value, &raw, error)) return false;
   }
-
-  const bool leg = IsLeg(raw.kind);
-  config->limb = MakeLimb(raw.kind, raw.upper.value_or(leg ? kDefaultLegUpper : kDefaultArmUpper),
-                          raw.lower.value_or(leg ? kDefaultLegLower : kDefaultArmLower));
-  SwivelSearch& s = config->search;
-  s = DefaultSearch(raw.kind);
-  s.initial = raw.initial.value_or(s.initial);
-  s.min = raw.min.value_or(s.min);
-  s.max = raw.max.value_or(s.max);
-  s.step = raw.step.value_or(s.step);
-  s.growth = raw.growth.value_or(s.growth);
-  s.max_tests = raw.max_tests.value_or(s.max_tests);
-  s.use_limit_intervals = s.use_limit_intervals && !raw.no_intervals;
-
-  if (!(s.min <= s.max)) {
-    *error = "search range is empty: --min " + FormatNumber(s.min) + " > --max " +
-             FormatNumber(s.max) + " (rad)";
-    return false;
-  }
-  if (!(s.min <= s.initial && s.initial <= s.max)) {
-    *error = "--initial " + FormatNumber(s.initial) + " is outside the search range [" +
-             FormatNumber(s.min) + ", " + FormatNumber(s.max) + "] (rad)";
-    return false;
-  }
-  if (!(s.step > 0)) {
-    *error = "option --step: must be > 0, got " + FormatNumber(s.step);
-    return false;
-  }
-  if (!(s.growth >= 0)) {
-    *error = "option --growth: must be >= 0, got " + FormatNumber(s.growth);
-    return false;
-  }
-  return true;
+  return MakeIkConfig(raw, config, error);
 }
 
 LimbSolution SolveIkRow(const IkConfig& config, const IkRow& row) {

@@ -261,16 +261,24 @@ void DrawSwingPlot(const SwingPlot& plot, int x0, int y0, int size, Image* image
            0x303030, text_scale, false);
 }
 
-int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::ostream& out,
-                  std::ostream& err) {
-  const std::string default_behavior = ResourcePath("behaviors/normal.xml");
+// What the command line asks for.
+struct SwingPlaneConfig {
   std::string file, out_path, character_name, device_name = "auto";
-  std::optional<Eigen::Vector2d> query;
+  std::optional<Eigen::Vector2d> query;  // swing, rad; default: DefaultQuery
   std::optional<Hand> arm;
-  double fraction = 0.85;
+  double fraction = 0.85;  // of the arm's reach
   int width = 1280, height = 640;
   bool help = false;
-  OptionReader r(args);
+};
+
+void ReadSwingPlaneOptions(OptionReader& r, SwingPlaneConfig* c) {
+  std::string &file = c->file, &out_path = c->out_path, &character_name = c->character_name,
+              &device_name = c->device_name;
+  std::optional<Eigen::Vector2d>& query = c->query;
+  std::optional<Hand>& arm = c->arm;
+  double& fraction = c->fraction;
+  int &width = c->width, &height = c->height;
+  bool& help = c->help;
   while (r.Next() && r.error().empty()) {
     const std::string_view name = r.name();
     std::string_view v;
@@ -333,55 +341,48 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
       r.Fail("unknown option " + std::string(name));
     }
   }
-  if (!r.error().empty()) {
-    err << "reach swing-plane: " << r.error() << "\n(see reach swing-plane --help)\n";
-    return kExitUsage;
-  }
-  if (help) {
-    std::string text(kUsage);
-    text.replace(text.find("{behavior}"), 10, default_behavior);
-    out << text;
-    return out.flush() ? kExitOk : kExitFailure;
-  }
-  if (file.empty()) file = default_behavior;
+}
 
-  // The scene: the file itself, or the built-in character with the behavior.
-  std::shared_ptr<const Scene> scene;
-  try {
-    std::ifstream in(file);
-    if (!in) throw LoadError(file, 0, "cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    const std::string root = RootElement(text.str());
-    if (root == "scene") {
-      scene = std::make_shared<const Scene>(LoadScene(file));
-    } else if (root == "behavior") {
-      const BehaviorDesc behavior = ReadBehaviorFile(file);
-      SceneDesc desc;
-      desc.name = behavior.name.empty() ? "swing_plane" : behavior.name;
-      CharacterDesc c;
-      c.name = "character";
-      c.asset = kBuiltinDefaultCharacter;
-      BehaviorRefDesc ref;
-      ref.arm = behavior.arm;
-      ref.file = fs::absolute(file).string();
-      c.behaviors.push_back(ref);
-      desc.characters.push_back(c);
-      desc.output.duration = 1.0;
-      scene = std::make_shared<const Scene>(BuildScene(desc, fs::absolute(file).string()));
-    } else {
-      throw LoadError(file, 0, "expected a <behavior> or a <scene> file, found <" + root + ">");
-    }
-  } catch (const std::exception& e) {
-    err << "reach swing-plane: cannot load " << e.what() << '\n';
-    return kExitFailure;
+// The file itself when it is a scene, else the built-in character with the
+// behavior file on its arm. Throws LoadError (or what the loader throws).
+std::shared_ptr<const Scene> LoadSwingPlaneScene(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw LoadError(file, 0, "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string root = RootElement(text.str());
+  if (root == "scene") {
+    return std::make_shared<const Scene>(LoadScene(file));
+  } else if (root == "behavior") {
+    const BehaviorDesc behavior = ReadBehaviorFile(file);
+    SceneDesc desc;
+    desc.name = behavior.name.empty() ? "swing_plane" : behavior.name;
+    CharacterDesc c;
+    c.name = "character";
+    c.asset = kBuiltinDefaultCharacter;
+    BehaviorRefDesc ref;
+    ref.arm = behavior.arm;
+    ref.file = fs::absolute(file).string();
+    c.behaviors.push_back(ref);
+    desc.characters.push_back(c);
+    desc.output.duration = 1.0;
+    return std::make_shared<const Scene>(BuildScene(desc, fs::absolute(file).string()));
+  } else {
+    throw LoadError(file, 0, "expected a <behavior> or a <scene> file, found <" + root + ">");
   }
+}
 
-  // Which character and arm.
+// The character (by name, or the first) and the arm with a behavior, or a
+// message on `err` and false.
+bool FindBehaviorArm(const Scene& scene, const SwingPlaneConfig& config, int* character_out,
+                     Hand* hand_out, std::ostream& err) {
+  const std::string& file = config.file;
+  const std::string& character_name = config.character_name;
+  const std::optional<Hand>& arm = config.arm;
   int character = -1;
   Hand hand = arm.value_or(Hand::kRight);
-  for (size_t c = 0; c < scene->characters.size() && character < 0; ++c) {
-    const SceneCharacter& sc = scene->characters[c];
+  for (size_t c = 0; c < scene.characters.size() && character < 0; ++c) {
+    const SceneCharacter& sc = scene.characters[c];
     if (!character_name.empty() && sc.name != character_name) continue;
     for (Hand h : {Hand::kRight, Hand::kLeft}) {
       if (arm && h != *arm) continue;
@@ -394,7 +395,7 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
     if (!character_name.empty() && character < 0) {
       err << "reach swing-plane: character '" << character_name << "' has no behavior"
           << (arm ? std::string(" on the ") + ToString(*arm) + " arm" : std::string()) << '\n';
-      return kExitFailure;
+      return false;
     }
   }
   if (character < 0) {
@@ -403,25 +404,89 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
                                    : "no character is called '" + character_name + "'")
         << (arm ? std::string(" (on the ") + ToString(*arm) + " arm)" : std::string())
         << ": add <behavior arm=\"right\" file=\"...\"/> to a <character>\n";
+    return false;
+  }
+  *character_out = character;
+  *hand_out = hand;
+  return true;
+}
+
+// The centroid of the first triangle with no frame key: strictly inside it,
+// so all three keys get a weight.
+Eigen::Vector2d DefaultQuery(const BodyBehavior& behavior) {
+  const SwingTriangulation& t = behavior.triangulation();
+  for (int i = 0; i < t.TriangleCount(); ++i) {
+    const std::array<VertexId, 3> v = t.Triangle(i);
+    if (SwingTriangulation::IsFrameVertex(v[0]) || SwingTriangulation::IsFrameVertex(v[1]) ||
+        SwingTriangulation::IsFrameVertex(v[2])) {
+      continue;
+    }
+    return (t.Position(v[0]) + t.Position(v[1]) + t.Position(v[2])) / 3;
+  }
+  return Eigen::Vector2d::Zero();
+}
+
+// The character and its target seen from the reaching arm's side, into
+// `render`. Throws what the renderer throws.
+void RenderPosture(const Scene& scene, SceneRun& run, int character, Hand hand,
+                   const HandTarget& target, const RendererOptions& ro, Image* render) {
+  const CharacterComponent* cc = run.world().Get<CharacterComponent>(run.entity(character));
+  Renderer renderer(ro);
+  SceneViewOptions vo;
+  vo.trails = false;
+  vo.hud = false;
+  SceneView view(&renderer, scene, vo);
+  Eigen::Vector3d lo, hi;
+  CharacterBounds(run, character, &lo, &hi);
+  lo = lo.cwiseMin(target.position_ws);
+  hi = hi.cwiseMax(target.position_ws);
+  const Eigen::Matrix3d axes = cc->model_to_world.rotation.toRotationMatrix() * cc->character->body_axes();
+  const Eigen::Vector3d left = axes.col(0), up = axes.col(1), forward = axes.col(2);
+  const Eigen::Vector3d side = hand == Hand::kRight ? -left : left;
+  // From the reaching arm's side and ahead: the arm is seen across, not end-on.
+  const Eigen::Vector3d view_dir = (-side - 0.8 * forward - 0.3 * up).normalized();
+  const Camera camera = FrameBox(lo, hi, view_dir, static_cast<double>(ro.width) / ro.height,
+                                 0.785398163397448, 1.05);
+  view.Render(run, camera, render);
+}
+
+int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::ostream& out,
+                  std::ostream& err) {
+  const std::string default_behavior = ResourcePath("behaviors/normal.xml");
+  SwingPlaneConfig config;
+  OptionReader r(args);
+  ReadSwingPlaneOptions(r, &config);
+  if (!r.error().empty()) {
+    err << "reach swing-plane: " << r.error() << "\n(see reach swing-plane --help)\n";
+    return kExitUsage;
+  }
+  if (config.help) {
+    std::string text(kUsage);
+    text.replace(text.find("{behavior}"), 10, default_behavior);
+    out << text;
+    return out.flush() ? kExitOk : kExitFailure;
+  }
+  if (config.file.empty()) config.file = default_behavior;
+  const std::string& file = config.file;
+  const int width = config.width, height = config.height;
+  const double fraction = config.fraction;
+
+  // The scene: the file itself, or the built-in character with the behavior.
+  std::shared_ptr<const Scene> scene;
+  try {
+    scene = LoadSwingPlaneScene(file);
+  } catch (const std::exception& e) {
+    err << "reach swing-plane: cannot load " << e.what() << '\n';
     return kExitFailure;
   }
+
+  // Which character and arm.
+  int character = -1;
+  Hand hand = Hand::kRight;
+  if (!FindBehaviorArm(*scene, config, &character, &hand, err)) return kExitFailure;
   const SceneCharacter& sc = scene->characters[static_cast<size_t>(character)];
   const BodyBehavior& behavior = *sc.setup.behaviors[hand];
-  if (!query) {
-    // The centroid of the first triangle with no frame key: strictly inside
-    // it, so all three keys get a weight.
-    const SwingTriangulation& t = behavior.triangulation();
-    query = Eigen::Vector2d::Zero();
-    for (int i = 0; i < t.TriangleCount(); ++i) {
-      const std::array<VertexId, 3> v = t.Triangle(i);
-      if (SwingTriangulation::IsFrameVertex(v[0]) || SwingTriangulation::IsFrameVertex(v[1]) ||
-          SwingTriangulation::IsFrameVertex(v[2])) {
-        continue;
-      }
-      query = (t.Position(v[0]) + t.Position(v[1]) + t.Position(v[2])) / 3;
-      break;
-    }
-  }
+  const Eigen::Vector2d query = config.query.value_or(DefaultQuery(behavior));
 
   // The method's posture for a target in the query's direction: the swing
   // (2D axis-angle in x-y) turns the shoulder frame's +z onto it.
@@ -430,10 +495,10 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
   const CharacterComponent* cc = run.world().Get<CharacterComponent>(entity);
   const std::optional<ReachAnchors> anchors = GetReachAnchors(run.world(), entity);
   const LimbAdapter& limb = cc->character->limb(ArmOf(hand));
-  const double angle = query->norm();
+  const double angle = query.norm();
   const Eigen::Vector3d dir_bs =
       angle > 1e-12
-          ? Eigen::Vector3d(Eigen::AngleAxisd(angle, Eigen::Vector3d(query->x(), query->y(), 0) / angle) *
+          ? Eigen::Vector3d(Eigen::AngleAxisd(angle, Eigen::Vector3d(query.x(), query.y(), 0) / angle) *
                             Eigen::Vector3d::UnitZ())
           : Eigen::Vector3d::UnitZ();
   const double reach_length = limb.limb.upper + limb.limb.lower + limb.limb.end_offset.norm();
@@ -465,26 +530,10 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
   RendererOptions ro;
   ro.width = width - height;
   ro.height = height;
-  ParseRenderDevice(device_name, &ro.device);
+  ParseRenderDevice(config.device_name, &ro.device);
   Image render;
   try {
-    Renderer renderer(ro);
-    SceneViewOptions vo;
-    vo.trails = false;
-    vo.hud = false;
-    SceneView view(&renderer, *scene, vo);
-    Eigen::Vector3d lo, hi;
-    CharacterBounds(run, character, &lo, &hi);
-    lo = lo.cwiseMin(target.position_ws);
-    hi = hi.cwiseMax(target.position_ws);
-    const Eigen::Matrix3d axes = cc->model_to_world.rotation.toRotationMatrix() * cc->character->body_axes();
-    const Eigen::Vector3d left = axes.col(0), up = axes.col(1), forward = axes.col(2);
-    const Eigen::Vector3d side = hand == Hand::kRight ? -left : left;
-    // From the reaching arm's side and ahead: the arm is seen across, not end-on.
-    const Eigen::Vector3d view_dir = (-side - 0.8 * forward - 0.3 * up).normalized();
-    const Camera camera = FrameBox(lo, hi, view_dir, static_cast<double>(ro.width) / ro.height,
-                                   0.785398163397448, 1.05);
-    view.Render(run, camera, &render);
+    RenderPosture(*scene, run, character, hand, target, ro, &render);
   } catch (const std::exception& e) {
     err << "reach swing-plane: cannot render: " << e.what() << '\n';
     return kExitFailure;
@@ -502,6 +551,7 @@ int RunSwingPlane(std::span<const std::string_view> args, std::istream&, std::os
                 ToString(arm_outcome.status), ToDeg(arm_outcome.swivel), fraction);
   DrawText(&figure, height + 6 * ts, 16 * ts, caption, 0xffffff, ts);
 
+  std::string out_path = config.out_path;
   if (out_path.empty()) out_path = (fs::path("out") / "swing_plane" / (behavior_name + "_swing_plane.png")).string();
   try {
     const fs::path parent = fs::path(out_path).parent_path();

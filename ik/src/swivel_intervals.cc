@@ -412,25 +412,17 @@ bool LimitSets::EarlierSurelyWithin(LimbJoint joint, double phi) const {
 // this the sets are not computed (kept whole).
 constexpr double kMinAxisDistance = 1e-4;
 
-// The sets for a goal that Solve reached (within limits or not) in `at`, its
-// solution at swivel at.swivel. Mirrors Solve's stages in closed form. The
-// flexion (the same at every swivel) and the orbit circle's cos/sin of the
-// angle at the base are read from `at` itself rather than recomputed: near
-// full extension the triangle's sine comes from a square root, where one
-// rounding of |e| moves it by ~1e-8, and the sets must describe Solve's own
-// poses. Anything not analysed keeps the whole range, which is always safe.
-void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution& at, double lo,
-                      double hi, LimitSets* sets) {
-  Whole(lo, hi, &sets->base_swing);
-  sets->base_twist = sets->mid_twist = sets->end_swing = sets->base_swing;
-  sets->base_kept.count = sets->end_kept.count = 0;
-  sets->forms.base = sets->forms.flexion_in = false;
-  sets->forms.mid_fixed = sets->forms.mid_fixed_in = sets->forms.mid = false;
-  const LimbLimits& lim = limb.limits;
-  const double v3 = at.config[3];
-  sets->mid_flexion_ok = v3 >= lim.mid_flexion.min - kPad && v3 <= lim.mid_flexion.max + kPad;
-  if (!(hi - lo <= kMaxAnalysedRange)) return;
+// The orbit frame of eq. 1 at `at`, as Solve forms it: false where it is
+// not analysed (a degenerate goal, too near the base y axis, or `at` not of
+// eq. 1's form), and the sets then stay whole.
+struct OrbitFrame {
+  Eigen::Vector3d n, u, v;  // the base-goal axis and the swivel's zero and quarter turn
+  double ca = 1, sa = 0;    // cos and sin of the angle at the base
+  double cf = 1, sf = 0;    // eq. 4's f direction (1, 0 for the plain limb)
+};
 
+bool OrbitFrameOf(const Limb& limb, const LimbGoal& goal, const LimbSolution& at, double v3,
+                  OrbitFrame* frame) {
   // The point the triangle reaches, as in Solve.
   Eigen::Vector3d e = goal.position;
   if (goal.for_effector && goal.has_orientation) {
@@ -459,10 +451,10 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   e *= 1.0 / (limb.upper + limb.lower);
   double len = e.norm();
   if (!(len < 1e150)) len = e.stableNorm();  // the square overflowed (solve.cc kHuge)
-  if (!(len > 0) || !std::isfinite(len)) return;
+  if (!(len > 0) || !std::isfinite(len)) return false;
   const Eigen::Vector3d n = e * (1.0 / len);
   const double h = std::sqrt(n.x() * n.x() + n.z() * n.z());
-  if (!(h > kMinAxisDistance)) return;
+  if (!(h > kMinAxisDistance)) return false;
   // Eq. 1's frame (solve.cc SwivelBasis).
   const double sign = IsMirrored(limb.kind) ? -1.0 : 1.0;
   const double ky = sign * n.y() / h;
@@ -474,29 +466,23 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   const Eigen::Vector3d w0 = std::cos(at.swivel) * u + std::sin(at.swivel) * v;
   double ca = mid.dot(n);
   double sa = mid.dot(w0);
-  if (!(sa > -1e-9) || !((mid - ca * n - sa * w0).norm() < 1e-9)) return;  // not eq. 1's form
+  if (!(sa > -1e-9) || !((mid - ca * n - sa * w0).norm() < 1e-9)) return false;  // not eq. 1's form
   sa = std::max(sa, 0.0);
   const double cs_norm = std::sqrt(ca * ca + sa * sa);
-  ca /= cs_norm;
-  sa /= cs_norm;
-
-  // The sets are computed over the range widened by the pad, then padded and
-  // cut to it: a valid set that ends within the pad outside the range (a
-  // bound met at lo itself, rounded to just before it) still pads into it.
-  const double xlo = lo - PadOf(lo, hi), xhi = hi + PadOf(lo, hi);
-
-  // B(phi) = B.a + B.b cos(phi) + B.c sin(phi), columns as in the file comment.
-  TrigMat B;
-  B.a << sa * n, Eigen::Vector3d::Zero(), ca * n;
-  B.b << -ca * u, u.cross(n), sa * u;
-  B.c << -ca * v, v.cross(n), sa * v;
-
-  // v2 = atan2(f x g) - atan2(f): turn (den, num) of B's twist by -atan2(fy, fx).
+  // v2 = atan2(f x g) - atan2(f): f's direction turns the base twist.
   const double fn = std::sqrt(fx * fx + fy * fy);
-  if (!(fn > 0)) return;
+  if (!(fn > 0)) return false;
+  *frame = OrbitFrame{n, u, v, ca / cs_norm, sa / cs_norm, fx / fn, fy / fn};
+  return true;
+}
+
+// The base swing and twist sets (v0..v2) and their closed forms, and the
+// flexion's, from B(phi).
+void BaseSets(const LimbLimits& lim, const TrigMat& B, const OrbitFrame& f, double v3,
+              double xlo, double xhi, LimitSets* sets) {
   SwingSet(TrigVec{B.a.col(2), B.b.col(2), B.c.col(2)}, lim.base_swing, xlo, xhi,
            &sets->base_swing);
-  const double cf = fx / fn, sf = fy / fn;
+  const double cf = f.cf, sf = f.sf;  // turn (den, num) of B's twist by -atan2(fy, fx)
   const Trig num2 = Combine(B.Entry(1, 0), 1.0, B.Entry(0, 1), -1.0);
   const Trig den2 = Combine(B.Entry(0, 0), 1.0, B.Entry(1, 1), 1.0);
   TwistSet(Combine(num2, cf, den2, -sf), Combine(den2, cf, num2, sf), lim.base_twist, xlo, xhi,
@@ -518,7 +504,13 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
   forms.flexion_in = v3 >= lim.mid_flexion.min && v3 <= lim.mid_flexion.max;  // CheckLimits' test
   PastCap(B.Entry(2, 2), xlo, xhi, &sets->base_kept);
   Unite(sets->base_twist, sets->base_kept, &sets->base_twist);
+}
 
+// The mid twist and end swing sets (v4..v6) and their closed forms: fixed
+// for a position-only goal, from M(phi) = R_y(v3)^T B^T Q_e otherwise.
+void MidAndEndSets(const LimbLimits& lim, const LimbGoal& goal, const TrigMat& B, double v3,
+                   double xlo, double xhi, LimitSets* sets) {
+  LimitSets::Forms& forms = sets->forms;
   if (!goal.has_orientation) {
     // v4 = v5 = v6 = 0 at every swivel.
     const double v4_excess = TwistExcess(lim.mid_twist, 0.0);  // CheckLimits' margin
@@ -550,6 +542,41 @@ void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution
                      M.c.row(2).cwiseProduct(sgn).transpose()},
              lim.end_swing, xlo, xhi, &sets->end_swing);
   }
+}
+
+// The sets for a goal that Solve reached (within limits or not) in `at`, its
+// solution at swivel at.swivel. Mirrors Solve's stages in closed form. The
+// flexion (the same at every swivel) and the orbit circle's cos/sin of the
+// angle at the base are read from `at` itself rather than recomputed: near
+// full extension the triangle's sine comes from a square root, where one
+// rounding of |e| moves it by ~1e-8, and the sets must describe Solve's own
+// poses. Anything not analysed keeps the whole range, which is always safe.
+void ComputeLimitSets(const Limb& limb, const LimbGoal& goal, const LimbSolution& at, double lo,
+                      double hi, LimitSets* sets) {
+  Whole(lo, hi, &sets->base_swing);
+  sets->base_twist = sets->mid_twist = sets->end_swing = sets->base_swing;
+  sets->base_kept.count = sets->end_kept.count = 0;
+  sets->forms.base = sets->forms.flexion_in = false;
+  sets->forms.mid_fixed = sets->forms.mid_fixed_in = sets->forms.mid = false;
+  const LimbLimits& lim = limb.limits;
+  const double v3 = at.config[3];
+  sets->mid_flexion_ok = v3 >= lim.mid_flexion.min - kPad && v3 <= lim.mid_flexion.max + kPad;
+  if (!(hi - lo <= kMaxAnalysedRange)) return;
+  OrbitFrame f;
+  if (!OrbitFrameOf(limb, goal, at, v3, &f)) return;
+
+  // The sets are computed over the range widened by the pad, then padded and
+  // cut to it: a valid set that ends within the pad outside the range (a
+  // bound met at lo itself, rounded to just before it) still pads into it.
+  const double xlo = lo - PadOf(lo, hi), xhi = hi + PadOf(lo, hi);
+
+  // B(phi) = B.a + B.b cos(phi) + B.c sin(phi), columns as in the file comment.
+  TrigMat B;
+  B.a << f.sa * f.n, Eigen::Vector3d::Zero(), f.ca * f.n;
+  B.b << -f.ca * f.u, f.u.cross(f.n), f.sa * f.u;
+  B.c << -f.ca * f.v, f.v.cross(f.n), f.sa * f.v;
+  BaseSets(lim, B, f, v3, xlo, xhi, sets);
+  MidAndEndSets(lim, goal, B, v3, xlo, xhi, sets);
   for (SwivelIntervalSet* set : {&sets->base_swing, &sets->base_twist, &sets->mid_twist,
                                  &sets->end_swing, &sets->base_kept, &sets->end_kept}) {
     Pad(lo, hi, set);
