@@ -1034,11 +1034,10 @@ TEST(LimbSolve, EffectorGoalAtFullReachLandsOnTheGoal) {
   EXPECT_LE(MissOf(limb, goal, sol).position, 1e-14);
 }
 
-// corpus/ik_solve/crash-effector-huge-offset-fk-miss: the class of the CI
-// run's unsaved "FK misses the goal by 1.61 (scale 5.96e+08)", found again
-// by the pre-fix fuzzer: bones of 1.5 m, an end offset of 6e8 m, a
-// position-only effector goal. The acos was off by more than the bones
-// could make up: FK 0.76 m off (reached).
+// corpus/ik_solve/crash-effector-huge-offset-fk-miss: bones of 1.5 m, an end
+// offset of 6e8 m, a position-only effector goal. An acos of the law of
+// cosines would be off by more than the bones can make up; the effector
+// still lands on the goal.
 TEST(LimbSolve, EffectorGoalWithAHugeEndOffsetLandsOnTheGoal) {
   Limb limb = MakeLimb(LimbKind::kLeftArm, 1.5137254901960784, 1.5137254901960784);
   limb.end_offset = Eigen::Vector3d(-595821443.51370239, 0.10274509803921567, 0.10274509803921567);
@@ -1237,9 +1236,8 @@ TEST(LimbSolve, TinyUpperBoneInsideTheReachLandsOnTheGoal) {
   EXPECT_LE(miss.angle, 1e-12);
 }
 
-// corpus/ik_solve/crash-fk-miss-1.5e-9-joint-limit (the seeded 30 s run on
-// 68e1f46): upper 3.26e-9 against lower 0.361, near full reach: FK 1.5e-9
-// off (joint_limit).
+// corpus/ik_solve/crash-fk-miss-1.5e-9-joint-limit: upper 3.26e-9 against
+// lower 0.361, near full reach (joint_limit): FK lands on the goal.
 TEST(LimbSolve, TinyUpperBoneNearFullReachLandsOnTheGoal) {
   const Limb limb = MakeLimb(LimbKind::kLeftArm, 3.2596290119131163e-09, 0.36078439707886062);
   LimbGoal goal;
@@ -1304,11 +1302,11 @@ TEST(LimbSolve, TinyUpperBoneLandsOnTheGoal) {
   EXPECT_EQ(failures, 0);
 }
 
-// corpus/ik_solve/crash-subnormal-swing-axis-fk-miss (the 10-minute
-// run after the fix above): a goal at full reach on -z whose x and y are
-// subnormal (3e-320, 2.7e-318), so m = n and its x-y part is subnormal too.
-// Its norm kept only a few bits: the swing axis (ax, ay) came out ~1e-6 off
-// unit and (v0, v1) swung by that much more or less than pi: FK 6.4e-7 off.
+// corpus/ik_solve/crash-subnormal-swing-axis-fk-miss: a goal at full reach
+// on -z whose x and y are subnormal (3e-320, 2.7e-318), so m = n and its
+// x-y part is subnormal too. A norm of that part keeps only a few bits (a
+// swing axis ~1e-6 off unit, (v0, v1) that much off pi); FK must land on
+// the goal.
 TEST(LimbSolve, FullReachGoalOnMinusZWithSubnormalXYLandsOnTheGoal) {
   const Limb limb = MakeLimb(LimbKind::kLeftArm, 0.3, 0.26);
   LimbGoal goal;

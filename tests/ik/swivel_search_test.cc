@@ -957,17 +957,15 @@ TEST(ComputeSwivelIntervals, KeepATwistThatRunsAlongItsBound) {
   EXPECT_EQ(with.config, without.config);
 }
 
-// corpus/ik_solve/crash-twist-at-pi-intervals-change-the-answer (CI's seeded
-// 60 s run in a clean clone of 2979c75): the goal of the test above turned to
-// x < 0, which puts v2 at pi at every swivel, on a base twist range of
-// [-pi, pi/4]. Which side of the cut atan2 gave was rounding: Solve's -pi was
-// within limits for swivels in [-2.0, -1.13], the closed form's pi past
-// -pi/2 was not, and the search with the intervals answered -pi/2 where the
-// plain one answered -1.15. A twist range is now an arc (TwistInRange).
+// corpus/ik_solve/crash-twist-at-pi-intervals-change-the-answer: the goal of
+// the test above turned to x < 0, which puts v2 at pi at every swivel, on a
+// base twist range of [-pi, pi/4]. Which side of the cut atan2 gives is
+// rounding: Solve's -pi is within limits for swivels in [-2.0, -1.13], and
+// the intervals must agree, so a twist range is an arc (TwistInRange) and
+// the search answers -1.15 with and without them.
 TEST(ComputeSwivelIntervals, KeepATwistOnItsBoundAtPi) {
-  // The 10-minute run on the fix found the same goal with the range's min at
-  // -1e300 (crash-twist-at-pi-whole-range-*), beyond kMaxTwistAngle, which
-  // was then compared as it is: the range now holds every angle.
+  // And with the range's min at -1e300 (crash-twist-at-pi-whole-range-*),
+  // beyond kMaxTwistAngle: a range 2 pi wide or wider holds every angle.
   for (const double min : {-kPi, -1e300}) {
     SCOPED_TRACE(::testing::Message() << "base twist min " << min);
     Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
@@ -1013,14 +1011,13 @@ TEST(ComputeSwivelIntervals, KeepATwistOnItsBoundAtPi) {
   }
 }
 
-// corpus/ik_solve/crash-intervals-base-swing-along-its-bound (the 10-minute
-// run on 674c7d0): a left leg's oriented goal at exactly full reach whose
+// corpus/ik_solve/crash-intervals-base-swing-along-its-bound: a left leg's oriented goal at exactly full reach whose
 // direction is a swing of 0.04 rad about x, and base_swing.rx = 0.04. The mid
 // direction is the same at every swivel and sits on the ellipse: Solve's v0
 // is 0.04 = rx (eq. 7's left side 1), within limits for swivels in
-// [pi/3, 2pi/3], while SwingSet's closed form of G, constant over phi, came
-// out a rounding above 0 and the intervals were empty. The swing sets now
-// take each semi-axis kSwingSlack wider.
+// [pi/3, 2pi/3], while SwingSet's closed form of G, constant over phi, is a
+// rounding above 0: the swing sets take each semi-axis kSwingSlack wider so
+// that the intervals keep those swivels.
 TEST(ComputeSwivelIntervals, KeepABaseSwingThatRunsAlongItsBound) {
   Limb limb = MakeLimb(LimbKind::kLeftLeg, 0.47659301722342917, 0.040000000000000001);
   limb.limits = {{0.040000000000000001, 1.9198621771937625},
@@ -1061,13 +1058,12 @@ TEST(ComputeSwivelIntervals, KeepABaseSwingThatRunsAlongItsBound) {
   EXPECT_NEAR(set.items[0].hi, 2 * kPi / 3, 1e-9);
 }
 
-// corpus/ik_solve/crash-intervals-end-swing-along-its-bound (the 10-minute
-// run on 00045f9): the same on the end swing, with no unusual numbers. A
+// corpus/ik_solve/crash-intervals-end-swing-along-its-bound: the same on the
+// end swing, with no unusual numbers. A
 // right leg with its default limits, the goal (0.396, 0, 0.396) at full
 // reach with the identity orientation: v6 = -0.785 = -end_swing.ry at every
-// swivel. Solve is within limits for swivels in [pi/3, 2pi/3], the intervals
-// were empty, and the search with them reported joint_limit (end_swing)
-// where the one without them reached the goal.
+// swivel. Solve is within limits for swivels in [pi/3, 2pi/3]: the search
+// with the intervals must reach the goal as the one without them does.
 TEST(SolveWithSearch, IntervalsKeepAnEndSwingThatRunsAlongItsBound) {
   const Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
   LimbGoal goal;
@@ -1535,15 +1531,14 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerForTwistsAtPi) {
   EXPECT_GT(scanned_valid, 5000);
 }
 
-// corpus/ik_solve/crash-intervals-tiny-limb-base-swing-not-unit (the
-// 10-minute run on 5b82b16): a right arm of bones 8.8e-159 m at full reach
-// along z, with semi-axes of 8.9e-159 rad. ComputeLimitSets formed the
-// orbit axis n in metres, where the squares of the goal are subnormal: n
-// came out 1e-10 short of unit, so the mid direction's z fell below the
-// cosine of the tiny ellipse's semi-axis, and the base swing set was empty
-// while Solve's swing was 0. The search named base_swing where the plain one
-// named base_twist. Its class: random cases scaled down and up, with the
-// same answer with and without the intervals.
+// corpus/ik_solve/crash-intervals-tiny-limb-base-swing-not-unit: a right arm
+// of bones 8.8e-159 m at full reach along z, with semi-axes of 8.9e-159 rad.
+// In metres the squares of the goal are subnormal and the orbit axis n
+// comes out 1e-10 short of unit, enough to put the mid direction past the
+// tiny ellipse: ComputeLimitSets forms n in units of upper + lower, as
+// Solve does, so the base swing set holds Solve's swing of 0 and the search
+// names the joint the plain one names. Its class: random cases scaled down
+// and up, with the same answer with and without the intervals.
 TEST(SolveWithSearch, IntervalsChangeNoAnswerAtTinyAndHugeScales) {
   constexpr uint64_t kSeed = 0x7363616cULL;
   std::mt19937_64 rng(kSeed);

@@ -243,7 +243,7 @@ TEST(SwingTriangulation, RemoveAndMoveStatuses) {
   EXPECT_TRUE(IsDelaunay(tri));
 }
 
-// The property test: 10,000 short random sequences of insert, remove
+// Property test: 10,000 short random sequences of insert, remove
 // and move, half of the points on a coarse grid (collinear, co-circular and
 // on-edge cases) and some exact duplicates, checked against a model of which
 // ids live where and against brute force.
@@ -463,7 +463,7 @@ TEST(SwingTriangulationLocate, AcceptsMissingAndStaleHints) {
   EXPECT_TRUE(LocatesCorrectly(tri, Vec(1.1, -1.4), &hint));  // hint index now out of range
 }
 
-// The location test: 100,000 queries against brute force, a third of
+// Location test: 100,000 queries against brute force, a third of
 // them exactly on vertices or on edges (midpoints of grid edges are exact).
 TEST(SwingTriangulationLocate, FindsTheContainingTriangleForRandomQueries) {
   const uint64_t seed = 8;
