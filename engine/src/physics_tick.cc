@@ -27,7 +27,7 @@ void ForEachTouched(const CollisionWorld& collision, ReachComponent& rc, int par
 }
 
 // A held body's supports (what it touched when taken) are skipped by its
-// part until it is off them: each tick one is tried again, and stays
+// part until it is off them: each tick each is tried again, and stays
 // skipped while still touched.
 void UpdateSupports(CollisionWorld& collision, ReachComponent& rc, ReachHand& hand) {
   for (ObstacleId& s : hand.supports) {
@@ -117,28 +117,34 @@ void UpdateTouching(PhysicsWorld& physics, const CharacterComponent& cc, ReachCo
   SetHandMeets(collision, cc, rc, which, hand.touching, false);
 }
 
-// The hands' targets on bodies where the bodies are now, and what the hands
-// may touch. Returns how many hands lost their target body and were
-// released.
-int FollowBodies(World& world, PhysicsWorld& physics, double dt) {
-  int released = 0;
+// f(cc, rc, hand) for both hands of every character with a ReachComponent;
+// cc is null for one without a CharacterComponent.
+template <typename F>
+void ForEachHand(World& world, F&& f) {
   World::IterationLock<CharacterComponent, ReachComponent> lock(world);
   const std::span<const Entity> entities = world.EntitiesWith<ReachComponent>();
   const std::span<ReachComponent> reach = world.Components<ReachComponent>();
   for (size_t i = 0; i < entities.size(); ++i) {
     const CharacterComponent* cc = world.Get<CharacterComponent>(entities[i]);
-    if (cc == nullptr) continue;
-    ReachComponent& rc = reach[i];
-    for (int h = 0; h < 2; ++h) {
-      ReachHand& hand = rc.hands[h];
-      if (hand.active && hand.riding && !FollowBody(physics, dt, hand)) {
-        engine_detail::ReleaseTarget(rc, static_cast<Hand>(h));
-        ++released;
-      }
-      UpdateTouching(physics, *cc, rc, static_cast<Hand>(h));
-      UpdateSupports(physics.collision(), rc, hand);
-    }
+    for (const Hand h : kHands) f(cc, reach[i], h);
   }
+}
+
+// The hands' targets on bodies where the bodies are now, and what the hands
+// may touch. Returns how many hands lost their target body and were
+// released.
+int FollowBodies(World& world, PhysicsWorld& physics, double dt) {
+  int released = 0;
+  ForEachHand(world, [&](const CharacterComponent* cc, ReachComponent& rc, Hand h) {
+    if (cc == nullptr) return;
+    ReachHand& hand = rc.hands[h];
+    if (hand.active && hand.riding && !FollowBody(physics, dt, hand)) {
+      engine_detail::ReleaseTarget(rc, h);
+      ++released;
+    }
+    UpdateTouching(physics, *cc, rc, h);
+    UpdateSupports(physics.collision(), rc, hand);
+  });
   return released;
 }
 
@@ -159,23 +165,17 @@ bool HeldByAnyone(World& world, PhysicsBodyId body) {
 // bodies were gone (removed from the physics world, which detached them).
 int PlaceHeld(World& world, PhysicsWorld& physics) {
   int dropped = 0;
-  World::IterationLock<CharacterComponent, ReachComponent> lock(world);
-  const std::span<const Entity> entities = world.EntitiesWith<ReachComponent>();
-  const std::span<ReachComponent> reach = world.Components<ReachComponent>();
-  for (size_t i = 0; i < entities.size(); ++i) {
-    const CharacterComponent* cc = world.Get<CharacterComponent>(entities[i]);
-    for (int h = 0; h < 2; ++h) {
-      ReachHand& hand = reach[i].hands[h];
-      if (!hand.held.valid()) continue;
-      if (cc == nullptr || !physics.Contains(hand.held)) {
-        hand.held = {};
-        ++dropped;
-        continue;
-      }
-      // A pose the physics world refuses (not finite) leaves the body where it was.
-      static_cast<void>(physics.SetTransform(hand.held, BoneWorld(*cc, static_cast<Hand>(h)) * hand.held_in_bone));
+  ForEachHand(world, [&](const CharacterComponent* cc, ReachComponent& rc, Hand h) {
+    ReachHand& hand = rc.hands[h];
+    if (!hand.held.valid()) return;
+    if (cc == nullptr || !physics.Contains(hand.held)) {
+      hand.held = {};
+      ++dropped;
+      return;
     }
-  }
+    // A pose the physics world refuses (not finite) leaves the body where it was.
+    static_cast<void>(physics.SetTransform(hand.held, BoneWorld(*cc, h) * hand.held_in_bone));
+  });
   return dropped;
 }
 
