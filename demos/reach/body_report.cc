@@ -31,10 +31,36 @@ void BodyReport::Observe(const SceneRun& run) {
   }
 }
 
+namespace {
+
+std::string HandEventSummary(const SceneRun& run) {
+  const Scene& scene = run.scene();
+  if (run.events().empty()) return "";
+  std::string out = "grasps, places and releases:\n";
+  char line[320];
+  for (const HandEvent& ev : run.events()) {
+    const SceneTask& t = scene.tasks[static_cast<size_t>(ev.task)];
+    const char* what = t.kind == TaskDesc::Kind::kGrasp ? "grasp" : t.kind == TaskDesc::Kind::kPlace ? "place" : "release";
+    const std::string body = ev.body >= 0 ? scene.bodies[static_cast<size_t>(ev.body)].name : "-";
+    int n = std::snprintf(line, sizeof line, "  %6.2f s  %-12s %-5s  %-7s %-16s %s", ev.time,
+                          scene.characters[static_cast<size_t>(t.character)].name.c_str(), ToString(t.hand), what,
+                          body.c_str(), ToString(ev.status));
+    if (ev.body >= 0)
+      n += std::snprintf(line + n, sizeof line - static_cast<size_t>(n), ", the body at (%.3f, %.3f, %.3f)",
+                         ev.position_ws.x(), ev.position_ws.y(), ev.position_ws.z());
+    std::snprintf(line + n, sizeof line - static_cast<size_t>(n), " (line %d)", t.line);
+    out += line;
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string BodyReport::Summary(const SceneRun& run) const {
   const PhysicsWorld* physics = run.physics();
   if (physics == nullptr || tracks_.empty()) return "";
-  std::string out = "bodies:\n";
+  std::string out = HandEventSummary(run) + "bodies:\n";
   char line[256];
   for (size_t i = 0; i < tracks_.size(); ++i) {
     const SceneBody& b = run.scene().bodies[i];

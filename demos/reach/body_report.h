@@ -22,7 +22,8 @@ class BodyReport {
   explicit BodyReport(const SceneRun& run);
   // After each step. Allocates nothing.
   void Observe(const SceneRun& run);
-  // One line per body, "" without physics.
+  // The grasps, places and releases (SceneRun::events), then one line per
+  // body; "" without physics.
   std::string Summary(const SceneRun& run) const;
 
  private:

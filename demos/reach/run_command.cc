@@ -126,11 +126,14 @@ struct TaskResult {
   LimbStatus last = LimbStatus::kInvalidInput;  // status of its last frame
 };
 
+// A release has no target: it is listed with the grasps and places only. A
+// grasp's target is reached when the hand took its body.
 std::vector<TaskResult> TaskResults(const Scene& scene, const std::vector<FrameReport>& report,
-                                    double run_end) {
+                                    const std::vector<HandEvent>& events, double run_end) {
   std::vector<TaskResult> results;
   for (size_t t = 0; t < scene.tasks.size(); ++t) {
     const SceneTask& task = scene.tasks[t];
+    if (task.kind == TaskDesc::Kind::kRelease) continue;
     // The task's window: until the same hand's next task starts.
     double until = run_end + 1;
     for (const SceneTask& other : scene.tasks) {
@@ -148,15 +151,20 @@ std::vector<TaskResult> TaskResults(const Scene& scene, const std::vector<FrameR
       r.last = hand.status;
       if (hand.active && hand.arrived && hand.status == LimbStatus::kReached) r.reached = true;
     }
+    if (task.kind == TaskDesc::Kind::kGrasp) {
+      r.reached = false;
+      for (const HandEvent& ev : events)
+        if (ev.task == static_cast<int>(t) && ev.status == GraspStatus::kOk) r.reached = true;
+    }
     results.push_back(r);
   }
   return results;
 }
 
-std::string Summary(const Scene& scene, const std::vector<FrameReport>& report, int ticks,
-                    double run_end) {
+std::string Summary(const Scene& scene, const std::vector<FrameReport>& report,
+                    const std::vector<HandEvent>& events, int ticks, double run_end) {
   std::ostringstream s;
-  const std::vector<TaskResult> tasks = TaskResults(scene, report, run_end);
+  const std::vector<TaskResult> tasks = TaskResults(scene, report, events, run_end);
   s << "character    hand   targets  reached  not reached (status of the task's last frame)\n";
   for (size_t c = 0; c < scene.characters.size(); ++c) {
     for (Hand hand : {Hand::kRight, Hand::kLeft}) {
@@ -382,13 +390,18 @@ class BodySink : public RecordingSink {
     } else {
       report_->Observe(*frame.run);
     }
-    if (frame.index == frames_ - 1) summary_ = report_->Summary(*frame.run);
+    if (frame.index == frames_ - 1) {
+      summary_ = report_->Summary(*frame.run);
+      events_ = frame.run->events();
+    }
   }
   std::vector<std::string> Finish(const SceneRecording&) override { return {}; }
   const std::string& summary() const { return summary_; }
+  const std::vector<HandEvent>& events() const { return events_; }
 
  private:
   int frames_ = 0;
+  std::vector<HandEvent> events_;
   std::optional<BodyReport> report_;
   std::string summary_;
 };
@@ -423,7 +436,7 @@ std::string RunSummary(const Scene& scene, const RunPaths& paths, const SceneRec
   s << "scene " << paths.name << " (" << scene.file << "): " << count
     << (count == 1 ? " character, " : " characters, ") << scene.tasks.size() << " tasks, "
     << Fixed(steps * dt, 2) << " s\n";
-  s << Summary(scene, rec.report, steps, steps * dt);
+  s << Summary(scene, rec.report, bodies.events(), steps, steps * dt);
   s << bodies.summary();
   const RenderInfo& info = render.info();
   const RendererOptions& ro = render.options();

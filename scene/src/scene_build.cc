@@ -709,7 +709,11 @@ class Builder {
         if (desc_.characters[i].name == t.character) s.character = static_cast<int>(i);
       const SceneCharacter& ch = scene->characters[static_cast<size_t>(s.character)];
       s.hand = t.hand == LimbKind::kLeftArm ? Hand::kLeft : Hand::kRight;
+      s.kind = t.kind;
+      for (size_t i = 0; i < desc_.bodies.size(); ++i)
+        if (!t.body.empty() && desc_.bodies[i].name == t.body) s.body = static_cast<int>(i);
       const Transform& place = ch.setup.model_to_world;
+      // A body's target stays in the body's frame (HandTarget::body).
       const bool local = t.space == TaskDesc::Space::kCharacter;
       s.target.position_ws = local ? Vector3d(place * t.position) : t.position;
       s.target.has_orientation = t.orientation.has_value();
@@ -722,16 +726,20 @@ class Builder {
       s.start = t.start;
       s.hold = t.hold;
       // The end of the run: a Fitts duration over the distance from the
-      // hand's previous target (1 m for a first reach) when none is given.
+      // hand's previous target (1 m for a first reach) when none is given;
+      // a body's target where the body starts; a release has no motion.
+      const Vector3d goal_ws =
+          s.body >= 0 ? Vector3d(scene->bodies[static_cast<size_t>(s.body)].desc.pose_ws * t.position)
+                      : s.target.position_ws;
       double duration = t.duration.value_or(0);
-      if (!t.duration) {
+      if (!t.duration && t.kind != TaskDesc::Kind::kRelease) {
         const auto key = std::pair{s.character, static_cast<int>(s.hand)};
         const auto it = last_target.find(key);
-        const double distance = it == last_target.end() ? 1.0 : (it->second - s.target.position_ws).norm();
+        const double distance = it == last_target.end() ? 1.0 : (it->second - goal_ws).norm();
         // The character's law is checked above; a failure leaves 0 (no motion).
         static_cast<void>(FittsDuration(ch.setup.settings.fitts, distance, &duration));
       }
-      last_target[{s.character, static_cast<int>(s.hand)}] = s.target.position_ws;
+      if (t.kind != TaskDesc::Kind::kRelease) last_target[{s.character, static_cast<int>(s.hand)}] = goal_ws;
       const double task_end = t.start + duration + t.hold.value_or(0.5);
       if (task_end > end) last = t.where;
       end = std::max(end, task_end);
@@ -741,7 +749,7 @@ class Builder {
     const RunSteps steps = CountRunSteps(*scene, scene->end_time);
     if (!steps.ok()) {
       if (desc_.output.duration) ThrowAt(desc_.output.where, "<output> 'duration': " + steps.error);
-      ThrowAt(last, "the scene ends with this <reach> (start + duration + hold): " + steps.error);
+      ThrowAt(last, "the scene ends with this task (start + duration + hold): " + steps.error);
     }
   }
 

@@ -93,6 +93,24 @@ SceneRun::SceneRun(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)
     holds_[2 * i] = {static_cast<int>(i), Hand::kRight, -1, false};
     holds_[2 * i + 1] = {static_cast<int>(i), Hand::kLeft, -1, false};
   }
+  size_t hand_tasks = 0;
+  for (const SceneTask& t : scene_->tasks) hand_tasks += t.kind == TaskDesc::Kind::kReach ? 0 : 1;
+  events_.reserve(hand_tasks);
+}
+
+int SceneRun::BodyIndex(PhysicsBodyId id) const {
+  for (size_t i = 0; i < bodies_.size(); ++i)
+    if (bodies_[i] == id) return static_cast<int>(i);
+  return -1;
+}
+
+void SceneRun::Record(size_t task, GraspStatus status, PhysicsBodyId body) {
+  // Reserved for one event per grasp, place and release task: no allocation.
+  if (events_.size() == events_.capacity()) return;
+  HandEvent ev{static_cast<int>(task), time_, status, BodyIndex(body)};
+  BodyState state;
+  if (physics_ && physics_->GetState(body, &state) == PhysicsStatus::kOk) ev.position_ws = state.pose_ws.translation();
+  events_.push_back(ev);
 }
 
 void SceneRun::StandOn(ObstacleId ground) {
@@ -112,27 +130,80 @@ void SceneRun::StandOn(ObstacleId ground) {
 }
 
 void SceneRun::IssueTasks() {
-  const std::vector<SceneTask>& tasks = scene_->tasks;
-  while (next_task_ < order_.size() && tasks[order_[next_task_]].start <= time_) {
-    const SceneTask& t = tasks[order_[next_task_++]];
-    const Entity e = entities_[static_cast<size_t>(t.character)];
-    Held& held = holds_[static_cast<size_t>(2 * t.character + (t.hand == Hand::kLeft ? 1 : 0))];
-    held.release = -1;
-    held.returning = false;
-    if (t.hold) {
-      double duration = t.target.duration;
-      if (duration <= 0) {
-        const std::optional<LimbEnd> hand = GetHandWorld(world_, e, t.hand);
-        const double distance = hand ? (hand->effector - t.target.position_ws).norm() : 0.0;
-        const CharacterSetup& setup = scene_->characters[static_cast<size_t>(t.character)].setup;
-        // The law was checked at load; on failure the hold starts at once.
-        if (FittsDuration(setup.settings.fitts, distance, &duration) != ReachMotionStatus::kOk)
-          duration = 0;
-      }
-      held.release = t.start + duration + *t.hold;
+  while (next_task_ < order_.size() && scene_->tasks[order_[next_task_]].start <= time_) IssueTask(order_[next_task_++]);
+}
+
+void SceneRun::IssueTask(size_t task) {
+  const SceneTask& t = scene_->tasks[task];
+  const Entity e = entities_[static_cast<size_t>(t.character)];
+  Held& held = holds_[static_cast<size_t>(2 * t.character + (t.hand == Hand::kLeft ? 1 : 0))];
+  held.release = -1;
+  held.returning = false;
+  held.hold_there = -1;
+  // A grasp or a place still waiting ends here: the hand did not get there.
+  if (held.waiting >= 0) {
+    const SceneTask& w = scene_->tasks[static_cast<size_t>(held.waiting)];
+    Record(static_cast<size_t>(held.waiting), GraspStatus::kNotThere,
+           w.kind == TaskDesc::Kind::kGrasp ? body(w.body) : HeldBody(world_, e, t.hand));
+    held.waiting = -1;
+  }
+  if (t.kind == TaskDesc::Kind::kRelease) {
+    // A release lets go where the hand is; the hand stays there.
+    const PhysicsBodyId was = HeldBody(world_, e, t.hand);
+    const GraspStatus r = physics_ ? ReleaseGrasp(world_, e, t.hand, *physics_) : GraspStatus::kNotHeld;
+    Record(task, r, was);
+    return;
+  }
+  if (t.kind == TaskDesc::Kind::kPlace) {
+    if (HeldBody(world_, e, t.hand).valid())
+      held.waiting = static_cast<int>(task);
+    else
+      Record(task, GraspStatus::kNotHeld, {});  // the reach goes on, carrying nothing
+  }
+  HandTarget target = t.target;
+  if (t.body >= 0) {
+    target.body = body(t.body);
+    if (t.kind == TaskDesc::Kind::kGrasp) held.waiting = static_cast<int>(task);
+    if (t.hold) held.hold_there = *t.hold;
+  } else if (t.hold) {
+    double duration = t.target.duration;
+    if (duration <= 0) {
+      const std::optional<LimbEnd> hand = GetHandWorld(world_, e, t.hand);
+      const double distance = hand ? (hand->effector - t.target.position_ws).norm() : 0.0;
+      const CharacterSetup& setup = scene_->characters[static_cast<size_t>(t.character)].setup;
+      // The law was checked at load; on failure the hold starts at once.
+      if (FittsDuration(setup.settings.fitts, distance, &duration) != ReachMotionStatus::kOk) duration = 0;
     }
-    // The loader checked the target; a stale entity cannot be (the run owns them).
-    if (SetReachTarget(world_, e, t.hand, t.target) != TargetStatus::kOk) held.release = -1;
+    held.release = t.start + duration + *t.hold;
+  }
+  // The loader checked the target; a stale entity cannot be (the run owns them).
+  if (SetReachTarget(world_, e, t.hand, target) != TargetStatus::kOk) held.release = -1;
+}
+
+void SceneRun::AfterTick() {
+  for (Held& h : holds_) {
+    const Entity e = entities_[static_cast<size_t>(h.character)];
+    const ReachOutcome* o = GetOutcome(world_, e);
+    if (o == nullptr) continue;
+    const LimbOutcome& arm = o->arms[h.hand];
+    const ReachSettings& settings = scene_->characters[static_cast<size_t>(h.character)].setup.settings;
+    if (h.hold_there >= 0 && arm.active && arm.ok() && arm.remaining <= settings.grasp_reach) {
+      h.release = time_ + h.hold_there;
+      h.hold_there = -1;
+    }
+    if (h.waiting < 0 || physics_ == nullptr) continue;
+    const size_t task = static_cast<size_t>(h.waiting);
+    const SceneTask& t = scene_->tasks[task];
+    if (t.kind == TaskDesc::Kind::kGrasp) {
+      const GraspStatus g = Grasp(world_, e, h.hand, *physics_, body(t.body));
+      if (g == GraspStatus::kNotThere) continue;  // on its way
+      Record(task, g, body(t.body));
+      h.waiting = -1;
+    } else if (arm.arrived) {
+      const PhysicsBodyId was = HeldBody(world_, e, h.hand);
+      Record(task, ReleaseGrasp(world_, e, h.hand, *physics_), was);
+      h.waiting = -1;
+    }
   }
 }
 
@@ -151,6 +222,11 @@ void SceneRun::Step(double dt, ThreadPool* pool) {
     }
     if (h.release < 0 || time_ < h.release) continue;
     h.release = -1;
+    if (h.waiting >= 0) {
+      // A place whose hand did not arrive before its hold ran out keeps the body.
+      Record(static_cast<size_t>(h.waiting), GraspStatus::kNotThere, HeldBody(world_, e, h.hand));
+      h.waiting = -1;
+    }
     // Reach back to where p_init has the hand (Fitts' law time) rather than
     // clear at once: clearing snaps the body from the reach posture to p_init
     // in one tick.
@@ -179,6 +255,7 @@ void SceneRun::Step(double dt, ThreadPool* pool) {
     Tick(world_, options);
   }
   time_ += dt;
+  AfterTick();
 }
 
 }  // namespace reach

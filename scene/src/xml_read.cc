@@ -732,44 +732,90 @@ struct SceneReader {
     s->bodies.push_back(std::move(b));
   }
 
+  // The named character of a task (empty: the scene's only one).
+  void CheckTaskCharacter(Element& e, const TaskDesc& t, const SceneDesc& s) {
+    const std::string tag = e.Tag();
+    if (t.character.empty()) {
+      if (s.characters.size() != 1)
+        e.Fail(tag + " needs 'character' when the scene has " + std::to_string(s.characters.size()) +
+               " characters");
+      return;
+    }
+    std::string known;
+    for (const CharacterDesc& c : s.characters) {
+      if (c.name == t.character) return;
+      known += (known.empty() ? "'" : ", '") + c.name + "'";
+    }
+    e.FailAt("character", tag + " 'character': no character named '" + t.character +
+                              "'; expected one of: " + known);
+  }
+
+  // A task's body names one of the scene's <bodies>, given before the tasks.
+  void CheckTaskBody(Element& e, const TaskDesc& t, const SceneDesc& s) {
+    const std::string tag = e.Tag();
+    std::string known;
+    for (const BodyDesc& b : s.bodies) {
+      if (b.name == t.body) {
+        if (t.kind == TaskDesc::Kind::kGrasp && b.motion == MotionType::kStatic)
+          e.FailAt("body", tag + " 'body': '" + t.body + "' is static (line " + std::to_string(b.where.line) +
+                               "); a hand can take a dynamic or kinematic body");
+        return;
+      }
+      known += (known.empty() ? "'" : ", '") + b.name + "'";
+    }
+    e.FailAt("body", tag + " 'body': no body named '" + t.body + "'" +
+                         (known.empty() ? std::string("; the scene's <bodies> (given before <tasks>) has none")
+                                        : "; expected one of: " + known));
+  }
+
+  // <reach>, <grasp>, <place>, <release> (TaskDesc).
   void ReadTask(Element& e, SceneDesc* s) {
     TaskDesc t;
     t.where = e.where();
+    const std::string_view tag = e.tag();
+    t.kind = tag == "grasp"   ? TaskDesc::Kind::kGrasp
+             : tag == "place" ? TaskDesc::Kind::kPlace
+             : tag == "release" ? TaskDesc::Kind::kRelease
+                                : TaskDesc::Kind::kReach;
     t.character = e.Name("character").value_or("");
-    if (!e.Has("hand")) e.Fail("<reach> needs 'hand' (right or left)");
+    if (!e.Has("hand")) e.Fail(e.Tag() + " needs 'hand' (right or left)");
     t.hand = *e.Enum("hand", kArms);
-    t.space = e.Enum("space", kSpaces).value_or(TaskDesc::Space::kWorld);
-    t.position = e.RequireVector<3>("position", Coordinate());
-    bool oriented = false;
-    const RotationDesc r = ReadRotation(e, unit, "euler", "quaternion", &oriented);
-    if (oriented) t.orientation = r;
+    const bool on_body = t.kind == TaskDesc::Kind::kGrasp || (t.kind == TaskDesc::Kind::kReach && e.Has("body"));
+    if (on_body) {
+      if (!e.Has("body")) e.Fail("<grasp> needs 'body' (the name of one of the scene's <bodies>)");
+      t.body = e.RequireName("body");
+    }
+    if (t.kind != TaskDesc::Kind::kRelease) {
+      // A target on a body is in the body's frame.
+      if (on_body && e.Has("space"))
+        e.FailAt("space", e.Tag() + " on a body takes no 'space': its position is in the body's frame");
+      t.space = e.Enum("space", kSpaces).value_or(TaskDesc::Space::kWorld);
+      t.position = e.RequireVector<3>("position", Coordinate());
+      bool oriented = false;
+      const RotationDesc r = ReadRotation(e, unit, "euler", "quaternion", &oriented);
+      if (oriented) t.orientation = r;
+    }
     t.start = e.Number("start", Time()).value_or(0.0);
-    t.duration = e.Number("duration", Duration());
-    t.hold = e.Number("hold", Time());
+    // A target on a body is followed, not reached along a motion of its own;
+    // a grasp holds the body until a place or a release.
+    if (t.kind == TaskDesc::Kind::kReach || t.kind == TaskDesc::Kind::kPlace) {
+      if (on_body && e.Has("duration"))
+        e.FailAt("duration", "<reach> on a body takes no 'duration': the hand follows the body until it "
+                             "gets there (HandTarget::body)");
+      t.duration = e.Number("duration", Duration());
+      t.hold = e.Number("hold", Time());
+    }
     e.CheckAttributes();
     e.CheckEmpty();
-    if (t.character.empty()) {
-      if (s->characters.size() != 1)
-        e.Fail("<reach> needs 'character' when the scene has " +
-               std::to_string(s->characters.size()) + " characters");
-    } else {
-      bool found = false;
-      std::string known;
-      for (const CharacterDesc& c : s->characters) {
-        found = found || c.name == t.character;
-        known += (known.empty() ? "'" : ", '") + c.name + "'";
-      }
-      if (!found)
-        e.FailAt("character", "<reach> 'character': no character named '" + t.character +
-                                  "'; expected one of: " + known);
-    }
+    CheckTaskCharacter(e, t, *s);
+    if (!t.body.empty()) CheckTaskBody(e, t, *s);
     // Per hand, tasks come in time order: a later start retargets the hand.
     for (auto it = s->tasks.rbegin(); it != s->tasks.rend(); ++it) {
       const bool same_character =
           it->character == t.character || s->characters.size() == 1;
       if (!same_character || it->hand != t.hand) continue;
       if (t.start < it->start)
-        e.FailAt("start", "<reach> 'start' " + FormatNumber(t.start) + " is before the start " +
+        e.FailAt("start", e.Tag() + " 'start' " + FormatNumber(t.start) + " is before the start " +
                               FormatNumber(it->start) + " of this hand's previous task (line " +
                               std::to_string(it->where.line) + "); tasks of a hand go in time order");
       break;
@@ -817,7 +863,7 @@ struct SceneReader {
       } else if (tag == "tasks") {
         once.Check(e);
         e.CheckAttributes();
-        for (Element& t : e.Children({"reach"})) ReadTask(t, s);
+        for (Element& t : e.Children({"reach", "grasp", "place", "release"})) ReadTask(t, s);
       } else if (tag == "camera") {
         once.Check(e);
         CameraDesc c;

@@ -15,6 +15,16 @@ using xml::FormatVector;
 
 const char* ArmName(LimbKind k) { return k == LimbKind::kLeftArm ? "left" : "right"; }
 
+const char* TaskTag(TaskDesc::Kind k) {
+  switch (k) {
+    case TaskDesc::Kind::kGrasp: return "grasp";
+    case TaskDesc::Kind::kPlace: return "place";
+    case TaskDesc::Kind::kRelease: return "release";
+    case TaskDesc::Kind::kReach: break;
+  }
+  return "reach";
+}
+
 const char* WeightName(WeightKind k) {
   switch (k) {
     case WeightKind::kQuadratic: return "quadratic";
@@ -384,11 +394,14 @@ std::string WriteScene(const SceneDesc& scene) {
   if (!scene.tasks.empty()) {
     w.Open("tasks");
     for (const TaskDesc& t : scene.tasks) {
-      w.Open("reach");
+      w.Open(TaskTag(t.kind));
       if (!t.character.empty()) w.Attr("character", t.character);
       w.Attr("hand", ArmName(t.hand));
-      if (t.space != TaskDesc::Space::kWorld) w.Attr("space", "character");
-      w.Vec<3>("position", t.position);
+      if (!t.body.empty()) w.Attr("body", t.body);
+      if (t.kind != TaskDesc::Kind::kRelease) {
+        if (t.space != TaskDesc::Space::kWorld) w.Attr("space", "character");
+        w.Vec<3>("position", t.position);
+      }
       if (t.orientation) {
         if (t.orientation->kind == RotationDesc::Kind::kIdentity)
           w.Vec<4>("quaternion", Eigen::Vector4d(1, 0, 0, 0));

@@ -20,6 +20,7 @@
 
 #include "reach/engine/character.h"
 #include "reach/engine/collision_world.h"
+#include "reach/engine/physics_tick.h"
 #include "reach/engine/physics_world.h"
 #include "reach/engine/pose.h"
 #include "reach/engine/reach.h"
@@ -68,13 +69,31 @@ struct SceneBody {
   int line = 0;                            // in the scene file
 };
 
+// A task of the timeline (TaskDesc): a reach, a grasp, a place or a release.
 struct SceneTask {
+  TaskDesc::Kind kind = TaskDesc::Kind::kReach;
   int character = 0;  // index into Scene::characters
   Hand hand = Hand::kRight;
-  HandTarget target;           // world space; duration 0: Fitts' law
+  // Index into Scene::bodies: the target is on that body (its position and
+  // orientation in the body's frame; SceneRun sets HandTarget::body). -1: a
+  // world target.
+  int body = -1;
+  HandTarget target;           // world space or the body's frame; duration 0: Fitts' law
   double start = 0;            // s
   std::optional<double> hold;  // s after arriving; none: until the next task
   int line = 0;                // in the scene file
+};
+
+// What a grasp, place or release task did (SceneRun::events), in the order
+// it happened.
+struct HandEvent {
+  int task = -1;    // index into Scene::tasks
+  double time = 0;  // s since the start
+  // Grasp's or ReleaseGrasp's status (physics_tick.h); kNotThere: the hand
+  // did not get there before its next task.
+  GraspStatus status = GraspStatus::kOk;
+  int body = -1;  // index into Scene::bodies: the body taken or let go; -1 none
+  Eigen::Vector3d position_ws = Eigen::Vector3d::Zero();  // the body's origin then, m
 };
 
 struct Scene {
@@ -172,9 +191,18 @@ class SceneRun {
   const PhysicsWorld* physics() const { return physics_.get(); }
   // The scene's body `i` (Scene::bodies) in the physics world.
   PhysicsBodyId body(int i) const { return bodies_[static_cast<size_t>(i)]; }
+  // The grasps, places and releases so far, in time order.
+  const std::vector<HandEvent>& events() const { return events_; }
 
  private:
+  struct Held;
   void IssueTasks();
+  void IssueTask(size_t task);
+  // After the tick: a waiting grasp takes its body, a waiting place lets it
+  // go, a hold on a body's target starts.
+  void AfterTick();
+  void Record(size_t task, GraspStatus status, PhysicsBodyId body);
+  int BodyIndex(PhysicsBodyId id) const;  // -1: none
   // The characters' feet are not tested against `ground`.
   void StandOn(ObstacleId ground);
 
@@ -191,8 +219,15 @@ class SceneRun {
     Hand hand;
     double release = 0;  // s; <0: not held
     bool returning = false;  // reaching back to p_init's hand, then released
+    // A grasp waiting for the hand to get to its body, or a place waiting
+    // for the hand to arrive: its task index; -1 none.
+    int waiting = -1;
+    // A reach on a body with a hold: the hold, s, to start once the hand
+    // gets there; < 0 none.
+    double hold_there = -1;
   };
   std::vector<Held> holds_;
+  std::vector<HandEvent> events_;  // reserved: one per grasp, place and release task
   double time_ = 0;
 };
 

@@ -256,13 +256,22 @@ struct PhysicsDesc {
   friend bool operator==(const PhysicsDesc&, const PhysicsDesc&) = default;
 };
 
-// One reach of one hand: from wherever the hand is at `start`, to the target
-// along the bell-shaped straight path (ik/reach_motion.h) in `duration`
-// seconds (none: Fitts' law), then held for `hold` seconds (none: until the
-// hand's next task; then it stays).
+// One task of one hand. A reach: from wherever the hand is at `start`, to
+// the target along the bell-shaped straight path (ik/reach_motion.h) in
+// `duration` seconds (none: Fitts' law), then held for `hold` seconds (none:
+// until the hand's next task; then it stays). A reach with a `body` goes to
+// a grasp frame on that body (position and orientation in the body's frame)
+// and follows the body (HandTarget::body): no duration, and the hold counts
+// from when the hand first gets there. A grasp is such a reach that takes the
+// body once the hand is there (physics_tick.h Grasp); a place is a reach that
+// carries the held body and lets it go once there; a release lets go where
+// the hand is (no target: position, orientation, duration and hold unused).
 struct TaskDesc {
+  enum class Kind : uint8_t { kReach, kGrasp, kPlace, kRelease };
+  Kind kind = Kind::kReach;
   std::string character;
   LimbKind hand = LimbKind::kRightArm;  // kRightArm or kLeftArm
+  std::string body;  // kReach (optional), kGrasp: the body the target is on
   enum class Space : uint8_t { kWorld, kCharacter };  // kCharacter: the placement's frame
   Space space = Space::kWorld;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m
