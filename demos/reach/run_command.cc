@@ -390,18 +390,13 @@ class BodySink : public RecordingSink {
     } else {
       report_->Observe(*frame.run);
     }
-    if (frame.index == frames_ - 1) {
-      summary_ = report_->Summary(*frame.run);
-      events_ = frame.run->events();
-    }
+    if (frame.index == frames_ - 1) summary_ = report_->Summary(*frame.run);
   }
   std::vector<std::string> Finish(const SceneRecording&) override { return {}; }
   const std::string& summary() const { return summary_; }
-  const std::vector<HandEvent>& events() const { return events_; }
 
  private:
   int frames_ = 0;
-  std::vector<HandEvent> events_;
   std::optional<BodyReport> report_;
   std::string summary_;
 };
@@ -436,7 +431,7 @@ std::string RunSummary(const Scene& scene, const RunPaths& paths, const SceneRec
   s << "scene " << paths.name << " (" << scene.file << "): " << count
     << (count == 1 ? " character, " : " characters, ") << scene.tasks.size() << " tasks, "
     << Fixed(steps * dt, 2) << " s\n";
-  s << Summary(scene, rec.report, bodies.events(), steps, steps * dt);
+  s << Summary(scene, rec.report, rec.events, steps, steps * dt);
   s << bodies.summary();
   const RenderInfo& info = render.info();
   const RendererOptions& ro = render.options();

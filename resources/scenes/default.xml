@@ -56,13 +56,13 @@
     <grasp character="bcn" hand="right" body="box" position="0 0.075 0" start="1.8"/>
     <!-- Up over the shelf's board, then in, and let go 3 cm above the board. -->
     <reach character="bcn" hand="right" position="-0.50 1.47 0.25" start="3.0" duration="1.0"/>
-    <place character="bcn" hand="right" position="-0.67 1.41 0.22" start="4.1" duration="0.8" hold="0.4"/>
-    <!-- The left hand toward the table while the right one is in the shelf. -->
-    <reach character="bcn" hand="left" position="0.24 1.12 0.45" start="3.3" duration="1.0" hold="1.5"/>
+    <place character="bcn" hand="right" position="-0.67 1.41 0.22" start="4.1" duration="0.8" hold="1.2"/>
+    <!-- The left hand toward the table while the right one waits in the shelf. -->
+    <reach character="bcn" hand="left" position="0.24 1.12 0.45" start="4.9" duration="1.0" hold="1.5"/>
     <!-- Up and forward, then back down to the body posture. -->
-    <reach character="bcn" hand="right" position="-0.14 1.74 0.42" start="5.6" duration="1.0" hold="1.0"/>
+    <reach character="bcn" hand="right" position="-0.14 1.74 0.42" start="6.0" duration="1.0" hold="1.0"/>
   </tasks>
 
   <camera eye="1.6 1.7 2.4" target="-0.2 1.1 0.3" up="0 1 0" fov="45"/>
-  <output width="960" height="540" fps="30" duration="8.5"/>
+  <output width="960" height="540" fps="30" duration="9"/>
 </scene>

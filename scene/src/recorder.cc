@@ -59,6 +59,7 @@ SceneRecording SceneRecorder::Run() {
     const RecordedFrame frame{i, run.time(), &run, &rec};
     for (const std::unique_ptr<RecordingSink>& sink : sinks_) sink->Frame(frame);
   }
+  rec.events = run.events();
   written_.clear();
   for (const std::unique_ptr<RecordingSink>& sink : sinks_) written_.push_back(sink->Finish(rec));
   return rec;

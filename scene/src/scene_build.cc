@@ -700,6 +700,7 @@ class Builder {
   void BuildTasks(Scene* scene) {
     double end = 0;
     SourceLocation last;  // the task that ends last
+    std::string last_tag;
     std::map<std::pair<int, int>, Vector3d> last_target;
     for (const TaskDesc& t : desc_.tasks) {
       SceneTask s;
@@ -741,7 +742,13 @@ class Builder {
       }
       if (t.kind != TaskDesc::Kind::kRelease) last_target[{s.character, static_cast<int>(s.hand)}] = goal_ws;
       const double task_end = t.start + duration + t.hold.value_or(0.5);
-      if (task_end > end) last = t.where;
+      if (task_end > end) {
+        last = t.where;
+        last_tag = t.kind == TaskDesc::Kind::kGrasp     ? "<grasp>"
+                   : t.kind == TaskDesc::Kind::kPlace   ? "<place>"
+                   : t.kind == TaskDesc::Kind::kRelease ? "<release>"
+                                                        : "<reach>";
+      }
       end = std::max(end, task_end);
       scene->tasks.push_back(s);
     }
@@ -749,7 +756,7 @@ class Builder {
     const RunSteps steps = CountRunSteps(*scene, scene->end_time);
     if (!steps.ok()) {
       if (desc_.output.duration) ThrowAt(desc_.output.where, "<output> 'duration': " + steps.error);
-      ThrowAt(last, "the scene ends with this task (start + duration + hold): " + steps.error);
+      ThrowAt(last, "the scene ends with this " + last_tag + " (start + duration + hold): " + steps.error);
     }
   }
 

@@ -1,7 +1,9 @@
 // The shipped scenes (resources/scenes) play as intended: every task's hand
-// arrives on its goal with the feet planted, and the body follows the hands
+// arrives on its goal with the feet planted (a grasp takes its body, a place
+// lets it go), and the body follows the hands
 // without a jolt, from the start of a reach out of the relaxed arm to the
 // return after a hold.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -41,8 +43,17 @@ TEST(ResourceScene, EveryTaskArrivesOnItsGoalWithTheFeetPlanted) {
   for (const char* name : kNames) {
     const Played& p = Play(name);
     ASSERT_FALSE(p.scene->tasks.empty()) << name;
-    for (const SceneTask& t : p.scene->tasks) {
+    for (size_t i = 0; i < p.scene->tasks.size(); ++i) {
+      const SceneTask& t = p.scene->tasks[i];
       SCOPED_TRACE(std::string(name) + ".xml:" + std::to_string(t.line));
+      // A grasp arrives when it takes its body, a place when it lets it go.
+      if (t.kind != TaskDesc::Kind::kReach) {
+        const auto ev = std::find_if(p.recording.events.begin(), p.recording.events.end(),
+                                     [&](const HandEvent& e) { return e.task == static_cast<int>(i); });
+        ASSERT_NE(ev, p.recording.events.end());
+        EXPECT_EQ(ev->status, GraspStatus::kOk) << ToString(ev->status);
+        if (t.kind != TaskDesc::Kind::kPlace) continue;
+      }
       const double arrived = t.start + t.target.duration + 0.1;
       const FrameReport* at = nullptr;
       for (const FrameReport& f : p.recording.report)

@@ -347,3 +347,85 @@ TEST(SceneRun, WithoutBodiesThereIsNoPhysicsWorld) {
 
 }  // namespace
 }  // namespace reach
+
+namespace reach {
+namespace {
+
+// A pick and place: the box on a stand is taken, lifted over the board's
+// edge, let go above the board, and settles on it. The left hand lets go of
+// nothing, and grasps a box it never gets to before its next task.
+const char* const kPickAndPlace = R"(<scene version="1">
+  <character name="a" asset="builtin:default"/>
+  <bodies>
+    <body name="stand" motion="static" position="-0.28 0.90 0.44"><box half-extents="0.07 0.05 0.07"/></body>
+    <body name="box" mass="0.4" friction="0.7" position="-0.28 0.99 0.44"><box half-extents="0.04 0.04 0.04"/></body>
+    <body name="board" motion="static" position="-0.55 1.15 0.35"><box half-extents="0.1 0.01 0.1"/></body>
+    <body name="floor" motion="static" ground="true" position="0 -0.05 0"><box half-extents="3 0.05 3"/></body>
+    <body name="far" mass="0.4" position="1.5 0.04 1.5"><box half-extents="0.04 0.04 0.04"/></body>
+  </bodies>
+  <tasks>
+    <reach hand="right" position="-0.20 1.25 0.50" start="0.1" duration="0.8"/>
+    <grasp hand="right" body="box" position="0 0.075 0" start="1.0"/>
+    <reach hand="right" position="-0.40 1.35 0.35" start="2.4" duration="0.8"/>
+    <place hand="right" position="-0.55 1.295 0.35" start="3.3" duration="0.7"/>
+    <release hand="left" start="0.1"/>
+    <grasp hand="left" body="far" position="0 0.075 0" start="0.5"/>
+    <reach hand="left" position="0.25 1.1 0.35" start="1.0"/>
+  </tasks>
+  <output duration="6"/>
+</scene>)";
+
+TEST(SceneRun, GraspPlaceAndReleaseTasksTakeCarryAndLetGo) {
+  auto scene = std::make_shared<const Scene>(BuildScene(ReadScene(kPickAndPlace, "pp.xml"), "pp.xml"));
+  ASSERT_EQ(scene->tasks.size(), 7u);
+  EXPECT_EQ(scene->tasks[1].kind, TaskDesc::Kind::kGrasp);
+  EXPECT_EQ(scene->tasks[1].body, 1);
+  EXPECT_EQ(scene->tasks[4].kind, TaskDesc::Kind::kRelease);
+  SceneRun run(scene);
+  const double dt = 1.0 / 60;
+  double settled_at = -1;
+  Eigen::Vector3d rest = Eigen::Vector3d::Zero();
+  double drift = 0;
+  while (!run.done()) {
+    run.Step(dt);
+    BodyState box;
+    ASSERT_EQ(run.physics()->GetState(run.body(1), &box), PhysicsStatus::kOk);
+    ASSERT_TRUE(box.pose_ws.matrix().allFinite());
+    const bool placed = !run.events().empty() && run.events().back().task == 3;
+    if (placed && settled_at < 0 && box.linear_velocity_ws.norm() < 1e-3 && box.angular_velocity_ws.norm() < 1e-2) {
+      settled_at = run.time();
+      rest = box.pose_ws.translation();
+    }
+    if (settled_at >= 0) drift = std::max(drift, (box.pose_ws.translation() - rest).norm());
+  }
+  // In time order: the empty release, the grasp that never got there (its
+  // next task came first), the grasp, the place.
+  const std::vector<HandEvent>& ev = run.events();
+  ASSERT_EQ(ev.size(), 4u);
+  EXPECT_EQ(ev[0].task, 4);
+  EXPECT_EQ(ev[0].status, GraspStatus::kNotHeld);
+  EXPECT_EQ(ev[0].body, -1);
+  EXPECT_EQ(ev[1].task, 5);
+  EXPECT_EQ(ev[1].status, GraspStatus::kNotThere);
+  EXPECT_NEAR(ev[1].time, 1.0, 2 * dt);
+  EXPECT_EQ(ev[2].task, 1);
+  EXPECT_EQ(ev[2].status, GraspStatus::kOk);
+  EXPECT_EQ(ev[2].body, 1);
+  EXPECT_TRUE(ev[2].position_ws.isApprox(Eigen::Vector3d(-0.28, 0.99, 0.44), 1e-3));
+  EXPECT_EQ(ev[3].task, 3);
+  EXPECT_EQ(ev[3].status, GraspStatus::kOk);
+  EXPECT_EQ(ev[3].body, 1);
+  // Let go above the board, it settles on it within 2 s and stays.
+  ASSERT_GE(settled_at, 0);
+  EXPECT_LT(settled_at - ev[3].time, 2.0);
+  EXPECT_NEAR(rest.y(), 1.16 + 0.04, 2e-3);
+  EXPECT_NEAR(rest.x(), -0.55, 0.1);
+  EXPECT_LT(drift, 1e-3);
+  BodyState box;
+  ASSERT_EQ(run.physics()->GetState(run.body(1), &box), PhysicsStatus::kOk);
+  EXPECT_EQ(box.motion, MotionType::kDynamic);
+  EXPECT_FALSE(HeldBody(run.world(), run.entity(0), Hand::kRight).valid());
+}
+
+}  // namespace
+}  // namespace reach

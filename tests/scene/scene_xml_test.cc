@@ -235,6 +235,26 @@ TEST(SceneXml, RandomScenesRoundTripExactly) {
     t.duration = pos(rng);
     t.hold = pos(rng);
     s.tasks.push_back(t);
+    // Then a grasp, a place, a release or a reach on a body, as each takes.
+    TaskDesc h;
+    h.character = "c";
+    h.start = t.start + pos(rng);
+    std::string takeable;
+    for (const BodyDesc& other : s.bodies)
+      if (other.motion != MotionType::kStatic) takeable = other.name;
+    switch (trial % 4) {
+      case 0: h.kind = takeable.empty() ? TaskDesc::Kind::kRelease : TaskDesc::Kind::kGrasp; break;
+      case 1: h.kind = TaskDesc::Kind::kPlace; break;
+      case 2: h.kind = TaskDesc::Kind::kRelease; break;
+      default: h.kind = TaskDesc::Kind::kReach; break;
+    }
+    if (h.kind != TaskDesc::Kind::kRelease) h.position = {u(rng), u(rng), u(rng)};
+    if (h.kind == TaskDesc::Kind::kGrasp || (h.kind == TaskDesc::Kind::kReach && !takeable.empty()))
+      h.body = takeable;
+    if (h.kind == TaskDesc::Kind::kPlace || (h.kind == TaskDesc::Kind::kReach && h.body.empty()))
+      h.duration = pos(rng);
+    if (h.kind == TaskDesc::Kind::kPlace || h.kind == TaskDesc::Kind::kReach) h.hold = pos(rng);
+    s.tasks.push_back(h);
     const std::string text = WriteScene(s);
     const SceneDesc back = ReadScene(text, "random.xml");
     EXPECT_TRUE(back == s) << text;

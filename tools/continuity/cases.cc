@@ -251,7 +251,8 @@ std::shared_ptr<const Scene> Load(const std::string& file, Result* r) {
 
 // A shipped scene with its own tasks, one observer per character (their
 // worst values are the case's). A task counts as reached when its hand
-// arrived on its target before the hand's next task or the scene's end.
+// arrived on its target before the hand's next task or the scene's end; a
+// grasp when it took its body; a release is no target.
 void SceneCase(const std::string& file, int character, const Options& opt, Result* r) {
   const std::shared_ptr<const Scene> scene = Load(file, r);
   if (!scene) return;
@@ -264,11 +265,15 @@ void SceneCase(const std::string& file, int character, const Options& opt, Resul
     Hand hand;
     Vector3d target;
     double start;
+    int index;  // in Scene::tasks
+    bool grasp;
     bool reached = false;
   };
   std::vector<Task> tasks;
-  for (const SceneTask& t : scene->tasks) {
-    if (t.character == character) tasks.push_back({t.hand, t.target.position_ws, t.start});
+  for (size_t i = 0; i < scene->tasks.size(); ++i) {
+    const SceneTask& t = scene->tasks[i];
+    if (t.character != character || t.kind == TaskDesc::Kind::kRelease) continue;
+    tasks.push_back({t.hand, t.target.position_ws, t.start, static_cast<int>(i), t.kind == TaskDesc::Kind::kGrasp});
   }
   for (int tick = 0; !run.done() && tick < 100000 && More(opt, tick); ++tick) {
     run.Step(opt.dt);
@@ -279,9 +284,13 @@ void SceneCase(const std::string& file, int character, const Options& opt, Resul
       const LimbOutcome& a = o.arms[h];
       if (!a.ok() || !a.arrived) continue;
       for (Task& t : tasks) {
-        if (t.hand == h && (g.target.position_ws - t.target).norm() < 1e-9) t.reached = true;
+        if (!t.grasp && t.hand == h && (g.target.position_ws - t.target).norm() < 1e-9) t.reached = true;
       }
     }
+  }
+  for (Task& t : tasks) {
+    for (const HandEvent& ev : run.events())
+      if (t.grasp && ev.task == t.index && ev.status == GraspStatus::kOk) t.reached = true;
   }
   r->tasks += static_cast<int>(tasks.size());
   for (const Task& t : tasks) r->tasks_reached += t.reached ? 1 : 0;
@@ -292,7 +301,10 @@ void SweepBcn(const Options& opt, Result* r) {
       Load(ResourcesDir() + "/scenes/default.xml", r);
   if (!loaded) return;
   auto scene = std::make_shared<Scene>(*loaded);
+  // The rig in the room: the scene's own tasks and bodies left out.
   scene->tasks.clear();
+  scene->bodies.clear();
+  scene->physics.reset();
   scene->end_time = 1e9;
   SceneRun run(scene);
   const Entity e = run.entity(0);

@@ -21,6 +21,7 @@ struct SceneRecording {
   std::vector<Motion> motions;      // by character: frame 0 is p_init, then one per tick
   std::vector<FrameReport> report;  // by tick, then character
   std::vector<std::string> names;   // the characters'
+  std::vector<HandEvent> events;    // the grasps, places and releases (SceneRun::events)
 };
 
 // One frame of the run, as a sink sees it.

@@ -1,0 +1,9 @@
+<!-- expect: 7: <place> 'start' 1 is before the start 2 of this hand's previous task (line 6) -->
+<scene version="1">
+  <character name="a" asset="builtin:default"/>
+  <bodies><body name="box" position="0 0.9 0.4"><box half-extents="0.04 0.04 0.04"/></body><body name="shelf" motion="static" position="0 1 0.6"><box half-extents="0.1 0.01 0.1"/></body></bodies>
+  <tasks>
+    <grasp hand="right" body="box" position="0 0.06 0" start="2"/>
+    <place hand="right" position="0 1 0.4" start="1"/>
+  </tasks>
+</scene>
