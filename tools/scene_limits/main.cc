@@ -100,32 +100,36 @@ const char* const kSlowModels[] = {
     "ASE/anim2.ASE", "Collada/Cinema4D.dae", "BLEND/HUMAN.blend", "BLEND/blender_269_regress1.blend",
     "ASE/ThreeCubesGreen.ASE", "FBX/animation_with_skeleton.fbx"};
 
-std::vector<Case> Cases() {
-  std::vector<Case> cases;
-  cases.push_back({"boxes", "as many box obstacles as 1 MiB holds", "", [] {
+// Obstacles: boxes, and the room mesh up to the triangle limit and one past it.
+void ObstacleCases(std::vector<Case>* cases) {
+  cases->push_back({"boxes", "as many box obstacles as 1 MiB holds", "", [] {
     return Fill(kHead + kHero + "  <obstacles>\n", "  </obstacles>\n" + kReach + "</scene>\n", [](int i) {
       return "    <box name=\"b" + std::to_string(i) + "\" position=\"" + Num(2 + i % 100 * 0.3) + " " +
              Num(i / 100 % 100 * 0.1) + " 4\" half-extents=\"0.1 0.05 0.1\"/>\n";
     });
   }});
-  cases.push_back({"room-meshes", "the 13,584-triangle room as often as the triangle limit allows (294)", "", [] {
+  cases->push_back({"room-meshes", "the 13,584-triangle room as often as the triangle limit allows (294)", "", [] {
     return Fill(kHead + kHero + "  <obstacles>\n", "  </obstacles>\n" + kReach + "</scene>\n", [](int i) {
       return "    <mesh name=\"m" + std::to_string(i) + "\" file=\"" + kRoom + "\" position=\"" + Num(10.0 * (i % 20)) +
              " 0 " + Num(10.0 * (i / 20)) + "\"/>\n";
     }, 294);
   }});
-  cases.push_back({"room-meshes-distinct", "294 rooms, each with its own scale (no import is shared)", "", [] {
+  cases->push_back({"room-meshes-distinct", "294 rooms, each with its own scale (no import is shared)", "", [] {
     return Fill(kHead + kHero + "  <obstacles>\n", "  </obstacles>\n" + kReach + "</scene>\n", [](int i) {
       return "    <mesh name=\"m" + std::to_string(i) + "\" file=\"" + kRoom + "\" scale=\"" + Num(1 + 1e-5 * i) +
              "\" position=\"" + Num(10.0 * (i % 20)) + " 0 " + Num(10.0 * (i / 20)) + "\"/>\n";
     }, 294);
   }});
-  cases.push_back({"room-meshes-past-the-limit", "one room more than the triangle limit", "triangles with this one", [] {
+  cases->push_back({"room-meshes-past-the-limit", "one room more than the triangle limit", "triangles with this one", [] {
     return Fill(kHead + kHero + "  <obstacles>\n", "  </obstacles>\n</scene>\n", [](int i) {
       return "    <mesh name=\"m" + std::to_string(i) + "\" file=\"" + kRoom + "\"/>\n";
     }, 295);
   }});
-  cases.push_back({"characters", "256 built-in characters, each reaching", "", [] {
+}
+
+// Characters: up to the limit of 256, built in and imported, and past it.
+void CharacterCases(std::vector<Case>* cases) {
+  cases->push_back({"characters", "256 built-in characters, each reaching", "", [] {
     std::string tasks = "  <tasks>\n";
     for (int i = 0; i < 256; ++i)
       tasks += "    <reach character=\"c" + std::to_string(i) + "\" hand=\"right\" position=\"" + Num(i % 16 + 0.3) +
@@ -135,24 +139,28 @@ std::vector<Case> Cases() {
              Num(i % 16) + " 0 " + Num(i / 16) + "\"/></character>\n";
     }, 256);
   }});
-  cases.push_back({"characters-bcn-mesh-fit", "256 BCN_Epileptic characters with parts fitted to their skin", "", [] {
+  cases->push_back({"characters-bcn-mesh-fit", "256 BCN_Epileptic characters with parts fitted to their skin", "", [] {
     return Fill(kHead, "</scene>\n", [](int i) {
       return "  <character name=\"c" + std::to_string(i) + "\" asset=\"" + kBcn + "\" ground=\"true\">" +
              "<placement position=\"" + Num(i % 16) + " 0 " + Num(i / 16) + "\"/><body-parts fit=\"mesh\"/></character>\n";
     }, 256);
   }});
-  cases.push_back({"characters-bcn-distinct", "256 BCN_Epileptic characters, each with its own scale", "", [] {
+  cases->push_back({"characters-bcn-distinct", "256 BCN_Epileptic characters, each with its own scale", "", [] {
     return Fill(kHead, "</scene>\n", [](int i) {
       return "  <character name=\"c" + std::to_string(i) + "\" asset=\"" + kBcn + "\" scale=\"" + Num(1 + 1e-5 * i) +
              "\"><placement position=\"" + Num(i % 16) + " 0 " + Num(i / 16) + "\"/></character>\n";
     }, 256);
   }});
-  cases.push_back({"characters-past-the-limit", "as many characters as 1 MiB holds", "at most 256 characters", [] {
+  cases->push_back({"characters-past-the-limit", "as many characters as 1 MiB holds", "at most 256 characters", [] {
     return Fill(kHead, "</scene>\n", [](int i) {
       return "  <character name=\"c" + std::to_string(i) + "\" asset=\"builtin:default\"/>\n";
     });
   }});
-  cases.push_back({"behavior-keys", "one behavior with as many keys as 1 MiB holds", "", [] {
+}
+
+// What the characters do: behavior keys, tasks, and a recording past its limit.
+void MotionCases(std::vector<Case>* cases) {
+  cases->push_back({"behavior-keys", "one behavior with as many keys as 1 MiB holds", "", [] {
     const std::string head = kHead + "  <character name=\"hero\" asset=\"builtin:default\">\n    <behavior arm=\"right\">\n"
                              "      <layout><joint name=\"spine_01\" type=\"ball\"/></layout>\n";
     return Fill(head, "    </behavior>\n  </character>\n" + kReach + "</scene>\n", [](int i) {
@@ -162,27 +170,31 @@ std::vector<Case> Cases() {
              "\"><joint name=\"spine_01\" values=\"0 " + Num(i % 10) + " 0\"/></key>\n";
     });
   }});
-  cases.push_back({"tasks", "one character, as many reaches as 1 MiB holds, over 600 s", "", [] {
+  cases->push_back({"tasks", "one character, as many reaches as 1 MiB holds, over 600 s", "", [] {
     return Fill(kHead + kHero + "  <tasks>\n", "  </tasks>\n</scene>\n", [](int i) {
       return "    <reach hand=\"" + std::string(i % 2 ? "left" : "right") + "\" position=\"" + Num(0.3 - 0.6 * (i % 2)) +
              " " + Num(1 + 0.01 * (i % 30)) + " 0.4\" start=\"" + Num(0.03 * i) + "\"/>\n";
     });
   }});
-  cases.push_back({"run-past-the-recording-limit", "a run whose recording passes 2^24 joint transforms",
+  cases->push_back({"run-past-the-recording-limit", "a run whose recording passes 2^24 joint transforms",
                    "would record", [] {
     return kHead + kHero + "  <output fps=\"30\" duration=\"30000\"/>\n</scene>\n";
   }});
-  cases.push_back({"variable-bomb", "variables each twice the one before", "expands to more than 4096", [] {
+}
+
+// The document itself: variables, hull points, nesting, attributes, long values, ignored pairs.
+void DocumentCases(std::vector<Case>* cases) {
+  cases->push_back({"variable-bomb", "variables each twice the one before", "expands to more than 4096", [] {
     return Fill(kHead + "  <variable name=\"v0\" value=\"xy\"/>\n", kHero + "</scene>\n", [](int i) {
       return "  <variable name=\"v" + std::to_string(i + 1) + "\" value=\"${v" + std::to_string(i) + "}${v" +
              std::to_string(i) + "}\"/>\n";
     }, 40);
   }});
-  cases.push_back({"variables-wide", "as many 4000-character variables as 1 MiB holds", "", [] {
+  cases->push_back({"variables-wide", "as many 4000-character variables as 1 MiB holds", "", [] {
     return Fill(kHead + "  <variable name=\"big\" value=\"" + std::string(4000, 'x') + "\"/>\n", kHero + kReach + "</scene>\n",
                 [](int i) { return "  <variable name=\"v" + std::to_string(i) + "\" value=\"${big}\"/>\n"; });
   }});
-  cases.push_back({"hull-points", "a body part hull of as many points as 1 MiB holds", "", [] {
+  cases->push_back({"hull-points", "a body part hull of as many points as 1 MiB holds", "", [] {
     std::string points;
     for (int i = 0; points.size() < kMaxBytes - 1000; ++i)
       points += Num(0.05 * std::cos(i * 0.37) * std::sin(i * 0.11)) + " " + Num(0.05 * std::sin(i * 0.37)) + " " +
@@ -190,22 +202,22 @@ std::vector<Case> Cases() {
     return kHead + "  <character name=\"hero\" asset=\"builtin:default\"><body-parts><hull name=\"h\" bone=\"head\" points=\"" +
            points + "\"/></body-parts></character>\n" + kReach + "</scene>\n";
   }});
-  cases.push_back({"nesting", "elements nested as deep as 1 MiB holds", "malformed XML", [] {
+  cases->push_back({"nesting", "elements nested as deep as 1 MiB holds", "malformed XML", [] {
     std::string s = kHead + kHero;
     while (s.size() < kMaxBytes / 2 - 10) s += "<a>";
     while (s.size() < kMaxBytes - 20) s += "</a>";
     return s + "</scene>\n";
   }});
-  cases.push_back({"attributes", "one element with as many attributes as 1 MiB holds", "an element takes at most 256", [] {
+  cases->push_back({"attributes", "one element with as many attributes as 1 MiB holds", "an element takes at most 256", [] {
     return Fill("<scene version=\"1\" name=\"case\">\n  <character name=\"hero\" asset=\"builtin:default\"", "/>\n</scene>\n",
                 [](int i) { return " a" + std::to_string(i) + "=\"1\""; });
   }});
-  cases.push_back({"long-value", "a 1 MiB vector", "expected 3 numbers", [] {
+  cases->push_back({"long-value", "a 1 MiB vector", "expected 3 numbers", [] {
     std::string v;
     while (v.size() < kMaxBytes - 200) v += "1 ";
     return kHead + kHero + "  <obstacles><sphere name=\"s\" radius=\"1\" position=\"" + v + "\"/></obstacles>\n</scene>\n";
   }});
-  cases.push_back({"ignored-pairs", "64 listed parts and every pair of them ignored", "", [] {
+  cases->push_back({"ignored-pairs", "64 listed parts and every pair of them ignored", "", [] {
     std::string parts = "    <body-parts fit=\"none\">\n";
     for (int i = 0; i < 64; ++i)
       parts += "      <capsule name=\"p" + std::to_string(i) + "\" bone=\"spine_01\" a=\"0 " + Num(0.01 * i) +
@@ -216,12 +228,16 @@ std::vector<Case> Cases() {
     return kHead + "  <character name=\"hero\" asset=\"builtin:default\">\n" + parts + "    </body-parts>\n  </character>\n" +
            kReach + "</scene>\n";
   }});
-  cases.push_back({"asset-asking-for-terabytes", "a mesh whose header claims 353,535,235,358 vertices",
+}
+
+// Assets that cost the most to read, and the largest image.
+void AssetAndOutputCases(std::vector<Case>* cases) {
+  cases->push_back({"asset-asking-for-terabytes", "a mesh whose header claims 353,535,235,358 vertices",
                    "std::bad_alloc", [] {
     return kHead + kHero + "  <obstacles><mesh name=\"m\" file=\"${assimp_models}/invalid/OutOfMemory.off\"/></obstacles>\n" +
            "</scene>\n";
   }});
-  cases.push_back({"slowest-assets", "the 60 assimp test models slowest to read, as meshes",
+  cases->push_back({"slowest-assets", "the 60 assimp test models slowest to read, as meshes",
                    "the load stops at 40 s", [] {
     std::string meshes;
     int i = 0;
@@ -229,9 +245,18 @@ std::vector<Case> Cases() {
       meshes += "    <mesh name=\"m" + std::to_string(i++) + "\" file=\"${assimp_models}/" + file + "\"/>\n";
     return kHead + kHero + "  <obstacles>\n" + meshes + "  </obstacles>\n</scene>\n";
   }, true});
-  cases.push_back({"largest-image", "the largest image the format allows (8192 x 4050)", "", [] {
+  cases->push_back({"largest-image", "the largest image the format allows (8192 x 4050)", "", [] {
     return kHead + kHero + "  <output width=\"8192\" height=\"4050\" duration=\"0.1\"/>\n</scene>\n";
   }});
+}
+
+std::vector<Case> Cases() {
+  std::vector<Case> cases;
+  ObstacleCases(&cases);
+  CharacterCases(&cases);
+  MotionCases(&cases);
+  DocumentCases(&cases);
+  AssetAndOutputCases(&cases);
   return cases;
 }
 
