@@ -357,49 +357,65 @@ SkinnedMeshData MakeBodyPartSkin(const Skeleton& skeleton, std::span<const BodyP
 
 namespace reach {
 
-int OrientClosedParts(const std::vector<Eigen::Vector3d>& positions, std::vector<int>* indices) {
-  std::vector<int>& idx = *indices;
-  const size_t triangles = idx.size() / 3;
-  if (triangles == 0) return 0;
-  // Weld by position, to a grid of 1e-9 of the mesh's size: imported
-  // meshes repeat vertices per face, generated ones at their seams.
-  Eigen::Vector3d lo = positions.front(), hi = lo;
+namespace {
+
+// Vertices welded by position to a grid of 1e-9 of the mesh's size:
+// imported meshes repeat vertices per face, generated ones at their seams.
+struct Weld {
+  std::vector<uint32_t> id;  // per vertex, its welded vertex
+  Eigen::Vector3d lo, hi;    // the positions' bounds, mesh units
+  double size = 0;           // |hi - lo|, mesh units
+};
+
+Weld WeldByPosition(const std::vector<Eigen::Vector3d>& positions) {
+  Weld weld;
+  weld.lo = positions.front();
+  weld.hi = weld.lo;
   for (const Eigen::Vector3d& p : positions) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+    weld.lo = weld.lo.cwiseMin(p);
+    weld.hi = weld.hi.cwiseMax(p);
   }
-  const double size = (hi - lo).norm();
-  const double grid = size > 0 ? 1e-9 * size : 1.0;
+  weld.size = (weld.hi - weld.lo).norm();
+  const double grid = weld.size > 0 ? 1e-9 * weld.size : 1.0;
   using Cell = std::array<long long, 3>;
   std::vector<Cell> cells(positions.size());
   for (size_t i = 0; i < positions.size(); ++i) {
-    for (int c = 0; c < 3; ++c) cells[i][static_cast<size_t>(c)] = std::llround((positions[i][c] - lo[c]) / grid);
+    for (int c = 0; c < 3; ++c) {
+      cells[i][static_cast<size_t>(c)] = std::llround((positions[i][c] - weld.lo[c]) / grid);
+    }
   }
   std::vector<int> order(positions.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   auto less = [&](int a, int b) { return cells[static_cast<size_t>(a)] < cells[static_cast<size_t>(b)]; };
   std::sort(order.begin(), order.end(), less);
-  std::vector<uint32_t> weld(positions.size());
+  weld.id.resize(positions.size());
   uint32_t next = 0;
   for (size_t i = 0; i < order.size(); ++i) {
     if (i > 0 && less(order[i - 1], order[i])) ++next;
-    weld[static_cast<size_t>(order[i])] = next;
+    weld.id[static_cast<size_t>(order[i])] = next;
   }
-  auto corner = [&](size_t t, int k) { return weld[static_cast<size_t>(idx[3 * t + static_cast<size_t>(k)])]; };
-  // Every edge of every triangle, sorted by its undirected key: the
-  // triangles sharing an edge end up next to each other.
-  struct EdgeUse {
-    uint64_t key;   // (min << 32) | max
-    uint32_t tri;
-    bool forward;   // walked min -> max
-  };
+  return weld;
+}
+
+// One triangle's walk along one edge.
+struct EdgeUse {
+  uint64_t key;   // (min << 32) | max of the edge's welded ends
+  uint32_t tri;
+  bool forward;   // walked min -> max
+};
+
+// Every edge of every triangle, sorted by its undirected key, so that the
+// triangles sharing an edge are next to each other. A triangle with welded
+// corners draws nothing: it is marked degenerate and has no edges.
+std::vector<EdgeUse> SortedEdgeUses(const std::vector<int>& idx, size_t triangles, const Weld& weld,
+                                    std::vector<char>* degenerate) {
+  auto corner = [&](size_t t, int k) { return weld.id[static_cast<size_t>(idx[3 * t + static_cast<size_t>(k)])]; };
   std::vector<EdgeUse> uses;
   uses.reserve(3 * triangles);
-  std::vector<char> degenerate(triangles, 0);
+  degenerate->assign(triangles, 0);
   for (size_t t = 0; t < triangles; ++t) {
-    // A triangle with welded corners draws nothing: it stays out, by itself.
     if (corner(t, 0) == corner(t, 1) || corner(t, 1) == corner(t, 2) || corner(t, 2) == corner(t, 0)) {
-      degenerate[t] = 1;
+      (*degenerate)[t] = 1;
       continue;
     }
     for (int k = 0; k < 3; ++k) {
@@ -409,87 +425,124 @@ int OrientClosedParts(const std::vector<Eigen::Vector3d>& positions, std::vector
     }
   }
   std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key; });
-  // Triangles joined across edges that exactly two share; whether the
-  // neighbour walks the edge the same way (then one of them must flip).
-  std::vector<std::vector<std::pair<uint32_t, bool>>> neighbours(triangles);
+  return uses;
+}
+
+// Calls visit(i, j) for each run uses[i, j) of one edge.
+template <typename Visit>
+void ForEachEdge(const std::vector<EdgeUse>& uses, Visit visit) {
   for (size_t i = 0; i < uses.size();) {
     size_t j = i;
     while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-    if (j - i == 2) {
-      const bool same = uses[i].forward == uses[i + 1].forward;
-      neighbours[uses[i].tri].push_back({uses[i + 1].tri, same});
-      neighbours[uses[i + 1].tri].push_back({uses[i].tri, same});
-    }
+    visit(i, j);
     i = j;
   }
-  // Parts by breadth-first search, each triangle's flip relative to the
-  // part's first; a flip conflict (a Moebius strip) leaves the part open.
-  std::vector<int> part(triangles, -1);
-  std::vector<char> flip(triangles, 0);
-  std::vector<char> open;
+}
+
+// Per triangle, the triangles joined to it across edges that exactly two
+// share, and whether the neighbour walks the edge the same way (then one of
+// them must flip).
+using Neighbours = std::vector<std::vector<std::pair<uint32_t, bool>>>;
+
+Neighbours NeighboursAcrossEdges(const std::vector<EdgeUse>& uses, size_t triangles) {
+  Neighbours neighbours(triangles);
+  ForEachEdge(uses, [&](size_t i, size_t j) {
+    if (j - i != 2) return;
+    const bool same = uses[i].forward == uses[i + 1].forward;
+    neighbours[uses[i].tri].push_back({uses[i + 1].tri, same});
+    neighbours[uses[i + 1].tri].push_back({uses[i].tri, same});
+  });
+  return neighbours;
+}
+
+struct Parts {
+  std::vector<int> part;   // per triangle, its part
+  std::vector<char> flip;  // per triangle, 1 when wound against the part's first
+  std::vector<char> open;  // per part, 1 when it cannot be closed
+};
+
+// Parts by breadth-first search, each triangle's flip relative to the
+// part's first; a flip conflict (a Moebius strip) or a degenerate triangle
+// leaves the part open.
+Parts FindParts(const Neighbours& neighbours, const std::vector<char>& degenerate) {
+  const size_t triangles = neighbours.size();
+  Parts parts;
+  parts.part.assign(triangles, -1);
+  parts.flip.assign(triangles, 0);
   std::vector<uint32_t> queue;
   for (size_t seed = 0; seed < triangles; ++seed) {
-    if (part[seed] >= 0) continue;
-    const int id = static_cast<int>(open.size());
-    open.push_back(0);
-    part[seed] = id;
+    if (parts.part[seed] >= 0) continue;
+    const int id = static_cast<int>(parts.open.size());
+    parts.open.push_back(0);
+    parts.part[seed] = id;
     queue.assign(1, static_cast<uint32_t>(seed));
     for (size_t q = 0; q < queue.size(); ++q) {
       const uint32_t t = queue[q];
-      if (degenerate[t]) open[static_cast<size_t>(id)] = 1;
+      if (degenerate[t]) parts.open[static_cast<size_t>(id)] = 1;
       for (const auto& [n, same] : neighbours[t]) {
-        const char want = static_cast<char>(flip[t] ^ (same ? 1 : 0));
-        if (part[n] < 0) {
-          part[n] = id;
-          flip[n] = want;
+        const char want = static_cast<char>(parts.flip[t] ^ (same ? 1 : 0));
+        if (parts.part[n] < 0) {
+          parts.part[n] = id;
+          parts.flip[n] = want;
           queue.push_back(n);
-        } else if (flip[n] != want) {
-          open[static_cast<size_t>(id)] = 1;
+        } else if (parts.flip[n] != want) {
+          parts.open[static_cast<size_t>(id)] = 1;
         }
       }
     }
   }
-  // Closed: within the part, each edge is walked as often one way as the
-  // other (an edge of four triangles, where two closed parts touch, too).
-  for (size_t i = 0; i < uses.size();) {
-    size_t j = i;
-    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-    if (j - i != 2 || part[uses[i].tri] != part[uses[i + 1].tri]) {
-      for (size_t a = i; a < j; ++a) {
-        const int p = part[uses[a].tri];
-        int balance = 0;
-        for (size_t b = i; b < j; ++b) {
-          if (part[uses[b].tri] != p) continue;
-          balance += (uses[b].forward != (flip[uses[b].tri] != 0)) ? 1 : -1;
-        }
-        if (balance != 0) open[static_cast<size_t>(p)] = 1;
+  return parts;
+}
+
+// Closed: within the part, each edge is walked as often one way as the
+// other (an edge of four triangles, where two closed parts touch, too).
+void OpenUnbalancedParts(const std::vector<EdgeUse>& uses, Parts* parts) {
+  const std::vector<int>& part = parts->part;
+  ForEachEdge(uses, [&](size_t i, size_t j) {
+    if (j - i == 2 && part[uses[i].tri] == part[uses[i + 1].tri]) return;
+    for (size_t a = i; a < j; ++a) {
+      const int p = part[uses[a].tri];
+      int balance = 0;
+      for (size_t b = i; b < j; ++b) {
+        if (part[uses[b].tri] != p) continue;
+        balance += (uses[b].forward != (parts->flip[uses[b].tri] != 0)) ? 1 : -1;
       }
+      if (balance != 0) parts->open[static_cast<size_t>(p)] = 1;
     }
-    i = j;
-  }
-  // Outward: the signed volume (divergence theorem) of a part wound
-  // counter-clockwise from outside is positive.
-  std::vector<double> volume(open.size(), 0.0);
-  const Eigen::Vector3d centre = 0.5 * (lo + hi);  // fewer cancelling digits
-  for (size_t t = 0; t < triangles; ++t) {
+  });
+}
+
+// Per part, its signed volume (divergence theorem) as its first triangle
+// winds it: positive when that is counter-clockwise from outside.
+std::vector<double> SignedVolumes(const std::vector<Eigen::Vector3d>& positions, const std::vector<int>& idx,
+                                  const Parts& parts, const Eigen::Vector3d& centre) {
+  std::vector<double> volume(parts.open.size(), 0.0);
+  for (size_t t = 0; t < parts.part.size(); ++t) {
     const Eigen::Vector3d a = positions[static_cast<size_t>(idx[3 * t])] - centre;
     const Eigen::Vector3d b = positions[static_cast<size_t>(idx[3 * t + 1])] - centre;
     const Eigen::Vector3d c = positions[static_cast<size_t>(idx[3 * t + 2])] - centre;
     const double v = a.dot(b.cross(c)) / 6;
-    volume[static_cast<size_t>(part[t])] += flip[t] ? -v : v;
+    volume[static_cast<size_t>(parts.part[t])] += parts.flip[t] ? -v : v;
   }
-  const double tiny = 1e-12 * size * size * size;
+  return volume;
+}
+
+// The closed parts' triangles first, wound outward, then the rest and any
+// trailing indices as they were; returns the closed triangles' count.
+int ClosedPartsFirst(const Parts& parts, const std::vector<double>& volume, double tiny, std::vector<int>* indices) {
+  std::vector<int>& idx = *indices;
+  const size_t triangles = parts.part.size();
   std::vector<int> closed, rest;
   closed.reserve(idx.size());
   rest.reserve(idx.size());
   for (size_t t = 0; t < triangles; ++t) {
-    const size_t p = static_cast<size_t>(part[t]);
+    const size_t p = static_cast<size_t>(parts.part[t]);
     const int* tri = &idx[3 * t];
-    if (open[p] || !(std::abs(volume[p]) > tiny)) {
+    if (parts.open[p] || !(std::abs(volume[p]) > tiny)) {
       rest.insert(rest.end(), tri, tri + 3);
       continue;
     }
-    const bool reverse = (flip[t] != 0) != (volume[p] < 0);
+    const bool reverse = (parts.flip[t] != 0) != (volume[p] < 0);
     if (reverse) {
       closed.insert(closed.end(), {tri[0], tri[2], tri[1]});
     } else {
@@ -501,6 +554,22 @@ int OrientClosedParts(const std::vector<Eigen::Vector3d>& positions, std::vector
   closed.insert(closed.end(), idx.begin() + static_cast<std::ptrdiff_t>(3 * triangles), idx.end());
   idx.swap(closed);
   return count;
+}
+
+}  // namespace
+
+int OrientClosedParts(const std::vector<Eigen::Vector3d>& positions, std::vector<int>* indices) {
+  const size_t triangles = indices->size() / 3;
+  if (triangles == 0) return 0;
+  const Weld weld = WeldByPosition(positions);
+  std::vector<char> degenerate;
+  const std::vector<EdgeUse> uses = SortedEdgeUses(*indices, triangles, weld, &degenerate);
+  Parts parts = FindParts(NeighboursAcrossEdges(uses, triangles), degenerate);
+  OpenUnbalancedParts(uses, &parts);
+  const Eigen::Vector3d centre = 0.5 * (weld.lo + weld.hi);  // fewer cancelling digits
+  const std::vector<double> volume = SignedVolumes(positions, *indices, parts, centre);
+  const double tiny = 1e-12 * weld.size * weld.size * weld.size;
+  return ClosedPartsFirst(parts, volume, tiny, indices);
 }
 
 void SkinPositions(const SkinnedMeshData& skin, std::span<const Transform> pose_model,
