@@ -25,7 +25,7 @@
 namespace reach {
 namespace {
 
-using test::IsRed;
+using test::FindRed;
 using test::MakeRenderer;
 using test::TempPath;
 
@@ -74,24 +74,6 @@ std::vector<Eigen::Vector3d> PosedVertices(const PosedCharacter& c, const Eigen:
     out.push_back(world * (sum / total));
   }
   return out;
-}
-
-struct PixelBox {
-  long count = 0;
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e9), hi = Eigen::Vector2d::Constant(-1e9);
-};
-
-PixelBox RedBox(const Image& image) {
-  PixelBox box;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      if (!IsRed(image.pixel(x, y))) continue;
-      ++box.count;
-      box.lo = box.lo.cwiseMin(Eigen::Vector2d(x + 0.5, y + 0.5));
-      box.hi = box.hi.cwiseMax(Eigen::Vector2d(x + 0.5, y + 0.5));
-    }
-  }
-  return box;
 }
 
 // Distinct colours at 5 bits per channel.
@@ -151,7 +133,7 @@ TEST(CharacterImage, PixelsFillItsProjectedBoundingBox) {
     ASSERT_GT(lo.minCoeff(), 0) << "the character must be in view: " << lo.transpose();
     ASSERT_LT(hi.x(), image.width);
     ASSERT_LT(hi.y(), image.height);
-    const PixelBox red = RedBox(image);
+    const test::RedPixels red = FindRed(image);
     ASSERT_GT(red.count, 500);
     // The capsules are tessellated inside their true surface, and the skin
     // vertices are that tessellation: the box is exact up to edge pixels.

@@ -16,7 +16,9 @@
 namespace reach {
 namespace {
 
+using test::FindRed;
 using test::IsRed;
+using test::RedPixels;
 using test::MakeRenderer;
 using test::SmallOptions;
 
@@ -61,28 +63,6 @@ double HullArea(std::vector<Eigen::Vector2d> points) {
     area += a.x() * b.y() - b.x() * a.y();
   }
   return std::abs(area) / 2;
-}
-
-struct RedPixels {
-  long count = 0;
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e9), hi = Eigen::Vector2d::Constant(-1e9);
-};
-
-RedPixels FindRed(const Image& image) {
-  RedPixels red;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      if (!IsRed(image.pixel(x, y))) continue;
-      const Eigen::Vector2d centre(x + 0.5, y + 0.5);
-      ++red.count;
-      red.centroid += centre;
-      red.lo = red.lo.cwiseMin(centre);
-      red.hi = red.hi.cwiseMax(centre);
-    }
-  }
-  if (red.count > 0) red.centroid /= static_cast<double>(red.count);
-  return red;
 }
 
 TEST(Renderer, StartsHeadlessWithMultisampling) {
