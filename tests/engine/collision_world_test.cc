@@ -1356,8 +1356,8 @@ TEST(CollisionWorld, BadBodiesAreRefusedWithAReason) {
   EXPECT_EQ(world.AddBody(far, c.rest, parts).status, CollisionStatus::kInvalidSkeleton);
   EXPECT_EQ(world.AddBody(c.parents, std::span(c.rest).first(2), parts).status,
             CollisionStatus::kInvalidSkeleton);
-  // A bone whose parent comes after it, that parent's out of range: the walk
-  // up from the first bone read far past the array (collision_world fuzzer).
+  // A bone whose parent comes after it, that parent's out of range: a walk
+  // up from the first bone would read far past the array.
   std::vector<int> later = c.parents;
   later[0] = 2;
   later[2] = 1 << 28;

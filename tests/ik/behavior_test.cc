@@ -659,10 +659,9 @@ TEST(EvaluateTwoArms, EvaluatesEachArmOnItsOwnSwingThenMerges) {
   EXPECT_TRUE(sample.posture.values().allFinite());
 }
 
-// open/ik_swing_twist/crash-target-swing-longer-than-pi and -norm-underflow:
-// TargetSwing took norms from squares; a target a hair off -z gave a swing
-// 6.7e-10 longer than pi, and a target of components ~1e-158 a direction
-// 1.5e-8 off.
+// TargetSwing takes its norms by scaling, not from squares: a target a hair
+// off -z keeps its swing within pi, and one of components ~1e-158 keeps its
+// direction (fuzz inputs corpus/ik_swing_twist/crash-target-swing-*).
 TEST(TargetSwing, TinyComponentsKeepTheSwingWithinPiAndOnTheDirection) {
   const Eigen::Vector3d targets[] = {
       {1e-160, 0, -1}, {0, -3e-170, -2}, {8.85e-159, 8.85e-159, 8.85e-159},
@@ -691,10 +690,11 @@ Posture SpinePosture(const std::shared_ptr<const PostureLayout>& layout, double 
   return p;
 }
 
-// open/ik_behavior/crash-huge-swivel-params and crash-huge-key-values: keys
-// whose swivel params (min -DBL_MAX, max DBL_MAX) or values (~1e308) were
-// finite were accepted, and Evaluate's blend of them overflowed: a NaN
-// search initial, a non-finite posture. Such keys are now refused.
+// Keys whose blend could overflow are refused: swivel params such as
+// (min -DBL_MAX, max DBL_MAX) or values ~1e308 would blend into a NaN search
+// initial or a non-finite posture. Keys at kMaxSwivelParam and kMaxKeyValue
+// are accepted and every blend of them is finite (fuzz inputs
+// corpus/ik_behavior/crash-huge-swivel-params, crash-huge-key-values).
 TEST(BodyBehavior, RefusesSwivelParamsAndValuesWhoseBlendWouldOverflow) {
   const auto layout = SpineLayout();
   const SwingEllipse range = DefaultLimits(LimbKind::kRightArm).base_swing;
@@ -730,9 +730,9 @@ TEST(BodyBehavior, RefusesSwivelParamsAndValuesWhoseBlendWouldOverflow) {
   }
 }
 
-// Found by a 60 s ik_swing_twist run once its TargetSwing skip was gone: a
-// target whose x or y is a subnormal fraction of the rest, a hair off -z,
-// made angle / sin(angle) = pi / 1e-320 overflow: a swing of (-inf, NaN).
+// A target a hair off -z, its x or y a subnormal fraction of the rest:
+// angle / sin(angle) would be pi / 1e-320, which overflows. The swing is a
+// finite one of length pi.
 TEST(TargetSwing, SubnormalOffsetFromMinusZGivesASwingOfPi) {
   for (const Eigen::Vector3d& target :
        {Eigen::Vector3d(0, 1e-320, -1), Eigen::Vector3d(-4e-321, 0, -1.7e308),
@@ -752,19 +752,14 @@ TEST(TargetSwing, SubnormalOffsetFromMinusZGivesASwingOfPi) {
   EXPECT_EQ(swing, Eigen::Vector2d(-0.5 * kPi, 0));
 }
 
-// corpus/ik_behavior/crash-cursor-jump-huge-key-values: the fuzzer's
-// cursor-continuity oracle was wrong, not the behavior. The swing s = 0 lies
-// on the edge between a key at y = 5e-62 (value 0) and one at y = -3e-31
-// (value 3.5e72), 1.5e-31 of the way: the triangle on one side weights the
-// far key 1.5e-31 (the exact barycentric weight), the other 0 (Locate's
-// orientations are exact only to a tolerance of the triangle's area). Both
-// are the blend of their weights, and they differ by 5e41: a 1.5e-31
-// fraction of the keys' values, though the output (~0) is small. Continuity
-// across cursors holds relative to the located keys' values, which is what
-// the fuzzer now checks; this pins that property of the library (with the
-// fuzzer's frame and edit history, the cursors reach both triangles: the
-// outputs here are 0 and 5.3e41). No library change, so it passes before
-// and after the oracle's fix.
+// Cursors that locate one swing in the two triangles beside an edge agree
+// relative to the located keys' values, not absolutely. s = 0 lies on the
+// edge between a key at y = 5e-62 (value 0) and one at y = -3e-31 (value
+// 3.5e72): one triangle weights the far key 1.5e-31 (its exact barycentric
+// weight), the other 0 (Locate's orientations are exact only to a tolerance
+// of the triangle's area), so the outputs, 0 and 5.3e41, differ by a 1.5e-31
+// fraction of the keys' values. The frame and edits are those of
+// corpus/ik_behavior/crash-cursor-jump-huge-key-values.
 TEST(BodyBehavior, CursorsAgreeRelativeToTheLocatedKeysValues) {
   const std::shared_ptr<const PostureLayout> layout =
       PostureLayout::Create({{"pelvis.translation", JointType::kRootTranslation}});
@@ -780,7 +775,7 @@ TEST(BodyBehavior, CursorsAgreeRelativeToTheLocatedKeysValues) {
   far_key.SetValues(0, big);
   side_key.SetValues(0, side);
   const Eigen::Vector2d near_swing(0, 0x1.333333333p-204), far_swing(0, -0x1.9p-102);
-  // The fuzzer's edit history: a key at s itself, added first and removed.
+  // The fuzz input's edits, in order: a key at s itself, added first and removed.
   const AddKeyResult at_s = b.AddKey(Eigen::Vector2d::Zero(), near_key);
   ASSERT_EQ(at_s.status, BehaviorEditStatus::kOk);
   ASSERT_EQ(b.AddKey(near_swing, near_key).status, BehaviorEditStatus::kOk);

@@ -289,10 +289,9 @@ TEST(CheckLimits, TwistAgreesWithItsAliases) {
   EXPECT_GT(inside, 2000);
 }
 
-// corpus/ik_solve/crash-ellipse-overflow-margin: a swing ellipse with a
-// semi-axis of 1e-300 made E of eq. 7 overflow, and the margin of a finite
-// config came out infinite instead of the radial excess |s| (1 - 1/sqrt(E)),
-// which is |s| there.
+// A swing ellipse with a semi-axis of 1e-300 makes E of eq. 7 overflow; the
+// margin of a finite config is still the radial excess |s| (1 - 1/sqrt(E)),
+// which is |s| there, not infinity (corpus/ik_solve/crash-ellipse-overflow-margin).
 TEST(CheckLimits, TinySemiAxisGivesTheFiniteRadialExcess) {
   LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
   limits.base_swing = {1.7, 1e-300};
@@ -314,10 +313,10 @@ TEST(CheckLimits, TinySemiAxisGivesTheFiniteRadialExcess) {
   EXPECT_DOUBLE_EQ(end.margin, 0.25);
 }
 
-// open/ik_swing_twist/crash-swing-norm-overflow and -underflow: eq. 7's radial
-// excess took |s| from squares. A swing of 1.1e283 got an infinite margin; a
-// swing of (1e-300, 1e-300) outside semi-axes of 1e-300 (E = 2) got |s| = 0,
-// a zero margin, so the base swing passed and the mid flexion was named.
+// Eq. 7's radial excess takes |s| by scaling, not from squares: a swing of
+// 1.1e283 has a finite margin, and a swing of (1e-300, 1e-300) outside
+// semi-axes of 1e-300 (E = 2) a positive one, so the base swing is the joint
+// named (corpus/ik_swing_twist/crash-swing-norm-overflow, -underflow).
 TEST(CheckLimits, SwingNormNeitherOverflowsNorUnderflows) {
   LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
   LimbConfig config = LimbConfig::Zero();
@@ -338,10 +337,10 @@ TEST(CheckLimits, SwingNormNeitherOverflowsNorUnderflows) {
   EXPECT_NEAR(check.margin, std::hypot(1e-300, 1e-300) * (1 - 1 / std::sqrt(2.0)), 1e-315);
 }
 
-// open/ik_swing_twist/crash-range-excess-overflow: a finite flexion (or
-// twist) limit and a finite config value more than DBL_MAX apart made
-// RangeExcess's difference overflow: an infinite margin for a finite config.
-// The margin saturates at the largest double; NaN stays infinitely outside.
+// A finite flexion (or twist) limit and a finite config value more than
+// DBL_MAX apart: RangeExcess's difference would overflow, so the margin
+// saturates at the largest double; NaN stays infinitely outside
+// (corpus/ik_swing_twist/crash-range-excess-overflow).
 TEST(CheckLimits, RangeExcessOfFiniteValuesIsFinite) {
   const double big = std::numeric_limits<double>::max();
   LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
@@ -374,10 +373,9 @@ TEST(CheckLimits, RangeExcessOfFiniteValuesIsFinite) {
 
 constexpr double kMax = std::numeric_limits<double>::max();
 
-// corpus/ik_swing_twist/crash-swing-hypot-overflow: a base swing of
-// (DBL_MAX, DBL_MAX) has |s| beyond DBL_MAX; hypot gave Inf and the margin of
-// a finite config was infinite. It is now the excess computed from s / 2,
-// saturated at DBL_MAX like a range's.
+// A base swing of (DBL_MAX, DBL_MAX) has |s| beyond DBL_MAX, where hypot is
+// Inf: the margin is the excess computed from s / 2, saturated at DBL_MAX
+// like a range's (corpus/ik_swing_twist/crash-swing-hypot-overflow).
 TEST(CheckLimits, HugeFiniteSwingHasAFiniteMargin) {
   const LimbLimits limits = DefaultLimits(LimbKind::kRightArm);
   LimbConfig config = LimbConfig::Zero();
@@ -386,7 +384,7 @@ TEST(CheckLimits, HugeFiniteSwingHasAFiniteMargin) {
   LimitCheck check = CheckLimits(limits, config);
   EXPECT_EQ(check.joint, LimbJoint::kBaseSwing);
   EXPECT_EQ(check.margin, kMax);  // the true excess, ~1.41 DBL_MAX, saturates
-  // The fuzzer's limits: semi-axes 1.047 and DBL_MAX.
+  // The fuzz input's limits: semi-axes 1.047 and DBL_MAX.
   LimbLimits fuzzed = limits;
   fuzzed.base_swing = {0x1.0c152382d7365p+0, kMax};
   check = CheckLimits(fuzzed, config);

@@ -323,8 +323,9 @@ TEST(ReachMotion, ZeroDistanceStillTurnsTheHand) {
   EXPECT_NEAR(mid.angular_velocity.y(), 2.0 * 1.875, 1e-12);
 }
 
-// corpus/ik_motion/crash-fitts-overflow: D / W overflowed (D = DBL_MAX m)
-// and FittsDuration said ok with an infinite duration.
+// D / W overflows for D = DBL_MAX m: FittsDuration still gives a + b
+// log2(D / W), finite, and refuses a + b bits beyond the double range
+// (corpus/ik_motion/crash-fitts-overflow).
 TEST(FittsDuration, IsFiniteOrRefusedWhenTheRatioOverflows) {
   const FittsLaw law;  // a 0.25 s, b 0.15 s/bit, W 0.02 m
   double t = -1;
@@ -349,10 +350,10 @@ TEST(FittsDuration, IsFiniteOrRefusedWhenTheRatioOverflows) {
   EXPECT_DOUBLE_EQ(t, law.a + law.b * std::log2(1.0 + 0.5 / law.width));
 }
 
-// open/ik_motion/crash-duration-lost-in-start-time and
-// crash-tiny-duration-overflow: a duration lost in its start time (3.7e40 +
-// 0.5 == 3.7e40) made Evaluate(start) the end, and a duration of 1.8e-307 over
-// 8.5e62 m an infinite speed; both were kOk.
+// Refused, the motion kept: a duration lost in its start time (3.7e40 + 0.5
+// == 3.7e40, so that Evaluate(start) would be the end) and a duration of
+// 1.8e-307 over 8.5e62 m (an infinite speed) (corpus/ik_motion/
+// crash-duration-lost-in-start-time, crash-tiny-duration-overflow).
 TEST(ReachMotion, RefusesMotionsThatDoublesCannotHold) {
   const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   const Eigen::Vector3d from(0.1, 0.2, 0.3), to(0.4, 0.1, 0.5);
@@ -364,7 +365,7 @@ TEST(ReachMotion, RefusesMotionsThatDoublesCannotHold) {
   EXPECT_EQ(m.Start(0, from, q, to, q, 0.5 * kMinDuration), ReachMotionStatus::kInvalidInput);
   EXPECT_EQ(m.Retarget(1.5, to, q, 1e-200), ReachMotionStatus::kInvalidInput);
   EXPECT_EQ(m.Retarget(3.7e40, to, q, 0.5), ReachMotionStatus::kInvalidInput);
-  // The refusals left the first motion as it was.
+  // The refusals leave the first motion as it is.
   EXPECT_EQ(m.start_time(), 1.0);
   EXPECT_EQ(m.duration(), 0.8);
 
@@ -378,10 +379,10 @@ TEST(ReachMotion, RefusesMotionsThatDoublesCannotHold) {
   }
 }
 
-// open/ik_motion/crash-start-time-and-near-unit-target: a Fitts law with
-// min_duration 4.5e279 gave a duration whose square overflows; Set's a0 T^2
-// was 0 * Inf and every state of the accepted motion NaN. Durations beyond
-// kMaxDuration are refused, by Start and Retarget, law or not.
+// Durations beyond kMaxDuration are refused by Start and Retarget, given or
+// from a Fitts law: a duration whose square overflows (min_duration 4.5e279)
+// makes Set's a0 T^2 0 * Inf and every state NaN
+// (corpus/ik_motion/crash-start-time-and-near-unit-target).
 TEST(ReachMotion, RefusesDurationsWhoseSquareOverflows) {
   const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   const Eigen::Vector3d from(1.4, 0, 0.4), to(-1.2, 1, 1);
@@ -400,12 +401,12 @@ TEST(ReachMotion, RefusesDurationsWhoseSquareOverflows) {
   EXPECT_EQ(m.duration(), kMaxDuration);
 }
 
-// open/ik_motion/crash-retarget-carries-huge-angular-velocity: a 2.6 rad turn
-// in 5.6e-120 s (the hand does not move, so it was representable), then a
-// 0.64 s retarget inside it: the carried angular velocity, ~1e119 rad/s,
-// made r ~ 1e119 rad, and RightJacobianTimes' r x (r x v) overflowed while
-// (t - sin t) / t^3 underflowed: a NaN angular velocity. A retarget also
-// refuses a carried velocity or acceleration its duration cannot hold.
+// A 2.6 rad turn in 5.6e-120 s (representable: the hand does not move), then
+// a 0.64 s retarget inside it: the carried ~1e119 rad/s makes r ~ 1e119 rad,
+// where RightJacobianTimes' r x (r x v) overflows and (t - sin t) / t^3
+// underflows; every state stays finite. A retarget refuses a carried
+// velocity or acceleration its duration cannot hold
+// (corpus/ik_motion/crash-retarget-carries-huge-angular-velocity).
 TEST(ReachMotion, RetargetCarryingAHugeTurnStaysFinite) {
   const Eigen::Vector3d p(-1.5707963267948966, -1.5707963267948966, -1.5707963267948966);
   const Eigen::Quaterniond from =
@@ -429,8 +430,8 @@ TEST(ReachMotion, RetargetCarryingAHugeTurnStaysFinite) {
         << "tau " << u;
   }
   // A hand accelerating at ~3e238 m/s^2 (a 0.5 m reach in 1e-119 s, at a
-  // fifth of it) cannot be retargeted over 1e40 s: a0 T^2 overflows (the
-  // path alone over T^2 is finite, so this was kOk and the motion NaN).
+  // fifth of it) cannot be retargeted over 1e40 s: a0 T^2 overflows, though
+  // the path alone over T^2 is finite.
   ASSERT_EQ(m.Start(0, Eigen::Vector3d::Zero(), id, Eigen::Vector3d(0.5, 0, 0), id, 1e-119),
             ReachMotionStatus::kOk);
   static_cast<void>(m.Evaluate(0.2e-119, &old));
@@ -442,11 +443,10 @@ TEST(ReachMotion, RetargetCarryingAHugeTurnStaysFinite) {
             ReachMotionStatus::kOk);
 }
 
-// corpus/ik_motion/crash-huge-turn-over-huge-duration: a retarget over
-// 3.6e88 s carrying a ~1e119 rad/s turn was accepted (kMotionCarry |omega| T
-// was finite); the rotation vector reached ~1e207 rad, whose norm from
-// squares overflows, and Evaluate gave a NaN orientation. Such a turn (beyond
-// kMaxTurn) is now refused.
+// A retarget over 3.6e88 s carrying a ~1e119 rad/s turn is refused, though
+// kMotionCarry |omega| T is finite: its rotation vector would reach ~1e207
+// rad, beyond kMaxTurn, whose norm from squares overflows into a NaN
+// orientation (corpus/ik_motion/crash-huge-turn-over-huge-duration).
 TEST(ReachMotion, RefusesARetargetCarryingAHugeTurn) {
   const Eigen::Vector3d p(-0x1.921fb54442d18p+0, -0x1.921fb54442d18p+0, -0x1.921fb54442d18p+0);
   const Eigen::Quaterniond from(0x1.c6ce696a8d418p-2, 0x1.c6ce696a8d418p-2,
@@ -463,7 +463,7 @@ TEST(ReachMotion, RefusesARetargetCarryingAHugeTurn) {
   const ReachMotion before = m;
   const Eigen::Vector3d to(-0x1.6d6d6d6d6d6d6p-1, -0x1.6d6d6d6d6d6d6p-1, -0x1.6d6d6d6d6d6d6p-1);
   const double huge = 0x1.25252d4p+294;  // 3.6e88 s
-  ASSERT_TRUE(std::isfinite(kMotionCarry * omega * huge));  // what the old bound allowed
+  ASSERT_TRUE(std::isfinite(kMotionCarry * omega * huge));  // within a bound on the carry alone
   EXPECT_FALSE(IsRepresentableMotion(t, huge, mid, to - mid.position));
   EXPECT_EQ(m.Retarget(t, to, Eigen::Quaterniond::Identity(), huge),
             ReachMotionStatus::kInvalidInput);

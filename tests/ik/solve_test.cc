@@ -955,9 +955,10 @@ TEST(SolveWithWrist, ChecksTheWristsLimitsAndRefusesNaN) {
   EXPECT_EQ(bad.status, LimbStatus::kInvalidInput);
   ExpectAllFinite(bad, "NaN wrist");
 }
-// open/ik_solve/crash-tiny-bone-wrong-side and crash-huge-end-offset: a bone
-// 1e-47 of the other (lost in upper + lower) gave a pose pointing away from
-// the goal, and an end offset of 2e37 on a 0.56 m leg kReached 2.5e37 off it.
+// Lengths lost in the others' sum are refused: a bone 1e-47 of the other
+// (lost in upper + lower) would give a pose pointing away from the goal, an
+// end offset of 2e37 on a 0.56 m leg one 2.5e37 off it
+// (corpus/ik_solve/crash-tiny-bone-wrong-side, crash-huge-end-offset).
 TEST(Solve, RefusesBonesAndOffsetsLostInTheOtherLengths) {
   LimbGoal goal;
   goal.position = Eigen::Vector3d(0, 0, 6.28);
@@ -1000,11 +1001,10 @@ Miss MissOf(const Limb& limb, const LimbGoal& goal, const LimbSolution& sol) {
   return m;
 }
 
-// corpus/ik_solve/crash-tiny-end-offset-fk-miss: a position-only effector goal
-// at full reach with an end offset of 4e-296. The effector flexion came from
-// acos of the law of cosines, ~sqrt(eps) off next to full reach, while the
-// angle at the base came from the goal distance's triangle: the two disagreed
-// and FK missed by 1.2e-9 (joint_limit).
+// A position-only effector goal at full reach with an end offset of 4e-296.
+// Next to full reach an acos of the law of cosines is ~sqrt(eps) off: the
+// effector flexion and the angle at the base must come from one triangle,
+// or FK misses the goal by ~1e-9 (corpus/ik_solve/crash-tiny-end-offset-fk-miss).
 TEST(LimbSolve, TinyEndOffsetEffectorGoalAtFullReachLandsOnTheGoal) {
   Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
   limb.end_offset = Eigen::Vector3d(7.2911220141239639e-304, 5.6008897575375819e-308,
@@ -1019,8 +1019,8 @@ TEST(LimbSolve, TinyEndOffsetEffectorGoalAtFullReachLandsOnTheGoal) {
   EXPECT_LE(MissOf(limb, goal, sol).position, 1e-14);
 }
 
-// corpus/ik_solve/crash-effector-fk-miss-6.5e-9: the same acos with an end
-// offset of 0.178: reached, but FK 6.5e-9 off.
+// The same with an end offset of 0.178, where the acos would leave FK
+// 6.5e-9 off (corpus/ik_solve/crash-effector-fk-miss-6.5e-9).
 TEST(LimbSolve, EffectorGoalAtFullReachLandsOnTheGoal) {
   Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
   limb.end_offset = Eigen::Vector3d(0, 0, 0.17803494939069148);
@@ -1034,10 +1034,10 @@ TEST(LimbSolve, EffectorGoalAtFullReachLandsOnTheGoal) {
   EXPECT_LE(MissOf(limb, goal, sol).position, 1e-14);
 }
 
-// corpus/ik_solve/crash-effector-huge-offset-fk-miss: bones of 1.5 m, an end
-// offset of 6e8 m, a position-only effector goal. An acos of the law of
-// cosines would be off by more than the bones can make up; the effector
-// still lands on the goal.
+// Bones of 1.5 m, an end offset of 6e8 m, a position-only effector goal: an
+// acos of the law of cosines would be off by more than the bones can make
+// up; the effector lands on the goal
+// (corpus/ik_solve/crash-effector-huge-offset-fk-miss).
 TEST(LimbSolve, EffectorGoalWithAHugeEndOffsetLandsOnTheGoal) {
   Limb limb = MakeLimb(LimbKind::kLeftArm, 1.5137254901960784, 1.5137254901960784);
   limb.end_offset = Eigen::Vector3d(-595821443.51370239, 0.10274509803921567, 0.10274509803921567);
@@ -1047,7 +1047,7 @@ TEST(LimbSolve, EffectorGoalWithAHugeEndOffsetLandsOnTheGoal) {
   goal.for_effector = true;
   const LimbSolution sol = Solve(limb, goal, -3.1415925614259539, {.check_limits = false});
   EXPECT_EQ(sol.status, LimbStatus::kReached);
-  // 1e-14 of upper + lower + |end offset| (the fuzzer allows 1e-9 of it).
+  // 1e-14 of upper + lower + |end offset| (the ik_solve fuzzer allows 1e-9 of it).
   EXPECT_LE(MissOf(limb, goal, sol).position, 1e-14 * 5.96e8);
 }
 
@@ -1091,10 +1091,10 @@ TEST(LimbSolve, EffectorGoalsNextToTheReachBoundsLandOnTheGoal) {
   EXPECT_EQ(failures, 0);
 }
 
-// corpus/ik_solve/crash-full-reach-fk-miss: a goal at full reach on -z, so the
-// base swing is ~pi. m's distance from the z axis (5e-159) was taken as the
-// root of a subnormal square, 4e-8 off, and scaled the swing angle by that:
-// FK 6.7e-8 off the goal.
+// A goal at full reach on -z, so the base swing is ~pi. m's distance from
+// the z axis (5e-159) taken as the root of a subnormal square is 4e-8 off
+// and would scale the swing angle by that: FK must land on the goal
+// (corpus/ik_solve/crash-full-reach-fk-miss).
 TEST(LimbSolve, FullReachGoalOnMinusZLandsOnTheGoal) {
   Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
   limb.end_offset = Eigen::Vector3d(0, -0.013333333333333336, 0);
@@ -1107,11 +1107,11 @@ TEST(LimbSolve, FullReachGoalOnMinusZLandsOnTheGoal) {
   EXPECT_LE(miss.angle, 1e-12);
 }
 
-// corpus/ik_solve/crash-fk-miss-0.03-joint-limit: a right leg with the upper
-// bone along -z (the goal at a right angle, swivel 0). The swing quaternion's
-// 1 + m_z cancelled to rounding noise (2e-16 for a true 1e-32), so the
-// quaternion used by eqs. 4-6 was turned ~2 rad away from the axis-angle
-// (v0, v1) FK uses: FK 0.031 off the goal, the orientation 0.98 rad off.
+// A right leg with the upper bone along -z (the goal at a right angle,
+// swivel 0). A swing quaternion built from 1 + m_z cancels to rounding noise
+// there (2e-16 for a true 1e-32), ~2 rad away from the axis-angle (v0, v1)
+// FK uses: eqs. 4-6 must use the swing FK uses, so that FK lands on the goal
+// with its orientation (corpus/ik_solve/crash-fk-miss-0.03-joint-limit).
 TEST(LimbSolve, UpperBoneAlongMinusZLandsOnTheGoal) {
   Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
   limb.limits.base_swing = {1.0471975511965976, 1.9198621771937625};
@@ -1130,10 +1130,10 @@ TEST(LimbSolve, UpperBoneAlongMinusZLandsOnTheGoal) {
   EXPECT_LE(miss.angle, 1e-12);
 }
 
-// corpus/ik_solve/crash-end-orientation-off-by-pi: a left arm folded (upper
-// 0.001, lower 0.5, goal at 0.499 on +z), so the upper bone points along -z:
-// the same cancellation made the swing quaternion ~identity where FK swings
-// by pi, and the end orientation came out pi off.
+// A left arm folded (upper 0.001, lower 0.5, goal at 0.499 on +z), so the
+// upper bone points along -z: the same cancellation would make the swing
+// quaternion ~identity where FK swings by pi, the end orientation pi off
+// (corpus/ik_solve/crash-end-orientation-off-by-pi).
 TEST(LimbSolve, FoldedLimbAlongZKeepsTheEndOrientation) {
   const Limb limb = MakeLimb(LimbKind::kLeftArm, 0.001, 0.5);
   LimbGoal goal;
@@ -1189,13 +1189,12 @@ TEST(LimbSolve, BaseSwingNextToPiLandsOnTheGoal) {
   EXPECT_EQ(failures, 0);
 }
 
-// corpus/ik_solve/crash-tiny-upper-bone-fk-miss: a right leg with an upper
-// bone of 1.04e-13 against a lower one of 0.04, an oriented effector goal at
-// full reach. The triangle's factors A = d1 + d2 - L and C = L + d1 - d2 are
-// only as large as the tiny bone but carry the rounding of the long sides, so
-// the flexion came out 0.039 rad and the angle at the base, taken from the
-// triangle of the goal distance, disagreed with it by ~eps / d1: the lower
-// bone pointed off the goal ray and FK missed by 3.4e-8 (joint_limit).
+// A right leg with an upper bone of 1.04e-13 against a lower one of 0.04,
+// an oriented effector goal at full reach. The triangle's factors A = d1 +
+// d2 - L and C = L + d1 - d2 are only as large as the tiny bone but carry
+// the rounding of the long sides: the flexion and the angle at the base
+// must agree to within that, or the lower bone points off the goal ray and
+// FK misses by ~eps / d1 (corpus/ik_solve/crash-tiny-upper-bone-fk-miss).
 TEST(LimbSolve, TinyUpperBoneAtFullReachLandsOnTheGoal) {
   Limb limb = MakeLimb(LimbKind::kRightLeg, 1.0387856152602488e-13, 0.04);
   limb.end_offset = Eigen::Vector3d(0.04, 0.04, 0.04);
@@ -1213,13 +1212,13 @@ TEST(LimbSolve, TinyUpperBoneAtFullReachLandsOnTheGoal) {
   const LimbSolution sol = Solve(limb, goal, -kPi);
   EXPECT_EQ(sol.status, LimbStatus::kJointLimit);
   const Miss miss = MissOf(limb, goal, sol);
-  EXPECT_LE(miss.position, 1e-14 * 0.109);  // the fuzzer allows 1e-9 of upper + lower + offset
+  EXPECT_LE(miss.position, 1e-14 * 0.109);  // the ik_solve fuzzer allows 1e-9 of upper + lower + offset
   EXPECT_LE(miss.angle, 1e-12);
 }
 
-// corpus/ik_solve/crash-tiny-upper-fk-miss-1.6e-9: upper 1.16e-8 against
-// lower 1.0, the goal halfway between the fold and full reach: the same
-// disagreement, FK 1.6e-9 off (reached).
+// Upper 1.16e-8 against lower 1.0, the goal halfway between the fold and
+// full reach: the same agreement, FK on the goal
+// (corpus/ik_solve/crash-tiny-upper-fk-miss-1.6e-9).
 TEST(LimbSolve, TinyUpperBoneInsideTheReachLandsOnTheGoal) {
   const Limb limb = MakeLimb(LimbKind::kLeftArm, 1.1641532185403987e-08, 0.99997579376212686);
   LimbGoal goal;
@@ -1236,8 +1235,8 @@ TEST(LimbSolve, TinyUpperBoneInsideTheReachLandsOnTheGoal) {
   EXPECT_LE(miss.angle, 1e-12);
 }
 
-// corpus/ik_solve/crash-fk-miss-1.5e-9-joint-limit: upper 3.26e-9 against
-// lower 0.361, near full reach (joint_limit): FK lands on the goal.
+// Upper 3.26e-9 against lower 0.361, near full reach (joint_limit): FK
+// lands on the goal (corpus/ik_solve/crash-fk-miss-1.5e-9-joint-limit).
 TEST(LimbSolve, TinyUpperBoneNearFullReachLandsOnTheGoal) {
   const Limb limb = MakeLimb(LimbKind::kLeftArm, 3.2596290119131163e-09, 0.36078439707886062);
   LimbGoal goal;
@@ -1302,11 +1301,10 @@ TEST(LimbSolve, TinyUpperBoneLandsOnTheGoal) {
   EXPECT_EQ(failures, 0);
 }
 
-// corpus/ik_solve/crash-subnormal-swing-axis-fk-miss: a goal at full reach
-// on -z whose x and y are subnormal (3e-320, 2.7e-318), so m = n and its
-// x-y part is subnormal too. A norm of that part keeps only a few bits (a
-// swing axis ~1e-6 off unit, (v0, v1) that much off pi); FK must land on
-// the goal.
+// A goal at full reach on -z whose x and y are subnormal (3e-320,
+// 2.7e-318), so m = n and its x-y part is subnormal too. A norm of that part
+// keeps only a few bits (a swing axis ~1e-6 off unit, (v0, v1) that much off
+// pi); FK must land on the goal (corpus/ik_solve/crash-subnormal-swing-axis-fk-miss).
 TEST(LimbSolve, FullReachGoalOnMinusZWithSubnormalXYLandsOnTheGoal) {
   const Limb limb = MakeLimb(LimbKind::kLeftArm, 0.3, 0.26);
   LimbGoal goal;
@@ -1355,9 +1353,9 @@ TEST(LimbSolve, FullReachGoalsNextToTheZAxisLandOnTheGoal) {
   EXPECT_EQ(failures, 0);
 }
 
-// corpus/ik_solve/crash-far-margin-overflow (the 120 s run after these fixes):
-// a goal of -1.66e308 on each axis is 2.9e308 m out of reach, beyond the
-// double range: the unreachable margin came out Inf. It saturates at DBL_MAX.
+// A goal of -1.66e308 on each axis is 2.9e308 m out of reach, beyond the
+// double range: the unreachable margin saturates at DBL_MAX
+// (corpus/ik_solve/crash-far-margin-overflow).
 TEST(LimbSolve, FarMarginOfAGoalNearTheDoubleRangeIsFinite) {
   const Limb limb = MakeLimb(LimbKind::kLeftLeg, 1.968627450980392, 0.36718702092002775);
   LimbGoal goal;
@@ -1369,14 +1367,13 @@ TEST(LimbSolve, FarMarginOfAGoalNearTheDoubleRangeIsFinite) {
   EXPECT_TRUE(sol.config.isZero(0.0));
 }
 
-// corpus/ik_solve/crash-swivelof-near-base-at-the-fold (and -2, the right
-// arm): bones 1.9e-9 apart, the goal 1.9e-9 from the base at the fold. Solve's
-// configuration has the swivel asked for (FK in long double gives 7e-8), but
-// FK's end, mid + lower bone, cancels to 1.9e-9 with an error ~eps: n was off
-// by 1.9e-7 rad and the mid's part normal to n, 0.74 m along n, by 1.4e-7 m
-// against its r = 3.1e-4: SwivelOf gave 4.3e-4 rad. It takes the limb plane
-// from the configuration now; what is left is n's turn of u, ~|de| / |e| over
-// n's distance from y (0.19): 1e-6.
+// Bones 1.9e-9 apart, the goal 1.9e-9 from the base at the fold. Solve's
+// configuration has the swivel asked for (FK in long double gives 7e-8),
+// but FK's end, mid + lower bone, cancels to 1.9e-9 with an error ~eps, so
+// an n taken from it is 1.9e-7 rad off. SwivelOf takes the limb plane from
+// the configuration: what is left is n's turn of u, ~|de| / |e| over n's
+// distance from y (0.19): 1e-6
+// (corpus/ik_solve/crash-swivelof-near-base-at-the-fold, -2 the right arm).
 TEST(LimbSolve, SwivelOfAGoalNearTheBaseAtTheFoldIsTheSwivelAskedFor) {
   const struct {
     LimbKind kind;
@@ -1404,8 +1401,8 @@ TEST(LimbSolve, SwivelOfAGoalNearTheBaseAtTheFoldIsTheSwivelAskedFor) {
 // bones that far apart, at random directions off the y axis and swivels.
 // Solve puts the mid joint within r of the axis, r as small as the rounding
 // of the fold allows; SwivelOf is within n's turn of u, 8 eps (upper + lower)
-// over the end's distance from y, of the swivel asked for (the fuzzer's
-// bound without its sqrt(eps) / r term).
+// over the end's distance from y, of the swivel asked for (the ik_solve
+// fuzzer's bound without its sqrt(eps) / r term).
 TEST(LimbSolve, SwivelOfGoalsNearTheBaseAtTheFoldIsTheSwivelAskedFor) {
   const std::uint64_t seed = 2105;
   std::mt19937_64 rng(seed);
@@ -1452,14 +1449,12 @@ double ConfigDistance(const LimbConfig& a, const LimbConfig& b) {
   return d;
 }
 
-// corpus/ik_solve/crash-intervals-effector-on-the-bone-axis-at-full-reach: a
-// right leg with an end offset of -2.7e-108 in x, so the effector point lies
-// on the lower bone's axis, and a position-only effector goal at full reach.
-// Eq. 4's f = (wx cos v3 + wz sin v3, wy) was (0, 0) there, and the base twist
-// came out 0 at every swivel: reached at 0.52, outside the intervals
-// ([1.047, 2.531], the plain limb's, whose twist follows the swivel). f now
-// takes the plain limb's limiting (1, 0), and the solution is the plain
-// limb's.
+// A right leg with an end offset of -2.7e-108 in x, so the effector point
+// lies on the lower bone's axis, and a position-only effector goal at full
+// reach. Eq. 4's f = (wx cos v3 + wz sin v3, wy) is (0, 0) there: it takes
+// the plain limb's limiting (1, 0), so the base twist follows the swivel and
+// the solution and its intervals ([1.047, 2.531]) are the plain limb's
+// (corpus/ik_solve/crash-intervals-effector-on-the-bone-axis-at-full-reach).
 TEST(LimbSolve, EffectorOnTheLowerBoneAxisAtFullReachSolvesAsThePlainLimb) {
   Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
   limb.end_offset = Eigen::Vector3d(-2.7249887192247843e-108, 0, 0);
@@ -1540,12 +1535,11 @@ TEST(LimbSolve, EffectorsOnTheLowerBoneAxisAtFullReachSolveAsThePlainLimb) {
   EXPECT_EQ(failures, 0);
 }
 
-// corpus/ik_solve/crash-near-unit-orientation-offset-fk-miss: an oriented
-// effector goal whose orientation has |q|^2 = 1 - 5.8e-8, unit within
-// kUnitTolerance, and a palm of 0.28 m. The end joint's goal was position -
-// q * end_offset with Eigen's q * v, which takes q as unit and stretched the
-// offset by ~5.8e-8: FK's effector (on the normalized orientation) missed by
-// 3.2e-8.
+// An oriented effector goal whose orientation has |q|^2 = 1 - 5.8e-8, unit
+// within kUnitTolerance, and a palm of 0.28 m. Eigen's q * v takes q as unit
+// and would stretch the end offset by ~5.8e-8: the end joint's goal is
+// position - q * end_offset with q normalized, as FK's effector is
+// (corpus/ik_solve/crash-near-unit-orientation-offset-fk-miss).
 TEST(LimbSolve, NearUnitOrientationWithAnEndOffsetLandsTheEffectorOnTheGoal) {
   Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
   limb.end_offset = Eigen::Vector3d(-0.19378661392111951, 9.4677001326163264e-306, 0.2);

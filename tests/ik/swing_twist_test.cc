@@ -284,9 +284,10 @@ TEST(DecomposeSwingTwist, NeverReturnsNaN) {
   }
 }
 
-// corpus/ik_swing_twist/crash-underflow-near-pi: within ~1e-150 of a swing of
-// pi, qz^2 + qw^2 underflowed to 0 while atan2(qz, qw) still gave a twist;
-// the swing was computed for twist 0, so swing * twist was 2.2 rad off q.
+// Within ~1e-150 of a swing of pi, qz^2 + qw^2 underflows to 0 while
+// atan2(qz, qw) still gives a twist: the swing must be computed for that
+// twist, so that swing * twist composes back to q
+// (corpus/ik_swing_twist/crash-underflow-near-pi).
 TEST(DecomposeSwingTwist, ComposesBackWhenTheSwingIsWithin1e150OfPi) {
   const Eigen::Quaterniond cases[] = {
       Eigen::Quaterniond(2.6e-300, -1.0, 1.8e-316, 5.2e-300),

@@ -704,19 +704,19 @@ TEST(SolveWithSearch, JointLimitMarginIsFiniteForATinySemiAxis) {
   }
 }
 
-// corpus/ik_solve/crash-intervals-drop-range-end: the default arm, a
-// position-only goal in the y-z plane where the base swing meets its limit
-// tangentially at swivel 0. Over [0, 2 pi] the set held 2 pi (the same pose)
-// but not 0, though Solve at 0 is within limits: a search starting there
-// would have skipped a valid swivel.
+// The default arm, a position-only goal in the y-z plane where the base
+// swing meets its limit tangentially at swivel 0. Over [0, 2 pi] a set that
+// holds 2 pi (the same pose) holds 0 too, where Solve is within limits, so a
+// search starting there skips no valid swivel
+// (corpus/ik_solve/crash-intervals-drop-range-end).
 TEST(ComputeSwivelIntervals, AFullTurnHoldsBothEndsWhenItHoldsOne) {
   const Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
   SwivelSearch search = DefaultSearch(LimbKind::kRightArm);
   search.min = 0;
   search.max = 2 * kPi;
   search.initial = kPi;
-  // The fuzzer's goal (found with clang), then goals in and near the y-z
-  // plane around it, where the limits are met tangentially at swivel 0.
+  // The fuzz input's goal, then goals in and near the y-z plane around it,
+  // where the limits are met tangentially at swivel 0.
   std::vector<Eigen::Vector3d> goals = {
       {2.3713714109262034e-315, -0.55875968839932855, -0.037250645893288553}};
   const uint64_t seed = 11;
@@ -745,10 +745,10 @@ TEST(ComputeSwivelIntervals, AFullTurnHoldsBothEndsWhenItHoldsOne) {
   EXPECT_GT(both, 100);  // the ends are valid often enough for the check to mean something
 }
 
-// open/ik_solve/timeout-tiny-semi-axis-scan: with a semi-axis of 1e-300 the
-// interval scan's curvature bound overflowed, no cell ever settled and every
-// one was halved down to 1e-10 rad (billions of evaluations). The scan now
-// keeps what its budget cannot settle, and stays conservative.
+// With a semi-axis of 1e-300 the interval scan's curvature bound overflows
+// and no cell settles: halving each down to 1e-10 rad would take billions of
+// evaluations. The scan keeps what its budget cannot settle, so it ends and
+// stays conservative (corpus/ik_solve/timeout-tiny-semi-axis-scan).
 TEST(ComputeSwivelIntervals, TinySemiAxesEndAndKeepEveryValidSwivel) {
   for (const double r : {1e-300, 1e-150, 1e-9}) {
     SCOPED_TRACE(r);
@@ -771,14 +771,13 @@ TEST(ComputeSwivelIntervals, TinySemiAxesEndAndKeepEveryValidSwivel) {
   }
 }
 
-// corpus/ik_solve/crash-intervals-exclude-a-valid-swivel: a limb of two equal
-// bones folded onto a goal 4e-8 from the base with the identity orientation.
-// Near phi = pi/2 the end swing is within 1e-8 of pi, where the closed form
-// of the mid twist, (M10 - M01, M00 + M11) ~ cos^2(swing / 2), is all
-// rounding: the analysis found no swivel within the mid twist's range, while
-// the solver's quaternion resolves v4 = 0 at pi/2 (valid only within ~1e-8
-// rad of it). The search with the intervals skipped the valid lattice point
-// and reported joint_limit.
+// A limb of two equal bones folded onto a goal 4e-8 from the base with the
+// identity orientation. Near phi = pi/2 the end swing is within 1e-8 of pi,
+// where the closed form of the mid twist, (M10 - M01, M00 + M11) ~
+// cos^2(swing / 2), is all rounding, while the solver's quaternion resolves
+// v4 = 0 at pi/2 (valid only within ~1e-8 rad of it). The search with the
+// intervals must keep that lattice point and reach the goal, as the one
+// without them does (corpus/ik_solve/crash-intervals-exclude-a-valid-swivel).
 TEST(SolveWithSearch, IntervalsKeepAValidSwivelWhereTheEndSwingNearsPi) {
   Limb limb = MakeLimb(LimbKind::kRightArm, 2, 2);
   limb.end_offset = Eigen::Vector3d(-0.19843750009276848, 8.9123823220541437e-313, -0.2);
@@ -813,10 +812,9 @@ TEST(SolveWithSearch, IntervalsKeepAValidSwivelWhereTheEndSwingNearsPi) {
   EXPECT_EQ(with.config, without.config);
 }
 
-// corpus/ik_solve/crash-intervals-huge-search-range: a search of the one
-// swivel -DBL_MAX. The interval scan's midpoint (lo + hi) / 2 overflowed to
-// -Inf, whose cos is NaN: kReached with no interval although Solve at
-// -DBL_MAX is within limits. Such ends are now refused (kMaxSearchSwivel).
+// Search ends beyond kMaxSearchSwivel are refused: for a search of the one
+// swivel -DBL_MAX the scan's midpoint (lo + hi) / 2 overflows to -Inf, whose
+// cos is NaN (corpus/ik_solve/crash-intervals-huge-search-range).
 TEST(ComputeSwivelIntervals, RefusesSearchEndsBeyondTheBound) {
   const Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
   LimbGoal goal;
@@ -885,13 +883,12 @@ TEST(ComputeSwivelIntervals, ConservativeNearTheBound) {
   EXPECT_GT(invalid, 0);  // the limits bind: the set has bounds to get right
 }
 
-// corpus/ik_solve/crash-intervals-bound-at-range-end (a 120 s run after the
-// fixes above): a goal at full reach whose base twist is -pi/2 - phi, on its
-// bound -pi/2 at phi = 0, and a search from min = 1e-300. Solve at 1e-300
-// rounds v2 to -pi/2 exactly (within limits), but the bound's root, computed
-// a hair below 0, fell outside the range, which was analysed before the pad:
-// the valid set [root - pad, root] was never formed and the intervals came
-// out empty. The sets are now computed over the range widened by the pad.
+// A goal at full reach whose base twist is -pi/2 - phi, on its bound -pi/2
+// at phi = 0, and a search from min = 1e-300. Solve at 1e-300 rounds v2 to
+// -pi/2 exactly (within limits), but the bound's root is computed a hair
+// below 0, outside the range: the sets are computed over the range widened
+// by the pad, so the valid set [root - pad, root] is formed
+// (corpus/ik_solve/crash-intervals-bound-at-range-end).
 TEST(ComputeSwivelIntervals, KeepAValidSetThatEndsJustOutsideTheRange) {
   const Limb limb = MakeLimb(LimbKind::kRightArm, 0.3, 0.26);
   LimbGoal goal;
@@ -909,14 +906,12 @@ TEST(ComputeSwivelIntervals, KeepAValidSetThatEndsJustOutsideTheRange) {
   EXPECT_LT(set.items[0].hi, 1e-9);
 }
 
-// corpus/ik_solve/crash-intervals-exclude-a-swivel-at-1.95 (the seeded 30 s
-// run of the test command): a right leg's goal in its x-z plane (y =
-// -2.4e-106) with v3 = pi/2 has v2 = 0 at every swivel, and 0 is the base
-// twist's lower bound. Solve's v2 and the closed form's are both rounding
-// (|v2| < 4e-16) of unrelated signs, so the bound's roots fell wherever the
-// closed form's noise crossed 0 and the set kept only [1.12, 1.57], while
-// Solve is within limits at 1.9516 and elsewhere. The twist sets now take
-// each bound kTwistSlack wider in value.
+// A right leg's goal in its x-z plane (y = -2.4e-106) with v3 = pi/2 has
+// v2 = 0 at every swivel, on the base twist's lower bound. Solve's v2 and
+// the closed form's are both rounding (|v2| < 4e-16) of unrelated signs, so
+// the bound's roots fall wherever the closed form's noise crosses 0: the
+// twist sets take each bound kTwistSlack wider in value, and keep 1.9516,
+// where Solve is within limits (corpus/ik_solve/crash-intervals-exclude-a-swivel-at-1.95).
 TEST(ComputeSwivelIntervals, KeepATwistThatRunsAlongItsBound) {
   Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
   limb.limits = {{1.0471975511965976, 1.9198621771937625},
@@ -957,12 +952,12 @@ TEST(ComputeSwivelIntervals, KeepATwistThatRunsAlongItsBound) {
   EXPECT_EQ(with.config, without.config);
 }
 
-// corpus/ik_solve/crash-twist-at-pi-intervals-change-the-answer: the goal of
-// the test above turned to x < 0, which puts v2 at pi at every swivel, on a
-// base twist range of [-pi, pi/4]. Which side of the cut atan2 gives is
-// rounding: Solve's -pi is within limits for swivels in [-2.0, -1.13], and
-// the intervals must agree, so a twist range is an arc (TwistInRange) and
-// the search answers -1.15 with and without them.
+// The goal of the test above turned to x < 0, which puts v2 at pi at every
+// swivel, on a base twist range of [-pi, pi/4]. Which side of the cut atan2
+// gives is rounding: Solve's -pi is within limits for swivels in [-2.0,
+// -1.13], and the intervals must agree, so a twist range is an arc
+// (TwistInRange) and the search answers -1.15 with and without them
+// (corpus/ik_solve/crash-twist-at-pi-intervals-change-the-answer).
 TEST(ComputeSwivelIntervals, KeepATwistOnItsBoundAtPi) {
   // And with the range's min at -1e300 (crash-twist-at-pi-whole-range-*),
   // beyond kMaxTwistAngle: a range 2 pi wide or wider holds every angle.
@@ -1011,13 +1006,14 @@ TEST(ComputeSwivelIntervals, KeepATwistOnItsBoundAtPi) {
   }
 }
 
-// corpus/ik_solve/crash-intervals-base-swing-along-its-bound: a left leg's oriented goal at exactly full reach whose
-// direction is a swing of 0.04 rad about x, and base_swing.rx = 0.04. The mid
+// A left leg's oriented goal at exactly full reach whose direction is a
+// swing of 0.04 rad about x, and base_swing.rx = 0.04. The mid
 // direction is the same at every swivel and sits on the ellipse: Solve's v0
 // is 0.04 = rx (eq. 7's left side 1), within limits for swivels in
 // [pi/3, 2pi/3], while SwingSet's closed form of G, constant over phi, is a
 // rounding above 0: the swing sets take each semi-axis kSwingSlack wider so
-// that the intervals keep those swivels.
+// that the intervals keep those swivels
+// (corpus/ik_solve/crash-intervals-base-swing-along-its-bound).
 TEST(ComputeSwivelIntervals, KeepABaseSwingThatRunsAlongItsBound) {
   Limb limb = MakeLimb(LimbKind::kLeftLeg, 0.47659301722342917, 0.040000000000000001);
   limb.limits = {{0.040000000000000001, 1.9198621771937625},
@@ -1058,12 +1054,12 @@ TEST(ComputeSwivelIntervals, KeepABaseSwingThatRunsAlongItsBound) {
   EXPECT_NEAR(set.items[0].hi, 2 * kPi / 3, 1e-9);
 }
 
-// corpus/ik_solve/crash-intervals-end-swing-along-its-bound: the same on the
-// end swing, with no unusual numbers. A
-// right leg with its default limits, the goal (0.396, 0, 0.396) at full
-// reach with the identity orientation: v6 = -0.785 = -end_swing.ry at every
-// swivel. Solve is within limits for swivels in [pi/3, 2pi/3]: the search
-// with the intervals must reach the goal as the one without them does.
+// The same on the end swing, with no unusual numbers: a right leg with its
+// default limits, the goal (0.396, 0, 0.396) at full reach with the identity
+// orientation: v6 = -0.785 = -end_swing.ry at every swivel. Solve is within
+// limits for swivels in [pi/3, 2pi/3]: the search with the intervals must
+// reach the goal as the one without them does
+// (corpus/ik_solve/crash-intervals-end-swing-along-its-bound).
 TEST(SolveWithSearch, IntervalsKeepAnEndSwingThatRunsAlongItsBound) {
   const Limb limb = MakeLimb(LimbKind::kRightLeg, 0.3, 0.26);
   LimbGoal goal;
@@ -1458,7 +1454,7 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerWithinRandomLimits) {
 }
 
 // Twists on the cut at pi, where which side atan2 gives is rounding: goals
-// whose v2 is 0 or pi at every swivel (the family of the fuzz case) and goals
+// whose v2 is 0 or pi at every swivel (the family of the test above) and goals
 // of random configurations, with twist ranges that end at -pi or pi, or cross
 // it. The search gives the same answer with the intervals as without, and
 // the intervals hold every swivel the plain solve reaches within limits.
@@ -1487,7 +1483,7 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerForTwistsAtPi) {
       // A position-only goal whose orbit circle passes through -z (the mid
       // joint at -upper z is one of its solutions), in the base x-z plane or
       // a rounding off it: v2 is then 0 at every swivel, or pi where the goal
-      // has x < 0, as in the fuzz case.
+      // has x < 0, as in KeepATwistOnItsBoundAtPi.
       if (Uniform(rng, 0, 1) < 0.5) {
         limb.limits = DefaultLimits(limb.kind);
         limb.limits.base_twist = at_pi(1.5);
@@ -1531,14 +1527,15 @@ TEST(SolveWithSearch, IntervalsChangeNoAnswerForTwistsAtPi) {
   EXPECT_GT(scanned_valid, 5000);
 }
 
-// corpus/ik_solve/crash-intervals-tiny-limb-base-swing-not-unit: a right arm
-// of bones 8.8e-159 m at full reach along z, with semi-axes of 8.9e-159 rad.
-// In metres the squares of the goal are subnormal and the orbit axis n
-// comes out 1e-10 short of unit, enough to put the mid direction past the
-// tiny ellipse: ComputeLimitSets forms n in units of upper + lower, as
-// Solve does, so the base swing set holds Solve's swing of 0 and the search
-// names the joint the plain one names. Its class: random cases scaled down
-// and up, with the same answer with and without the intervals.
+// A right arm of bones 8.8e-159 m at full reach along z, with semi-axes of
+// 8.9e-159 rad. In metres the squares of the goal are subnormal and an
+// orbit axis n formed there is 1e-10 short of unit, enough to put the mid
+// direction past the tiny ellipse: ComputeLimitSets forms n in units of
+// upper + lower, as Solve does, so the base swing set holds Solve's swing
+// of 0 and the search names the joint the plain one names
+// (corpus/ik_solve/crash-intervals-tiny-limb-base-swing-not-unit). Its
+// class: random cases scaled down and up, the same answer with and without
+// the intervals.
 TEST(SolveWithSearch, IntervalsChangeNoAnswerAtTinyAndHugeScales) {
   constexpr uint64_t kSeed = 0x7363616cULL;
   std::mt19937_64 rng(kSeed);

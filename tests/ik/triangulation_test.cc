@@ -558,10 +558,10 @@ TEST(SwingTriangulationLocate, CoherentQueriesTakeFewSteps) {
   EXPECT_LT(static_cast<double>(total) / queries, 1.5);
 }
 
-// corpus/ik_behavior/crash-sliver-barycentric: keys 2^-52 rad apart make a
-// sliver triangle with a far frame vertex; its area, computed relative to
-// that vertex, cancelled, and Locate's weights were 1.4% off (they rebuilt
-// (-0.0102, -0.0102) for the query (0, 0)).
+// Keys 2^-52 rad apart make a sliver triangle with a far frame vertex, whose
+// area computed relative to that vertex cancels: Locate's weights must still
+// rebuild the query, (0, 0), not a point 1.4% off
+// (corpus/ik_behavior/crash-sliver-barycentric).
 TEST(SwingTriangulation, LocateWeightsRebuildTheQueryOnASliverTriangle) {
   SwingTriangulation t(0x1.7ab82f9d27c6ap-1, 0x1.7ab82f9d27c68p-1);
   ASSERT_EQ(t.Insert(Eigen::Vector2d(0, 0x1p-52)).status, TriangulationStatus::kOk);
@@ -580,10 +580,10 @@ TEST(SwingTriangulation, LocateWeightsRebuildTheQueryOnASliverTriangle) {
   EXPECT_NEAR(r.barycentric.sum(), 1.0, 1e-15);
 }
 
-// open/ik_behavior/crash-subnormal-swings-insert and -not-delaunay: key
-// swings with a coordinate below 2^-250 are beyond the exact range of
-// Orient2d/InCircle; one tripped InsertAt's assertion (an abort), another
-// left a vertex inside a circumcircle. Insert and Move now refuse them.
+// Key swings with a coordinate below 2^-250 are beyond the exact range of
+// Orient2d/InCircle (an insert there can trip InsertAt's assertion or leave
+// a vertex inside a circumcircle): Insert and Move refuse them
+// (corpus/ik_behavior/crash-subnormal-swings-insert, -not-delaunay).
 TEST(SwingTriangulation, RefusesCoordinatesBeyondThePredicatesExactRange) {
   SwingTriangulation t(1.5, 1.5);
   EXPECT_EQ(t.Insert(Eigen::Vector2d(1e-80, 0.2)).status, TriangulationStatus::kInvalidInput);
@@ -607,11 +607,11 @@ TEST(SwingTriangulation, RefusesCoordinatesBeyondThePredicatesExactRange) {
   }
 }
 
-// open/ik_behavior/crash-locate-weights-off (-2, -3): near-duplicate keys
-// (2^-52 apart) make sliver triangles reaching to far vertices; a query on
-// or near the line to one of those gets determinants whose floating-point
-// error is far beyond their sum, the area, and the weights rebuilt a point
-// 10% off the query. Random slivers and queries along their long sides.
+// Near-duplicate keys (2^-52 apart) make sliver triangles reaching to far
+// vertices; a query on or near the line to one of those gets determinants
+// whose floating-point error is far beyond their sum, the area. Random
+// slivers and queries along their long sides: the weights rebuild the query
+// (corpus/ik_behavior/crash-locate-weights-off, -2, -3).
 TEST(SwingTriangulation, LocateWeightsRebuildQueriesAlongSliverTriangles) {
   const uint64_t seed = 5;
   std::mt19937_64 rng(seed);

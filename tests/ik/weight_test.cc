@@ -149,9 +149,9 @@ TEST(InterpBehavior, BlendsTheBehaviorIntoTheInitialPostureByTheWeight) {
   EXPECT_EQ(out.values(), init.values());
 }
 
-// corpus/ik_behavior/crash-weight-tiny-arm-length: with an arm length whose
-// square underflows, k d^2 / a^2 was 0 / 0 and the weight NaN. k (d / a)^2
-// is the same f_weight for every valid arm length.
+// With an arm length whose square underflows, k d^2 / a^2 is 0 / 0: the
+// weight is k (d / a)^2, the same f_weight, for every valid arm length
+// (corpus/ik_behavior/crash-weight-tiny-arm-length).
 TEST(EvaluateWeight, QuadraticIsExactForArmLengthsWhoseSquareUnderflows) {
   const double tiny = std::numeric_limits<double>::denorm_min();
   for (double a : {1e-150, 1e-170, 1e-200, 1e-300, std::numeric_limits<double>::min(), 4 * tiny}) {
@@ -172,7 +172,7 @@ TEST(EvaluateWeight, QuadraticIsExactForArmLengthsWhoseSquareUnderflows) {
     EXPECT_EQ(u, 1.0);
     EXPECT_TRUE(std::isfinite(QuadraticWeight(0.25 * a, a, 0.8)));
   }
-  // The fuzzer's input: a, k and d all the smallest subnormal, f = k (d / a)^2 = k.
+  // The fuzz input: a, k and d all the smallest subnormal, f = k (d / a)^2 = k.
   WeightFunction f;
   f.arm_length = f.k = tiny;
   double u = -1;

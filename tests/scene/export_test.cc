@@ -150,10 +150,10 @@ TEST(WriteBvh, EndSitesReadBackUnderTheirOwnNames) {
   }
 }
 
-// What a BVH reader could not read back is refused, not written as "nan"
-// (exporters fuzzer: a NaN among finite translations passed a maxCoeff
-// test, corpus/exporters/crash-bvh-nan-translation-passed-maxcoeff; a
-// frame time of 2.5e-308 s read back as 0).
+// What a BVH reader could not read back is refused, not written as "nan":
+// a NaN among finite translations (which a maxCoeff test lets through,
+// corpus/exporters/crash-bvh-nan-translation-passed-maxcoeff) and a frame
+// time of 2.5e-308 s (read back as 0).
 TEST(WriteBvh, RefusesValuesItsReadersCannotHold) {
   std::vector<JointDef> joints(2);
   joints[0].name = "root";
@@ -182,8 +182,8 @@ TEST(WriteBvh, RefusesValuesItsReadersCannotHold) {
   }
 }
 
-// A character name with a comma, quote or line break is one CSV field
-// (exporters fuzzer: "a,b" made rows of more fields than the header).
+// A character name with a comma, quote or line break is one CSV field, so
+// that every row has the header's fields.
 TEST(WriteReportCsv, QuotesNamesThatWouldSplitAField) {
   std::vector<FrameReport> report(3);
   for (int i = 0; i < 3; ++i) report[static_cast<size_t>(i)].character = i;

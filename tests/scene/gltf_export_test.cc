@@ -334,7 +334,7 @@ TEST(SaveGltf, OneFrameIsAnAnimationOfOneKey) {
 }
 
 // A rotation is its direction: one whose norm overflows (finite components,
-// one of -3.2e163: the exporters fuzzer's) is written as its unit rotation.
+// one of -3.2e163) is written as its unit rotation, not a zero quaternion.
 TEST(SaveGltf, ARotationWhoseNormOverflowsIsWrittenAsItsUnitRotation) {
   const std::string path = TempPath("reach_gltf_huge_rotation.glb");
   Motion m = RandomMotion(5, 2);
@@ -379,9 +379,9 @@ TEST(SaveGltf, RejectsNonFiniteValuesAndABadFrameTime) {
   EXPECT_THROW(SaveGltf(m, TempPath("reach_gltf_bad.glb")), std::invalid_argument);
 }
 
-// A rest pose past a float's range: the nodes cannot hold it. assimp's
-// writer failed on it with a runtime_error and an empty file
-// (exporters fuzzer: corpus/exporters/crash-rest-pose-beyond-float).
+// A rest pose past a float's range: the nodes cannot hold it, and assimp's
+// writer would fail on it with a runtime_error and an empty file: it is
+// refused first (corpus/exporters/crash-rest-pose-beyond-float).
 TEST(SaveGltf, RejectsARestPoseThatIsNotFiniteAsAFloat) {
   const std::string path = TempPath("reach_gltf_bad_rest.glb");
   fs::remove(path);

@@ -59,11 +59,11 @@ TEST(ResourceScene, EveryTaskArrivesOnItsGoalWithTheFeetPlanted) {
   }
 }
 
-// A jolt is a change of velocity within one frame: the pelvis and the head
-// jumped 4 to 23 cm in a frame when a reach started toward a key posture
-// other than p_init's or a hold ended by clearing the target. The motion
-// now stays under 2.1 cm/frame^2 at 30 fps (the tired body's head, where
-// the reach crosses key triangles).
+// A jolt is a change of velocity within one frame. In every shipped scene
+// the pelvis and the head change velocity by under 3 cm/frame^2 at 30 fps,
+// also where a reach starts toward a key posture other than p_init's, where
+// a hold ends by clearing the target and where a reach crosses key
+// triangles; and they do move.
 TEST(ResourceScene, BodyFollowsTheHandsWithoutAJolt) {
   for (const char* name : kNames) {
     const Played& p = Play(name);

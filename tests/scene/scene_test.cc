@@ -212,8 +212,8 @@ TEST(DescribeBehavior, EngineDefaultBehaviorSurvivesTheXmlRoundTrip) {
   }
 }
 
-// resources/behaviors/normal.xml was written from the engine's default: its
-// keys sit at the same swings.
+// resources/behaviors/normal.xml is the engine's default behavior as a
+// file: its keys sit at the same swings.
 TEST(BuildBehavior, NormalBehaviorFileHasTheEngineDefaultKeySwings) {
   const Scene s = LoadScene(kScenes + "/figure11.xml");
   const BodyBehavior& fromfile = *s.characters[0].setup.behaviors[0];
