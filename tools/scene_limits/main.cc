@@ -6,7 +6,8 @@
 // when the scene is refused). A case passes when that takes at most
 // --seconds (60) and --memory-mib (2048) of peak resident memory, and the
 // scene is played or refused as the case expects (a refusal with its
-// message). A tool, not a unit test; ctest runs every case (about 90 s).
+// message). A tool, not a unit test; ctest runs every case with no other
+// test beside it (RUN_SERIAL), since it measures time and memory.
 //
 //   reach_scene_limits --reach PATH [--dir DIR] [--only NAME[,NAME...]]
 //                      [--seconds S] [--memory-mib M] [--list]
@@ -78,8 +79,8 @@ std::string Num(double v) {
   return b;
 }
 
-// The assimp-testmodels files that load as meshes, slowest first (read
-// through `reach run` one by one on the CI machine kind: 0.8 to 9 s each).
+// The assimp-testmodels files that load as meshes, slowest to read first
+// (each read alone through `reach run` on the CI machine kind).
 const char* const kSlowModels[] = {
     "BLEND/SuzanneSubdiv_252.blend", "BLEND/yxa_1.blend", "AC/sample_subdiv.ac", "IFC/AC14-FZK-Haus.ifc",
     "BLEND/plane_2_textures_2_texcoords_279.blend", "FBX/phong_cube.fbx", "AC/SphereWithLightUvScaling4X.ac",
