@@ -155,6 +155,23 @@ std::vector<GltfProp> ExportedProps(const Scene& scene) {
     for (int k = 0; k < 3; ++k) prop.base_color[k] = std::pow(static_cast<double>(srgb[k]), 2.2);
     out.push_back(std::move(prop));
   }
+  // The physics bodies: a static one where it is, the others moved by the
+  // sink to where the run had them at every frame (GltfProp::body).
+  for (size_t i = 0; i < scene.bodies.size(); ++i) {
+    const SceneBody& b = scene.bodies[i];
+    const MeshData mesh = BodyMesh(b);
+    const bool fixed = b.desc.motion == MotionType::kStatic;
+    const Eigen::Isometry3d pose = fixed ? b.desc.pose_ws : Eigen::Isometry3d::Identity();
+    GltfProp prop;
+    prop.name = b.name;
+    for (const Eigen::Vector3d& v : mesh.positions) prop.vertices.push_back(pose * v);
+    for (const Eigen::Vector3d& n : mesh.normals) prop.normals.push_back(pose.linear() * n);
+    prop.indices = mesh.indices;
+    const Eigen::Vector3f srgb = Rgb(kBodyColor[static_cast<int>(b.desc.motion)]);
+    for (int k = 0; k < 3; ++k) prop.base_color[k] = std::pow(static_cast<double>(srgb[k]), 2.2);
+    if (!fixed) prop.body = static_cast<int>(i);
+    out.push_back(std::move(prop));
+  }
   return out;
 }
 

@@ -42,8 +42,9 @@ void CharacterBounds(const SceneRun& run, int character, Eigen::Vector3d* lo_ws,
 // skeleton (for the glTF export): the imported meshes, or the body parts as
 // capsules and boxes when it has none (the built-in character).
 std::vector<std::vector<SkinnedMesh>> ExportedSkins(const Scene& scene);
-// The scene's obstacles as the view draws them, in world space, for the
-// glTF export beside each character.
+// The scene's obstacles and physics bodies as the view draws them, for the
+// glTF export beside each character: obstacles and static bodies in world
+// space, the other bodies moving as the run moves them (GltfProp::body).
 std::vector<GltfProp> ExportedProps(const Scene& scene);
 
 class SceneView {

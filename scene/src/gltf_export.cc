@@ -112,8 +112,14 @@ void CheckMesh(const SkinnedMesh& m, int joints) {
     throw std::invalid_argument(what + "the base colour is not finite");
 }
 
-void CheckProp(const GltfProp& p) {
+void CheckProp(const GltfProp& p, size_t frames) {
   const std::string what = "glTF export: prop '" + p.name + "': ";
+  if (!p.poses.empty() && p.poses.size() != frames)
+    throw std::invalid_argument(what + "has " + std::to_string(p.poses.size()) + " poses for " +
+                                std::to_string(frames) + " frames");
+  for (const Eigen::Isometry3d& pose : p.poses)
+    if (!FiniteFloat(Eigen::Vector3d(pose.translation())) || !pose.linear().allFinite())
+      throw std::invalid_argument(what + "a pose is not finite");
   if (p.vertices.empty() || p.indices.empty() || p.indices.size() % 3 != 0)
     throw std::invalid_argument(what + "needs vertices and whole triangles");
   if (!p.normals.empty() && p.normals.size() != p.vertices.size())
@@ -287,14 +293,15 @@ struct Content {
   // One mesh of one primitive, and its node. -1: no such accessor.
   struct Primitive {
     std::string name;
-    int skin = -1;  // -1: a static prop
+    int skin = -1;  // -1: a prop
+    const std::vector<Eigen::Isometry3d>* poses = nullptr;  // a moving prop's, by frame
     int position = 0, normal = -1, uv = -1, joints = -1, weights = -1, indices = 0, material = 0;
   };
   std::vector<Primitive> primitives;
   std::vector<MaterialRecord> materials;
   std::vector<ImageRecord> images;
   struct Channel {
-    int joint = 0;
+    int node = 0;  // a joint's, or a moving prop's
     bool rotation = false;
     int output = 0;
   };
@@ -343,7 +350,29 @@ void AddProp(const GltfProp& prop, Document* doc, Content* content) {
   p.indices = doc->AddInts(indices.data(), indices.size() * sizeof(uint32_t), kUnsignedInt, indices.size(), "SCALAR",
                            kElementArrayBuffer);
   p.material = AddMaterial({prop.name, prop.base_color, -1}, content);
+  if (!prop.poses.empty()) p.poses = &prop.poses;
   content->primitives.push_back(std::move(p));
+}
+
+// The node of a mesh: after the joints', one per primitive.
+int MeshNode(const Skeleton& s, size_t primitive) { return s.joint_count() + static_cast<int>(primitive); }
+
+// A translation and a rotation channel for each moving prop's node.
+void AddPropAnimation(const Motion& motion, Document* doc, Content* content) {
+  for (size_t i = 0; i < content->primitives.size(); ++i) {
+    const std::vector<Eigen::Isometry3d>* poses = content->primitives[i].poses;
+    if (poses == nullptr) continue;
+    std::vector<float> moves, turns;
+    Eigen::Vector4f previous;
+    for (size_t k = 0; k < poses->size(); ++k) {
+      PushVector((*poses)[k].translation(), &moves);
+      previous = FloatQuaternion(Eigen::Quaterniond((*poses)[k].linear()), k == 0 ? nullptr : &previous);
+      turns.insert(turns.end(), previous.data(), previous.data() + 4);
+    }
+    const int node = MeshNode(*motion.skeleton, i);
+    content->channels.push_back({node, false, doc->AddFloats(moves, 3, "VEC3", 0, false)});
+    content->channels.push_back({node, true, doc->AddFloats(turns, 4, "VEC4", 0, false)});
+  }
 }
 
 void AddMesh(const SkinnedMesh& m, int skin, Document* doc, Content* content) {
@@ -470,11 +499,25 @@ void WriteNodes(const Motion& motion, const Content& content, json::Writer* w) {
     w->EndObject();
   }
   // One node per mesh at the scene's root, without a transform (a skinned
-  // mesh follows its joints only; props are in world space).
+  // mesh follows its joints only; a static prop is in world space; a moving
+  // prop's node has its first pose, and the animation moves it).
   for (size_t i = 0; i < content.primitives.size(); ++i) {
     w->BeginObject();
     w->Field("name", content.primitives[i].name);
     w->Field("mesh", static_cast<int>(i));
+    if (content.primitives[i].poses != nullptr) {
+      // A moving prop: its first frame's pose (the animation moves it).
+      const Eigen::Isometry3d& pose = content.primitives[i].poses->front();
+      w->Key("translation");
+      w->BeginArray();
+      for (int k = 0; k < 3; ++k) w->Number(pose.translation()[k]);
+      w->EndArray();
+      const Eigen::Quaterniond q = Unit(Eigen::Quaterniond(pose.linear()));
+      w->Key("rotation");
+      w->BeginArray();
+      for (const double c : {q.x(), q.y(), q.z(), q.w()}) w->Number(c);
+      w->EndArray();
+    }
     if (content.primitives[i].skin >= 0) w->Field("skin", content.primitives[i].skin);
     w->EndObject();
   }
@@ -597,7 +640,7 @@ void WriteSkinsAndAnimation(const Motion& motion, const Content& content, json::
     w->Field("sampler", static_cast<int>(i));
     w->Key("target");
     w->BeginObject();
-    w->Field("node", content.channels[i].joint);
+    w->Field("node", content.channels[i].node);
     w->Field("path", content.channels[i].rotation ? "rotation" : "translation");
     w->EndObject();
     w->EndObject();
@@ -733,7 +776,7 @@ void SaveGltf(const Motion& motion, const std::string& path, std::span<const Ski
   CheckMotion(motion);
   const Skeleton& s = *motion.skeleton;
   for (const SkinnedMesh& m : meshes) CheckMesh(m, s.joint_count());
-  for (const GltfProp& p : props) CheckProp(p);
+  for (const GltfProp& p : props) CheckProp(p, motion.frames.size());
   if (s.joint_count() > 65535) throw std::invalid_argument("glTF export: more than 65535 joints");
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw std::runtime_error("glTF export: cannot write " + path + ": a directory");
@@ -746,6 +789,7 @@ void SaveGltf(const Motion& motion, const std::string& path, std::span<const Ski
     for (const size_t m : content.skins[k].meshes) AddMesh(meshes[m], static_cast<int>(k), &doc, &content);
   for (const GltfProp& p : props) AddProp(p, &doc, &content);
   AddAnimation(motion, &doc, &content);
+  AddPropAnimation(motion, &doc, &content);
 
   if (container == Container::kGlb) {
     WriteFileAtomically(path, Glb(WriteJson(motion, content, doc, ""), doc.bin));

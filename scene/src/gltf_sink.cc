@@ -13,6 +13,25 @@ class GltfSink : public sink::FileSink {
     Labelled([&] { CheckGltfPath(target_.path); });
     FileSink::Begin(scene, frames);
     scene_ = &scene;
+    for (GltfProp& p : props_) {
+      if (p.body < 0) continue;
+      if (static_cast<size_t>(p.body) >= scene.bodies.size())
+        throw std::invalid_argument("glTF export: prop '" + p.name + "' names body " + std::to_string(p.body) +
+                                    " of " + std::to_string(scene.bodies.size()));
+      p.poses.clear();
+      p.poses.reserve(static_cast<size_t>(frames));
+    }
+  }
+
+  // A body prop's pose now (where the scene starts it without physics).
+  void Frame(const RecordedFrame& frame) override {
+    for (GltfProp& p : props_) {
+      if (p.body < 0) continue;
+      BodyState state;
+      const PhysicsWorld* physics = frame.run->physics();
+      const bool known = physics != nullptr && physics->GetState(frame.run->body(p.body), &state) == PhysicsStatus::kOk;
+      p.poses.push_back(known ? state.pose_ws : scene_->bodies[static_cast<size_t>(p.body)].desc.pose_ws);
+    }
   }
 
   std::vector<std::string> Finish(const SceneRecording& rec) override {

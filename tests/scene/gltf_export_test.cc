@@ -310,6 +310,45 @@ TEST(SaveGltf, PropsAreStaticMeshesBesideTheSkeleton) {
   }
 }
 
+// A moving prop (a physics body) is a mesh in its own frame on a node that
+// the animation moves: assimp reads its node's channel with the pose of
+// every frame.
+TEST(SaveGltf, AMovingPropIsAnimatedOnItsNode) {
+  const std::string path = TempPath("reach_gltf_moving_prop.glb");
+  const Motion motion = RandomMotion(9, 5);
+  GltfProp crate = Box("crate");
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (size_t k = 0; k < motion.frames.size(); ++k) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    pose.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    crate.poses.push_back(pose);
+  }
+  SaveGltf(motion, path, {}, std::vector<GltfProp>{Box("table"), crate});
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, 0);
+  fs::remove(path);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  ASSERT_EQ(scene->mNumAnimations, 1u);
+  const aiAnimation& a = *scene->mAnimations[0];
+  const aiNodeAnim* channel = nullptr;
+  for (unsigned c = 0; c < a.mNumChannels; ++c) {
+    EXPECT_STRNE(a.mChannels[c]->mNodeName.C_Str(), "table");  // a static prop does not move
+    if (std::string(a.mChannels[c]->mNodeName.C_Str()) == "crate") channel = a.mChannels[c];
+  }
+  ASSERT_NE(channel, nullptr);
+  ASSERT_EQ(channel->mNumPositionKeys, crate.poses.size());
+  ASSERT_EQ(channel->mNumRotationKeys, crate.poses.size());
+  for (size_t k = 0; k < crate.poses.size(); ++k) {
+    const aiVector3D& t = channel->mPositionKeys[k].mValue;
+    EXPECT_LT((Eigen::Vector3d(t.x, t.y, t.z) - crate.poses[k].translation()).norm(), 1e-6) << k;
+    const aiQuaternion& q = channel->mRotationKeys[k].mValue;
+    const Eigen::Quaterniond back(q.w, q.x, q.y, q.z), want(crate.poses[k].linear());
+    EXPECT_LT(back.angularDistance(want), 1e-6) << k;
+  }
+}
+
 TEST(SaveGltf, RejectsPropsThatDoNotHold) {
   const Motion m = RandomMotion(8, 2);
   const std::string path = TempPath("reach_gltf_bad_prop.glb");
@@ -323,6 +362,13 @@ TEST(SaveGltf, RejectsPropsThatDoNotHold) {
   EXPECT_THROW(SaveGltf(m, path, {}, std::vector<GltfProp>{bad}), std::invalid_argument);
   bad = Box("b");
   bad.vertices[2].y() = std::nan("");
+  EXPECT_THROW(SaveGltf(m, path, {}, std::vector<GltfProp>{bad}), std::invalid_argument);
+  // A moving prop has one finite pose per frame.
+  bad = Box("b");
+  bad.poses.resize(m.frames.size() + 1, Eigen::Isometry3d::Identity());
+  EXPECT_THROW(SaveGltf(m, path, {}, std::vector<GltfProp>{bad}), std::invalid_argument);
+  bad.poses.resize(m.frames.size());
+  bad.poses[1].translation().x() = std::nan("");
   EXPECT_THROW(SaveGltf(m, path, {}, std::vector<GltfProp>{bad}), std::invalid_argument);
   EXPECT_FALSE(fs::exists(path));
 }

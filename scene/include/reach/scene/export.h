@@ -58,6 +58,13 @@ struct GltfProp {
   std::vector<Eigen::Vector3d> normals;   // one per vertex, or none (faceted)
   std::vector<int> indices;               // three per triangle
   Eigen::Vector4d base_color = Eigen::Vector4d(0.6, 0.6, 0.6, 1);  // linear RGBA
+  // A prop that moves: its pose in the world at each frame of the motion
+  // (vertices and normals are then in its own frame), animated on its node.
+  // Empty: static, vertices in the world.
+  std::vector<Eigen::Isometry3d> poses;
+  // For the glTF sink (MakeGltfSink): the scene's body (Scene::bodies) whose
+  // pose it records into `poses` at every frame of the run; -1: none.
+  int body = -1;
 };
 
 // glTF 2.0 of the motion and the meshes skinned to it (a character's
@@ -81,7 +88,8 @@ struct GltfProp {
 //   whose rotation does, the root always with both. Values as Pose::local
 //   (the recorded roots carry the placement);
 // - each prop as a mesh of its own on a root node, with a material of its
-//   base colour (double-sided: obstacles' winding is unknown).
+//   base colour (double-sided: obstacles' winding is unknown); a moving
+//   prop's node has a translation and a rotation channel in "motion".
 // Values are stored as floats. The extension picks the container (any
 // case): ".glb" one binary file, ".gltf" the JSON with its buffer in
 // "<stem>.bin" beside it. A file is written whole or not at all.
@@ -91,7 +99,7 @@ struct GltfProp {
 // not finite as floats, key times that are not distinct as floats, a
 // skeleton with more than one root, or a mesh or prop whose arrays
 // disagree, whose indices or influences point nowhere or whose vertex has no
-// weight; std::runtime_error when the file
+// weight, or a moving prop without one finite pose per frame; std::runtime_error when the file
 // cannot be written (the directory must exist).
 void SaveGltf(const Motion& motion, const std::string& path, std::span<const SkinnedMesh> meshes = {},
               std::span<const GltfProp> props = {});
