@@ -90,17 +90,45 @@ void SetHandMeets(CollisionWorld& collision, const CharacterComponent& cc, const
   }
 }
 
+// Whether the parts of the hand meet `part` of the same body (self pairs).
+void SetHandMeetsPart(CollisionWorld& collision, const CharacterComponent& cc, const ReachComponent& rc,
+                      Hand hand, int part, bool meets) {
+  const Skeleton& sk = cc.character->skeleton();
+  const int end = cc.character->limb(ArmOf(hand)).end;
+  const int parts = collision.PartCount(rc.body);
+  for (int p = 0; p < parts; ++p) {
+    int bone = collision.PartBone(rc.body, p);
+    while (bone >= 0 && bone != end) bone = sk.parent(bone);
+    if (bone != end || p == part) continue;
+    // Only pairs the filter tests are turned off, and only those turned off come back.
+    const SelfPairState was = collision.SelfPair(rc.body, p, part);
+    if (meets ? was == SelfPairState::kDisabledByUser : was == SelfPairState::kTested)
+      static_cast<void>(collision.SetSelfPairEnabled(rc.body, p, part, meets));
+  }
+}
+
+Hand OtherHand(Hand h) { return h == Hand::kRight ? Hand::kLeft : Hand::kRight; }
+
 // The hand touches the body it rides on or holds without a contact, in the
 // reach's queries and in the simulation (it does not push it away). Let go,
-// it meets the body again once kClear away from it.
+// it meets the body again once kClear away from it. A body the other hand
+// holds is a part of the arm: the hand skips that part instead.
 constexpr double kClear = 0.15;  // m, from the hand to the body's origin
 void UpdateTouching(PhysicsWorld& physics, const CharacterComponent& cc, ReachComponent& rc, Hand which) {
   ReachHand& hand = rc.hands[which];
   if (!rc.body.valid()) return;
   CollisionWorld& collision = physics.collision();
-  const PhysicsBodyId want = hand.held.valid() ? hand.held
+  const PhysicsBodyId want = hand.held.valid()          ? hand.held
+                             : hand.follows.valid()     ? hand.follows
                              : hand.active && hand.riding ? hand.target.body
                                                           : PhysicsBodyId{};
+  const ReachHand& other = rc.hands[OtherHand(which)];
+  const int part = want.valid() && other.held == want ? other.held_part : -1;
+  if (hand.touching_part != part) {
+    if (hand.touching_part >= 0) SetHandMeetsPart(collision, cc, rc, which, hand.touching_part, true);
+    if (part >= 0) SetHandMeetsPart(collision, cc, rc, which, part, false);
+    hand.touching_part = part;
+  }
   if (hand.touching_body == want) return;
   if (hand.touching_body.valid()) {
     BodyState s;
@@ -130,6 +158,12 @@ void ForEachHand(World& world, F&& f) {
   }
 }
 
+// The hand's bone, world.
+Isometry3d BoneWorld(const CharacterComponent& cc, Hand hand) {
+  const int bone = cc.character->limb(ArmOf(hand)).end;
+  return cc.model_to_world.ToIsometry() * cc.pose.model[static_cast<size_t>(bone)].ToIsometry();
+}
+
 // The hands' targets on bodies where the bodies are now, and what the hands
 // may touch. Returns how many hands lost their target body and were
 // released.
@@ -142,16 +176,18 @@ int FollowBodies(World& world, PhysicsWorld& physics, double dt) {
       engine_detail::ReleaseTarget(rc, h);
       ++released;
     }
+    if (hand.follows.valid() && !physics.Contains(hand.follows)) hand.follows = {};
+    if (hand.follows.valid()) {
+      // Where the lead hand left the grasp frame; the tick moves it exactly
+      // with the lead's solve (SolveArms).
+      const Isometry3d g = BoneWorld(*cc, OtherHand(h)) * hand.follow_in_lead;
+      hand.target.position_ws = g.translation();
+      hand.target.orientation_ws = Quaterniond(g.linear()).normalized();
+    }
     UpdateTouching(physics, *cc, rc, h);
     UpdateSupports(physics.collision(), rc, hand);
   });
   return released;
-}
-
-// The hand's bone, world.
-Isometry3d BoneWorld(const CharacterComponent& cc, Hand hand) {
-  const int bone = cc.character->limb(ArmOf(hand)).end;
-  return cc.model_to_world.ToIsometry() * cc.pose.model[static_cast<size_t>(bone)].ToIsometry();
 }
 
 bool HeldByAnyone(World& world, PhysicsBodyId body) {
@@ -203,11 +239,26 @@ GraspStatus Grasp(World& world, Entity entity, Hand which, PhysicsWorld& physics
   if (physics.GetState(body, &s) != PhysicsStatus::kOk) return GraspStatus::kStaleBody;
   if (s.motion == MotionType::kStatic) return GraspStatus::kWrongMotion;
   ReachHand& h = rc->hands[which];
-  if (h.held.valid() || HeldByAnyone(world, body)) return GraspStatus::kBusy;
+  const ReachHand& other = rc->hands[OtherHand(which)];
+  const bool second = other.held == body;  // the other hand holds it: a two-hand carry
+  if (h.held.valid() || h.follows.valid() || (!second && HeldByAnyone(world, body)) || other.follows == body)
+    return GraspStatus::kBusy;
   if (physics.mass(body) > rc->settings.max_grasp_mass) return GraspStatus::kTooHeavy;
   if (!h.active || !h.riding || h.target.body != body || !h.ride_known || !h.has_prev ||
       (h.achieved_ws.position - h.ride_ws.position).norm() > rc->settings.grasp_reach) {
     return GraspStatus::kNotThere;
+  }
+  if (second) {
+    // This hand's end frame rides on the other hand's bone from now on.
+    const Isometry3d hand_ws = Eigen::Translation3d(h.achieved_ws.position) * h.achieved_ws.orientation;
+    h.follows = body;
+    h.follow_in_lead = BoneWorld(*cc, OtherHand(which)).inverse() * hand_ws;
+    HandTarget here;
+    here.position_ws = h.achieved_ws.position;
+    here.orientation_ws = h.achieved_ws.orientation;
+    here.animate = false;
+    static_cast<void>(engine_detail::StartTarget(*cc, *rc, which, here));  // finite: the hand's own
+    return GraspStatus::kOk;
   }
   const int bone = cc->character->limb(ArmOf(which)).end;
   const Isometry3d in_bone = BoneWorld(*cc, which).inverse() * s.pose_ws;
@@ -245,9 +296,17 @@ GraspStatus ReleaseGrasp(World& world, Entity entity, Hand which, PhysicsWorld& 
   ReachComponent* rc = world.Get<ReachComponent>(entity);
   if (rc == nullptr || world.Get<CharacterComponent>(entity) == nullptr) return GraspStatus::kStaleEntity;
   ReachHand& h = rc->hands[which];
+  if (h.follows.valid()) {
+    // The second hand of a carry lets go; the lead hand still carries it.
+    h.follows = {};
+    return GraspStatus::kOk;
+  }
   if (!h.held.valid()) return GraspStatus::kNotHeld;
   const PhysicsBodyId body = h.held;
   h.held = {};
+  // The lead hand lets go: the second hand with it.
+  ReachHand& other = rc->hands[OtherHand(which)];
+  if (other.follows == body) other.follows = {};
   for (ObstacleId& o : h.supports) {
     if (o.valid()) static_cast<void>(physics.collision().SetObstaclePairEnabled(rc->body, h.held_part, o, true));
     o = {};
@@ -268,7 +327,9 @@ GraspStatus ReleaseGrasp(World& world, Entity entity, Hand which, PhysicsWorld& 
 
 PhysicsBodyId HeldBody(const World& world, Entity entity, Hand hand) {
   const ReachComponent* rc = world.Get<ReachComponent>(entity);
-  return rc == nullptr ? PhysicsBodyId{} : rc->hands[hand].held;
+  if (rc == nullptr) return {};
+  const ReachHand& h = rc->hands[hand];
+  return h.held.valid() ? h.held : h.follows;
 }
 
 PhysicsTickResult TickWithPhysics(World& world, PhysicsWorld& physics, const TickOptions& options) {

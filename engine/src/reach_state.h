@@ -93,6 +93,14 @@ struct ReachHand {
   // platform): its part skips them until it is off them.
   int held_part = -1;
   std::array<ObstacleId, 4> supports{};
+  // Grasp of a body the other hand holds (a two-hand carry): the body this
+  // hand holds too, and the hand's end frame in the other (lead) hand's
+  // bone. Each tick the hand's goal is that frame where the lead hand's bone
+  // is after its solve: the lead carries the body, this hand follows it.
+  PhysicsBodyId follows;
+  Eigen::Isometry3d follow_in_lead = Eigen::Isometry3d::Identity();
+  // The other hand's held part this hand's parts skip (self pairs), -1 none.
+  int touching_part = -1;
 
   // This tick's goal, world (position, velocity, acceleration, orientation,
   // angular velocity), the wrist of a position-only goal, and the goal in

@@ -13,6 +13,7 @@
 namespace reach::engine_detail {
 namespace {
 
+using Eigen::Quaterniond;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 using Clock = std::chrono::steady_clock;
@@ -365,13 +366,33 @@ void MeasureRemaining(const ReachComponent& rc, ReachOutcome* out) {
   }
 }
 
+// A hand that holds the body the other hand carries: its goal is its end
+// frame on the lead hand's bone where the lead's solve put it this tick.
+void FollowLead(const CharacterComponent& cc, ReachComponent& rc, Hand h, double dt) {
+  ReachHand& hand = rc.hands[h];
+  const int bone = cc.character->limb(ArmOf(h == Hand::kRight ? Hand::kLeft : Hand::kRight)).end;
+  const Eigen::Isometry3d g = cc.model_to_world.ToIsometry() * cc.pose.model[static_cast<size_t>(bone)].ToIsometry() *
+                              hand.follow_in_lead;
+  const Vector3d p = g.translation();
+  if (dt > 0) hand.goal_ws.velocity = (p - hand.goal_ws.position) / dt;
+  hand.goal_ws.position = p;
+  hand.goal_ws.orientation = Quaterniond(g.linear()).normalized();
+  const Transform world_to_model = cc.model_to_world.Inverse();
+  hand.goal_ms = world_to_model * p;
+  hand.goal_orientation_ms = (world_to_model.rotation * hand.goal_ws.orientation).normalized();
+  hand.goal_valid = IsFinite(hand.goal_ms) && IsUnit(hand.goal_orientation_ms);
+}
+
 // Step 4: each reaching arm by analytical IK with continuity (reach_arm.cc),
 // the validity predicate being joint limits plus the collision world.
 void SolveArms(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* collision,
                const Behaving& b, double dt, ReachOutcome* out) {
   const Character& ch = *cc.character;
   const bool use_collision = collision != nullptr && rc.body.valid();
-  for (int h = 0; h < 2; ++h) {
+  // The second hand of a two-hand carry after the lead.
+  const bool left_first = rc.hands[0].follows.valid();
+  for (int i = 0; i < 2; ++i) {
+    const int h = left_first ? 1 - i : i;
     ReachHand& hand = rc.hands[h];
     LimbOutcome& ao = out->arms[h];
     const LimbAdapter& arm = ch.limb(ArmOf(static_cast<Hand>(h)));
@@ -383,10 +404,11 @@ void SolveArms(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* colli
         if (use_collision) free = predicate;
         ReleaseArm(cc, rc, h, dt, free, &cc.pose);
         ao.part = ao.other = {};
-        if (use_collision && h == 0) SyncBones(cc, rc, *collision);
+        if (use_collision && i == 0) SyncBones(cc, rc, *collision);
       }
       continue;
     }
+    if (hand.follows.valid()) FollowLead(cc, rc, static_cast<Hand>(h), dt);
     ArmTick t;
     t.character = &ch;
     t.arm = &arm;
@@ -417,7 +439,7 @@ void SolveArms(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* colli
     } else {
       hand.speed = 1;
     }
-    if (use_collision && h == 0 && b.reaching[1]) SyncBones(cc, rc, *collision);
+    if (use_collision && i == 0 && b.reaching[1 - h]) SyncBones(cc, rc, *collision);
   }
   if (use_collision) SyncBones(cc, rc, *collision);
 }

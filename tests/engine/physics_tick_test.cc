@@ -294,6 +294,98 @@ TEST(Grasp, AHeldBodyFollowsItsHandThenSettlesWhereItIsLetGo) {
   }
 }
 
+// A tray taken by both hands: the right hand carries it, the left one
+// follows its own grasp frame on it. Both hands stay on their grasp frames
+// every tick of the carry (to 1e-9 m and rad); the left lets go and the
+// right still carries it; the right lets go, the left with it, and the tray
+// falls back to the table.
+TEST(Grasp, TwoHandsCarryOneBodyEachOnItsGraspFrame) {
+  TableScene t;
+  MakeTableScene(&t);
+  PhysicsWorld& physics = *t.physics;
+  PhysicsBodyDesc tray;
+  tray.name = "tray";
+  tray.mass = 1.0;
+  tray.shape.half_extents = Vector3d(0.16, 0.03, 0.08);
+  tray.pose_ws = At(Vector3d(0, kTableTop + 0.03, 0.48));
+  const PhysicsBodyId body = physics.AddBody(tray).id;
+  ASSERT_TRUE(body.valid());
+  ASSERT_EQ(physics.RemoveBody(t.box), PhysicsStatus::kOk);
+  const Vector3d side[2] = {Vector3d(-0.18, 0.03, 0), Vector3d(0.18, 0.03, 0)};  // right, left
+  for (const Hand h : kHands) {
+    HandTarget above;
+    above.position_ws = tray.pose_ws * (side[static_cast<int>(h)] + Vector3d(0, 0.15, 0));
+    above.has_orientation = false;
+    ASSERT_EQ(SetReachTarget(t.world, t.e, h, above), TargetStatus::kOk);
+  }
+  for (int k = 0; k < 60; ++k) (void)TickWithPhysics(t.world, physics, TickOptions{});
+  for (const Hand h : kHands)
+    ASSERT_EQ(SetReachTarget(t.world, t.e, h, OnTheBox(body, side[static_cast<int>(h)])), TargetStatus::kOk);
+  bool there = false;
+  for (int k = 0; k < 180 && !there; ++k) {
+    (void)TickWithPhysics(t.world, physics, TickOptions{});
+    const ReachOutcome& o = *GetOutcome(t.world, t.e);
+    there = o.arms[0].ok() && o.arms[1].ok() && o.arms[0].remaining < 1e-3 && o.arms[1].remaining < 1e-3;
+  }
+  ASSERT_TRUE(there);
+  ASSERT_EQ(Grasp(t.world, t.e, Hand::kRight, physics, body), GraspStatus::kOk);
+  ASSERT_EQ(Grasp(t.world, t.e, Hand::kLeft, physics, body), GraspStatus::kOk);
+  EXPECT_EQ(Grasp(t.world, t.e, Hand::kLeft, physics, body), GraspStatus::kBusy);
+  EXPECT_EQ(HeldBody(t.world, t.e, Hand::kLeft), body);
+  // Each hand's end frame in the tray's frame, as taken.
+  BodyState s;
+  ASSERT_EQ(physics.GetState(body, &s), PhysicsStatus::kOk);
+  auto hand_in_body = [&](Hand h) {
+    const std::optional<LimbEnd> end = GetHandWorld(t.world, t.e, h);
+    return Isometry3d(s.pose_ws.inverse() * (Eigen::Translation3d(end->effector) * end->orientation));
+  };
+  const Isometry3d grip[2] = {hand_in_body(Hand::kRight), hand_in_body(Hand::kLeft)};
+  HandTarget lift;
+  lift.position_ws = GetHandWorld(t.world, t.e, Hand::kRight)->effector + Vector3d(0, 0.15, -0.06);
+  lift.has_orientation = false;
+  lift.duration = 0.8;
+  ASSERT_EQ(SetReachTarget(t.world, t.e, Hand::kRight, lift), TargetStatus::kOk);
+  double worst = 0, turned = 0;
+  const Vector3d start = s.pose_ws.translation();
+  for (int k = 0; k < 60; ++k) {
+    ASSERT_EQ(TickWithPhysics(t.world, physics, TickOptions{}).dropped, 0);
+    ASSERT_EQ(physics.GetState(body, &s), PhysicsStatus::kOk);
+    for (const Hand h : kHands) {
+      const Isometry3d now = hand_in_body(h);
+      worst = std::max(worst, (now.translation() - grip[static_cast<int>(h)].translation()).norm());
+      turned = std::max(turned, Eigen::AngleAxisd(Eigen::Matrix3d(now.linear().transpose() *
+                                                                   grip[static_cast<int>(h)].linear())).angle());
+      EXPECT_EQ(GetOutcome(t.world, t.e)->arms[h].status, LimbStatus::kReached) << "tick " << k << " hand " << int(h);
+    }
+  }
+  // Exactly: the second hand's goal is its frame where the lead's solve put the tray.
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(turned, 1e-9);
+  EXPECT_GT((s.pose_ws.translation() - start).norm(), 0.1);  // it was carried
+  // The left lets go: the right still carries it.
+  ASSERT_EQ(ReleaseGrasp(t.world, t.e, Hand::kLeft, physics), GraspStatus::kOk);
+  EXPECT_FALSE(HeldBody(t.world, t.e, Hand::kLeft).valid());
+  EXPECT_EQ(HeldBody(t.world, t.e, Hand::kRight), body);
+  ASSERT_EQ(physics.GetState(body, &s), PhysicsStatus::kOk);
+  EXPECT_EQ(s.motion, MotionType::kKinematic);
+  // Taken again by the left, then the right lets go: both let go, and the
+  // tray falls back to the table.
+  ASSERT_EQ(SetReachTarget(t.world, t.e, Hand::kLeft, OnTheBox(body, grip[1].translation())), TargetStatus::kOk);
+  GraspStatus again = GraspStatus::kNotThere;
+  for (int k = 0; k < 120 && again == GraspStatus::kNotThere; ++k) {
+    (void)TickWithPhysics(t.world, physics, TickOptions{});
+    again = Grasp(t.world, t.e, Hand::kLeft, physics, body);
+  }
+  ASSERT_EQ(again, GraspStatus::kOk);
+  ASSERT_EQ(ReleaseGrasp(t.world, t.e, Hand::kRight, physics), GraspStatus::kOk);
+  EXPECT_FALSE(HeldBody(t.world, t.e, Hand::kLeft).valid());
+  EXPECT_EQ(ReleaseGrasp(t.world, t.e, Hand::kLeft, physics), GraspStatus::kNotHeld);
+  for (int k = 0; k < 180; ++k) (void)TickWithPhysics(t.world, physics, TickOptions{});
+  ASSERT_EQ(physics.GetState(body, &s), PhysicsStatus::kOk);
+  EXPECT_EQ(s.motion, MotionType::kDynamic);
+  EXPECT_NEAR(s.pose_ws.translation().y(), kTableTop + 0.03, 2e-3);
+}
+
 // Every refusal has its status, and none changes the body or the hand.
 TEST(Grasp, RefusalsSayWhy) {
   TableScene t;
@@ -322,7 +414,8 @@ TEST(Grasp, RefusalsSayWhy) {
   EXPECT_EQ(s.motion, MotionType::kDynamic);  // the refusals left it alone
   ASSERT_EQ(Grasp(t.world, t.e, Hand::kRight, physics, t.box), GraspStatus::kOk);
   EXPECT_EQ(Grasp(t.world, t.e, Hand::kRight, physics, t.box), GraspStatus::kBusy);
-  EXPECT_EQ(Grasp(t.world, t.e, Hand::kLeft, physics, t.box), GraspStatus::kBusy);
+  // The other hand may take it too (a two-hand carry), once it is there.
+  EXPECT_EQ(Grasp(t.world, t.e, Hand::kLeft, physics, t.box), GraspStatus::kNotThere);
   light.max_grasp_mass = std::nan("");
   EXPECT_EQ(SetReachSettings(t.world, t.e, light), TargetStatus::kInvalidSettings);
   // A held body removed: the hand lets it go, counted once.

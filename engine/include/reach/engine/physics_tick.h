@@ -56,11 +56,19 @@ const char* ToString(GraspStatus status);
 // The hand, on its way to `body` (HandTarget::body) and arrived, takes it
 // where it is: the body becomes kinematic, and the hand's target becomes its
 // place now (set targets to carry it). Allocates nothing.
+// Two hands: the other hand of the character holding the body may take it
+// too, the same way. The first hand carries it; the second keeps its own
+// grasp frame on it, its goal each tick that frame where the first hand's
+// solve put the body (exactly, while it can reach it; its outcome says why
+// not), whatever target it is given.
 GraspStatus Grasp(World& world, Entity entity, Hand hand, PhysicsWorld& physics, PhysicsBodyId body);
 // The hand lets its body go: dynamic again (a body without mass stays
-// kinematic), at the hand's velocity. Allocates nothing.
+// kinematic), at the hand's velocity. Allocates nothing. The second hand
+// of a two-hand carry lets go alone (the first still carries the body); the
+// first lets go with the second.
 GraspStatus ReleaseGrasp(World& world, Entity entity, Hand hand, PhysicsWorld& physics);
-// The body the hand holds; invalid when none (or a stale entity).
+// The body the hand holds (carries, or holds with the other hand); invalid
+// when none (or a stale entity).
 PhysicsBodyId HeldBody(const World& world, Entity entity, Hand hand);
 
 }  // namespace reach
