@@ -362,6 +362,15 @@ TEST(Grasp, TwoHandsCarryOneBodyEachOnItsGraspFrame) {
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(turned, 1e-9);
   EXPECT_GT((s.pose_ws.translation() - start).norm(), 0.1);  // it was carried
+  // Carried back down, the tick allocates nothing.
+  lift.position_ws.y() -= 0.1;
+  ASSERT_EQ(SetReachTarget(t.world, t.e, Hand::kRight, lift), TargetStatus::kOk);
+  const long before = test::AllocationCount();
+  for (int k = 0; k < 60; ++k) (void)TickWithPhysics(t.world, physics, TickOptions{});
+  EXPECT_EQ(test::AllocationCount() - before, 0);
+  ASSERT_EQ(physics.GetState(body, &s), PhysicsStatus::kOk);
+  for (const Hand h : kHands)
+    EXPECT_LT((hand_in_body(h).translation() - grip[static_cast<int>(h)].translation()).norm(), 1e-9);
   // The left lets go: the right still carries it.
   ASSERT_EQ(ReleaseGrasp(t.world, t.e, Hand::kLeft, physics), GraspStatus::kOk);
   EXPECT_FALSE(HeldBody(t.world, t.e, Hand::kLeft).valid());
