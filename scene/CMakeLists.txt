@@ -8,6 +8,7 @@ add_library(reach_scene
   src/bvh_sink.cc
   src/csv_sink.cc
   src/export.cc
+  src/file_formats.cc
   src/file_sink.cc
   src/gltf_export.cc
   src/gltf_sink.cc

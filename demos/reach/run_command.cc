@@ -327,17 +327,17 @@ bool MakeParentDirectory(const std::string& path, std::string_view what, std::os
 // directories now, so that a bad name fails before the run.
 bool PrepareNamedOutputs(const RunConfig& config, const Scene& scene, std::ostream& err) {
   const OutputDesc& named = scene.output;
-  if (!named.gltf.empty()) {
-    try {
-      CheckGltfPath(named.gltf);
-    } catch (const std::invalid_argument& e) {
-      err << "reach: <output gltf=\"" << named.gltf << "\">: " << e.what() << '\n';
-      return false;
+  for (const auto& [format, path] : named.files) {
+    const FileFormat* f = FindFileFormat(format);  // the loader took only known ones
+    if (f != nullptr && f->check != nullptr) {
+      try {
+        f->check(path);
+      } catch (const std::invalid_argument& e) {
+        err << "reach: <output " << format << "=\"" << path << "\">: " << e.what() << '\n';
+        return false;
+      }
     }
-  }
-  if (!MakeParentDirectory(named.bvh, "bvh", err) || !MakeParentDirectory(named.csv, "csv", err) ||
-      !MakeParentDirectory(named.gltf, "gltf", err)) {
-    return false;
+    if (!MakeParentDirectory(path, format.c_str(), err)) return false;
   }
   if (config.frame_every <= 0 || named.frames.empty()) return true;
   try {
@@ -407,15 +407,15 @@ size_t AddSinks(const RunConfig& config, const Scene& scene, const RunPaths& pat
   if (config.video) AddVideoSinks(scene, paths, render, recorder, err);
   if (config.sheet > 0) recorder->Add(MakeSheetSink(render, base + "_sheet.png", config.sheet));
   if (config.progress) recorder->Add(MakeProgressSink());
-  recorder->Add(MakeCsvSink({base + ".csv", ""}));
-  recorder->Add(MakeBvhSink({base + ".bvh", ""}));
-  recorder->Add(MakeGltfSink({base + ".glb", ""}, ExportedSkins(scene), ExportedProps(scene)));
+  const SinkInputs inputs{ExportedSkins(scene), ExportedProps(scene)};
+  for (const FileFormat* f : FileFormats()) recorder->Add(f->make({base + f->extension, ""}, inputs));
   recorder->Add(MakePngSink(render, (paths.dir / "frames").string(), paths.name, config.frame_every));
   const size_t own = recorder->sink_count();
   const OutputDesc& named = scene.output;
-  if (!named.csv.empty()) recorder->Add(MakeCsvSink({named.csv, "csv"}));
-  if (!named.bvh.empty()) recorder->Add(MakeBvhSink({named.bvh, "bvh"}));
-  if (!named.gltf.empty()) recorder->Add(MakeGltfSink({named.gltf, "gltf"}, ExportedSkins(scene), ExportedProps(scene)));
+  for (const FileFormat* f : FileFormats()) {
+    const auto it = named.files.find(f->name);
+    if (it != named.files.end()) recorder->Add(f->make({it->second, f->name}, inputs));
+  }
   if (!named.frames.empty()) recorder->Add(MakeNamedFramesSink(render, named.frames, config.frame_every));
   return own;
 }
@@ -469,7 +469,6 @@ bool CheckOutputs(const RunConfig& config, const Scene& scene, const fs::path& o
     own(name + ".mp4");
     own(name + ".gif");
   }
-  own(name + ".csv");
   own("summary.txt");
   if (config.sheet > 0) own(name + "_sheet.png");
   if (config.frame_every > 0) {
@@ -478,18 +477,20 @@ bool CheckOutputs(const RunConfig& config, const Scene& scene, const fs::path& o
     files.emplace_back("", (out_dir / "frames" / (name + file)).string());
   }
   const OutputDesc& named = scene.output;
-  if (!named.csv.empty()) files.emplace_back("csv", named.csv);
   if (!named.frames.empty() && config.frame_every > 0) files.emplace_back("frames", FramePath(named.frames, frames - 1));
-  for (const SceneCharacter& c : scene.characters) {
-    own(CharacterPath(name + ".bvh", c.name, count));
-    own(CharacterPath(name + ".glb", c.name, count));
-    if (!named.bvh.empty()) files.emplace_back("bvh", CharacterPath(named.bvh, c.name, count));
-    if (!named.gltf.empty()) {
-      const std::string gltf = CharacterPath(named.gltf, c.name, count);
-      files.emplace_back("gltf", gltf);
-      // A .gltf's buffer goes beside it, named by its stem.
-      if (fs::path(gltf).extension() == ".gltf")
-        files.emplace_back("gltf", fs::path(gltf).replace_extension(".bin").string());
+  // Each format's file in the output directory and at its <output> name,
+  // one per character where it writes one each, with what it puts beside.
+  for (const FileFormat* f : FileFormats()) {
+    const auto it = named.files.find(f->name);
+    const size_t per = f->per_character ? scene.characters.size() : 1;
+    for (size_t c = 0; c < per; ++c) {
+      auto path = [&](const std::string& p) { return f->per_character ? CharacterPath(p, scene.characters[c].name, count) : p; };
+      own(path(name + f->extension));
+      if (it == named.files.end()) continue;
+      const std::string mine = path(it->second);
+      files.emplace_back(f->name, mine);
+      if (f->beside != nullptr)
+        for (const std::string& b : f->beside(mine)) files.emplace_back(f->name, b);
     }
   }
   for (const auto& [what, path] : files) {

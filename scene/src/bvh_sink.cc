@@ -23,4 +23,8 @@ class BvhSink : public sink::FileSink {
 
 std::unique_ptr<RecordingSink> MakeBvhSink(const SinkTarget& target) { return std::make_unique<BvhSink>(target); }
 
+extern const FileFormat kBvhFormat = {
+    "bvh", ".bvh", true, [](const SinkTarget& target, const SinkInputs&) { return MakeBvhSink(target); }, nullptr,
+    nullptr};
+
 }  // namespace reach

@@ -17,4 +17,8 @@ class CsvSink : public sink::FileSink {
 
 std::unique_ptr<RecordingSink> MakeCsvSink(const SinkTarget& target) { return std::make_unique<CsvSink>(target); }
 
+extern const FileFormat kCsvFormat = {
+    "csv", ".csv", false, [](const SinkTarget& target, const SinkInputs&) { return MakeCsvSink(target); }, nullptr,
+    nullptr};
+
 }  // namespace reach

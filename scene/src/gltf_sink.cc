@@ -1,4 +1,7 @@
 // Each character's motion and skin as glTF 2.0.
+#include <cctype>
+#include <filesystem>
+
 #include "file_sink.h"
 
 namespace reach {
@@ -59,5 +62,19 @@ std::unique_ptr<RecordingSink> MakeGltfSink(const SinkTarget& target, std::vecto
                                             std::vector<GltfProp> props) {
   return std::make_unique<GltfSink>(target, std::move(meshes), std::move(props));
 }
+
+extern const FileFormat kGltfFormat = {
+    "gltf", ".glb", true,
+    [](const SinkTarget& target, const SinkInputs& inputs) { return MakeGltfSink(target, inputs.meshes, inputs.props); },
+    CheckGltfPath,
+    [](const std::string& path) {
+      // A .gltf's buffer goes beside it, named by its stem.
+      std::vector<std::string> files;
+      std::filesystem::path p(path);
+      std::string ext = p.extension().string();
+      for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (ext == ".gltf") files.push_back(p.replace_extension(".bin").string());
+      return files;
+    }};
 
 }  // namespace reach

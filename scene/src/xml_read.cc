@@ -7,6 +7,7 @@
 #include "reach/ik/math.h"
 #include "reach/scene/export.h"
 #include "reach/scene/limb_guess.h"
+#include "reach/scene/recorder.h"
 #include "reach/scene/scene_limits.h"
 #include "reach/scene/scene_xml.h"
 #include "xml_util.h"
@@ -890,9 +891,10 @@ struct SceneReader {
                  std::to_string(kMaxImagePixels) + " (four 4K UHD frames)");
         o.fps = e.Number("fps", Bound::OpenClosed(0, kMaxFps, "frames per second")).value_or(o.fps);
         o.duration = e.Number("duration", Duration());
-        o.bvh = e.Name("bvh").value_or("");
-        o.csv = e.Name("csv").value_or("");
-        o.gltf = e.Name("gltf").value_or("");
+        for (const FileFormat* f : FileFormats()) {
+          const std::string path = e.Name(f->name).value_or("");
+          if (!path.empty()) o.files[f->name] = path;
+        }
         o.frames = e.Name("frames").value_or("");
         if (!o.frames.empty()) {
           try {

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include "reach/ik/math.h"
+#include "reach/scene/recorder.h"
 #include "reach/scene/scene_xml.h"
 #include "xml_util.h"
 
@@ -426,15 +427,16 @@ std::string WriteScene(const SceneDesc& scene) {
   const OutputDesc& o = scene.output;
   const OutputDesc d;
   if (o.width != d.width || o.height != d.height || o.fps != d.fps || o.duration ||
-      !o.bvh.empty() || !o.csv.empty() || !o.gltf.empty() || !o.frames.empty()) {
+      !o.files.empty() || !o.frames.empty()) {
     w.Open("output");
     if (o.width != d.width) w.Int("width", o.width);
     if (o.height != d.height) w.Int("height", o.height);
     if (o.fps != d.fps) w.Num("fps", o.fps);
     if (o.duration) w.Num("duration", *o.duration);
-    if (!o.bvh.empty()) w.Attr("bvh", o.bvh);
-    if (!o.csv.empty()) w.Attr("csv", o.csv);
-    if (!o.gltf.empty()) w.Attr("gltf", o.gltf);
+    for (const FileFormat* f : FileFormats()) {
+      const auto it = o.files.find(f->name);
+      if (it != o.files.end()) w.Attr(f->name, it->second);
+    }
     if (!o.frames.empty()) w.Attr("frames", o.frames);
     w.Close();
   }

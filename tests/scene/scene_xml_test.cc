@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "reach/scene/load_error.h"
+#include "reach/scene/recorder.h"
 #include "reach/scene/scene_limits.h"
 #include "support/temp_path.h"
 
@@ -107,12 +108,32 @@ TEST(SceneXml, ExampleHasEveryElement) {
   EXPECT_EQ(motions.size(), 3u);
   EXPECT_EQ(s.tasks.size(), 3u);
   ASSERT_TRUE(s.camera.has_value());
-  EXPECT_EQ(s.output.bvh, "out/example/named/example.bvh");
-  EXPECT_EQ(s.output.gltf, "out/example/named/example.gltf");
+  EXPECT_EQ(s.output.files.at("bvh"), "out/example/named/example.bvh");
+  EXPECT_EQ(s.output.files.at("gltf"), "out/example/named/example.gltf");
   EXPECT_EQ(s.output.duration, 4.0);
 }
 
 // Random scene data: written and read back, it is the same data, bit for bit.
+// Each export format is named by its own <output> attribute, read and
+// written back; the formats' names and extensions are distinct.
+TEST(SceneXml, EveryExportFormatIsAnOutputAttribute) {
+  std::set<std::string> names, extensions;
+  for (const FileFormat* f : FileFormats()) {
+    SCOPED_TRACE(f->name);
+    EXPECT_TRUE(names.insert(f->name).second);
+    EXPECT_TRUE(extensions.insert(f->extension).second);
+    EXPECT_EQ(FindFileFormat(f->name), f);
+    const std::string path = std::string("out/x") + f->extension;
+    const SceneDesc s = ReadScene("<scene version=\"1\"><output " + std::string(f->name) + "=\"" + path + "\"/></scene>",
+                                  "formats.xml");
+    ASSERT_EQ(s.output.files.size(), 1u);
+    EXPECT_EQ(s.output.files.at(f->name), path);
+    EXPECT_TRUE(ReadScene(WriteScene(s), "formats.xml") == s);
+  }
+  EXPECT_EQ(names.size(), 3u);  // csv, bvh, gltf
+  EXPECT_EQ(FindFileFormat("obj"), nullptr);
+}
+
 TEST(SceneXml, RandomScenesRoundTripExactly) {
   const uint64_t seed = 20240611;
   std::mt19937_64 rng(seed);
@@ -255,6 +276,11 @@ TEST(SceneXml, RandomScenesRoundTripExactly) {
       h.duration = pos(rng);
     if (h.kind == TaskDesc::Kind::kPlace || h.kind == TaskDesc::Kind::kReach) h.hold = pos(rng);
     s.tasks.push_back(h);
+    // Some of the export formats named in <output>.
+    for (size_t k = 0; k < FileFormats().size(); ++k) {
+      const FileFormat& f = *FileFormats()[k];
+      if ((trial >> k) % 2 == 0) s.output.files[f.name] = "out/" + std::to_string(trial) + f.extension;
+    }
     const std::string text = WriteScene(s);
     const SceneDesc back = ReadScene(text, "random.xml");
     EXPECT_TRUE(back == s) << text;

@@ -7,7 +7,9 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "reach/engine/thread_pool.h"
@@ -89,6 +91,32 @@ struct SinkTarget {
   // the caller's output directory, which exists; Finish reports file names.
   std::string attribute;
 };
+
+// What an export format's sink is made from besides its target: the meshes
+// and props of the glTF format (the others take none).
+struct SinkInputs {
+  std::vector<std::vector<SkinnedMesh>> meshes;  // MakeGltfSink's
+  std::vector<GltfProp> props;
+};
+
+// An export format of a run: the scene's <output> attribute that names its
+// file, the extension of the file it writes into an output directory, and
+// its sink. A new format is one file (its sink, defining its FileFormat)
+// and one line in scene/src/file_formats.def.
+struct FileFormat {
+  const char* name;       // the <output> attribute: "csv", "bvh", "gltf"
+  const char* extension;  // of the output directory's file: ".csv", ".bvh", ".glb"
+  bool per_character;     // several characters: a file each (CharacterPath)
+  std::unique_ptr<RecordingSink> (*make)(const SinkTarget& target, const SinkInputs& inputs);
+  // Throws std::invalid_argument for a path the format does not write (its
+  // extension), before the run; null: any path.
+  void (*check)(const std::string& path);
+  // The files that writing `path` puts beside it (a .gltf's .bin); null: none.
+  std::vector<std::string> (*beside)(const std::string& path);
+};
+// Every format, in the order a run records them.
+std::span<const FileFormat* const> FileFormats();
+const FileFormat* FindFileFormat(std::string_view name);  // null: none
 
 // The report as CSV (WriteReportCsv).
 std::unique_ptr<RecordingSink> MakeCsvSink(const SinkTarget& target);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -297,7 +298,11 @@ struct OutputDesc {
   int width = 960, height = 540;  // pixels, > 0
   double fps = 30;                // frames per second, > 0
   std::optional<double> duration;  // s; none: until the last task ends
-  std::string bvh, csv, gltf, frames;  // empty: not written; frames: printf pattern
+  // The files the run writes besides the output directory's, by export
+  // format (FileFormat::name in reach/scene/recorder.h: "bvh", "csv",
+  // "gltf"), paths as written.
+  std::map<std::string, std::string> files;
+  std::string frames;  // PNG frames, a printf pattern; empty: none
   SourceLocation where;
   friend bool operator==(const OutputDesc&, const OutputDesc&) = default;
 };
