@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <typeinfo>
@@ -60,27 +61,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace reach::fuzz;
   const std::string_view xml(reinterpret_cast<const char*>(data), size);
   const std::string file = SceneFuzzFile();
-  XmlReadOptions options;
-  options.variables = DefaultVariables(file);
-  options.check_files = false;
+  const XmlReadOptions options = FuzzReadOptions(file);
 
-  BehaviorDesc desc;
-  try {
-    desc = ReadBehavior(xml, file, options);
-  } catch (const LoadError& e) {
-    CheckLoadError(e);
-    return 0;
-  } catch (const std::exception& e) {
-    FUZZ_CHECK(false, "ReadBehavior threw %s (not a LoadError): %s", typeid(e).name(), e.what());
-  }
-  const std::string written = WriteBehavior(desc);
-  BehaviorDesc again;
-  try {
-    again = ReadBehavior(written, file, options);
-  } catch (const std::exception& e) {
-    FUZZ_CHECK(false, "the written behavior does not read back: %s\n%s", e.what(), written.c_str());
-  }
-  FUZZ_CHECK(again == desc, "read(write(behavior)) differs from the behavior:\n%s", written.c_str());
+  const std::optional<BehaviorDesc> read = ReadBehaviorAndWriteBack(xml, file, options);
+  if (!read) return 0;
+  const BehaviorDesc& desc = *read;
 
   // The behavior inline on the built-in character, with a reach per target.
   SceneDesc scene_desc;
@@ -106,15 +91,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     start += 0.4;
     scene_desc.tasks.push_back(task);
   }
-  std::shared_ptr<const Scene> scene;
-  try {
-    scene = std::make_shared<const Scene>(BuildScene(scene_desc, file, options));
-  } catch (const LoadError& e) {
-    CheckLoadError(e);
-    return 0;
-  } catch (const std::exception& e) {
-    FUZZ_CHECK(false, "BuildScene threw %s (not a LoadError): %s", typeid(e).name(), e.what());
-  }
+  const std::shared_ptr<const Scene> scene = BuildChecked(scene_desc, file, options);
+  if (scene == nullptr) return 0;
   const Hand hand = desc.arm == LimbKind::kRightArm ? Hand::kRight : Hand::kLeft;
   const auto& behavior = scene->characters[0].setup.behaviors[hand];
   FUZZ_CHECK(behavior != nullptr, "the built scene lost the behavior");

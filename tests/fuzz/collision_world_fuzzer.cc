@@ -37,12 +37,6 @@ constexpr int kMaxOps = 48;
 
 bool Known(CollisionStatus s) { return static_cast<int>(s) <= static_cast<int>(CollisionStatus::kUnknownId); }
 
-Eigen::Vector3d ReadVector(FuzzReader& in, double lo, double hi) {
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v[i] = in.Any(lo, hi);
-  return v;
-}
-
 // A pose, and whether collision_world.h calls it rigid (finite, a proper
 // rotation). Non-rigid ones are clearly so: scaled, sheared or not finite.
 struct RandomPose {
@@ -52,7 +46,7 @@ struct RandomPose {
 
 RandomPose ReadPose(FuzzReader& in, double extent) {
   RandomPose r;
-  r.pose.translation() = ReadVector(in, -extent, extent);
+  r.pose.translation() = in.Vector(-extent, extent);
   r.rigid = r.pose.translation().allFinite();
   const uint8_t kind = in.Byte() % 4;
   if (kind == 1 || kind == 2) {
@@ -82,7 +76,7 @@ class Run {
     AddObstacleResult r;
     bool valid = p.rigid;
     if (kind == 0) {
-      const Eigen::Vector3d half = ReadVector(in, 0, 2);
+      const Eigen::Vector3d half = in.Vector(0, 2);
       valid = valid && PositiveSize(half.x()) && PositiveSize(half.y()) && PositiveSize(half.z());
       r = world_.AddBox(name, p.pose, half);
     } else if (kind == 1) {
@@ -101,7 +95,7 @@ class Run {
   void AddMesh(FuzzReader& in) {
     const RandomPose p = ReadPose(in, 5);
     std::vector<Eigen::Vector3d> vertices(static_cast<size_t>(in.Int(0, 12)));
-    for (Eigen::Vector3d& v : vertices) v = in.Byte() % 8 == 0 ? ReadVector(in, -1e300, 1e300) : ReadVector(in, -2, 2);
+    for (Eigen::Vector3d& v : vertices) v = in.Byte() % 8 == 0 ? in.Vector(-1e300, 1e300) : in.Vector(-2, 2);
     std::vector<int> indices(static_cast<size_t>(in.Int(0, 30)));
     for (int& i : indices) i = in.Byte() % 16 == 0 ? in.Int(-5, 40) : in.Int(0, static_cast<int>(vertices.size()));
     MeshOptions o;
@@ -149,10 +143,10 @@ class Run {
       if (in.Byte() % 4 == 0) {
         p.shape = PartShape::kHull;
         p.hull_points.resize(static_cast<size_t>(in.Int(0, 8)));
-        for (Eigen::Vector3d& v : p.hull_points) v = in.Byte() % 4 == 0 ? Eigen::Vector3d(in.Any(-0.1, 0.1), 0, 0) : ReadVector(in, -0.1, 0.1);
+        for (Eigen::Vector3d& v : p.hull_points) v = in.Byte() % 4 == 0 ? Eigen::Vector3d(in.Any(-0.1, 0.1), 0, 0) : in.Vector(-0.1, 0.1);
       } else {
-        p.a = ReadVector(in, -0.2, 0.2);
-        p.b = ReadVector(in, -0.2, 0.2);
+        p.a = in.Vector(-0.2, 0.2);
+        p.b = in.Vector(-0.2, 0.2);
         p.radius = in.Any(0, 0.1);
       }
     }

@@ -68,24 +68,6 @@ struct Side {
   CollisionWorld collision;
 };
 
-// Values are read into locals first: the order of a constructor's
-// arguments is unspecified, the order of an input's bytes is not.
-Eigen::Quaterniond ReadRotation(FuzzReader& in) {
-  const uint8_t kind = in.Byte() % 4;
-  if (kind == 0) return Eigen::Quaterniond::Identity();
-  double c[4];
-  for (double& x : c) x = kind == 1 ? in.Any(-1, 1) : in.Finite(-1, 1);
-  const Eigen::Quaterniond q(c[0], c[1], c[2], c[3]);
-  if (kind == 1) return q;  // anything, mostly not unit
-  return q.norm() > 1e-3 ? q.normalized() : Eigen::Quaterniond::Identity();
-}
-
-Eigen::Vector3d ReadVector(FuzzReader& in, double lo, double hi) {
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v[i] = in.Any(lo, hi);
-  return v;
-}
-
 bool Rigid(const Transform& t) { return IsFinite(t.translation) && IsUnit(t.rotation); }
 
 // A setup, and whether reach.h's AddCharacter should take it.
@@ -100,7 +82,7 @@ RandomSetup ReadSetup(FuzzReader& in, Shared& shared) {
   CharacterSetup& s = r.setup;
   s.character = shared.character;
   const uint8_t mask = in.Byte();
-  if (mask & 1) s.model_to_world = Transform{ReadVector(in, -3, 3), ReadRotation(in)};
+  if (mask & 1) s.model_to_world = Transform{in.Vector(-3, 3), in.Rotation()};
   if (mask & 2) s.initial_pose = shared.initial;
   if (mask & 4) s.behaviors[0] = shared.behaviors[0];
   if (mask & 8) s.behaviors[1] = shared.behaviors[1];
@@ -147,14 +129,14 @@ RandomSetup ReadSetup(FuzzReader& in, Shared& shared) {
 HandTarget ReadTarget(FuzzReader& in) {
   HandTarget t;
   switch (in.Byte() % 4) {
-    case 0: t.position_ws = ReadVector(in, -1e300, 1e300); break;  // anything
+    case 0: t.position_ws = in.Vector(-1e300, 1e300); break;  // anything
     default:
-      t.position_ws = ReadVector(in, -1, 1);
+      t.position_ws = in.Vector(-1, 1);
       t.position_ws.y() += 1;
       break;
   }
   t.has_orientation = in.Bool();
-  t.orientation_ws = ReadRotation(in);
+  t.orientation_ws = in.Rotation();
   t.animate = in.Bool();
   t.duration = in.Bool() ? in.Any(0, 2) : 0.0;
   return t;
@@ -243,7 +225,7 @@ class Run {
   }
 
   void AddObstacle(FuzzReader& in) {
-    const Eigen::Vector3d at = ReadVector(in, -1.5, 1.5);
+    const Eigen::Vector3d at = in.Vector(-1.5, 1.5);
     const double size = in.Any(0, 0.5);
     const bool sphere = in.Bool();
     const bool valid = IsFinite(at) && std::isfinite(size) && size > 0;

@@ -47,20 +47,11 @@ namespace {
 const char* const kNames[] = {"root", "hip", "Left Arm", "a{b}", "EndSite_hip", "EndSite_x", "j\xC3\xA9",
                               "spine", "arm", "arm_", "hand", "Scene", "n7", "n8", "n9", "n10"};
 
+// FuzzReader::Rotation with its arbitrary quaternions made unit where they
+// can be (NaN, infinite and zero ones stay as they are).
 Eigen::Quaterniond ReadRotation(FuzzReader& in) {
-  const uint8_t kind = in.Byte() % 4;
-  if (kind == 0) return Eigen::Quaterniond::Identity();
-  double c[4];
-  for (double& x : c) x = kind == 1 ? in.Any(-1, 1) : in.Finite(-1, 1);
-  const Eigen::Quaterniond q(c[0], c[1], c[2], c[3]);
-  if (kind == 1) return q.norm() > 0 && std::isfinite(q.norm()) ? q.normalized() : q;
-  return q.norm() > 1e-3 ? q.normalized() : Eigen::Quaterniond::Identity();
-}
-
-Eigen::Vector3d ReadVector(FuzzReader& in, double lo, double hi) {
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v[i] = in.Any(lo, hi);
-  return v;
+  const Eigen::Quaterniond q = in.Rotation();
+  return q.norm() > 0 && std::isfinite(q.norm()) ? q.normalized() : q;
 }
 
 // A skeleton the Skeleton constructor takes, or null.
@@ -71,7 +62,7 @@ std::shared_ptr<const Skeleton> ReadSkeleton(FuzzReader& in) {
     JointDef& d = defs[static_cast<size_t>(j)];
     d.name = kNames[in.Byte() % std::size(kNames)];
     d.parent = j == 0 ? -1 : (in.Byte() % 8 == 0 ? in.Int(-1, j - 1) : j - 1);
-    d.rest.translation = ReadVector(in, -0.5, 0.5);
+    d.rest.translation = in.Vector(-0.5, 0.5);
     d.rest.rotation = ReadRotation(in);
   }
   try {
@@ -93,7 +84,7 @@ Motion ReadMotion(FuzzReader& in, const std::shared_ptr<const Skeleton>& skeleto
                                                                   : Transform{};
       const uint8_t change = in.Byte();
       if (change & 1) frame[j].rotation = ReadRotation(in);
-      if (change & 2) frame[j].translation = ReadVector(in, -2, 2);
+      if (change & 2) frame[j].translation = in.Vector(-2, 2);
     }
     m.frames.push_back(std::move(frame));
   }
@@ -281,7 +272,7 @@ void Csv(FuzzReader& in) {
     r.seconds = in.Any(0, 1e-3);
     for (HandReport& h : r.hands) {
       h.active = in.Bool();
-      h.goal_ws = ReadVector(in, -1, 1);
+      h.goal_ws = in.Vector(-1, 1);
       h.error = in.Any(0, 1);
       h.swivel = in.Any(-3, 3);
       h.tests = in.Int(0, 100);

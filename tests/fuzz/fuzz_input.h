@@ -11,6 +11,13 @@
 //     t <  64: 1 byte, an index into kSpecial (mod its size);
 //     else:    4 bytes, a little-endian u32 f; lo + (hi - lo) f / (2^32 - 1).
 //   Finite(lo, hi): Any(lo, hi) folded into [lo, hi] when it is outside.
+//   Vector(lo, hi): three Any(lo, hi), x, y, z.
+//   Rotation(): a kind byte k (mod 4), then
+//     k == 0:  nothing, the identity;
+//     k == 1:  four Any(-1, 1) (w, x, y, z) taken as they are: mostly not
+//              unit, NaN, infinite or zero;
+//     else:    four Finite(-1, 1), normalized (the identity when their
+//              norm is below 1e-3).
 #pragma once
 
 #include <array>
@@ -22,6 +29,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace reach::fuzz {
 
@@ -126,6 +136,23 @@ class FuzzReader {
     if (!std::isfinite(v)) return lo;
     const double r = std::fmod(std::abs(v), hi - lo);
     return std::isfinite(r) ? lo + r : lo;
+  }
+  // Three Any(lo, hi), x then y then z.
+  Eigen::Vector3d Vector(double lo, double hi) {
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) v[i] = Any(lo, hi);
+    return v;
+  }
+  // Values are read into locals first: the order of a constructor's
+  // arguments is unspecified, the order of an input's bytes is not.
+  Eigen::Quaterniond Rotation() {
+    const uint8_t kind = Byte() % 4;
+    if (kind == 0) return Eigen::Quaterniond::Identity();
+    double c[4];
+    for (double& x : c) x = kind == 1 ? Any(-1, 1) : Finite(-1, 1);
+    const Eigen::Quaterniond q(c[0], c[1], c[2], c[3]);
+    if (kind == 1) return q;
+    return q.norm() > 1e-3 ? q.normalized() : Eigen::Quaterniond::Identity();
   }
 
  private:

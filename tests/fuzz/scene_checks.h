@@ -7,8 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <exception>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <typeinfo>
 
 #include "engine_checks.h"
 #include "fuzz_input.h"
@@ -25,9 +29,75 @@ namespace reach::fuzz {
 // not exist): ${resources} and relative paths then point into the tree.
 inline std::string SceneFuzzFile() { return std::string(REACH_SOURCE_DIR) + "/resources/scenes/fuzz.xml"; }
 
+// The options the fuzzers read with: the tree's variables for `file`, no
+// check that the files a scene names exist.
+inline XmlReadOptions FuzzReadOptions(const std::string& file) {
+  XmlReadOptions options;
+  options.variables = DefaultVariables(file);
+  options.check_files = false;
+  return options;
+}
+
 inline void CheckLoadError(const LoadError& e) {
   FUZZ_CHECK(e.line() >= 0, "LoadError at line %d", e.line());
   FUZZ_CHECK(!e.message().empty() && !e.file().empty(), "LoadError without a message or file");
+}
+
+// What `read` (ReadScene or ReadBehavior, named `what` in messages) makes of
+// `xml`: empty after a LoadError, which is checked; never another
+// exception. What it reads is written by `write` to text that reads back to
+// the same data: read(write(x)) == x.
+template <typename Desc, typename Read, typename Write>
+std::optional<Desc> ReadAndWriteBack(const char* what, std::string_view xml, const std::string& file,
+                                     const XmlReadOptions& options, Read read, Write write) {
+  Desc desc;
+  try {
+    desc = read(xml, file, options);
+  } catch (const LoadError& e) {
+    CheckLoadError(e);
+    return std::nullopt;
+  } catch (const std::exception& e) {
+    FUZZ_CHECK(false, "%s threw %s (not a LoadError): %s", what, typeid(e).name(), e.what());
+  }
+  const std::string written = write(desc);
+  Desc again;
+  try {
+    again = read(written, file, options);
+  } catch (const std::exception& e) {
+    FUZZ_CHECK(false, "%s: what was written does not read back: %s\n%s", what, e.what(), written.c_str());
+  }
+  FUZZ_CHECK(again == desc, "%s: read(write(x)) differs from x:\n%s", what, written.c_str());
+  return desc;
+}
+
+inline std::optional<SceneDesc> ReadSceneAndWriteBack(std::string_view xml, const std::string& file,
+                                                      const XmlReadOptions& options) {
+  return ReadAndWriteBack<SceneDesc>(
+      "ReadScene", xml, file, options,
+      [](std::string_view x, const std::string& f, const XmlReadOptions& o) { return ReadScene(x, f, o); },
+      [](const SceneDesc& d) { return WriteScene(d); });
+}
+
+inline std::optional<BehaviorDesc> ReadBehaviorAndWriteBack(std::string_view xml, const std::string& file,
+                                                            const XmlReadOptions& options) {
+  return ReadAndWriteBack<BehaviorDesc>(
+      "ReadBehavior", xml, file, options,
+      [](std::string_view x, const std::string& f, const XmlReadOptions& o) { return ReadBehavior(x, f, o); },
+      [](const BehaviorDesc& d) { return WriteBehavior(d); });
+}
+
+// BuildScene's scene, or null after a LoadError, which is checked; never
+// another exception.
+inline std::shared_ptr<const Scene> BuildChecked(const SceneDesc& desc, const std::string& file,
+                                                 const XmlReadOptions& options) {
+  try {
+    return std::make_shared<const Scene>(BuildScene(desc, file, options));
+  } catch (const LoadError& e) {
+    CheckLoadError(e);
+  } catch (const std::exception& e) {
+    FUZZ_CHECK(false, "BuildScene threw %s (not a LoadError): %s", typeid(e).name(), e.what());
+  }
+  return nullptr;
 }
 
 // True when BuildScene would read no file but this tree's behaviors: built-in

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <typeinfo>
@@ -32,40 +33,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace reach::fuzz;
   const std::string_view xml(reinterpret_cast<const char*>(data), size);
   const std::string file = SceneFuzzFile();
-  XmlReadOptions options;
-  options.variables = DefaultVariables(file);
-  options.check_files = false;
+  const XmlReadOptions options = FuzzReadOptions(file);
 
-  SceneDesc desc;
-  try {
-    desc = ReadScene(xml, file, options);
-  } catch (const LoadError& e) {
-    CheckLoadError(e);
-    return 0;
-  } catch (const std::exception& e) {
-    FUZZ_CHECK(false, "ReadScene threw %s (not a LoadError): %s", typeid(e).name(), e.what());
-  }
-
-  // Written and read again: the same data.
-  const std::string written = WriteScene(desc);
-  SceneDesc again;
-  try {
-    again = ReadScene(written, file, options);
-  } catch (const std::exception& e) {
-    FUZZ_CHECK(false, "the written scene does not read back: %s\n%s", e.what(), written.c_str());
-  }
-  FUZZ_CHECK(again == desc, "read(write(scene)) differs from the scene:\n%s", written.c_str());
-
-  if (!NeedsNoAssets(desc, file, options)) return 0;
-  std::shared_ptr<const Scene> scene;
-  try {
-    scene = std::make_shared<const Scene>(BuildScene(desc, file, options));
-  } catch (const LoadError& e) {
-    CheckLoadError(e);
-    return 0;
-  } catch (const std::exception& e) {
-    FUZZ_CHECK(false, "BuildScene threw %s (not a LoadError): %s", typeid(e).name(), e.what());
-  }
+  const std::optional<SceneDesc> desc = ReadSceneAndWriteBack(xml, file, options);
+  if (!desc || !NeedsNoAssets(*desc, file, options)) return 0;
+  const std::shared_ptr<const Scene> scene = BuildChecked(*desc, file, options);
+  if (scene == nullptr) return 0;
   RunScene(scene, 8);
   return 0;
 }

@@ -18,6 +18,7 @@
 #include "reach/engine/pose.h"
 #include "reach/scene/limb_guess.h"
 #include "reach/scene/load_error.h"
+#include "support/temp_path.h"
 
 namespace reach {
 namespace {
@@ -350,9 +351,9 @@ TEST(ImportStaticMesh, AMalformedPlyHeaderIsAnErrorAtItsLine) {
       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 2\npropertad\n\t\t{\n\t\t\tOFFSET 0 8 0\n\t\t\tCHANNELS 3 Zrotation Xrotat0 0\n0 1 0\n0 0 1\n"
       "3 0 1 2\n3 0 2 3\n";
-  for (const char* name : {"reach_bad_header.ply", "reach_bad_header.stl"}) {
+  for (const char* name : {"bad_header.ply", "bad_header.stl"}) {
     SCOPED_TRACE(name);
-    const std::string path = (std::filesystem::temp_directory_path() / name).string();
+    const std::string path = testing::TempPath(name);
     std::ofstream(path) << text;
     try {
       ImportStaticMesh(path);
@@ -567,13 +568,13 @@ TEST(ImportStaticMesh, ReadsObjStlPlyAndGltf) {
 }
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const std::string path = testing::TempPath(name);
   std::ofstream(path) << text;
   return path;
 }
 
 TEST(ImportStaticMesh, ReadsObjFacesOfAnyFormAndPolygons) {
-  const std::string path = WriteTemp("reach_forms.obj",
+  const std::string path = WriteTemp("forms.obj",
                                      "# a square and a triangle\n"
                                      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
                                      "vt 0 0\nvn 0 0 1\ng quad\nusemtl x\n"
@@ -598,7 +599,7 @@ TEST(ImportStaticMesh, MalformedObjIsALoadErrorAtItsLine) {
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);
-    const std::string path = WriteTemp("reach_bad.obj", c.text);
+    const std::string path = WriteTemp("bad.obj", c.text);
     try {
       ImportStaticMesh(path);
       ADD_FAILURE() << "no error";
