@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string_view>
 #include <system_error>
 #include <map>
@@ -155,14 +156,132 @@ std::string AllBytes(const Source& source) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// The words of an element's text. `space` separates them: any white space,
+// or only the characters assimp's index lists skip (" \t\r\n").
+std::vector<std::string_view> Words(const tinyxml2::XMLElement& e, bool (*space)(char)) {
+  std::vector<std::string_view> words;
+  for (const tinyxml2::XMLNode* n = e.FirstChild(); n != nullptr; n = n->NextSibling()) {
+    if (n->ToText() == nullptr) continue;
+    const std::string_view body = n->Value();
+    for (size_t i = 0; i < body.size();) {
+      while (i < body.size() && space(body[i])) ++i;
+      const size_t start = i;
+      while (i < body.size() && !space(body[i])) ++i;
+      if (i > start) words.push_back(body.substr(start, i - start));
+    }
+  }
+  return words;
+}
+
+bool AnySpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+bool IndexSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+uint64_t SaturatedProduct(uint64_t a, uint64_t b) {
+  constexpr uint64_t kMax = std::numeric_limits<uint64_t>::max();
+  return a != 0 && b > kMax / a ? kMax : a * b;
+}
+
+// An unsigned attribute as assimp's XML parser (pugixml) reads it: leading
+// white space, a sign (negative is 0), decimal or 0x hex, saturated at
+// 2^32 - 1; absent is 0.
+uint64_t CountAttribute(const tinyxml2::XMLElement& e, const char* name) {
+  const char* s = e.Attribute(name);
+  if (s == nullptr) return 0;
+  while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n') ++s;
+  const bool negative = *s == '-';
+  if (*s == '-' || *s == '+') ++s;
+  const bool hex = s[0] == '0' && (s[1] | ' ') == 'x';
+  if (hex) s += 2;
+  constexpr uint64_t kMax = 0xffffffffu;
+  uint64_t v = 0;
+  for (;; ++s) {
+    int digit = -1;
+    if (*s >= '0' && *s <= '9') digit = *s - '0';
+    else if (hex && (*s | ' ') >= 'a' && (*s | ' ') <= 'f') digit = (*s | ' ') - 'a' + 10;
+    if (digit < 0) break;
+    v = std::min(kMax + 1, v * (hex ? 16 : 10) + static_cast<uint64_t>(digit));
+  }
+  return negative ? 0 : std::min(v, kMax);
+}
+
+// A whole index, as an optional sign and decimal digits.
+bool IsIndex(std::string_view w) {
+  if (!w.empty() && (w[0] == '-' || w[0] == '+')) w.remove_prefix(1);
+  return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The sum of an index list's values, saturated at `cap` + 1.
+uint64_t SumOfIndices(const std::vector<std::string_view>& words, uint64_t cap) {
+  uint64_t sum = 0;
+  for (const std::string_view w : words) {
+    uint64_t v = 0;
+    for (const char c : w)
+      if (c >= '0' && c <= '9') v = std::min(cap + 1, v * 10 + static_cast<uint64_t>(c - '0'));
+    if (w[0] != '-') sum = std::min(cap + 1, sum + v);
+  }
+  return sum;
+}
+
+// The index lists of one primitive element (<triangles>, <polylist>, ...)
+// or <vertex_weights>: assimp's Collada reader loops for ever, growing a
+// vector until memory runs out, on a <p> word that is not a number, and
+// reserves memory for the counts the element declares before it reads what
+// the element holds. Every word of its <p>, <vcount> and <v> is a whole
+// number, and what its counts ask for fits in the file's `bytes` (an index
+// takes two of them, a digit and a space), checked first, a LoadError at the
+// element's line.
+void CheckColladaIndices(const tinyxml2::XMLElement& e, size_t bytes, const std::string& path) {
+  const std::string_view name = e.Name();
+  uint64_t offsets = 1, values = 0, vcount_sum = 0;
+  bool vcount = false;
+  std::vector<const tinyxml2::XMLElement*> stack = {&e};  // assimp reads them at any depth
+  while (!stack.empty()) {
+    const tinyxml2::XMLElement* c = stack.back();
+    stack.pop_back();
+    for (const tinyxml2::XMLElement* d = c->FirstChildElement(); d != nullptr; d = d->NextSiblingElement())
+      stack.push_back(d);
+    const std::string_view child = c->Name();
+    if (child == "input") offsets = std::max(offsets, CountAttribute(*c, "offset") + 1);
+    if (c == &e || (child != "p" && child != "vcount" && child != "v")) continue;
+    const std::vector<std::string_view> words = Words(*c, IndexSpace);
+    for (const std::string_view w : words)
+      if (!IsIndex(w))
+        throw LoadError(path, c->GetLineNum(),
+                        "Collada <" + std::string(child) + "> of <" + std::string(name) + "> holds '" +
+                            std::string(w.substr(0, 40)) + "', not a whole number");
+    if (child == "vcount") {
+      vcount = true;
+      vcount_sum = std::min<uint64_t>(bytes, vcount_sum + SumOfIndices(words, bytes));
+    } else {
+      values += words.size();
+    }
+  }
+  const uint64_t count = CountAttribute(e, "count");
+  uint64_t asks = count;  // values assimp reserves or fills before reading <p> and <v>
+  if (name == "triangles") asks = SaturatedProduct(3 * count, offsets);
+  if (name == "lines") asks = SaturatedProduct(2 * count, offsets);
+  if (name == "polylist") asks = std::max(count, SaturatedProduct(vcount_sum, offsets));
+  if (name == "vertex_weights") asks = std::max(count, vcount_sum);
+  if (asks > (bytes + 1) / 2)
+    throw LoadError(path, e.GetLineNum(),
+                    "Collada <" + std::string(name) + " count=\"" + std::to_string(count) + "\">" +
+                        (vcount ? " and its <vcount>" : "") + ", with " + std::to_string(offsets) +
+                        (offsets == 1 ? " input offset" : " input offsets") + ", ask for " +
+                        std::to_string(asks) + " values, more than the file's " + std::to_string(bytes) +
+                        " bytes can hold (its index lists hold " + std::to_string(values) + ")");
+}
+
 // assimp's Collada reader dereferences a null pointer (a crash) when an
 // <accessor> reads an array that declares no values: every <..._array>
 // holds the count it declares and every <accessor> reads within the array
-// it names, checked first, a LoadError at the element's line. A file that
-// is not well-formed XML is left to assimp, which refuses it.
-void CheckColladaArrays(const std::string& text, const std::string& path) {
+// it names, checked first, a LoadError at the element's line; and the index
+// lists are checked (CheckColladaIndices). A file that is not well-formed
+// XML is left to assimp, which refuses it.
+void CheckCollada(const std::string& text, const std::string& path) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return;
+  static const std::set<std::string_view> kIndexed = {"triangles", "polylist", "polygons", "lines",
+                                                      "linestrips", "trifans", "tristrips", "vertex_weights"};
   std::map<std::string, int64_t> declared;  // array id -> count
   std::vector<const tinyxml2::XMLElement*> accessors;
   std::vector<const tinyxml2::XMLElement*> stack = {doc.RootElement()};
@@ -173,14 +292,7 @@ void CheckColladaArrays(const std::string& text, const std::string& path) {
     const std::string_view name = e->Name();
     int64_t count = 0;
     if (name.ends_with("_array") && e->QueryInt64Attribute("count", &count) == tinyxml2::XML_SUCCESS) {
-      int64_t values = 0;
-      std::string_view body = e->GetText() != nullptr ? e->GetText() : "";
-      for (size_t i = 0; i < body.size();) {
-        while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
-        if (i == body.size()) break;
-        ++values;
-        while (i < body.size() && !std::isspace(static_cast<unsigned char>(body[i]))) ++i;
-      }
+      const auto values = static_cast<int64_t>(Words(*e, AnySpace).size());
       if (count != values)
         throw LoadError(path, e->GetLineNum(),
                         "Collada <" + std::string(name) + "> declares count=\"" + std::to_string(count) +
@@ -188,6 +300,7 @@ void CheckColladaArrays(const std::string& text, const std::string& path) {
       if (const char* id = e->Attribute("id")) declared[id] = count;
     }
     if (name == "accessor") accessors.push_back(e);
+    if (kIndexed.count(name) != 0) CheckColladaIndices(*e, text.size(), path);
     for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
       stack.push_back(c);
   }
@@ -215,7 +328,7 @@ const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned f
   constexpr size_t kHead = 64 * 1024;
   const std::string head = Head(source, kHead);
   if (ply::LooksLikePly(head)) ply::CheckPly(AllBytes(source), path);
-  if (head.find("<COLLADA") != std::string::npos) CheckColladaArrays(AllBytes(source), path);
+  if (head.find("<COLLADA") != std::string::npos) CheckCollada(AllBytes(source), path);
   // No stick-figure mesh for bare skeletons (BVH), no FBX pivot helper nodes.
   importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);

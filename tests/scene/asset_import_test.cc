@@ -341,6 +341,73 @@ TEST(ImportStaticMesh, ColladaArraysAndAccessorsOutOfStepAreErrorsAtTheirLines) 
   EXPECT_EQ(error(dae("9", "-1")).find("tri.dae:6: Collada <accessor"), 0u);
 }
 
+// assimp's Collada reader loops for ever on a <p> word that is not a
+// number, growing a vector until memory runs out (the asset_import fuzzer's
+// corpus/asset_import/oom-collada-index-list-not-numbers; this test runs out
+// of memory or time without the check), and reserves what the counts declare
+// before reading the lists: both are checked first, errors at their lines.
+TEST(ImportStaticMesh, ColladaIndexListsThatAreNotNumbersOrTooLongAreErrorsAtTheirLines) {
+  auto dae = [](const std::string& primitive) {
+    return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+           "version=\"1.4.1\">\n<library_geometries><geometry id=\"tri\"><mesh>\n<source id=\"p\">\n"
+           "<float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array>\n"
+           "<technique_common><accessor source=\"#pa\" count=\"3\" stride=\"3\">\n"
+           "<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/>\n"
+           "</accessor></technique_common></source><vertices id=\"v\"><input semantic=\"POSITION\" "
+           "source=\"#p\"/></vertices>\n" +
+           primitive +
+           "\n</mesh></geometry></library_geometries>\n<library_visual_scenes><visual_scene id=\"s\">"
+           "<node id=\"n\"><instance_geometry url=\"#tri\"/></node></visual_scene></library_visual_scenes>\n"
+           "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
+  };
+  auto error = [](const std::string& text) -> std::string {
+    const std::span bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
+    try {
+      const StaticMesh mesh = ImportStaticMeshFromMemory(bytes, "dae", "tri.dae");
+      EXPECT_EQ(mesh.indices.size(), 3u);
+      return "";
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+  };
+  const std::string vertex = "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>";
+  auto triangles = [&](const std::string& count, const std::string& p) {
+    return "<triangles count=\"" + count + "\">" + vertex + "\n<p>" + p + "</p></triangles>";
+  };
+  EXPECT_EQ(error(dae(triangles("1", "0 1 2"))), "");
+  EXPECT_EQ(error(dae(triangles("1", " 0\t+1\r\n2 "))), "");
+  EXPECT_EQ(error(dae("<polylist count=\"1\">" + vertex + "<vcount>3</vcount><p>0 1 2</p></polylist>")), "");
+  // The fuzzer's bytes after the last index, a letter, a vertical tab and a
+  // lone sign, none of which assimp's reader steps over.
+  for (const std::string& word : {std::string("2\xff\xff"), std::string("x"), std::string("2\v"),
+                                  std::string("-")}) {
+    SCOPED_TRACE(word);
+    EXPECT_EQ(error(dae(triangles("1", "0 1 " + word))),
+              "tri.dae:10: Collada <p> of <triangles> holds '" + word + "', not a whole number");
+  }
+  EXPECT_EQ(error(dae("<polylist count=\"1\">" + vertex + "<vcount>three</vcount><p>0 1 2</p></polylist>")),
+            "tri.dae:9: Collada <vcount> of <polylist> holds 'three', not a whole number");
+  const std::string bytes = std::to_string(dae(triangles("1000000000", "0 1 2")).size());
+  EXPECT_EQ(error(dae(triangles("1000000000", "0 1 2"))),
+            "tri.dae:9: Collada <triangles count=\"1000000000\">, with 1 input offset, ask for 3000000000 values, "
+            "more than the file's " + bytes + " bytes can hold (its index lists hold 3)");
+  // Counts as assimp's XML parser reads them: hex, saturated at 2^32 - 1.
+  EXPECT_NE(error(dae(triangles("0x10000000", "0 1 2"))).find("<triangles count=\"268435456\">"), std::string::npos);
+  EXPECT_NE(error(dae(triangles("99999999999", "0 1 2"))).find("<triangles count=\"4294967295\">"),
+            std::string::npos);
+  EXPECT_NE(error(dae("<triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"4000000000\"/>"
+                      "<p>0 1 2</p></triangles>"))
+                .find("with 4000000001 input offsets, ask for 12000000003 values"),
+            std::string::npos);
+  EXPECT_NE(error(dae("<polylist count=\"1\">" + vertex + "<vcount>4000000000</vcount><p>0 1 2</p></polylist>"))
+                .find("tri.dae:9: Collada <polylist count=\"1\"> and its <vcount>, with 1 input offset, ask for"),
+            std::string::npos);
+  EXPECT_NE(error(dae(triangles("1", "0 1 2") + "<extra><vertex_weights count=\"2000000000\"><vcount>1</vcount>"
+                                                 "<v>0 0</v></vertex_weights></extra>"))
+                .find("Collada <vertex_weights count=\"2000000000\"> and its <vcount>, with 1 input offset"),
+            std::string::npos);
+}
+
 // assimp's PLY reader loops for ever on a malformed property line (the
 // asset_import fuzzer's corpus/asset_import/timeout-ply-bad-property; this
 // test hangs without the check, and ctest's timeout fails it): the header
