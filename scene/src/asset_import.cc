@@ -16,7 +16,9 @@
 #include <set>
 #include <span>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/config.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -25,6 +27,7 @@
 
 
 #include "reach/scene/load_error.h"
+#include "gltf_skin.h"
 #include "ply_check.h"
 #include "reach/scene/scene_limits.h"
 #include "xml_util.h"
@@ -127,6 +130,12 @@ void CheckScale(const std::string& path, double scale) {
   if (!(scale >= kMinScale && scale <= kMaxScale))
     Fail(path, "the import scale " + xml::FormatNumber(scale) + " is not in [" + xml::FormatReadable(kMinScale) +
                    ", " + xml::FormatReadable(kMaxScale) + "]");
+}
+
+std::string LowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext.empty() ? ext : ext.substr(1);
 }
 
 // Where an asset's bytes are: the file `name`, or `bytes` in memory in the
@@ -323,6 +332,39 @@ void CheckCollada(const std::string& text, const std::string& path) {
   }
 }
 
+// The file system with one file's bytes replaced by `bytes`: a glTF whose
+// skins were completed (gltf_skin.h) is read from memory, the buffers and
+// images it names from beside it.
+class ReplacedFileSystem : public Assimp::DefaultIOSystem {
+ public:
+  ReplacedFileSystem(const std::string& path, std::string bytes) : path_(Normal(path.c_str())), bytes_(std::move(bytes)) {}
+  bool Exists(const char* file) const override { return Normal(file) == path_ || DefaultIOSystem::Exists(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (Normal(file) != path_) return DefaultIOSystem::Open(file, mode);
+    return new Assimp::MemoryIOStream(reinterpret_cast<const uint8_t*>(bytes_.data()), bytes_.size());
+  }
+
+ private:
+  static std::filesystem::path Normal(const char* file) {
+    std::error_code ec;
+    return std::filesystem::absolute(file, ec).lexically_normal();
+  }
+  std::filesystem::path path_;
+  std::string bytes_;
+};
+
+// A glTF or GLB with its skins completed (gltf_skin.h), or empty when it
+// needs nothing or is not one. assimp takes a .glb (any case) as a GLB, any
+// other file as JSON.
+std::optional<std::string> CompletedGltf(const Source& source, const std::string& head) {
+  std::string ext = source.memory ? source.format : LowerExtension(source.name);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool binary = ext == "glb";
+  const size_t first = head.find_first_not_of(" \t\r\n", head.starts_with("\xEF\xBB\xBF") ? 3 : 0);
+  if (binary ? !head.starts_with("glTF") : (first == std::string::npos || head[first] != '{')) return std::nullopt;
+  return gltf::CompleteSkins(AllBytes(source), binary, source.name);
+}
+
 const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned flags) {
   const std::string& path = source.name;
   constexpr size_t kHead = 64 * 1024;
@@ -334,9 +376,16 @@ const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned f
   importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   importer->SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
   if (source.memory && source.bytes.empty()) Fail(path, "no bytes to read");
-  const aiScene* scene = source.memory ? importer->ReadFileFromMemory(source.bytes.data(), source.bytes.size(),
-                                                                      flags, source.format.c_str())
-                                       : importer->ReadFile(path, flags);
+  const std::optional<std::string> gltf = CompletedGltf(source, head);
+  const aiScene* scene = nullptr;
+  if (gltf && source.memory) {
+    scene = importer->ReadFileFromMemory(gltf->data(), gltf->size(), flags, source.format.c_str());
+  } else if (source.memory) {
+    scene = importer->ReadFileFromMemory(source.bytes.data(), source.bytes.size(), flags, source.format.c_str());
+  } else {
+    if (gltf) importer->SetIOHandler(new ReplacedFileSystem(path, *gltf));  // the importer owns it
+    scene = importer->ReadFile(path, flags);
+  }
   if (scene == nullptr) Fail(path, std::string("assimp cannot read the file: ") + importer->GetErrorString());
   if (scene->mRootNode == nullptr) Fail(path, "the file has no node hierarchy");
   return scene;
@@ -367,12 +416,6 @@ std::optional<MeshMaterial> ReadMaterial(const aiMaterial& m, const std::string&
   std::error_code ec;
   if (std::filesystem::is_regular_file(p, ec)) out.texture = std::filesystem::absolute(p).lexically_normal().string();
   return out;
-}
-
-std::string LowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext.empty() ? ext : ext.substr(1);
 }
 
 // The joint and animation counts an IQM file's header declares (uint32 at

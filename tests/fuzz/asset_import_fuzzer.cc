@@ -22,7 +22,6 @@
 #include <iterator>
 #include <span>
 #include <string>
-#include <string_view>
 #include <typeinfo>
 
 #include "fuzz_input.h"
@@ -93,16 +92,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string format = kFormats[data[0] % std::size(kFormats)];
   const uint8_t how = data[1];
   const std::span<const uint8_t> bytes(data + 2, size - 2);
-  // Open (tests/fuzz/open/asset_import/crash-gltf-skin-without-inverse-bind-matrices-segv):
-  // libassimp's glTF 2 reader reads a null pointer (SEGV) on a skin that has
-  // no inverseBindMatrices. Skipped: a glTF or GLB holding "skins" without
-  // "inverseBindMatrices".
-  if (SkipOpenFindings() && (format == "glb" || format == "gltf")) {
-    const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    if (text.find("\"skins\"") != std::string_view::npos &&
-        text.find("\"inverseBindMatrices\"") == std::string_view::npos)
-      return 0;
-  }
   ImportOptions options;
   const double scales[] = {1, 0.01, 0.056444, 100};
   options.scale = scales[(how >> 1) & 3];

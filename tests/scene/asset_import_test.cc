@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <span>
 #include <utility>
@@ -194,16 +195,41 @@ TEST(ImportCharacter, FromMemoryIsTheSameAsFromTheFile) {
   }
 }
 
+// A GLB of `json` and the binary chunk `bin`.
+std::vector<uint8_t> Glb(std::string json, const std::string& bin) {
+  json.resize((json.size() + 3) / 4 * 4, ' ');
+  std::vector<uint8_t> glb;
+  auto u32 = [&glb](size_t v) {
+    for (int i = 0; i < 4; ++i) glb.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  };
+  glb.insert(glb.end(), {'g', 'l', 'T', 'F'});
+  u32(2);
+  u32(12 + 8 + json.size() + 8 + bin.size());
+  u32(json.size());
+  glb.insert(glb.end(), {'J', 'S', 'O', 'N'});
+  glb.insert(glb.end(), json.begin(), json.end());
+  u32(bin.size());
+  glb.insert(glb.end(), {'B', 'I', 'N', 0});
+  glb.insert(glb.end(), bin.begin(), bin.end());
+  return glb;
+}
+
+template <typename T>
+void Put(std::string* bin, std::initializer_list<T> values) {
+  for (const T v : values) bin->append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
 // A binary glTF of a hip and a knee whose rotation is animated with keys at
 // `times` (s), turning about x by 0, 0.1, 0.2... rad.
 std::vector<uint8_t> AnimatedGlb(const std::vector<float>& times) {
-  std::vector<float> blob(times);
+  std::string blob;
+  for (const float t : times) Put(&blob, {t});
   for (size_t k = 0; k < times.size(); ++k) {
     const float half = 0.05f * static_cast<float>(k);
-    blob.insert(blob.end(), {std::sin(half), 0, 0, std::cos(half)});
+    Put(&blob, {std::sin(half), 0.0f, 0.0f, std::cos(half)});
   }
-  const size_t n = times.size(), bytes = blob.size() * sizeof(float);
-  std::string json =
+  const size_t n = times.size(), bytes = blob.size();
+  const std::string json =
       R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
       R"("nodes":[{"name":"hip","children":[1]},{"name":"knee","translation":[0,-0.4,0]}],)"
       R"("animations":[{"samplers":[{"input":0,"output":1,"interpolation":"LINEAR"}],)"
@@ -214,22 +240,134 @@ std::vector<uint8_t> AnimatedGlb(const std::vector<float>& times) {
       R"("accessors":[{"bufferView":0,"componentType":5126,"count":)" + std::to_string(n) +
       R"(,"type":"SCALAR","min":[0],"max":[1]},{"bufferView":1,"componentType":5126,"count":)" +
       std::to_string(n) + R"(,"type":"VEC4"}]})";
-  json.resize((json.size() + 3) / 4 * 4, ' ');
-  std::vector<uint8_t> glb;
-  auto u32 = [&glb](uint32_t v) {
-    for (int i = 0; i < 4; ++i) glb.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  return Glb(json, blob);
+}
+
+// A triangle skinned to a hip and a knee 0.25 m above it. `skin` is the
+// skin's members after its joints (",\"inverseBindMatrices\":4" names the
+// file's matrices: the hip's identity, the knee's translation by -0.25 m
+// in y); `matrices` is accessor 4; `buffer` the buffer's members after its
+// byteLength (a uri for a .gltf).
+struct SkinnedLeg {
+  std::string skin = R"(,"inverseBindMatrices":4)";
+  std::string matrices = R"({"bufferView":4,"componentType":5126,"count":2,"type":"MAT4"})";
+  std::string buffer;
+  std::string lists;  // more top-level members, after "asset"
+
+  std::string Json() const {
+    return R"({"asset":{"version":"2.0"})" + lists +
+           R"(,"scene":0,"scenes":[{"nodes":[0,1]}],"nodes":[{"name":"leg","mesh":0,"skin":0},)"
+           R"({"name":"hip","children":[2]},{"name":"knee","translation":[0,0.25,0]}],)"
+           R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"JOINTS_0":1,"WEIGHTS_0":2},"indices":3}]}],)"
+           R"("skins":[{"name":"legs","joints":[1,2])" + skin + R"(}],)"
+           R"("buffers":[{"byteLength":232)" + buffer + R"(}],"bufferViews":[)"
+           R"({"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":12},)"
+           R"({"buffer":0,"byteOffset":48,"byteLength":48},{"buffer":0,"byteOffset":96,"byteLength":6},)"
+           R"({"buffer":0,"byteOffset":104,"byteLength":128}],"accessors":[)"
+           R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[0.1,0.5,0]},)"
+           R"({"bufferView":1,"componentType":5121,"count":3,"type":"VEC4"},)"
+           R"({"bufferView":2,"componentType":5126,"count":3,"type":"VEC4"},)"
+           R"({"bufferView":3,"componentType":5123,"count":3,"type":"SCALAR"},)" +
+           matrices + "]}";
+  }
+  static std::string Bin() {
+    std::string bin;
+    Put(&bin, {0.0f, 0.0f, 0.0f, 0.1f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f});
+    Put<uint8_t>(&bin, {0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0});
+    Put(&bin, {1.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.5f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f});
+    Put<uint16_t>(&bin, {0, 1, 2, 0});
+    for (const float y : {0.0f, -0.25f})
+      Put(&bin, {1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, y, 0.0f, 1.0f});
+    return bin;
+  }
+  std::vector<uint8_t> AsGlb() const { return Glb(Json(), Bin()); }
+};
+
+bool IsIdentity(const Transform& t) {
+  return t.translation.norm() < 1e-9 && t.rotation.angularDistance(Eigen::Quaterniond::Identity()) < 1e-9;
+}
+
+// glTF 2.0: a skin without inverseBindMatrices has identity matrices.
+// assimp's glTF 2 reader dereferences a null pointer on one (the
+// asset_import fuzzer's corpus/asset_import/crash-gltf-skin-without-inverse-
+// bind-matrices-segv; this test crashes without the completion).
+TEST(ImportCharacter, ASkinWithoutInverseBindMatricesIsBoundAtIdentity) {
+  std::ifstream in(REACH_SOURCE_DIR "/tests/fuzz/corpus/asset_import/crash-gltf-skin-without-inverse-bind-matrices-segv",
+                   std::ios::binary);
+  const std::vector<uint8_t> finding((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(finding.size(), 2u);
+  // After the fuzzer's 2 option bytes; its animation keys, mutated, go back.
+  try {
+    ImportCharacterFromMemory(std::span(finding).subspan(2), "glb", "finding.glb");
+    ADD_FAILURE() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("key times must not decrease"), std::string::npos) << e.what();
+  }
+
+  const ImportedCharacter bound = ImportCharacterFromMemory(SkinnedLeg{}.AsGlb(), "glb", "leg.glb");
+  ASSERT_EQ(bound.meshes.size(), 1u);
+  ASSERT_EQ(bound.skeleton->joint_count(), 2);
+  EXPECT_LT((bound.meshes[0].bind_model[1].translation - Eigen::Vector3d(0, 0.25, 0)).norm(), 1e-6);
+  // Missing, misspelled, or not an accessor index (assimp then reads none):
+  // the same mesh and weights, bound at identity.
+  for (const std::string skin : {"", R"(,"inverseBindMatrhces":4)", R"(,"inverseBindMatrices":"4")",
+                                 R"(,"inverseBindMatrices":-1)", R"(,"inverseBindMatrices":4.5)",
+                                 R"(,"inverseBindMatrices":null,"inverseBindMatrices":4)"}) {
+    SCOPED_TRACE(skin);
+    SkinnedLeg leg;
+    leg.skin = skin;
+    const ImportedCharacter c = ImportCharacterFromMemory(leg.AsGlb(), "glb", "leg.glb");
+    ASSERT_EQ(c.meshes.size(), 1u);
+    const SkinnedMesh& m = c.meshes[0];
+    EXPECT_EQ(m.vertices, bound.meshes[0].vertices);
+    EXPECT_EQ(m.indices, bound.meshes[0].indices);
+    ASSERT_EQ(m.influences.size(), bound.meshes[0].influences.size());
+    for (size_t v = 0; v < m.influences.size(); ++v)
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_EQ(m.influences[v].bones[k], bound.meshes[0].influences[v].bones[k]);
+        EXPECT_EQ(m.influences[v].weights[k], bound.meshes[0].influences[v].weights[k]);
+      }
+    ASSERT_EQ(m.bind_model.size(), 2u);
+    for (const Transform& t : m.bind_model) EXPECT_TRUE(IsIdentity(t));
+    // The same bytes as a .gltf beside their buffer, read from the disk.
+    const std::string bin = testing::TempPath("leg.bin"), gltf = testing::TempPath("leg.gltf");
+    std::ofstream(bin, std::ios::binary) << SkinnedLeg::Bin();
+    leg.buffer = R"(,"uri":")" + std::filesystem::path(bin).filename().string() + "\"";
+    std::ofstream(gltf, std::ios::binary) << leg.Json();
+    const ImportedCharacter from_disk = ImportCharacter(gltf);
+    std::filesystem::remove(bin);
+    std::filesystem::remove(gltf);
+    ASSERT_EQ(from_disk.meshes.size(), 1u);
+    EXPECT_EQ(from_disk.meshes[0].vertices, m.vertices);
+    for (const Transform& t : from_disk.meshes[0].bind_model) EXPECT_TRUE(IsIdentity(t));
+  }
+}
+
+// assimp reads a skin's matrices past the end of an accessor holding fewer
+// than its joints, and misreads one that is not a MAT4 of floats; a skin
+// without matrices cannot be completed when the file's lists are not lists.
+TEST(ImportCharacter, SkinMatricesAssimpWouldMisreadAreErrorsNamingTheSkin) {
+  auto error = [](const SkinnedLeg& leg) -> std::string {
+    try {
+      ImportCharacterFromMemory(leg.AsGlb(), "glb", "leg.glb");
+      return "";
+    } catch (const LoadError& e) {
+      return e.what();
+    }
   };
-  glb.insert(glb.end(), {'g', 'l', 'T', 'F'});
-  u32(2);
-  u32(static_cast<uint32_t>(12 + 8 + json.size() + 8 + bytes));
-  u32(static_cast<uint32_t>(json.size()));
-  glb.insert(glb.end(), {'J', 'S', 'O', 'N'});
-  glb.insert(glb.end(), json.begin(), json.end());
-  u32(static_cast<uint32_t>(bytes));
-  glb.insert(glb.end(), {'B', 'I', 'N', 0});
-  const auto* raw = reinterpret_cast<const uint8_t*>(blob.data());
-  glb.insert(glb.end(), raw, raw + bytes);
-  return glb;
+  SkinnedLeg few;
+  few.matrices = R"({"bufferView":4,"componentType":5126,"count":1,"type":"MAT4"})";
+  EXPECT_EQ(error(few), "leg.glb: glTF skin 0 ('legs'): its inverseBindMatrices, accessor 4, holds 1 matrices for "
+                        "the skin's 2 joints");
+  SkinnedLeg scalar;
+  scalar.matrices = R"({"bufferView":4,"componentType":5126,"count":32,"type":"SCALAR"})";
+  EXPECT_EQ(error(scalar), "leg.glb: glTF skin 0 ('legs'): its inverseBindMatrices, accessor 4, is not a MAT4 of "
+                           "floats (type 'SCALAR', componentType 5126)");
+  SkinnedLeg object;  // rapidjson, as assimp, takes the first "accessors"
+  object.skin = "";
+  object.lists = R"(,"accessors":{})";
+  EXPECT_EQ(error(object), "leg.glb: glTF skin 0 ('legs') has no inverseBindMatrices, and its identity matrices "
+                           "cannot be added: the file's \"accessors\" is not a list");
 }
 
 TEST(ImportCharacter, AnimationKeysMustNotGoBackInTime) {
