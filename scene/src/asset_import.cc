@@ -337,7 +337,8 @@ void CheckCollada(const std::string& text, const std::string& path) {
 // images it names from beside it.
 class ReplacedFileSystem : public Assimp::DefaultIOSystem {
  public:
-  ReplacedFileSystem(const std::string& path, std::string bytes) : path_(Normal(path.c_str())), bytes_(std::move(bytes)) {}
+  ReplacedFileSystem(const std::string& path, std::string bytes)
+      : path_(Normal(path.c_str())), bytes_(std::move(bytes)) {}
   bool Exists(const char* file) const override { return Normal(file) == path_ || DefaultIOSystem::Exists(file); }
   Assimp::IOStream* Open(const char* file, const char* mode) override {
     if (Normal(file) != path_) return DefaultIOSystem::Open(file, mode);

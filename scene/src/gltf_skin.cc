@@ -53,7 +53,10 @@ class Json {
         for (int k = 0; k < 4; ++k) {
           if (++i >= t_.size()) return kNone;
           const char h = t_[i];
-          const int digit = h >= '0' && h <= '9' ? h - '0' : (h | ' ') >= 'a' && (h | ' ') <= 'f' ? (h | ' ') - 'a' + 10 : -1;
+          const char lower = static_cast<char>(h | ' ');
+          const int digit = h >= '0' && h <= '9'           ? h - '0'
+                            : lower >= 'a' && lower <= 'f' ? lower - 'a' + 10
+                                                           : -1;
           if (digit < 0) return kNone;
           code = code * 16 + static_cast<unsigned>(digit);
         }
@@ -276,8 +279,8 @@ std::optional<std::string> CompleteJson(std::string_view text, const std::string
       CheckMatrices(json, lists, *matrices, joints.size(), SkinName(json, skins[s], s), path);
       continue;
     }
-    for (const auto& [key, list] : {std::pair{"accessors", lists.accessors}, std::pair{"bufferViews", lists.buffer_views},
-                                    std::pair{"buffers", lists.buffers}})
+    for (const auto& [key, list] : {std::pair{"accessors", lists.accessors},
+                                    std::pair{"bufferViews", lists.buffer_views}, std::pair{"buffers", lists.buffers}})
       if (list.found() && text[list.begin] != '[')
         throw LoadError(path, 0, "glTF " + SkinName(json, skins[s], s) +
                                      " has no inverseBindMatrices, and its identity matrices cannot be added: the "
@@ -311,7 +314,8 @@ std::optional<std::string> CompleteJson(std::string_view text, const std::string
                               "{\"bufferView\":" + std::to_string(view) + ",\"componentType\":5126,\"count\":" +
                                   std::to_string(most_joints) + ",\"type\":\"MAT4\"}");
   // First in the skin: rapidjson's FindMember takes the first of a name.
-  for (const size_t skin : incomplete) inserts.emplace_back(skin + 1, "\"inverseBindMatrices\":" + std::to_string(accessor) + ",");
+  for (const size_t skin : incomplete)
+    inserts.emplace_back(skin + 1, "\"inverseBindMatrices\":" + std::to_string(accessor) + ",");
   // Last to first, so that each offset still points where it did.
   std::sort(inserts.begin(), inserts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::string out(text);

@@ -1,5 +1,5 @@
 // glTF 2.0 skins completed before assimp reads them: a skin without
-// `inverseBindMatrices` means identity matrices (glTF 2.0, 5.28), but
+// `inverseBindMatrices` means identity matrices (the glTF 2.0 specification), but
 // assimp's glTF 2 reader dereferences a null pointer for it (a crash), and
 // reads past the matrices of an accessor holding fewer than the skin's
 // joints. The first is completed, the second is a LoadError.

@@ -292,8 +292,9 @@ bool IsIdentity(const Transform& t) {
 // asset_import fuzzer's corpus/asset_import/crash-gltf-skin-without-inverse-
 // bind-matrices-segv; this test crashes without the completion).
 TEST(ImportCharacter, ASkinWithoutInverseBindMatricesIsBoundAtIdentity) {
-  std::ifstream in(REACH_SOURCE_DIR "/tests/fuzz/corpus/asset_import/crash-gltf-skin-without-inverse-bind-matrices-segv",
-                   std::ios::binary);
+  std::ifstream in(
+      REACH_SOURCE_DIR "/tests/fuzz/corpus/asset_import/crash-gltf-skin-without-inverse-bind-matrices-segv",
+      std::ios::binary);
   const std::vector<uint8_t> finding((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_GT(finding.size(), 2u);
   // After the fuzzer's 2 option bytes; its animation keys, mutated, go back.
