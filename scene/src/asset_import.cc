@@ -126,6 +126,11 @@ double Lowest(const ImportedCharacter& c, int frame) {
   throw LoadError(path, 0, message);
 }
 
+// The end of a message about a vertex that is not finite.
+std::string NotFinite() {
+  return " is not finite (NaN or infinity), in the file or after its node transforms and the import scale";
+}
+
 void CheckScale(const std::string& path, double scale) {
   if (!(scale >= kMinScale && scale <= kMaxScale))
     Fail(path, "the import scale " + xml::FormatNumber(scale) + " is not in [" + xml::FormatReadable(kMinScale) +
@@ -656,9 +661,12 @@ class CharacterImporter {
     sm.vertices.reserve(mesh->mNumVertices);
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       sm.vertices.push_back((g * ToEigen(mesh->mVertices[v]).homogeneous()).head<3>());
+      if (!sm.vertices.back().allFinite())
+        Fail(path_, "mesh '" + sm.name + "': vertex " + std::to_string(v) + NotFinite());
       Vector3d normal = Vector3d::UnitY();
       if (mesh->mNormals != nullptr) normal = normal_matrix * ToEigen(mesh->mNormals[v]);
-      sm.normals.push_back(normal.norm() > 0 ? normal.normalized() : Vector3d::UnitY());
+      const double length = normal.norm();
+      sm.normals.push_back(length > 0 && std::isfinite(length) ? Vector3d(normal / length) : Vector3d::UnitY());
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
@@ -931,9 +939,13 @@ StaticMesh ReadWithAssimp(const Source& source) {
 namespace {
 
 // The import's scale, up axis and grounding applied to a mesh as read.
-StaticMesh Converted(StaticMesh out, const ImportOptions& options) {
+StaticMesh Converted(StaticMesh out, const ImportOptions& options, const std::string& path) {
   const Matrix3d c = options.scale * UpAxisRotation(options.up);
-  for (Vector3d& v : out.vertices) v = c * v;
+  for (size_t k = 0; k < out.vertices.size(); ++k) {
+    Vector3d& v = out.vertices[k];
+    v = c * v;
+    if (!v.allFinite()) Fail(path, "vertex " + std::to_string(k) + NotFinite());
+  }
   if (options.ground) {
     double lowest = std::numeric_limits<double>::infinity();
     for (const Vector3d& v : out.vertices) lowest = std::min(lowest, v.y());
@@ -946,7 +958,8 @@ StaticMesh Converted(StaticMesh out, const ImportOptions& options) {
 
 StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
   CheckScale(path, options.scale);
-  return Converted(HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(Source{path, false, {}, {}}), options);
+  return Converted(HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(Source{path, false, {}, {}}), options,
+                   path);
 }
 
 StaticMesh ImportStaticMeshFromMemory(std::span<const uint8_t> data, const std::string& format,
@@ -954,8 +967,8 @@ StaticMesh ImportStaticMeshFromMemory(std::span<const uint8_t> data, const std::
   CheckScale(name, options.scale);
   if (HasExtension("." + format, "obj"))
     return Converted(ParseObj(std::string_view(reinterpret_cast<const char*>(data.data()), data.size()), name),
-                     options);
-  return Converted(ReadWithAssimp(Source{name, true, data, format}), options);
+                     options, name);
+  return Converted(ReadWithAssimp(Source{name, true, data, format}), options, name);
 }
 
 }  // namespace reach

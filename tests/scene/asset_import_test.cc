@@ -7,6 +7,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -270,9 +271,10 @@ struct SkinnedLeg {
            R"({"bufferView":3,"componentType":5123,"count":3,"type":"SCALAR"},)" +
            matrices + "]}";
   }
-  static std::string Bin() {
+  // The buffer; `y0` is the first vertex's y.
+  static std::string Bin(float y0 = 0) {
     std::string bin;
-    Put(&bin, {0.0f, 0.0f, 0.0f, 0.1f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f});
+    Put(&bin, {0.0f, y0, 0.0f, 0.1f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f});
     Put<uint8_t>(&bin, {0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0});
     Put(&bin, {1.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.5f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f});
     Put<uint16_t>(&bin, {0, 1, 2, 0});
@@ -280,7 +282,7 @@ struct SkinnedLeg {
       Put(&bin, {1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, y, 0.0f, 1.0f});
     return bin;
   }
-  std::vector<uint8_t> AsGlb() const { return Glb(Json(), Bin()); }
+  std::vector<uint8_t> AsGlb(float y0 = 0) const { return Glb(Json(), Bin(y0)); }
 };
 
 bool IsIdentity(const Transform& t) {
@@ -369,6 +371,34 @@ TEST(ImportCharacter, SkinMatricesAssimpWouldMisreadAreErrorsNamingTheSkin) {
   object.lists = R"(,"accessors":{})";
   EXPECT_EQ(error(object), "leg.glb: glTF skin 0 ('legs') has no inverseBindMatrices, and its identity matrices "
                            "cannot be added: the file's \"accessors\" is not a list");
+}
+
+// A vertex the file gives as NaN or infinity, or one a huge import scale
+// takes past a double, is an error, never a mesh that is not finite (the
+// asset_import fuzzer's corpus/asset_import/crash-gltf-vertex-nan).
+TEST(ImportCharacter, AVertexThatIsNotFiniteIsAnError) {
+  const std::string message =
+      "vertex 0 is not finite (NaN or infinity), in the file or after its node transforms and the import scale";
+  for (const float y0 : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    SCOPED_TRACE(y0);
+    const std::vector<uint8_t> glb = SkinnedLeg{}.AsGlb(y0);
+    try {
+      ImportCharacterFromMemory(glb, "glb", "leg.glb");
+      ADD_FAILURE() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(std::string(e.what()), "leg.glb: mesh 'meshes[0]': " + message);
+    }
+    try {
+      ImportStaticMeshFromMemory(glb, "glb", "leg.glb");
+      ADD_FAILURE() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(std::string(e.what()), "leg.glb: " + message);
+    }
+  }
+  EXPECT_NO_THROW(ImportStaticMeshFromMemory(SkinnedLeg{}.AsGlb(3e38f), "glb", "leg.glb"));
+  ImportOptions huge;
+  huge.scale = 1e6;
+  EXPECT_NO_THROW(ImportStaticMeshFromMemory(SkinnedLeg{}.AsGlb(3e38f), "glb", "leg.glb", huge));
 }
 
 TEST(ImportCharacter, AnimationKeysMustNotGoBackInTime) {
