@@ -304,13 +304,16 @@ void CheckCollada(const std::string& text, const std::string& path) {
     stack.pop_back();
     if (e == nullptr) continue;
     const std::string_view name = e->Name();
-    int64_t count = 0;
-    if (name.ends_with("_array") && e->QueryInt64Attribute("count", &count) == tinyxml2::XML_SUCCESS) {
+    if (name.ends_with("_array")) {
+      // As assimp reads it: no count is 0.
+      const auto count = static_cast<int64_t>(CountAttribute(*e, "count"));
       const auto values = static_cast<int64_t>(Words(*e, AnySpace).size());
       if (count != values)
         throw LoadError(path, e->GetLineNum(),
-                        "Collada <" + std::string(name) + "> declares count=\"" + std::to_string(count) +
-                            "\" but holds " + std::to_string(values) + " values");
+                        "Collada <" + std::string(name) + "> declares " +
+                            (e->Attribute("count") != nullptr ? "count=\"" + std::to_string(count) + "\""
+                                                              : std::string("no count (assimp reads 0)")) +
+                            " but holds " + std::to_string(values) + " values");
       if (const char* id = e->Attribute("id")) declared[id] = count;
     }
     if (name == "accessor") accessors.push_back(e);

@@ -471,6 +471,19 @@ TEST(ImportCharacter, NonFiniteOffsetsAndBadScalesSaySo) {
   }
 }
 
+// The LoadError of the one-triangle Collada file `text` read as
+// "tri.dae", or "" when it reads (to its triangle).
+std::string TriangleDaeError(const std::string& text) {
+  const std::span bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
+  try {
+    const StaticMesh mesh = ImportStaticMeshFromMemory(bytes, "dae", "tri.dae");
+    EXPECT_EQ(mesh.indices.size(), 3u);
+    return "";
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+}
+
 // assimp's Collada reader dereferences a null pointer when an accessor
 // reads an array that declares no values (the asset_import fuzzer's
 // corpus/asset_import/crash-collada-accessor-of-an-empty-array; this test
@@ -491,16 +504,7 @@ TEST(ImportStaticMesh, ColladaArraysAndAccessorsOutOfStepAreErrorsAtTheirLines) 
            "<node id=\"n\"><instance_geometry url=\"#tri\"/></node></visual_scene></library_visual_scenes>\n"
            "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
   };
-  auto error = [](const std::string& text) -> std::string {
-    const std::span bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
-    try {
-      const StaticMesh mesh = ImportStaticMeshFromMemory(bytes, "dae", "tri.dae");
-      EXPECT_EQ(mesh.indices.size(), 3u);
-      return "";
-    } catch (const LoadError& e) {
-      return e.what();
-    }
-  };
+  const auto error = TriangleDaeError;
   EXPECT_EQ(error(dae("9", "3")), "");
   EXPECT_EQ(error(dae("0", "3")), "tri.dae:5: Collada <float_array> declares count=\"0\" but holds 9 values");
   EXPECT_EQ(error(dae("12", "3")), "tri.dae:5: Collada <float_array> declares count=\"12\" but holds 9 values");
@@ -508,6 +512,15 @@ TEST(ImportStaticMesh, ColladaArraysAndAccessorsOutOfStepAreErrorsAtTheirLines) 
             "tri.dae:6: Collada <accessor source=\"#pa\"> reads 4 items of stride 3 from offset 0, past the 9 "
             "values of its array");
   EXPECT_EQ(error(dae("9", "-1")).find("tri.dae:6: Collada <accessor"), 0u);
+  // Counts as assimp's XML parser reads them: an attribute it does not find
+  // (the fuzzer's corpus/asset_import/crash-collada-array-without-count) is
+  // 0, a hex one is hex.
+  std::string nameless = dae("9", "3");
+  nameless.replace(nameless.find("count=\"9\""), 5, "co\xff\xffunt");
+  EXPECT_EQ(error(nameless),
+            "tri.dae:5: Collada <float_array> declares no count (assimp reads 0) but holds 9 values");
+  EXPECT_EQ(error(dae("0x9", "3")), "");
+  EXPECT_EQ(error(dae("9junk", "3")), "");
 }
 
 // assimp's Collada reader loops for ever on a <p> word that is not a
@@ -529,16 +542,7 @@ TEST(ImportStaticMesh, ColladaIndexListsThatAreNotNumbersOrTooLongAreErrorsAtThe
            "<node id=\"n\"><instance_geometry url=\"#tri\"/></node></visual_scene></library_visual_scenes>\n"
            "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
   };
-  auto error = [](const std::string& text) -> std::string {
-    const std::span bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
-    try {
-      const StaticMesh mesh = ImportStaticMeshFromMemory(bytes, "dae", "tri.dae");
-      EXPECT_EQ(mesh.indices.size(), 3u);
-      return "";
-    } catch (const LoadError& e) {
-      return e.what();
-    }
-  };
+  const auto error = TriangleDaeError;
   const std::string vertex = "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>";
   auto triangles = [&](const std::string& count, const std::string& p) {
     return "<triangles count=\"" + count + "\">" + vertex + "\n<p>" + p + "</p></triangles>";
