@@ -11,7 +11,7 @@ add_library(reach_scene
   src/file_sink.cc
   src/gltf_export.cc
   src/gltf_sink.cc
-  src/gltf_skin.cc
+  src/gltf_check.cc
   src/json_writer.cc
   src/limb_guess.cc
   src/load_error.cc

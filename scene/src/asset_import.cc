@@ -27,7 +27,7 @@
 
 
 #include "reach/scene/load_error.h"
-#include "gltf_skin.h"
+#include "gltf_check.h"
 #include "ply_check.h"
 #include "reach/scene/scene_limits.h"
 #include "xml_util.h"
@@ -341,7 +341,7 @@ void CheckCollada(const std::string& text, const std::string& path) {
 }
 
 // The file system with one file's bytes replaced by `bytes`: a glTF whose
-// skins were completed (gltf_skin.h) is read from memory, the buffers and
+// skins were completed (gltf_check.h) is read from memory, the buffers and
 // images it names from beside it.
 class ReplacedFileSystem : public Assimp::DefaultIOSystem {
  public:
@@ -362,7 +362,7 @@ class ReplacedFileSystem : public Assimp::DefaultIOSystem {
   std::string bytes_;
 };
 
-// A glTF or GLB with its skins completed (gltf_skin.h), or empty when it
+// A glTF or GLB with its skins completed (gltf_check.h), or empty when it
 // needs nothing or is not one. assimp takes a .glb (any case) as a GLB, any
 // other file as JSON.
 std::optional<std::string> CompletedGltf(const Source& source, const std::string& head) {

@@ -401,6 +401,37 @@ TEST(ImportCharacter, AVertexThatIsNotFiniteIsAnError) {
   EXPECT_NO_THROW(ImportStaticMeshFromMemory(SkinnedLeg{}.AsGlb(3e38f), "glb", "leg.glb", huge));
 }
 
+// assimp's GLB reader allocates what the header's chunks declare before it
+// reads them: a flipped bit in the JSON chunk's length asked for 2 GiB (the
+// asset_import fuzzer's corpus/asset_import/oom-glb-json-chunk-length). The
+// lengths are held against the file's size first.
+TEST(ImportCharacter, GlbChunksLongerThanTheFileAreErrors) {
+  const std::vector<uint8_t> glb = SkinnedLeg{}.AsGlb();
+  auto error = [](std::vector<uint8_t> bytes, size_t at, uint32_t value) -> std::string {
+    for (size_t k = 0; k < 4; ++k) bytes[at + k] = static_cast<uint8_t>(value >> (8 * k));
+    try {
+      ImportCharacterFromMemory(bytes, "glb", "leg.glb");
+      return "";
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+  };
+  EXPECT_EQ(error(glb, 0, 0x46546c67), "");  // "glTF", as it is
+  const uint32_t json = glb[12] | glb[13] << 8 | glb[14] << 16 | static_cast<uint32_t>(glb[15]) << 24;
+  EXPECT_EQ(error(glb, 12, json | 0x80000000u),
+            "leg.glb: GLB: its JSON chunk declares " + std::to_string(json | 0x80000000u) + " bytes, more than the " +
+                std::to_string(glb.size() - 20) + " bytes the file has for it");
+  EXPECT_EQ(error(glb, 20 + json, 0xfffffff0u),
+            "leg.glb: GLB: its BIN chunk declares 4294967280 bytes, more than the 232 bytes the file has for it");
+  std::vector<uint8_t> v1 = glb;  // a GLB 1 header: version, length, scene length, scene format
+  for (const auto& [at, value] : {std::pair<size_t, uint32_t>{4, 1}, {8, 0xfffffff0u}, {16, 0}})
+    for (size_t k = 0; k < 4; ++k) v1[at + k] = static_cast<uint8_t>(value >> (8 * k));
+  EXPECT_EQ(error(v1, 8, 0xfffffff0u),
+            "leg.glb: GLB 1: its header's length 4294967280 is not between the end of its scene (" +
+                std::to_string(20 + (json + 3) / 4 * 4) + ") and the file's " + std::to_string(glb.size()) +
+                " bytes");
+}
+
 TEST(ImportCharacter, AnimationKeysMustNotGoBackInTime) {
   const ImportedCharacter ok = ImportCharacterFromMemory(AnimatedGlb({0, 0.5f, 1}), "glb", "ok.glb");
   ASSERT_EQ(ok.frames.size(), 3u);

@@ -1,4 +1,10 @@
-// glTF 2.0 skins completed before assimp reads them: a skin without
+// glTF and GLB files checked and completed before assimp reads them.
+//
+// GLB chunks: assimp's reader allocates what a GLB header's JSON and BIN
+// chunks declare before reading them (gigabytes for a flipped bit), so
+// their lengths are held against the file's size.
+//
+// Skins: a skin without
 // `inverseBindMatrices` means identity matrices (the glTF 2.0 specification), but
 // assimp's glTF 2 reader dereferences a null pointer for it (a crash), and
 // reads past the matrices of an accessor holding fewer than the skin's
@@ -11,7 +17,9 @@
 
 namespace reach::gltf {
 
-// The file `bytes`, a glTF (JSON) or, with `binary`, a GLB, with every skin
+// The file `bytes`, a glTF (JSON) or, with `binary`, a GLB (1 or 2) whose
+// chunk lengths are first checked (LoadError of `path` at line 0 naming the
+// chunk, its length and the bytes the file has for it), with every skin
 // that has no `inverseBindMatrices` (or one that is not an accessor index)
 // given an accessor of identity matrices: a data: URI buffer of
 // max(1, joints) float MAT4s, its buffer view and accessor, appended to

@@ -1,4 +1,4 @@
-#include "gltf_skin.h"
+#include "gltf_check.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -334,6 +334,35 @@ void PutU32(std::string* b, size_t at, uint32_t v) {
   for (size_t k = 0; k < 4; ++k) (*b)[at + k] = static_cast<char>(v >> (8 * k));
 }
 
+// The chunk lengths of a GLB as assimp reads them: version 1, its scene
+// (JSON) after a 20-byte header; version 2, the JSON chunk after the
+// header, then, when the header's total length reaches past its padding,
+// the BIN chunk, whose bytes assimp allocates before reading them.
+void CheckGlb(std::string_view bytes, const std::string& path) {
+  if (bytes.size() < 20 || bytes.substr(0, 4) != "glTF") return;  // assimp refuses it
+  const uint32_t version = U32(bytes, 4);
+  const uint64_t json = U32(bytes, 12), after_header = bytes.size() - 20;
+  auto refuse = [&](const char* chunk, uint64_t length, uint64_t has) {
+    throw LoadError(path, 0, "GLB: its " + std::string(chunk) + " declares " + std::to_string(length) +
+                                 " bytes, more than the " + std::to_string(has) + " bytes the file has for it");
+  };
+  if (version == 1 || version == 2) {
+    if (json > after_header) refuse(version == 1 ? "scene" : "JSON chunk", json, after_header);
+  }
+  if (version == 1) {  // assimp allocates the header's length less the scene's end for the body
+    const uint64_t total = U32(bytes, 8), scene_end = 20 + (json + 3) / 4 * 4;
+    if (total < scene_end || total > bytes.size())
+      throw LoadError(path, 0, "GLB 1: its header's length " + std::to_string(total) +
+                                   " is not between the end of its scene (" + std::to_string(scene_end) +
+                                   ") and the file's " + std::to_string(bytes.size()) + " bytes");
+  }
+  if (version != 2) return;
+  const uint64_t bin_header = 20 + (json + 3) / 4 * 4, body = bin_header + 8;
+  if (U32(bytes, 8) < body || bytes.size() < body) return;  // no BIN chunk, or assimp cannot read its header
+  const uint64_t bin = U32(bytes, static_cast<size_t>(bin_header));
+  if (bin > bytes.size() - body) refuse("BIN chunk", bin, bytes.size() - body);
+}
+
 // A GLB 2: header, then the JSON chunk, then any others (the BIN chunk).
 std::optional<std::string> CompleteGlb(std::string_view bytes, const std::string& path) {
   if (bytes.size() < 20 || bytes.substr(0, 4) != "glTF" || U32(bytes, 4) != 2 || bytes.substr(16, 4) != "JSON")
@@ -357,7 +386,9 @@ std::optional<std::string> CompleteGlb(std::string_view bytes, const std::string
 }  // namespace
 
 std::optional<std::string> CompleteSkins(std::string_view bytes, bool binary, const std::string& path) {
-  return binary ? CompleteGlb(bytes, path) : CompleteJson(bytes, path);
+  if (!binary) return CompleteJson(bytes, path);
+  CheckGlb(bytes, path);
+  return CompleteGlb(bytes, path);
 }
 
 }  // namespace reach::gltf
