@@ -13,10 +13,12 @@
 #include <string_view>
 #include <system_error>
 #include <map>
+#include <memory>
 #include <set>
 #include <span>
 
 #include <assimp/DefaultIOSystem.h>
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <assimp/MemoryIOWrapper.h>
 #include <assimp/config.h>
@@ -374,6 +376,43 @@ std::optional<std::string> CompletedGltf(const Source& source, const std::string
   return gltf::CompleteSkins(AllBytes(source), binary, source.name);
 }
 
+// When several of assimp's readers claim the file's extension (.gltf and
+// .glb: glTF 1 and 2), assimp asks each whether it takes the bytes, and
+// when none does, tries every reader it has on them: a .glb of other bytes
+// was read as OpenGEX, whose parser reads past its buffer. Such a file is
+// refused instead, as assimp's readers of the extension refuse it. `bytes`,
+// when not null, are what assimp will read (a completed glTF).
+void CheckAReaderTakes(const Assimp::Importer& importer, const Source& source, const std::string* bytes) {
+  std::string ext = source.memory ? source.format : LowerExtension(source.name);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::vector<Assimp::BaseImporter*> readers;
+  std::string names;
+  for (size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    Assimp::BaseImporter* reader = importer.GetImporter(i);
+    std::set<std::string> extensions;
+    reader->GetExtensionList(extensions);
+    if (extensions.count(ext) == 0) continue;
+    readers.push_back(reader);
+    names += std::string(names.empty() ? "" : ", ") + reader->GetInfo()->mName;
+  }
+  if (readers.size() < 2) return;
+  std::string name = source.name;
+  std::unique_ptr<Assimp::IOSystem> io;
+  if (source.memory) {
+    name = std::string(AI_MEMORYIO_MAGIC_FILENAME) + "." + ext;
+    const auto* data = bytes != nullptr ? reinterpret_cast<const uint8_t*>(bytes->data()) : source.bytes.data();
+    io = std::make_unique<Assimp::MemoryIOSystem>(data, bytes != nullptr ? bytes->size() : source.bytes.size(),
+                                                  nullptr);
+  } else if (bytes != nullptr) {
+    io = std::make_unique<ReplacedFileSystem>(source.name, *bytes);
+  } else {
+    io = std::make_unique<Assimp::DefaultIOSystem>();
+  }
+  for (const Assimp::BaseImporter* reader : readers)
+    if (reader->CanRead(name, io.get(), true)) return;
+  Fail(source.name, "assimp's readers of ." + ext + " files (" + names + ") do not take it");
+}
+
 const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned flags) {
   const std::string& path = source.name;
   constexpr size_t kHead = 64 * 1024;
@@ -386,6 +425,7 @@ const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned f
   importer->SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
   if (source.memory && source.bytes.empty()) Fail(path, "no bytes to read");
   const std::optional<std::string> gltf = CompletedGltf(source, head);
+  CheckAReaderTakes(*importer, source, gltf ? &*gltf : nullptr);
   const aiScene* scene = nullptr;
   if (gltf && source.memory) {
     scene = importer->ReadFileFromMemory(gltf->data(), gltf->size(), flags, source.format.c_str());

@@ -432,6 +432,39 @@ TEST(ImportCharacter, GlbChunksLongerThanTheFileAreErrors) {
                 " bytes");
 }
 
+// Two of assimp's readers claim .glb and .gltf; when neither takes the
+// bytes, assimp tries all its readers, and its OpenGEX parser read past the
+// fuzzer's 30 bytes (corpus/asset_import/crash-glb-read-as-opengex). Such
+// a file is refused as the extension's readers refuse it.
+TEST(ImportCharacter, AGltfThatNoGltfReaderTakesIsAnError) {
+  const std::string opengex = "gl{\"md&versionvindexarrayevNs2";
+  for (const char* format : {"glb", "gltf"}) {
+    SCOPED_TRACE(format);
+    try {
+      ImportCharacterFromMemory(std::span(reinterpret_cast<const uint8_t*>(opengex.data()), opengex.size()), format,
+                                "x");
+      ADD_FAILURE() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.message(), std::string("assimp's readers of .") + format +
+                                 " files (glTF Importer, glTF2 Importer) do not take it");
+    }
+  }
+  // A GLB and a .gltf from the disk the readers take; a glTF whose buffer
+  // is not in memory is taken, and refused by the glTF 2 reader.
+  EXPECT_NO_THROW(ImportCharacterFromMemory(SkinnedLeg{}.AsGlb(), "glb", "leg.glb"));
+  EXPECT_NO_THROW(ImportCharacter(kModels + "/glTF2/simple_skin/simple_skin.gltf"));
+  const std::string json = SkinnedLeg{}.Json();
+  try {
+    ImportStaticMeshFromMemory(std::span(reinterpret_cast<const uint8_t*>(json.data()), json.size()), "gltf",
+                               "leg.gltf");
+    ADD_FAILURE() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("GLTF: buffer with non-zero length missing the \"uri\" attribute"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ImportCharacter, AnimationKeysMustNotGoBackInTime) {
   const ImportedCharacter ok = ImportCharacterFromMemory(AnimatedGlb({0, 0.5f, 1}), "glb", "ok.glb");
   ASSERT_EQ(ok.frames.size(), 3u);
