@@ -410,7 +410,8 @@ void CheckAReaderTakes(const Assimp::Importer& importer, const Source& source, c
   }
   for (const Assimp::BaseImporter* reader : readers)
     if (reader->CanRead(name, io.get(), true)) return;
-  Fail(source.name, "assimp's readers of ." + ext + " files (" + names + ") do not take it");
+  Fail(source.name,
+       "assimp cannot read the file: its readers of ." + ext + " files (" + names + ") do not take it");
 }
 
 const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned flags) {

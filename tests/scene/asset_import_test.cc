@@ -445,7 +445,7 @@ TEST(ImportCharacter, AGltfThatNoGltfReaderTakesIsAnError) {
                                 "x");
       ADD_FAILURE() << "no error";
     } catch (const LoadError& e) {
-      EXPECT_EQ(e.message(), std::string("assimp's readers of .") + format +
+      EXPECT_EQ(e.message(), std::string("assimp cannot read the file: its readers of .") + format +
                                  " files (glTF Importer, glTF2 Importer) do not take it");
     }
   }
