@@ -9,13 +9,18 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string_view>
 #include <system_error>
 #include <map>
+#include <memory>
 #include <set>
 #include <span>
 
+#include <assimp/DefaultIOSystem.h>
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/config.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -24,6 +29,7 @@
 
 
 #include "reach/scene/load_error.h"
+#include "gltf_check.h"
 #include "ply_check.h"
 #include "reach/scene/scene_limits.h"
 #include "xml_util.h"
@@ -122,10 +128,21 @@ double Lowest(const ImportedCharacter& c, int frame) {
   throw LoadError(path, 0, message);
 }
 
+// The end of a message about a vertex that is not finite.
+std::string NotFinite() {
+  return " is not finite (NaN or infinity), in the file or after its node transforms and the import scale";
+}
+
 void CheckScale(const std::string& path, double scale) {
   if (!(scale >= kMinScale && scale <= kMaxScale))
     Fail(path, "the import scale " + xml::FormatNumber(scale) + " is not in [" + xml::FormatReadable(kMinScale) +
                    ", " + xml::FormatReadable(kMaxScale) + "]");
+}
+
+std::string LowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext.empty() ? ext : ext.substr(1);
 }
 
 // Where an asset's bytes are: the file `name`, or `bytes` in memory in the
@@ -155,14 +172,132 @@ std::string AllBytes(const Source& source) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// The words of an element's text. `space` separates them: any white space,
+// or only the characters assimp's index lists skip (" \t\r\n").
+std::vector<std::string_view> Words(const tinyxml2::XMLElement& e, bool (*space)(char)) {
+  std::vector<std::string_view> words;
+  for (const tinyxml2::XMLNode* n = e.FirstChild(); n != nullptr; n = n->NextSibling()) {
+    if (n->ToText() == nullptr) continue;
+    const std::string_view body = n->Value();
+    for (size_t i = 0; i < body.size();) {
+      while (i < body.size() && space(body[i])) ++i;
+      const size_t start = i;
+      while (i < body.size() && !space(body[i])) ++i;
+      if (i > start) words.push_back(body.substr(start, i - start));
+    }
+  }
+  return words;
+}
+
+bool AnySpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+bool IndexSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+uint64_t SaturatedProduct(uint64_t a, uint64_t b) {
+  constexpr uint64_t kMax = std::numeric_limits<uint64_t>::max();
+  return a != 0 && b > kMax / a ? kMax : a * b;
+}
+
+// An unsigned attribute as assimp's XML parser (pugixml) reads it: leading
+// white space, a sign (negative is 0), decimal or 0x hex, saturated at
+// 2^32 - 1; absent is 0.
+uint64_t CountAttribute(const tinyxml2::XMLElement& e, const char* name) {
+  const char* s = e.Attribute(name);
+  if (s == nullptr) return 0;
+  while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n') ++s;
+  const bool negative = *s == '-';
+  if (*s == '-' || *s == '+') ++s;
+  const bool hex = s[0] == '0' && (s[1] | ' ') == 'x';
+  if (hex) s += 2;
+  constexpr uint64_t kMax = 0xffffffffu;
+  uint64_t v = 0;
+  for (;; ++s) {
+    int digit = -1;
+    if (*s >= '0' && *s <= '9') digit = *s - '0';
+    else if (hex && (*s | ' ') >= 'a' && (*s | ' ') <= 'f') digit = (*s | ' ') - 'a' + 10;
+    if (digit < 0) break;
+    v = std::min(kMax + 1, v * (hex ? 16 : 10) + static_cast<uint64_t>(digit));
+  }
+  return negative ? 0 : std::min(v, kMax);
+}
+
+// A whole index, as an optional sign and decimal digits.
+bool IsIndex(std::string_view w) {
+  if (!w.empty() && (w[0] == '-' || w[0] == '+')) w.remove_prefix(1);
+  return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The sum of an index list's values, saturated at `cap` + 1.
+uint64_t SumOfIndices(const std::vector<std::string_view>& words, uint64_t cap) {
+  uint64_t sum = 0;
+  for (const std::string_view w : words) {
+    uint64_t v = 0;
+    for (const char c : w)
+      if (c >= '0' && c <= '9') v = std::min(cap + 1, v * 10 + static_cast<uint64_t>(c - '0'));
+    if (w[0] != '-') sum = std::min(cap + 1, sum + v);
+  }
+  return sum;
+}
+
+// The index lists of one primitive element (<triangles>, <polylist>, ...)
+// or <vertex_weights>: assimp's Collada reader loops for ever, growing a
+// vector until memory runs out, on a <p> word that is not a number, and
+// reserves memory for the counts the element declares before it reads what
+// the element holds. Every word of its <p>, <vcount> and <v> is a whole
+// number, and what its counts ask for fits in the file's `bytes` (an index
+// takes two of them, a digit and a space), checked first, a LoadError at the
+// element's line.
+void CheckColladaIndices(const tinyxml2::XMLElement& e, size_t bytes, const std::string& path) {
+  const std::string_view name = e.Name();
+  uint64_t offsets = 1, values = 0, vcount_sum = 0;
+  bool vcount = false;
+  std::vector<const tinyxml2::XMLElement*> stack = {&e};  // assimp reads them at any depth
+  while (!stack.empty()) {
+    const tinyxml2::XMLElement* c = stack.back();
+    stack.pop_back();
+    for (const tinyxml2::XMLElement* d = c->FirstChildElement(); d != nullptr; d = d->NextSiblingElement())
+      stack.push_back(d);
+    const std::string_view child = c->Name();
+    if (child == "input") offsets = std::max(offsets, CountAttribute(*c, "offset") + 1);
+    if (c == &e || (child != "p" && child != "vcount" && child != "v")) continue;
+    const std::vector<std::string_view> words = Words(*c, IndexSpace);
+    for (const std::string_view w : words)
+      if (!IsIndex(w))
+        throw LoadError(path, c->GetLineNum(),
+                        "Collada <" + std::string(child) + "> of <" + std::string(name) + "> holds '" +
+                            std::string(w.substr(0, 40)) + "', not a whole number");
+    if (child == "vcount") {
+      vcount = true;
+      vcount_sum = std::min<uint64_t>(bytes, vcount_sum + SumOfIndices(words, bytes));
+    } else {
+      values += words.size();
+    }
+  }
+  const uint64_t count = CountAttribute(e, "count");
+  uint64_t asks = count;  // values assimp reserves or fills before reading <p> and <v>
+  if (name == "triangles") asks = SaturatedProduct(3 * count, offsets);
+  if (name == "lines") asks = SaturatedProduct(2 * count, offsets);
+  if (name == "polylist") asks = std::max(count, SaturatedProduct(vcount_sum, offsets));
+  if (name == "vertex_weights") asks = std::max(count, vcount_sum);
+  if (asks > (bytes + 1) / 2)
+    throw LoadError(path, e.GetLineNum(),
+                    "Collada <" + std::string(name) + " count=\"" + std::to_string(count) + "\">" +
+                        (vcount ? " and its <vcount>" : "") + ", with " + std::to_string(offsets) +
+                        (offsets == 1 ? " input offset" : " input offsets") + ", ask for " +
+                        std::to_string(asks) + " values, more than the file's " + std::to_string(bytes) +
+                        " bytes can hold (its index lists hold " + std::to_string(values) + ")");
+}
+
 // assimp's Collada reader dereferences a null pointer (a crash) when an
 // <accessor> reads an array that declares no values: every <..._array>
 // holds the count it declares and every <accessor> reads within the array
-// it names, checked first, a LoadError at the element's line. A file that
-// is not well-formed XML is left to assimp, which refuses it.
-void CheckColladaArrays(const std::string& text, const std::string& path) {
+// it names, checked first, a LoadError at the element's line; and the index
+// lists are checked (CheckColladaIndices). A file that is not well-formed
+// XML is left to assimp, which refuses it.
+void CheckCollada(const std::string& text, const std::string& path) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return;
+  static const std::set<std::string_view> kIndexed = {"triangles", "polylist", "polygons", "lines",
+                                                      "linestrips", "trifans", "tristrips", "vertex_weights"};
   std::map<std::string, int64_t> declared;  // array id -> count
   std::vector<const tinyxml2::XMLElement*> accessors;
   std::vector<const tinyxml2::XMLElement*> stack = {doc.RootElement()};
@@ -171,23 +306,20 @@ void CheckColladaArrays(const std::string& text, const std::string& path) {
     stack.pop_back();
     if (e == nullptr) continue;
     const std::string_view name = e->Name();
-    int64_t count = 0;
-    if (name.ends_with("_array") && e->QueryInt64Attribute("count", &count) == tinyxml2::XML_SUCCESS) {
-      int64_t values = 0;
-      std::string_view body = e->GetText() != nullptr ? e->GetText() : "";
-      for (size_t i = 0; i < body.size();) {
-        while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
-        if (i == body.size()) break;
-        ++values;
-        while (i < body.size() && !std::isspace(static_cast<unsigned char>(body[i]))) ++i;
-      }
+    if (name.ends_with("_array")) {
+      // As assimp reads it: no count is 0.
+      const auto count = static_cast<int64_t>(CountAttribute(*e, "count"));
+      const auto values = static_cast<int64_t>(Words(*e, AnySpace).size());
       if (count != values)
         throw LoadError(path, e->GetLineNum(),
-                        "Collada <" + std::string(name) + "> declares count=\"" + std::to_string(count) +
-                            "\" but holds " + std::to_string(values) + " values");
+                        "Collada <" + std::string(name) + "> declares " +
+                            (e->Attribute("count") != nullptr ? "count=\"" + std::to_string(count) + "\""
+                                                              : std::string("no count (assimp reads 0)")) +
+                            " but holds " + std::to_string(values) + " values");
       if (const char* id = e->Attribute("id")) declared[id] = count;
     }
     if (name == "accessor") accessors.push_back(e);
+    if (kIndexed.count(name) != 0) CheckColladaIndices(*e, text.size(), path);
     for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
       stack.push_back(c);
   }
@@ -210,20 +342,100 @@ void CheckColladaArrays(const std::string& text, const std::string& path) {
   }
 }
 
+// The file system with one file's bytes replaced by `bytes`: a glTF whose
+// skins were completed (gltf_check.h) is read from memory, the buffers and
+// images it names from beside it.
+class ReplacedFileSystem : public Assimp::DefaultIOSystem {
+ public:
+  ReplacedFileSystem(const std::string& path, std::string bytes)
+      : path_(Normal(path.c_str())), bytes_(std::move(bytes)) {}
+  bool Exists(const char* file) const override { return Normal(file) == path_ || DefaultIOSystem::Exists(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (Normal(file) != path_) return DefaultIOSystem::Open(file, mode);
+    return new Assimp::MemoryIOStream(reinterpret_cast<const uint8_t*>(bytes_.data()), bytes_.size());
+  }
+
+ private:
+  static std::filesystem::path Normal(const char* file) {
+    std::error_code ec;
+    return std::filesystem::absolute(file, ec).lexically_normal();
+  }
+  std::filesystem::path path_;
+  std::string bytes_;
+};
+
+// A glTF or GLB with its skins completed (gltf_check.h), or empty when it
+// needs nothing or is not one. assimp takes a .glb (any case) as a GLB, any
+// other file as JSON.
+std::optional<std::string> CompletedGltf(const Source& source, const std::string& head) {
+  std::string ext = source.memory ? source.format : LowerExtension(source.name);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool binary = ext == "glb";
+  const size_t first = head.find_first_not_of(" \t\r\n", head.starts_with("\xEF\xBB\xBF") ? 3 : 0);
+  if (binary ? !head.starts_with("glTF") : (first == std::string::npos || head[first] != '{')) return std::nullopt;
+  return gltf::CompleteSkins(AllBytes(source), binary, source.name);
+}
+
+// When several of assimp's readers claim the file's extension (.gltf and
+// .glb: glTF 1 and 2), assimp asks each whether it takes the bytes, and
+// when none does, tries every reader it has on them: a .glb of other bytes
+// was read as OpenGEX, whose parser reads past its buffer. Such a file is
+// refused instead, as assimp's readers of the extension refuse it. `bytes`,
+// when not null, are what assimp will read (a completed glTF).
+void CheckAReaderTakes(const Assimp::Importer& importer, const Source& source, const std::string* bytes) {
+  std::string ext = source.memory ? source.format : LowerExtension(source.name);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::vector<Assimp::BaseImporter*> readers;
+  std::string names;
+  for (size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    Assimp::BaseImporter* reader = importer.GetImporter(i);
+    std::set<std::string> extensions;
+    reader->GetExtensionList(extensions);
+    if (extensions.count(ext) == 0) continue;
+    readers.push_back(reader);
+    names += std::string(names.empty() ? "" : ", ") + reader->GetInfo()->mName;
+  }
+  if (readers.size() < 2) return;
+  std::string name = source.name;
+  std::unique_ptr<Assimp::IOSystem> io;
+  if (source.memory) {
+    name = std::string(AI_MEMORYIO_MAGIC_FILENAME) + "." + ext;
+    const auto* data = bytes != nullptr ? reinterpret_cast<const uint8_t*>(bytes->data()) : source.bytes.data();
+    io = std::make_unique<Assimp::MemoryIOSystem>(data, bytes != nullptr ? bytes->size() : source.bytes.size(),
+                                                  nullptr);
+  } else if (bytes != nullptr) {
+    io = std::make_unique<ReplacedFileSystem>(source.name, *bytes);
+  } else {
+    io = std::make_unique<Assimp::DefaultIOSystem>();
+  }
+  for (const Assimp::BaseImporter* reader : readers)
+    if (reader->CanRead(name, io.get(), true)) return;
+  Fail(source.name,
+       "assimp cannot read the file: its readers of ." + ext + " files (" + names + ") do not take it");
+}
+
 const aiScene* Read(Assimp::Importer* importer, const Source& source, unsigned flags) {
   const std::string& path = source.name;
   constexpr size_t kHead = 64 * 1024;
   const std::string head = Head(source, kHead);
   if (ply::LooksLikePly(head)) ply::CheckPly(AllBytes(source), path);
-  if (head.find("<COLLADA") != std::string::npos) CheckColladaArrays(AllBytes(source), path);
+  if (head.find("<COLLADA") != std::string::npos) CheckCollada(AllBytes(source), path);
   // No stick-figure mesh for bare skeletons (BVH), no FBX pivot helper nodes.
   importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   importer->SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
   if (source.memory && source.bytes.empty()) Fail(path, "no bytes to read");
-  const aiScene* scene = source.memory ? importer->ReadFileFromMemory(source.bytes.data(), source.bytes.size(),
-                                                                      flags, source.format.c_str())
-                                       : importer->ReadFile(path, flags);
+  const std::optional<std::string> gltf = CompletedGltf(source, head);
+  CheckAReaderTakes(*importer, source, gltf ? &*gltf : nullptr);
+  const aiScene* scene = nullptr;
+  if (gltf && source.memory) {
+    scene = importer->ReadFileFromMemory(gltf->data(), gltf->size(), flags, source.format.c_str());
+  } else if (source.memory) {
+    scene = importer->ReadFileFromMemory(source.bytes.data(), source.bytes.size(), flags, source.format.c_str());
+  } else {
+    if (gltf) importer->SetIOHandler(new ReplacedFileSystem(path, *gltf));  // the importer owns it
+    scene = importer->ReadFile(path, flags);
+  }
   if (scene == nullptr) Fail(path, std::string("assimp cannot read the file: ") + importer->GetErrorString());
   if (scene->mRootNode == nullptr) Fail(path, "the file has no node hierarchy");
   return scene;
@@ -254,12 +466,6 @@ std::optional<MeshMaterial> ReadMaterial(const aiMaterial& m, const std::string&
   std::error_code ec;
   if (std::filesystem::is_regular_file(p, ec)) out.texture = std::filesystem::absolute(p).lexically_normal().string();
   return out;
-}
-
-std::string LowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext.empty() ? ext : ext.substr(1);
 }
 
 // The joint and animation counts an IQM file's header declares (uint32 at
@@ -499,9 +705,12 @@ class CharacterImporter {
     sm.vertices.reserve(mesh->mNumVertices);
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       sm.vertices.push_back((g * ToEigen(mesh->mVertices[v]).homogeneous()).head<3>());
+      if (!sm.vertices.back().allFinite())
+        Fail(path_, "mesh '" + sm.name + "': vertex " + std::to_string(v) + NotFinite());
       Vector3d normal = Vector3d::UnitY();
       if (mesh->mNormals != nullptr) normal = normal_matrix * ToEigen(mesh->mNormals[v]);
-      sm.normals.push_back(normal.norm() > 0 ? normal.normalized() : Vector3d::UnitY());
+      const double length = normal.norm();
+      sm.normals.push_back(length > 0 && std::isfinite(length) ? Vector3d(normal / length) : Vector3d::UnitY());
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
@@ -774,9 +983,13 @@ StaticMesh ReadWithAssimp(const Source& source) {
 namespace {
 
 // The import's scale, up axis and grounding applied to a mesh as read.
-StaticMesh Converted(StaticMesh out, const ImportOptions& options) {
+StaticMesh Converted(StaticMesh out, const ImportOptions& options, const std::string& path) {
   const Matrix3d c = options.scale * UpAxisRotation(options.up);
-  for (Vector3d& v : out.vertices) v = c * v;
+  for (size_t k = 0; k < out.vertices.size(); ++k) {
+    Vector3d& v = out.vertices[k];
+    v = c * v;
+    if (!v.allFinite()) Fail(path, "vertex " + std::to_string(k) + NotFinite());
+  }
   if (options.ground) {
     double lowest = std::numeric_limits<double>::infinity();
     for (const Vector3d& v : out.vertices) lowest = std::min(lowest, v.y());
@@ -789,7 +1002,8 @@ StaticMesh Converted(StaticMesh out, const ImportOptions& options) {
 
 StaticMesh ImportStaticMesh(const std::string& path, const ImportOptions& options) {
   CheckScale(path, options.scale);
-  return Converted(HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(Source{path, false, {}, {}}), options);
+  return Converted(HasExtension(path, "obj") ? ReadObj(path) : ReadWithAssimp(Source{path, false, {}, {}}), options,
+                   path);
 }
 
 StaticMesh ImportStaticMeshFromMemory(std::span<const uint8_t> data, const std::string& format,
@@ -797,8 +1011,8 @@ StaticMesh ImportStaticMeshFromMemory(std::span<const uint8_t> data, const std::
   CheckScale(name, options.scale);
   if (HasExtension("." + format, "obj"))
     return Converted(ParseObj(std::string_view(reinterpret_cast<const char*>(data.data()), data.size()), name),
-                     options);
-  return Converted(ReadWithAssimp(Source{name, true, data, format}), options);
+                     options, name);
+  return Converted(ReadWithAssimp(Source{name, true, data, format}), options, name);
 }
 
 }  // namespace reach

@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -18,6 +20,7 @@
 #include "reach/engine/pose.h"
 #include "reach/scene/limb_guess.h"
 #include "reach/scene/load_error.h"
+#include "support/temp_path.h"
 
 namespace reach {
 namespace {
@@ -193,16 +196,41 @@ TEST(ImportCharacter, FromMemoryIsTheSameAsFromTheFile) {
   }
 }
 
+// A GLB of `json` and the binary chunk `bin`.
+std::vector<uint8_t> Glb(std::string json, const std::string& bin) {
+  json.resize((json.size() + 3) / 4 * 4, ' ');
+  std::vector<uint8_t> glb;
+  auto u32 = [&glb](size_t v) {
+    for (int i = 0; i < 4; ++i) glb.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  };
+  glb.insert(glb.end(), {'g', 'l', 'T', 'F'});
+  u32(2);
+  u32(12 + 8 + json.size() + 8 + bin.size());
+  u32(json.size());
+  glb.insert(glb.end(), {'J', 'S', 'O', 'N'});
+  glb.insert(glb.end(), json.begin(), json.end());
+  u32(bin.size());
+  glb.insert(glb.end(), {'B', 'I', 'N', 0});
+  glb.insert(glb.end(), bin.begin(), bin.end());
+  return glb;
+}
+
+template <typename T>
+void Put(std::string* bin, std::initializer_list<T> values) {
+  for (const T v : values) bin->append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
 // A binary glTF of a hip and a knee whose rotation is animated with keys at
 // `times` (s), turning about x by 0, 0.1, 0.2... rad.
 std::vector<uint8_t> AnimatedGlb(const std::vector<float>& times) {
-  std::vector<float> blob(times);
+  std::string blob;
+  for (const float t : times) Put(&blob, {t});
   for (size_t k = 0; k < times.size(); ++k) {
     const float half = 0.05f * static_cast<float>(k);
-    blob.insert(blob.end(), {std::sin(half), 0, 0, std::cos(half)});
+    Put(&blob, {std::sin(half), 0.0f, 0.0f, std::cos(half)});
   }
-  const size_t n = times.size(), bytes = blob.size() * sizeof(float);
-  std::string json =
+  const size_t n = times.size(), bytes = blob.size();
+  const std::string json =
       R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
       R"("nodes":[{"name":"hip","children":[1]},{"name":"knee","translation":[0,-0.4,0]}],)"
       R"("animations":[{"samplers":[{"input":0,"output":1,"interpolation":"LINEAR"}],)"
@@ -213,22 +241,228 @@ std::vector<uint8_t> AnimatedGlb(const std::vector<float>& times) {
       R"("accessors":[{"bufferView":0,"componentType":5126,"count":)" + std::to_string(n) +
       R"(,"type":"SCALAR","min":[0],"max":[1]},{"bufferView":1,"componentType":5126,"count":)" +
       std::to_string(n) + R"(,"type":"VEC4"}]})";
-  json.resize((json.size() + 3) / 4 * 4, ' ');
-  std::vector<uint8_t> glb;
-  auto u32 = [&glb](uint32_t v) {
-    for (int i = 0; i < 4; ++i) glb.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  return Glb(json, blob);
+}
+
+// A triangle skinned to a hip and a knee 0.25 m above it. `skin` is the
+// skin's members after its joints (",\"inverseBindMatrices\":4" names the
+// file's matrices: the hip's identity, the knee's translation by -0.25 m
+// in y); `matrices` is accessor 4; `buffer` the buffer's members after its
+// byteLength (a uri for a .gltf).
+struct SkinnedLeg {
+  std::string skin = R"(,"inverseBindMatrices":4)";
+  std::string matrices = R"({"bufferView":4,"componentType":5126,"count":2,"type":"MAT4"})";
+  std::string buffer;
+  std::string lists;  // more top-level members, after "asset"
+
+  std::string Json() const {
+    return R"({"asset":{"version":"2.0"})" + lists +
+           R"(,"scene":0,"scenes":[{"nodes":[0,1]}],"nodes":[{"name":"leg","mesh":0,"skin":0},)"
+           R"({"name":"hip","children":[2]},{"name":"knee","translation":[0,0.25,0]}],)"
+           R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"JOINTS_0":1,"WEIGHTS_0":2},"indices":3}]}],)"
+           R"("skins":[{"name":"legs","joints":[1,2])" + skin + R"(}],)"
+           R"("buffers":[{"byteLength":232)" + buffer + R"(}],"bufferViews":[)"
+           R"({"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":12},)"
+           R"({"buffer":0,"byteOffset":48,"byteLength":48},{"buffer":0,"byteOffset":96,"byteLength":6},)"
+           R"({"buffer":0,"byteOffset":104,"byteLength":128}],"accessors":[)"
+           R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[0.1,0.5,0]},)"
+           R"({"bufferView":1,"componentType":5121,"count":3,"type":"VEC4"},)"
+           R"({"bufferView":2,"componentType":5126,"count":3,"type":"VEC4"},)"
+           R"({"bufferView":3,"componentType":5123,"count":3,"type":"SCALAR"},)" +
+           matrices + "]}";
+  }
+  // The buffer; `y0` is the first vertex's y.
+  static std::string Bin(float y0 = 0) {
+    std::string bin;
+    Put(&bin, {0.0f, y0, 0.0f, 0.1f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f});
+    Put<uint8_t>(&bin, {0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0});
+    Put(&bin, {1.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.5f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f});
+    Put<uint16_t>(&bin, {0, 1, 2, 0});
+    for (const float y : {0.0f, -0.25f})
+      Put(&bin, {1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, y, 0.0f, 1.0f});
+    return bin;
+  }
+  std::vector<uint8_t> AsGlb(float y0 = 0) const { return Glb(Json(), Bin(y0)); }
+};
+
+bool IsIdentity(const Transform& t) {
+  return t.translation.norm() < 1e-9 && t.rotation.angularDistance(Eigen::Quaterniond::Identity()) < 1e-9;
+}
+
+// glTF 2.0: a skin without inverseBindMatrices has identity matrices.
+// assimp's glTF 2 reader dereferences a null pointer on one (the
+// asset_import fuzzer's corpus/asset_import/crash-gltf-skin-without-inverse-
+// bind-matrices-segv; this test crashes without the completion).
+TEST(ImportCharacter, ASkinWithoutInverseBindMatricesIsBoundAtIdentity) {
+  std::ifstream in(
+      REACH_SOURCE_DIR "/tests/fuzz/corpus/asset_import/crash-gltf-skin-without-inverse-bind-matrices-segv",
+      std::ios::binary);
+  const std::vector<uint8_t> finding((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(finding.size(), 2u);
+  // After the fuzzer's 2 option bytes; its animation keys, mutated, go back.
+  try {
+    ImportCharacterFromMemory(std::span(finding).subspan(2), "glb", "finding.glb");
+    ADD_FAILURE() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("key times must not decrease"), std::string::npos) << e.what();
+  }
+
+  const ImportedCharacter bound = ImportCharacterFromMemory(SkinnedLeg{}.AsGlb(), "glb", "leg.glb");
+  ASSERT_EQ(bound.meshes.size(), 1u);
+  ASSERT_EQ(bound.skeleton->joint_count(), 2);
+  EXPECT_LT((bound.meshes[0].bind_model[1].translation - Eigen::Vector3d(0, 0.25, 0)).norm(), 1e-6);
+  // Missing, misspelled, or not an accessor index (assimp then reads none):
+  // the same mesh and weights, bound at identity.
+  for (const std::string skin : {"", R"(,"inverseBindMatrhces":4)", R"(,"inverseBindMatrices":"4")",
+                                 R"(,"inverseBindMatrices":-1)", R"(,"inverseBindMatrices":4.5)",
+                                 R"(,"inverseBindMatrices":null,"inverseBindMatrices":4)"}) {
+    SCOPED_TRACE(skin);
+    SkinnedLeg leg;
+    leg.skin = skin;
+    const ImportedCharacter c = ImportCharacterFromMemory(leg.AsGlb(), "glb", "leg.glb");
+    ASSERT_EQ(c.meshes.size(), 1u);
+    const SkinnedMesh& m = c.meshes[0];
+    EXPECT_EQ(m.vertices, bound.meshes[0].vertices);
+    EXPECT_EQ(m.indices, bound.meshes[0].indices);
+    ASSERT_EQ(m.influences.size(), bound.meshes[0].influences.size());
+    for (size_t v = 0; v < m.influences.size(); ++v)
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_EQ(m.influences[v].bones[k], bound.meshes[0].influences[v].bones[k]);
+        EXPECT_EQ(m.influences[v].weights[k], bound.meshes[0].influences[v].weights[k]);
+      }
+    ASSERT_EQ(m.bind_model.size(), 2u);
+    for (const Transform& t : m.bind_model) EXPECT_TRUE(IsIdentity(t));
+    // The same bytes as a .gltf beside their buffer, read from the disk.
+    const std::string bin = testing::TempPath("leg.bin"), gltf = testing::TempPath("leg.gltf");
+    std::ofstream(bin, std::ios::binary) << SkinnedLeg::Bin();
+    leg.buffer = R"(,"uri":")" + std::filesystem::path(bin).filename().string() + "\"";
+    std::ofstream(gltf, std::ios::binary) << leg.Json();
+    const ImportedCharacter from_disk = ImportCharacter(gltf);
+    std::filesystem::remove(bin);
+    std::filesystem::remove(gltf);
+    ASSERT_EQ(from_disk.meshes.size(), 1u);
+    EXPECT_EQ(from_disk.meshes[0].vertices, m.vertices);
+    for (const Transform& t : from_disk.meshes[0].bind_model) EXPECT_TRUE(IsIdentity(t));
+  }
+}
+
+// assimp reads a skin's matrices past the end of an accessor holding fewer
+// than its joints, and misreads one that is not a MAT4 of floats; a skin
+// without matrices cannot be completed when the file's lists are not lists.
+TEST(ImportCharacter, SkinMatricesAssimpWouldMisreadAreErrorsNamingTheSkin) {
+  auto error = [](const SkinnedLeg& leg) -> std::string {
+    try {
+      ImportCharacterFromMemory(leg.AsGlb(), "glb", "leg.glb");
+      return "";
+    } catch (const LoadError& e) {
+      return e.what();
+    }
   };
-  glb.insert(glb.end(), {'g', 'l', 'T', 'F'});
-  u32(2);
-  u32(static_cast<uint32_t>(12 + 8 + json.size() + 8 + bytes));
-  u32(static_cast<uint32_t>(json.size()));
-  glb.insert(glb.end(), {'J', 'S', 'O', 'N'});
-  glb.insert(glb.end(), json.begin(), json.end());
-  u32(static_cast<uint32_t>(bytes));
-  glb.insert(glb.end(), {'B', 'I', 'N', 0});
-  const auto* raw = reinterpret_cast<const uint8_t*>(blob.data());
-  glb.insert(glb.end(), raw, raw + bytes);
-  return glb;
+  SkinnedLeg few;
+  few.matrices = R"({"bufferView":4,"componentType":5126,"count":1,"type":"MAT4"})";
+  EXPECT_EQ(error(few), "leg.glb: glTF skin 0 ('legs'): its inverseBindMatrices, accessor 4, holds 1 matrices for "
+                        "the skin's 2 joints");
+  SkinnedLeg scalar;
+  scalar.matrices = R"({"bufferView":4,"componentType":5126,"count":32,"type":"SCALAR"})";
+  EXPECT_EQ(error(scalar), "leg.glb: glTF skin 0 ('legs'): its inverseBindMatrices, accessor 4, is not a MAT4 of "
+                           "floats (type 'SCALAR', componentType 5126)");
+  SkinnedLeg object;  // rapidjson, as assimp, takes the first "accessors"
+  object.skin = "";
+  object.lists = R"(,"accessors":{})";
+  EXPECT_EQ(error(object), "leg.glb: glTF skin 0 ('legs') has no inverseBindMatrices, and its identity matrices "
+                           "cannot be added: the file's \"accessors\" is not a list");
+}
+
+// A vertex the file gives as NaN or infinity, or one a huge import scale
+// takes past a double, is an error, never a mesh that is not finite (the
+// asset_import fuzzer's corpus/asset_import/crash-gltf-vertex-nan).
+TEST(ImportCharacter, AVertexThatIsNotFiniteIsAnError) {
+  const std::string message =
+      "vertex 0 is not finite (NaN or infinity), in the file or after its node transforms and the import scale";
+  for (const float y0 : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    SCOPED_TRACE(y0);
+    const std::vector<uint8_t> glb = SkinnedLeg{}.AsGlb(y0);
+    try {
+      ImportCharacterFromMemory(glb, "glb", "leg.glb");
+      ADD_FAILURE() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(std::string(e.what()), "leg.glb: mesh 'meshes[0]': " + message);
+    }
+    try {
+      ImportStaticMeshFromMemory(glb, "glb", "leg.glb");
+      ADD_FAILURE() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(std::string(e.what()), "leg.glb: " + message);
+    }
+  }
+  EXPECT_NO_THROW(ImportStaticMeshFromMemory(SkinnedLeg{}.AsGlb(3e38f), "glb", "leg.glb"));
+  ImportOptions huge;
+  huge.scale = 1e6;
+  EXPECT_NO_THROW(ImportStaticMeshFromMemory(SkinnedLeg{}.AsGlb(3e38f), "glb", "leg.glb", huge));
+}
+
+// assimp's GLB reader allocates what the header's chunks declare before it
+// reads them: a flipped bit in the JSON chunk's length asked for 2 GiB (the
+// asset_import fuzzer's corpus/asset_import/oom-glb-json-chunk-length). The
+// lengths are held against the file's size first.
+TEST(ImportCharacter, GlbChunksLongerThanTheFileAreErrors) {
+  const std::vector<uint8_t> glb = SkinnedLeg{}.AsGlb();
+  auto error = [](std::vector<uint8_t> bytes, size_t at, uint32_t value) -> std::string {
+    for (size_t k = 0; k < 4; ++k) bytes[at + k] = static_cast<uint8_t>(value >> (8 * k));
+    try {
+      ImportCharacterFromMemory(bytes, "glb", "leg.glb");
+      return "";
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+  };
+  EXPECT_EQ(error(glb, 0, 0x46546c67), "");  // "glTF", as it is
+  const uint32_t json = glb[12] | glb[13] << 8 | glb[14] << 16 | static_cast<uint32_t>(glb[15]) << 24;
+  EXPECT_EQ(error(glb, 12, json | 0x80000000u),
+            "leg.glb: GLB: its JSON chunk declares " + std::to_string(json | 0x80000000u) + " bytes, more than the " +
+                std::to_string(glb.size() - 20) + " bytes the file has for it");
+  EXPECT_EQ(error(glb, 20 + json, 0xfffffff0u),
+            "leg.glb: GLB: its BIN chunk declares 4294967280 bytes, more than the 232 bytes the file has for it");
+  std::vector<uint8_t> v1 = glb;  // a GLB 1 header: version, length, scene length, scene format
+  for (const auto& [at, value] : {std::pair<size_t, uint32_t>{4, 1}, {8, 0xfffffff0u}, {16, 0}})
+    for (size_t k = 0; k < 4; ++k) v1[at + k] = static_cast<uint8_t>(value >> (8 * k));
+  EXPECT_EQ(error(v1, 8, 0xfffffff0u),
+            "leg.glb: GLB 1: its header's length 4294967280 is not between the end of its scene (" +
+                std::to_string(20 + (json + 3) / 4 * 4) + ") and the file's " + std::to_string(glb.size()) +
+                " bytes");
+}
+
+// Two of assimp's readers claim .glb and .gltf; when neither takes the
+// bytes, assimp tries all its readers, and its OpenGEX parser read past the
+// fuzzer's 30 bytes (corpus/asset_import/crash-glb-read-as-opengex). Such
+// a file is refused as the extension's readers refuse it.
+TEST(ImportCharacter, AGltfThatNoGltfReaderTakesIsAnError) {
+  const std::string opengex = "gl{\"md&versionvindexarrayevNs2";
+  for (const char* format : {"glb", "gltf"}) {
+    SCOPED_TRACE(format);
+    try {
+      ImportCharacterFromMemory(std::span(reinterpret_cast<const uint8_t*>(opengex.data()), opengex.size()), format,
+                                "x");
+      ADD_FAILURE() << "no error";
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.message(), std::string("assimp cannot read the file: its readers of .") + format +
+                                 " files (glTF Importer, glTF2 Importer) do not take it");
+    }
+  }
+  // A GLB and a .gltf from the disk the readers take; a glTF whose buffer
+  // is not in memory is taken, and refused by the glTF 2 reader.
+  EXPECT_NO_THROW(ImportCharacterFromMemory(SkinnedLeg{}.AsGlb(), "glb", "leg.glb"));
+  EXPECT_NO_THROW(ImportCharacter(kModels + "/glTF2/simple_skin/simple_skin.gltf"));
+  const std::string json = SkinnedLeg{}.Json();
+  try {
+    ImportStaticMeshFromMemory(std::span(reinterpret_cast<const uint8_t*>(json.data()), json.size()), "gltf",
+                               "leg.gltf");
+    ADD_FAILURE() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("GLTF: buffer with non-zero length missing the \"uri\" attribute"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ImportCharacter, AnimationKeysMustNotGoBackInTime) {
@@ -301,6 +535,19 @@ TEST(ImportCharacter, NonFiniteOffsetsAndBadScalesSaySo) {
   }
 }
 
+// The LoadError of the one-triangle Collada file `text` read as
+// "tri.dae", or "" when it reads (to its triangle).
+std::string TriangleDaeError(const std::string& text) {
+  const std::span bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
+  try {
+    const StaticMesh mesh = ImportStaticMeshFromMemory(bytes, "dae", "tri.dae");
+    EXPECT_EQ(mesh.indices.size(), 3u);
+    return "";
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+}
+
 // assimp's Collada reader dereferences a null pointer when an accessor
 // reads an array that declares no values (the asset_import fuzzer's
 // corpus/asset_import/crash-collada-accessor-of-an-empty-array; this test
@@ -321,16 +568,7 @@ TEST(ImportStaticMesh, ColladaArraysAndAccessorsOutOfStepAreErrorsAtTheirLines) 
            "<node id=\"n\"><instance_geometry url=\"#tri\"/></node></visual_scene></library_visual_scenes>\n"
            "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
   };
-  auto error = [](const std::string& text) -> std::string {
-    const std::span bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
-    try {
-      const StaticMesh mesh = ImportStaticMeshFromMemory(bytes, "dae", "tri.dae");
-      EXPECT_EQ(mesh.indices.size(), 3u);
-      return "";
-    } catch (const LoadError& e) {
-      return e.what();
-    }
-  };
+  const auto error = TriangleDaeError;
   EXPECT_EQ(error(dae("9", "3")), "");
   EXPECT_EQ(error(dae("0", "3")), "tri.dae:5: Collada <float_array> declares count=\"0\" but holds 9 values");
   EXPECT_EQ(error(dae("12", "3")), "tri.dae:5: Collada <float_array> declares count=\"12\" but holds 9 values");
@@ -338,6 +576,73 @@ TEST(ImportStaticMesh, ColladaArraysAndAccessorsOutOfStepAreErrorsAtTheirLines) 
             "tri.dae:6: Collada <accessor source=\"#pa\"> reads 4 items of stride 3 from offset 0, past the 9 "
             "values of its array");
   EXPECT_EQ(error(dae("9", "-1")).find("tri.dae:6: Collada <accessor"), 0u);
+  // Counts as assimp's XML parser reads them: an attribute it does not find
+  // (the fuzzer's corpus/asset_import/crash-collada-array-without-count) is
+  // 0, a hex one is hex.
+  std::string nameless = dae("9", "3");
+  nameless.replace(nameless.find("count=\"9\""), 5, "co\xff\xffunt");
+  EXPECT_EQ(error(nameless),
+            "tri.dae:5: Collada <float_array> declares no count (assimp reads 0) but holds 9 values");
+  EXPECT_EQ(error(dae("0x9", "3")), "");
+  EXPECT_EQ(error(dae("9junk", "3")), "");
+}
+
+// assimp's Collada reader loops for ever on a <p> word that is not a
+// number, growing a vector until memory runs out (the asset_import fuzzer's
+// corpus/asset_import/oom-collada-index-list-not-numbers; this test runs out
+// of memory or time without the check), and reserves what the counts declare
+// before reading the lists: both are checked first, errors at their lines.
+TEST(ImportStaticMesh, ColladaIndexListsThatAreNotNumbersOrTooLongAreErrorsAtTheirLines) {
+  auto dae = [](const std::string& primitive) {
+    return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+           "version=\"1.4.1\">\n<library_geometries><geometry id=\"tri\"><mesh>\n<source id=\"p\">\n"
+           "<float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array>\n"
+           "<technique_common><accessor source=\"#pa\" count=\"3\" stride=\"3\">\n"
+           "<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/>\n"
+           "</accessor></technique_common></source><vertices id=\"v\"><input semantic=\"POSITION\" "
+           "source=\"#p\"/></vertices>\n" +
+           primitive +
+           "\n</mesh></geometry></library_geometries>\n<library_visual_scenes><visual_scene id=\"s\">"
+           "<node id=\"n\"><instance_geometry url=\"#tri\"/></node></visual_scene></library_visual_scenes>\n"
+           "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
+  };
+  const auto error = TriangleDaeError;
+  const std::string vertex = "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>";
+  auto triangles = [&](const std::string& count, const std::string& p) {
+    return "<triangles count=\"" + count + "\">" + vertex + "\n<p>" + p + "</p></triangles>";
+  };
+  EXPECT_EQ(error(dae(triangles("1", "0 1 2"))), "");
+  EXPECT_EQ(error(dae(triangles("1", " 0\t+1\r\n2 "))), "");
+  EXPECT_EQ(error(dae("<polylist count=\"1\">" + vertex + "<vcount>3</vcount><p>0 1 2</p></polylist>")), "");
+  // The fuzzer's bytes after the last index, a letter, a vertical tab and a
+  // lone sign, none of which assimp's reader steps over.
+  for (const std::string& word : {std::string("2\xff\xff"), std::string("x"), std::string("2\v"),
+                                  std::string("-")}) {
+    SCOPED_TRACE(word);
+    EXPECT_EQ(error(dae(triangles("1", "0 1 " + word))),
+              "tri.dae:10: Collada <p> of <triangles> holds '" + word + "', not a whole number");
+  }
+  EXPECT_EQ(error(dae("<polylist count=\"1\">" + vertex + "<vcount>three</vcount><p>0 1 2</p></polylist>")),
+            "tri.dae:9: Collada <vcount> of <polylist> holds 'three', not a whole number");
+  const std::string bytes = std::to_string(dae(triangles("1000000000", "0 1 2")).size());
+  EXPECT_EQ(error(dae(triangles("1000000000", "0 1 2"))),
+            "tri.dae:9: Collada <triangles count=\"1000000000\">, with 1 input offset, ask for 3000000000 values, "
+            "more than the file's " + bytes + " bytes can hold (its index lists hold 3)");
+  // Counts as assimp's XML parser reads them: hex, saturated at 2^32 - 1.
+  EXPECT_NE(error(dae(triangles("0x10000000", "0 1 2"))).find("<triangles count=\"268435456\">"), std::string::npos);
+  EXPECT_NE(error(dae(triangles("99999999999", "0 1 2"))).find("<triangles count=\"4294967295\">"),
+            std::string::npos);
+  EXPECT_NE(error(dae("<triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"4000000000\"/>"
+                      "<p>0 1 2</p></triangles>"))
+                .find("with 4000000001 input offsets, ask for 12000000003 values"),
+            std::string::npos);
+  EXPECT_NE(error(dae("<polylist count=\"1\">" + vertex + "<vcount>4000000000</vcount><p>0 1 2</p></polylist>"))
+                .find("tri.dae:9: Collada <polylist count=\"1\"> and its <vcount>, with 1 input offset, ask for"),
+            std::string::npos);
+  EXPECT_NE(error(dae(triangles("1", "0 1 2") + "<extra><vertex_weights count=\"2000000000\"><vcount>1</vcount>"
+                                                 "<v>0 0</v></vertex_weights></extra>"))
+                .find("Collada <vertex_weights count=\"2000000000\"> and its <vcount>, with 1 input offset"),
+            std::string::npos);
 }
 
 // assimp's PLY reader loops for ever on a malformed property line (the
@@ -350,9 +655,9 @@ TEST(ImportStaticMesh, AMalformedPlyHeaderIsAnErrorAtItsLine) {
       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 2\npropertad\n\t\t{\n\t\t\tOFFSET 0 8 0\n\t\t\tCHANNELS 3 Zrotation Xrotat0 0\n0 1 0\n0 0 1\n"
       "3 0 1 2\n3 0 2 3\n";
-  for (const char* name : {"reach_bad_header.ply", "reach_bad_header.stl"}) {
+  for (const char* name : {"bad_header.ply", "bad_header.stl"}) {
     SCOPED_TRACE(name);
-    const std::string path = (std::filesystem::temp_directory_path() / name).string();
+    const std::string path = testing::TempPath(name);
     std::ofstream(path) << text;
     try {
       ImportStaticMesh(path);
@@ -567,13 +872,13 @@ TEST(ImportStaticMesh, ReadsObjStlPlyAndGltf) {
 }
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const std::string path = testing::TempPath(name);
   std::ofstream(path) << text;
   return path;
 }
 
 TEST(ImportStaticMesh, ReadsObjFacesOfAnyFormAndPolygons) {
-  const std::string path = WriteTemp("reach_forms.obj",
+  const std::string path = WriteTemp("forms.obj",
                                      "# a square and a triangle\n"
                                      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
                                      "vt 0 0\nvn 0 0 1\ng quad\nusemtl x\n"
@@ -598,7 +903,7 @@ TEST(ImportStaticMesh, MalformedObjIsALoadErrorAtItsLine) {
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);
-    const std::string path = WriteTemp("reach_bad.obj", c.text);
+    const std::string path = WriteTemp("bad.obj", c.text);
     try {
       ImportStaticMesh(path);
       ADD_FAILURE() << "no error";
