@@ -428,6 +428,29 @@ BODIES_SCENE = """<scene version="1" name="bodies">
 """
 
 
+# Grasp, place and release tasks and a target on a body, all due within the
+# fuzzer's few steps.
+PICK_AND_PLACE_SCENE = """<scene version="1" name="pick-and-place">
+  <character name="a" asset="builtin:default"/>
+  <bodies>
+    <body name="floor" motion="static" ground="true" position="0 -0.05 0"><box half-extents="3 0.05 3"/></body>
+    <body name="stand" motion="static" position="-0.28 0.90 0.44"><box half-extents="0.07 0.05 0.07"/></body>
+    <body name="box" mass="0.4" friction="0.7" position="-0.28 0.99 0.44"><box half-extents="0.04 0.04 0.04"/></body>
+    <body name="tray" mass="1" position="0 0.98 0.48"><box half-extents="0.16 0.03 0.08"/></body>
+  </bodies>
+  <tasks>
+    <grasp hand="right" body="box" position="0 0.075 0" euler="0 0 90"/>
+    <release hand="left" start="0.02"/>
+    <reach hand="left" body="tray" position="0.18 0.03 0" start="0.05" hold="0.1"/>
+    <grasp hand="left" body="box" position="0 0.075 0" start="0.1"/>
+    <place hand="right" position="-0.55 1.295 0.35" start="0.15" duration="0.1" hold="0"/>
+    <release hand="right" start="0.2"/>
+  </tasks>
+  <output fps="60"/>
+</scene>
+"""
+
+
 def xml_seeds():
     root = os.path.join(HERE, "..", "..")
     t = "scene_xml"
@@ -437,12 +460,14 @@ def xml_seeds():
     write(t, "builtin-obstacles-tasks.xml", BUILTIN_SCENE)
     write(t, "inline-behavior.xml", INLINE_BEHAVIOR_SCENE)
     write(t, "builtin-bodies.xml", BODIES_SCENE)
+    write(t, "builtin-pick-and-place.xml", PICK_AND_PLACE_SCENE)
     malformed = os.path.join(root, "tests", "scene", "malformed")
     for name in ("syntax_error.xml", "quaternion_not_unit.xml", "task_out_of_order.xml",
                  "behavior_key_outside_frame.xml", "limits_swing_out_of_range.xml",
                  "initial_limb_config_count.xml", "variable_redefined.xml",
                  "physics_body_two_shapes.xml", "physics_body_path_time_back.xml",
-                 "physics_body_hull_flat.xml", "physics_body_mass_nan.xml"):
+                 "physics_body_hull_flat.xml", "physics_body_mass_nan.xml",
+                 "task_grasp_body_static.xml", "task_reach_body_duration.xml"):
         path = os.path.join(malformed, name)
         if os.path.exists(path):
             write(t, "malformed-" + name, open(path).read())
@@ -784,29 +809,29 @@ def A(x):
     return D(x)
 
 
-def vec(x, y, z):
+def pvec(x, y, z):
     return A(x) + A(y) + A(z)
 
 
-def pose(p=(0.0, 0.0, 0.0), q=(1.0, 0.0, 0.0, 0.0), how=2):
-    return vec(*p) + b"".join(A(c) for c in q) + B(how)
+def ppose(p=(0.0, 0.0, 0.0), q=(1.0, 0.0, 0.0, 0.0), how=2):
+    return pvec(*p) + b"".join(A(c) for c in q) + B(how)
 
 
 def body(motion=2, kind=0, half=(0.1, 0.1, 0.1), radius=0.1, half_length=0.1, points=(),
          mass=1.0, material=(0.5, 0.0, 0.0, 0.0, 0.0), at=(0.0, 1.0, 0.0), q=(1.0, 0.0, 0.0, 0.0),
          velocity=(0.0, 0.0, 0.0), spin=(0.0, 0.0, 0.0), keys=(), loop=False):
     """An AddBody op (0) and its description, in the fuzzer's reading order."""
-    out = B(0) + B(motion) + B(kind) + vec(*half) + A(radius) + A(half_length) + B(len(points))
+    out = B(0) + B(motion) + B(kind) + pvec(*half) + A(radius) + A(half_length) + B(len(points))
     for p in points:
-        out += vec(*p)
+        out += pvec(*p)
     if kind == 4:  # mesh: for each triple, its middle index
         for i in range(0, len(points) - 2, 3):
             out += B(i + 1 + 1)  # Int(-1, n): byte % (n + 2) - 1
-    out += A(mass) + b"".join(A(m) for m in material) + pose(at, q) + vec(*velocity) + vec(*spin)
+    out += A(mass) + b"".join(A(m) for m in material) + ppose(at, q) + pvec(*velocity) + pvec(*spin)
     out += B(len(keys))
     previous = 0.0
     for time, at_key in keys:
-        out += A(time - previous) + pose(at_key)
+        out += A(time - previous) + ppose(at_key)
         previous = time
     return out + B(1 if loop else 0)
 
@@ -833,10 +858,10 @@ def physics_seeds():
     write(t, "kinematic-path-pushes",
           physics_header() + body(motion=1, kind=0, half=(0.05, 0.2, 0.2), keys=path, loop=True)
           + body(at=(0.0, 0.1, 0.0)) + step(times=60))
-    moves = (body() + step(times=10) + B(6) + B(0) + B(1) + vec(0, 0, 0) + vec(0, 0, 0)
-             + B(4) + B(0) + pose((0.3, 0.5, 0.0)) + step(times=5)
-             + B(6) + B(0) + B(2) + vec(1, 0, 0) + vec(0, 0, 0) + step(times=20)
-             + B(3) + B(0) + pose((0.0, 2.0, 0.0)) + B(5) + B(0) + vec(0, 3, 0) + vec(0, 0, 5)
+    moves = (body() + step(times=10) + B(6) + B(0) + B(1) + pvec(0, 0, 0) + pvec(0, 0, 0)
+             + B(4) + B(0) + ppose((0.3, 0.5, 0.0)) + step(times=5)
+             + B(6) + B(0) + B(2) + pvec(1, 0, 0) + pvec(0, 0, 0) + step(times=20)
+             + B(3) + B(0) + ppose((0.0, 2.0, 0.0)) + B(5) + B(0) + pvec(0, 3, 0) + pvec(0, 0, 5)
              + step(times=10))
     write(t, "grasp-carry-release", physics_header() + moves)
     nan, inf = float("nan"), float("inf")
@@ -846,14 +871,14 @@ def physics_seeds():
            + body(motion=2, kind=4, points=((0, 0, 0), (1, 0, 0), (0, 0, 1)))
            + step(nan) + step(-1.0) + step(inf) + step(1e300))
     write(t, "bad-inputs", physics_header() + bad)
-    stale = (body() + B(2) + B(0) + B(2) + B(0) + B(3) + B(7) + U32(3) + U32(9) + pose()
+    stale = (body() + B(2) + B(0) + B(2) + B(0) + B(3) + B(7) + U32(3) + U32(9) + ppose()
              + body() + step(times=3) + B(10) + B(0) + step(times=3))
     write(t, "stale-and-removed", physics_header() + stale)
     character = (body(at=(0.0, 0.6, 0.3)) + step(times=10)
-                 + B(9) + pose((0.0, 0.0, 0.2)) + B(0) + A(1.0 / 60.0)
-                 + B(9) + pose((0.0, 0.0, 0.4)) + B(0) + A(1.0 / 60.0)
-                 + B(11) + B(0) + B(1) + pose((0.0, 0.3, 0.0))
-                 + B(9) + pose((5.0, 0.0, 5.0)) + B(1) + A(1.0 / 60.0)
+                 + B(9) + ppose((0.0, 0.0, 0.2)) + B(0) + A(1.0 / 60.0)
+                 + B(9) + ppose((0.0, 0.0, 0.4)) + B(0) + A(1.0 / 60.0)
+                 + B(11) + B(0) + B(1) + ppose((0.0, 0.3, 0.0))
+                 + B(9) + ppose((5.0, 0.0, 5.0)) + B(1) + A(1.0 / 60.0)
                  + B(11) + B(0) + B(0) + step(times=5))
     write(t, "character-pushes-holds", physics_header(contacts=1) + character)
     write(t, "hitch-and-tiny-steps",

@@ -78,9 +78,13 @@
             points="0.02 -0.02 -0.03  0.08 -0.02 -0.03  0.02 0.02 -0.03  0.02 -0.02 0.03"/>
     </body-parts>
 
-    <!-- p_init, the posture the behaviors blend from. from: "default" (arms
-         down at the sides), "rest" (the asset's bind pose) or "frame" (frame
-         N, 0-based, of the asset's animation, e.g. a BVH motion). Then <limb>
+    <!-- p_init, the posture the behaviors blend from. from: "default" (the
+         asset's rest pose, relaxed), "rest" (the asset's bind pose) or
+         "frame" (frame N, 0-based, of the asset's animation, e.g. a BVH
+         motion). relax: "auto" (the default with from="default": the arms
+         down at the sides, and legs that stand apart under the hips),
+         "always" (the legs too) or "never" (the default with rest and
+         frame); limbs given by <limb> stay as given. Then <limb>
          sets a limb's configuration v0..v6 (limb.h: base swing, base twist,
          mid flexion, mid twist, end swing) and <joint> a joint's value by
          type: root_translation (m, body frame, from the rest position),
@@ -244,8 +248,8 @@
   <!-- What the demos write: image size (pixels), frames per second, duration
        (s; default: until the last task ends), and files (relative to the
        working directory; absent: not written, empty: an error): bvh (the motion),
-       csv (the per-frame report), gltf (the animated skeleton, .gltf or
-       .glb), frames (a printf pattern for the images `reach run` keeps:
+       csv (the per-frame report), gltf (the skinned character and its
+       motion, .gltf or .glb), frames (a printf pattern for the images `reach run` keeps:
        every Nth with its option frames N). reach run writes these besides
        its own output directory (out/example/ by default, which has a BVH,
        CSV, .glb and frames of its own): run from the repository root, they
