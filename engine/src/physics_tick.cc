@@ -77,34 +77,39 @@ bool FollowBody(const PhysicsWorld& physics, double dt, ReachHand& hand) {
   return true;
 }
 
-// Whether the parts of the hand (its bone's and those below) meet `obstacle`.
-void SetHandMeets(CollisionWorld& collision, const CharacterComponent& cc, const ReachComponent& rc,
-                  Hand hand, ObstacleId obstacle, bool meets) {
+// f(part) for each part of the hand: its bone's and those below.
+template <typename F>
+void ForEachHandPart(const CollisionWorld& collision, const CharacterComponent& cc, const ReachComponent& rc,
+                     Hand hand, F&& f) {
   const Skeleton& sk = cc.character->skeleton();
   const int end = cc.character->limb(ArmOf(hand)).end;
   const int parts = collision.PartCount(rc.body);
   for (int p = 0; p < parts; ++p) {
     int bone = collision.PartBone(rc.body, p);
     while (bone >= 0 && bone != end) bone = sk.parent(bone);
-    if (bone == end) static_cast<void>(collision.SetObstaclePairEnabled(rc.body, p, obstacle, meets));
+    if (bone == end) f(p);
   }
 }
 
+// Whether the parts of the hand meet `obstacle`.
+void SetHandMeets(CollisionWorld& collision, const CharacterComponent& cc, const ReachComponent& rc,
+                  Hand hand, ObstacleId obstacle, bool meets) {
+  ForEachHandPart(collision, cc, rc, hand, [&](int p) {
+    static_cast<void>(collision.SetObstaclePairEnabled(rc.body, p, obstacle, meets));
+  });
+}
+
 // Whether the parts of the hand meet `part` of the same body (self pairs).
+// Only pairs the filter tests are turned off, and only those turned off
+// come back.
 void SetHandMeetsPart(CollisionWorld& collision, const CharacterComponent& cc, const ReachComponent& rc,
                       Hand hand, int part, bool meets) {
-  const Skeleton& sk = cc.character->skeleton();
-  const int end = cc.character->limb(ArmOf(hand)).end;
-  const int parts = collision.PartCount(rc.body);
-  for (int p = 0; p < parts; ++p) {
-    int bone = collision.PartBone(rc.body, p);
-    while (bone >= 0 && bone != end) bone = sk.parent(bone);
-    if (bone != end || p == part) continue;
-    // Only pairs the filter tests are turned off, and only those turned off come back.
+  ForEachHandPart(collision, cc, rc, hand, [&](int p) {
+    if (p == part) return;
     const SelfPairState was = collision.SelfPair(rc.body, p, part);
     if (meets ? was == SelfPairState::kDisabledByUser : was == SelfPairState::kTested)
       static_cast<void>(collision.SetSelfPairEnabled(rc.body, p, part, meets));
-  }
+  });
 }
 
 Hand OtherHand(Hand h) { return h == Hand::kRight ? Hand::kLeft : Hand::kRight; }
