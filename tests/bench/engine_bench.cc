@@ -20,10 +20,20 @@
 //   BM_ReachTickDynamics       BM_ReachTickCollision12k's character in that
 //                              physics scene, settled, with TickWithPhysics:
 //                              the step, then the reach meeting the bodies
-//                              where they are. Its goals are reached along
-//                              motions (a new one every 45 ticks), as a
-//                              game's are: a hand jumping to a new goal each
-//                              tick would sweep the table at 60 Hz
+//                              where they are, a carry in progress: its right
+//                              hand has taken a 6 cm box handed to it
+//                              (physics_scene.h ReachAndTake: reached on the
+//                              body, then Grasp) and carries it to its goals,
+//                              along motions (a new one every 45 ticks), as a
+//                              game's are, the box meeting the room and the
+//                              bodies with the arm
+//   BM_ReachTick100Carriers/threads
+//                              100 such carriers on a grid beside the office,
+//                              in its physics world with its 50 bodies, each
+//                              carrying its own box to its goals (staggered);
+//                              threads = 1 serial, 2 on a ThreadPool with one
+//                              worker, first checked against a serial crowd
+//                              (poses and bodies hashed after 120 ticks)
 //
 // Every iteration gives each character a new right-hand goal (position and
 // orientation, no motion: the hand goes there this tick) and ticks once, so
@@ -38,7 +48,8 @@
 // physics_p50_us / physics_p99_us and reach_p50_us / reach_p99_us (the two
 // halves of a tick with physics, from TickWithPhysics's clocks), cpu_p50_us
 // / cpu_p99_us (the whole tick in the thread's CPU time: a shared machine's
-// preemption left out), awake (the bodies' mean awake fraction).
+// preemption left out; for BM_ReachTick100Carriers the process's, both
+// threads), awake (the bodies' mean awake fraction).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -47,6 +58,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "../support/office_environment.h"
@@ -330,6 +342,46 @@ __attribute__((noinline)) PhysicsTickResult TickPhysicsOnce(World& world, Physic
   return TickWithPhysics(world, physics, options);
 }
 
+// Wall, thread-CPU, physics and reach clocks of ticks with physics.
+struct TickClocks {
+  Percentiles whole, cpu, physics, reach;
+  void Report(benchmark::State& state) {
+    whole.Report(state, "p50_us", "p99_us");
+    cpu.Report(state, "cpu_p50_us", "cpu_p99_us");
+    physics.Report(state, "physics_p50_us", "physics_p99_us");
+    reach.Report(state, "reach_p50_us", "reach_p99_us");
+  }
+};
+
+double ProcessCpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// One TickWithPhysics, timed. `cpu` is the thread's CPU time (one thread) or
+// the process's (a pool: the workers' time too).
+bool TimedPhysicsTick(World& world, PhysicsWorld& physics, const TickOptions& options, bool process_cpu,
+                      TickClocks& clocks) {
+  const Clock::time_point start = Clock::now();
+  const double cpu0 = process_cpu ? ProcessCpuSeconds() : ThreadCpuSeconds();
+  const PhysicsTickResult r = TickPhysicsOnce(world, physics, options);
+  clocks.cpu.Add((process_cpu ? ProcessCpuSeconds() : ThreadCpuSeconds()) - cpu0);
+  clocks.whole.Add(std::chrono::duration<double>(Clock::now() - start).count());
+  clocks.physics.Add(r.physics_seconds);
+  clocks.reach.Add(r.reach_seconds);
+  return r.physics.status == PhysicsStatus::kOk && r.dropped == 0 && r.released == 0;
+}
+
+constexpr int kGoalTicks = 45;  // ticks between a carrier's goals (0.75 s at 60 Hz)
+
+// A carrier's next goal, on a motion: the box goes with the hand.
+HandTarget CarryGoal(const std::vector<HandTarget>& goals, size_t index, const Transform& model_to_world) {
+  HandTarget goal = Placed(goals[index & (kGoalCount - 1)], model_to_world);
+  goal.animate = true;
+  return goal;
+}
+
 void BM_ReachTickDynamics(benchmark::State& state) {
   PhysicsScene scene{PhysicsSettings{}};
   if (!scene.ok() || scene.collision.TriangleCount() < 12000 || !Settle(scene)) {
@@ -339,44 +391,157 @@ void BM_ReachTickDynamics(benchmark::State& state) {
   World world;
   const Entity e = AddCharacter(world, DefaultSetup(), &scene.collision);
   const std::vector<HandTarget> goals = MakeGoals(world, e);
+  const PhysicsBodyId box = scene.physics->AddBody(testing::HandedBox(world, e)).id;
   TickOptions options;
-  Percentiles whole, cpu, physics, reach;
+  if (!testing::ReachAndTake(world, *scene.physics, std::span(&e, 1), std::span(&box, 1), options)) {
+    state.SkipWithError("the handed box was not taken");
+    return;
+  }
+  const Transform placement = world.Get<CharacterComponent>(e)->model_to_world;
+  TickClocks clocks;
   size_t i = 0, reached = 0, ticks = 0, queries = 0;
   const ReachOutcome* outcome = GetOutcome(world, e);
   double awake = 0;
   for (auto _ : state) {
     if (ticks % 16 == 0) awake += scene.AwakeFraction();
-    if (ticks % 45 == 0) {
-      HandTarget goal = goals[i++ & (kGoalCount - 1)];
-      goal.animate = true;
-      if (SetReachTarget(world, e, Hand::kRight, goal) != TargetStatus::kOk) {
-        state.SkipWithError("a goal was refused");
-        return;
-      }
+    if (ticks % kGoalTicks == 0 &&
+        SetReachTarget(world, e, Hand::kRight, CarryGoal(goals, i++, placement)) != TargetStatus::kOk) {
+      state.SkipWithError("a goal was refused");
+      return;
     }
-    const Clock::time_point start = Clock::now();
-    const double cpu0 = ThreadCpuSeconds();
-    const PhysicsTickResult r = TickPhysicsOnce(world, *scene.physics, options);
-    cpu.Add(ThreadCpuSeconds() - cpu0);
-    whole.Add(std::chrono::duration<double>(Clock::now() - start).count());
-    physics.Add(r.physics_seconds);
-    reach.Add(r.reach_seconds);
+    if (!TimedPhysicsTick(world, *scene.physics, options, false, clocks)) {
+      state.SkipWithError("the tick failed or the box was dropped");
+      return;
+    }
     benchmark::DoNotOptimize(outcome->status);
     reached += outcome->status == LimbStatus::kReached;
     queries += static_cast<size_t>(outcome->collision_queries);
     ++ticks;
   }
-  whole.Report(state, "p50_us", "p99_us");
-  cpu.Report(state, "cpu_p50_us", "cpu_p99_us");
-  physics.Report(state, "physics_p50_us", "physics_p99_us");
-  reach.Report(state, "reach_p50_us", "reach_p99_us");
-  state.counters["bodies"] = kBodies;
+  if (HeldBody(world, e, Hand::kRight) != box) state.SkipWithError("the box is no longer held");
+  clocks.Report(state);
+  state.counters["bodies"] = kBodies + 1;
   state.counters["triangles"] = scene.collision.TriangleCount();
   state.counters["reached_rate"] = ticks ? double(reached) / double(ticks) : 0;
   state.counters["queries"] = ticks ? double(queries) / double(ticks) : 0;
   state.counters["awake"] = ticks ? awake / double((ticks + 15) / 16) : 0;
 }
 BENCHMARK(BM_ReachTickDynamics);
+
+// ---------------------------------------------------------------------------
+// 100 carriers
+
+constexpr int kCarriers = 100;
+constexpr int kCarryCheckTicks = 120;  // serial against parallel, after the takes
+
+// kCarriers characters beside the office of PhysicsScene (a 10 x 10 grid,
+// 1.2 m apart, clear of its walls), each carrying its handed box, in the
+// scene's physics world with its 50 settled bodies.
+struct CarrierCrowd {
+  PhysicsScene scene{PhysicsSettings{}};
+  World world;
+  std::vector<Entity> characters;
+  std::vector<Transform> placements;
+  std::vector<PhysicsBodyId> boxes;
+  std::vector<HandTarget> goals;
+  size_t tick = 0;
+
+  // False when the scene could not be built or a box was not taken.
+  bool Build(const TickOptions& options) {
+    if (!scene.ok() || !Settle(scene)) return false;
+    const CharacterSetup base = DefaultSetup();
+    for (int k = 0; k < kCarriers; ++k) {
+      CharacterSetup s = base;
+      s.model_to_world.translation = Vector3d(2.4 + 1.2 * (k % 10), 0, -5.4 + 1.2 * (k / 10));
+      characters.push_back(AddCharacter(world, s, &scene.collision));
+      placements.push_back(s.model_to_world);
+    }
+    for (const Entity e : characters) boxes.push_back(scene.physics->AddBody(testing::HandedBox(world, e)).id);
+    goals = MakeGoals(world, characters[0]);
+    return testing::ReachAndTake(world, *scene.physics, characters, boxes, options);
+  }
+  // Each carrier's new goal every kGoalTicks ticks, the carriers staggered.
+  bool SetGoals() {
+    for (size_t k = 0; k < characters.size(); ++k) {
+      if ((tick + k) % kGoalTicks != 0) continue;
+      const size_t index = (tick + k) / kGoalTicks + 7 * k;
+      if (SetReachTarget(world, characters[k], Hand::kRight, CarryGoal(goals, index, placements[k])) !=
+          TargetStatus::kOk) {
+        return false;
+      }
+    }
+    ++tick;
+    return true;
+  }
+  bool AllHeld() const {
+    for (size_t k = 0; k < characters.size(); ++k) {
+      if (HeldBody(world, characters[k], Hand::kRight) != boxes[k]) return false;
+    }
+    return true;
+  }
+  uint64_t Hash() const { return HashPoses(world) ^ (scene.physics->HashBodies() * 0x9e3779b97f4a7c15ULL); }
+};
+
+// A serial and a parallel crowd, the same calls: false when their poses or
+// bodies differ after the takes and kCarryCheckTicks ticks of carrying.
+bool CrowdIsDeterministic(ThreadPool& pool) {
+  TickOptions serial, parallel;
+  parallel.pool = &pool;
+  CarrierCrowd a, b;
+  if (!a.Build(serial) || !b.Build(parallel)) return false;
+  for (int t = 0; t < kCarryCheckTicks; ++t) {
+    if (!a.SetGoals() || !b.SetGoals()) return false;
+    (void)TickWithPhysics(a.world, *a.scene.physics, serial);
+    (void)TickWithPhysics(b.world, *b.scene.physics, parallel);
+  }
+  return a.Hash() == b.Hash() && a.AllHeld() && b.AllHeld();
+}
+
+// Counters as BM_ReachTickDynamics's, per tick of the whole crowd; cpu_* is
+// the process's CPU time (both threads); deterministic: 1 when a serial and a
+// 2-thread crowd hashed alike (checked before the measure).
+void BM_ReachTick100Carriers(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  ThreadPool pool(threads);
+  TickOptions options;
+  options.pool = threads > 1 ? &pool : nullptr;
+  options.grain = 4;
+  if (threads > 1 && !CrowdIsDeterministic(pool)) {
+    state.SkipWithError("serial and parallel crowds differ");
+    return;
+  }
+  CarrierCrowd crowd;
+  if (!crowd.Build(options)) {
+    state.SkipWithError("the crowd could not be built or a box was not taken");
+    return;
+  }
+  TickClocks clocks;
+  size_t reached = 0, total = 0;
+  for (auto _ : state) {
+    if (!crowd.SetGoals()) {
+      state.SkipWithError("a goal was refused");
+      return;
+    }
+    if (!TimedPhysicsTick(crowd.world, *crowd.scene.physics, options, true, clocks)) {
+      state.SkipWithError("the tick failed or a box was dropped");
+      return;
+    }
+    for (const Entity e : crowd.characters) reached += GetOutcome(crowd.world, e)->status == LimbStatus::kReached;
+    total += crowd.characters.size();
+  }
+  if (!crowd.AllHeld()) state.SkipWithError("a box is no longer held");
+  clocks.Report(state);
+  state.counters["carriers"] = kCarriers;
+  state.counters["bodies"] = crowd.scene.physics->BodyCount();
+  state.counters["reached_rate"] = total ? double(reached) / double(total) : 0;
+  state.counters["deterministic"] = threads > 1;
+}
+BENCHMARK(BM_ReachTick100Carriers)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace reach

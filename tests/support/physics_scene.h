@@ -2,6 +2,9 @@
 // bodies dropped over the office of office_environment.h (with its floor),
 // on the free parts of its table and of its floor, from a seed.
 //
+// Carries: a box handed to a character (on a kinematic stand in front of
+// it), reached for on the body (HandTarget::body) and taken (Grasp).
+//
 // Header-only.
 #pragma once
 
@@ -9,12 +12,15 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "reach/engine/physics_tick.h"
 #include "reach/engine/physics_world.h"
+#include "reach/engine/reach.h"
 #include "office_environment.h"
 
 namespace reach::testing {
@@ -105,6 +111,54 @@ inline std::vector<PhysicsBodyDesc> RandomBodies(int count, uint64_t seed) {
     out.push_back(RandomBody(rng, regions[static_cast<size_t>(i / 2) % regions.size()]));
   }
   return out;
+}
+
+// A 3 cm box (half size), 0.4 kg, kinematic where it is handed over: in
+// front of and below the character's right shoulder, 30 cm forward and 25 cm
+// down in its model space (the office's free space for a character at the
+// origin), level with the model's axes. With a mass, so that it can be let go.
+inline constexpr double kHandedHalfSize = 0.03;
+inline PhysicsBodyDesc HandedBox(const World& world, Entity e) {
+  const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+  const Transform shoulder_ws = GetReachAnchors(world, e)->shoulder_ws[Hand::kRight];
+  PhysicsBodyDesc d;
+  d.name = "handed_box";
+  d.motion = MotionType::kKinematic;
+  d.shape.kind = BodyShapeKind::kBox;
+  d.shape.half_extents = Eigen::Vector3d::Constant(kHandedHalfSize);
+  d.mass = 0.4;
+  d.material.friction = 0.6;
+  d.pose_ws = Eigen::Isometry3d::Identity();
+  d.pose_ws.linear() = cc->model_to_world.rotation.toRotationMatrix();
+  d.pose_ws.translation() =
+      shoulder_ws.translation + cc->model_to_world.rotation * Eigen::Vector3d(0, -0.25, 0.30);
+  return d;
+}
+
+// The right hands of `characters` go to the tops of their `bodies` (the
+// palm on the box's top face, HandTarget::body) and take them once there.
+// Ticks (TickWithPhysics with `options`) until every hand holds its body, at
+// most max_ticks; false when one did not.
+inline bool ReachAndTake(World& world, PhysicsWorld& physics, std::span<const Entity> characters,
+                         std::span<const PhysicsBodyId> bodies, const TickOptions& options,
+                         int max_ticks = 240) {
+  if (characters.size() != bodies.size()) return false;
+  for (size_t i = 0; i < characters.size(); ++i) {
+    HandTarget t;
+    t.body = bodies[i];
+    t.position_ws = Eigen::Vector3d(0, kHandedHalfSize, 0);
+    t.has_orientation = false;
+    if (SetReachTarget(world, characters[i], Hand::kRight, t) != TargetStatus::kOk) return false;
+  }
+  size_t held = 0;
+  for (int tick = 0; tick < max_ticks && held < characters.size(); ++tick) {
+    (void)TickWithPhysics(world, physics, options);
+    for (size_t i = 0; i < characters.size(); ++i) {
+      if (HeldBody(world, characters[i], Hand::kRight).valid()) continue;
+      held += Grasp(world, characters[i], Hand::kRight, physics, bodies[i]) == GraspStatus::kOk;
+    }
+  }
+  return held == characters.size();
 }
 
 }  // namespace reach::testing
