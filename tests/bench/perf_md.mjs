@@ -58,6 +58,8 @@ const kRatios = [
    'BM_LimbSearchBlocked/intervals:1'],
   ['1000 characters, 1 thread over 2 threads', 'BM_ReachTick1000/threads:1/real_time',
    'BM_ReachTick1000/threads:2/real_time'],
+  ['100 carriers with physics, 1 thread over 2 threads', 'BM_ReachTick100Carriers/threads:1/real_time',
+   'BM_ReachTick100Carriers/threads:2/real_time'],
 ];
 
 const c = context;
