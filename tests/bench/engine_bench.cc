@@ -499,16 +499,20 @@ bool CrowdIsDeterministic(ThreadPool& pool) {
 
 // Counters as BM_ReachTickDynamics's, per tick of the whole crowd; cpu_* is
 // the process's CPU time (both threads); deterministic: 1 when a serial and a
-// 2-thread crowd hashed alike (checked before the measure).
+// 2-thread crowd hashed alike (checked once, before the first measure).
 void BM_ReachTick100Carriers(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   ThreadPool pool(threads);
   TickOptions options;
   options.pool = threads > 1 ? &pool : nullptr;
   options.grain = 4;
-  if (threads > 1 && !CrowdIsDeterministic(pool)) {
-    state.SkipWithError("serial and parallel crowds differ");
-    return;
+  if (threads > 1) {
+    // Once a process: the check builds two crowds of its own.
+    static const bool deterministic = CrowdIsDeterministic(pool);
+    if (!deterministic) {
+      state.SkipWithError("serial and parallel crowds differ");
+      return;
+    }
   }
   CarrierCrowd crowd;
   if (!crowd.Build(options)) {
@@ -534,7 +538,7 @@ void BM_ReachTick100Carriers(benchmark::State& state) {
   state.counters["carriers"] = kCarriers;
   state.counters["bodies"] = crowd.scene.physics->BodyCount();
   state.counters["reached_rate"] = total ? double(reached) / double(total) : 0;
-  state.counters["deterministic"] = threads > 1;
+  if (threads > 1) state.counters["deterministic"] = 1;
 }
 BENCHMARK(BM_ReachTick100Carriers)
     ->Arg(1)
