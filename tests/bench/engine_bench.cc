@@ -17,6 +17,11 @@
 //                              asleep: a game's usual case); settled:0 drops
 //                              them again every 4 s (falling, landing,
 //                              settling: the worst case)
+//   BM_PhysicsStepCoarseRoom/settled
+//                              the same over the office with its flat faces
+//                              left whole (under 1,000 triangles, a game's
+//                              collision mesh): what the fine tessellation
+//                              costs each awake body
 //   BM_ReachTickDynamics       BM_ReachTickCollision12k's character in that
 //                              physics scene, settled, with TickWithPhysics:
 //                              the step, then the reach meeting the bodies
@@ -49,7 +54,10 @@
 // halves of a tick with physics, from TickWithPhysics's clocks), cpu_p50_us
 // / cpu_p99_us (the whole tick in the thread's CPU time: a shared machine's
 // preemption left out; for BM_ReachTick100Carriers the process's, both
-// threads), awake (the bodies' mean awake fraction).
+// threads), awake (the bodies' mean awake fraction); BM_ReachTickDynamics
+// also start_reach_* (the reach half on the ticks that start a goal's motion,
+// one in 45: the motion's planning) and steady_reach_* (the other ticks), and
+// awake_max (the most of the 50 bodies awake at once, sampled every 16 ticks).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -59,6 +67,7 @@
 #include <memory>
 #include <random>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "../support/office_environment.h"
@@ -140,6 +149,7 @@ struct Percentiles {
   std::vector<double> samples = std::vector<double>(kSamples);
   size_t count = 0;
   void Add(double seconds) { samples[count++ % kSamples] = seconds; }
+  double last() const { return count ? samples[(count - 1) % kSamples] : 0; }
   void Report(benchmark::State& state, const char* p50, const char* p99) {
     const size_t n = std::min(count, kSamples);
     if (n == 0) return;
@@ -259,13 +269,15 @@ constexpr int kRedrop = 240;  // ticks between drops (4 s at 60 Hz)
 constexpr int kSettle = 600;  // ticks simulated before a settled measure (10 s)
 
 struct PhysicsScene {
-  testing::OfficeEnvironment env = testing::OfficeWithFloor();
+  testing::OfficeEnvironment env;
   CollisionWorld collision;
   std::vector<PhysicsBodyDesc> descs = testing::RandomBodies(kBodies, kBodySeed);
   std::vector<PhysicsBodyId> ids;
   std::unique_ptr<PhysicsWorld> physics;
 
-  explicit PhysicsScene(const PhysicsSettings& settings) {
+  explicit PhysicsScene(const PhysicsSettings& settings,
+                        testing::OfficeEnvironment room = testing::OfficeWithFloor())
+      : env(std::move(room)) {
     for (const ObstacleId id : testing::AddOfficeEnvironment(collision, env)) {
       if (!id.valid()) return;
     }
@@ -306,9 +318,9 @@ bool Settle(PhysicsScene& scene) {
   return true;
 }
 
-void BM_PhysicsStep(benchmark::State& state) {
+void RunPhysicsStep(benchmark::State& state, testing::OfficeEnvironment room) {
   const bool settled = state.range(0) != 0;
-  PhysicsScene scene{PhysicsSettings{}};
+  PhysicsScene scene{PhysicsSettings{}, std::move(room)};
   if (!scene.ok() || (settled && !Settle(scene))) {
     state.SkipWithError("the physics scene could not be built");
     return;
@@ -335,7 +347,12 @@ void BM_PhysicsStep(benchmark::State& state) {
   state.counters["substeps"] = ticks ? double(substeps) / double(ticks) : 0;
   state.counters["awake"] = ticks ? awake / double((ticks + 15) / 16) : 0;
 }
+void BM_PhysicsStep(benchmark::State& state) { RunPhysicsStep(state, testing::OfficeWithFloor()); }
 BENCHMARK(BM_PhysicsStep)->Arg(1)->Arg(0)->ArgName("settled");
+void BM_PhysicsStepCoarseRoom(benchmark::State& state) {
+  RunPhysicsStep(state, testing::CoarseOfficeWithFloor());
+}
+BENCHMARK(BM_PhysicsStepCoarseRoom)->Arg(1)->Arg(0)->ArgName("settled");
 
 __attribute__((noinline)) PhysicsTickResult TickPhysicsOnce(World& world, PhysicsWorld& physics,
                                                             const TickOptions& options) {
@@ -399,13 +416,18 @@ void BM_ReachTickDynamics(benchmark::State& state) {
   }
   const Transform placement = world.Get<CharacterComponent>(e)->model_to_world;
   TickClocks clocks;
+  Percentiles start_reach, steady_reach;  // the reach on ticks that start a goal's motion, and on the others
   size_t i = 0, reached = 0, ticks = 0, queries = 0;
   const ReachOutcome* outcome = GetOutcome(world, e);
-  double awake = 0;
+  double awake = 0, awake_max = 0;
   for (auto _ : state) {
-    if (ticks % 16 == 0) awake += scene.AwakeFraction();
-    if (ticks % kGoalTicks == 0 &&
-        SetReachTarget(world, e, Hand::kRight, CarryGoal(goals, i++, placement)) != TargetStatus::kOk) {
+    if (ticks % 16 == 0) {
+      const double a = scene.AwakeFraction();
+      awake += a;
+      awake_max = std::max(awake_max, a);
+    }
+    const bool start = ticks % kGoalTicks == 0;
+    if (start && SetReachTarget(world, e, Hand::kRight, CarryGoal(goals, i++, placement)) != TargetStatus::kOk) {
       state.SkipWithError("a goal was refused");
       return;
     }
@@ -413,6 +435,7 @@ void BM_ReachTickDynamics(benchmark::State& state) {
       state.SkipWithError("the tick failed or the box was dropped");
       return;
     }
+    (start ? start_reach : steady_reach).Add(clocks.reach.last());
     benchmark::DoNotOptimize(outcome->status);
     reached += outcome->status == LimbStatus::kReached;
     queries += static_cast<size_t>(outcome->collision_queries);
@@ -420,6 +443,9 @@ void BM_ReachTickDynamics(benchmark::State& state) {
   }
   if (HeldBody(world, e, Hand::kRight) != box) state.SkipWithError("the box is no longer held");
   clocks.Report(state);
+  start_reach.Report(state, "start_reach_p50_us", "start_reach_p99_us");
+  steady_reach.Report(state, "steady_reach_p50_us", "steady_reach_p99_us");
+  state.counters["awake_max"] = awake_max * kBodies;
   state.counters["bodies"] = kBodies + 1;
   state.counters["triangles"] = scene.collision.TriangleCount();
   state.counters["reached_rate"] = ticks ? double(reached) / double(ticks) : 0;

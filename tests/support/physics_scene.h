@@ -54,6 +54,16 @@ inline OfficeEnvironment OfficeWithFloor() {
   return MakeOfficeEnvironment(options);
 }
 
+// The same surfaces with every flat face left whole (cells of 10 m): under
+// a thousand triangles, a game's collision mesh rather than the paper's
+// 12k-triangle benchmark room.
+inline OfficeEnvironment CoarseOfficeWithFloor() {
+  OfficeOptions options;
+  options.floor = true;
+  options.cell = options.coarse_cell = options.wall_cell = 10;
+  return MakeOfficeEnvironment(options);
+}
+
 // A box, sphere, capsule or hull 2.5 to 5 cm across its half sizes, 0.2 to
 // 1 kg, turned at random, its centre in `region`.
 inline PhysicsBodyDesc RandomBody(std::mt19937_64& rng, const DropRegion& region) {
