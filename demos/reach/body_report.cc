@@ -40,7 +40,9 @@ std::string HandEventSummary(const SceneRun& run) {
   char line[320];
   for (const HandEvent& ev : run.events()) {
     const SceneTask& t = scene.tasks[static_cast<size_t>(ev.task)];
-    const char* what = t.kind == TaskDesc::Kind::kGrasp ? "grasp" : t.kind == TaskDesc::Kind::kPlace ? "place" : "release";
+    const char* what = t.kind == TaskDesc::Kind::kGrasp   ? "grasp"
+                       : t.kind == TaskDesc::Kind::kPlace ? "place"
+                                                          : "release";
     const std::string body = ev.body >= 0 ? scene.bodies[static_cast<size_t>(ev.body)].name : "-";
     int n = std::snprintf(line, sizeof line, "  %6.2f s  %-12s %-5s  %-7s %-16s %s", ev.time,
                           scene.characters[static_cast<size_t>(t.character)].name.c_str(), ToString(t.hand), what,

@@ -484,7 +484,9 @@ bool CheckOutputs(const RunConfig& config, const Scene& scene, const fs::path& o
     const auto it = named.files.find(f->name);
     const size_t per = f->per_character ? scene.characters.size() : 1;
     for (size_t c = 0; c < per; ++c) {
-      auto path = [&](const std::string& p) { return f->per_character ? CharacterPath(p, scene.characters[c].name, count) : p; };
+      auto path = [&](const std::string& p) {
+        return f->per_character ? CharacterPath(p, scene.characters[c].name, count) : p;
+      };
       own(path(name + f->extension));
       if (it == named.files.end()) continue;
       const std::string mine = path(it->second);

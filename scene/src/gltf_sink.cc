@@ -65,7 +65,9 @@ std::unique_ptr<RecordingSink> MakeGltfSink(const SinkTarget& target, std::vecto
 
 extern const FileFormat kGltfFormat = {
     "gltf", ".glb", true,
-    [](const SinkTarget& target, const SinkInputs& inputs) { return MakeGltfSink(target, inputs.meshes, inputs.props); },
+    [](const SinkTarget& target, const SinkInputs& inputs) {
+      return MakeGltfSink(target, inputs.meshes, inputs.props);
+    },
     CheckGltfPath,
     [](const std::string& path) {
       // A .gltf's buffer goes beside it, named by its stem.

@@ -130,7 +130,8 @@ void SceneRun::StandOn(ObstacleId ground) {
 }
 
 void SceneRun::IssueTasks() {
-  while (next_task_ < order_.size() && scene_->tasks[order_[next_task_]].start <= time_) IssueTask(order_[next_task_++]);
+  while (next_task_ < order_.size() && scene_->tasks[order_[next_task_]].start <= time_)
+    IssueTask(order_[next_task_++]);
 }
 
 void SceneRun::IssueTask(size_t task) {

@@ -24,6 +24,7 @@
 #include "reach/scene/limb_guess.h"
 #include "reach/scene/scene.h"
 #include "reach/scene/scene_xml.h"
+#include "support/temp_path.h"
 
 namespace reach {
 namespace {
@@ -36,10 +37,18 @@ struct Converted {
   std::string glb, fbx, dae;
 };
 
-// The three files, written once.
+// The three files, written once per process into a directory of its own
+// (ctest runs each test as a process, two at a time: a shared directory had
+// one process read a file another was writing), removed at exit.
 const Converted& Files() {
+  static const fs::path dir = testing::TempPath("converted");
+  static const struct Cleanup {
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup;
   static const Converted files = [] {
-    const fs::path dir = fs::temp_directory_path() / "reach_converted";
     fs::create_directories(dir);
     Converted c{(dir / "bcn.glb").string(), (dir / "bcn.fbx").string(), (dir / "bcn.dae").string()};
     const ImportedCharacter bcn = ImportCharacter(kBcn);

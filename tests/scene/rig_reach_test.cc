@@ -18,6 +18,7 @@
 #include "reach/engine/stance.h"
 #include "reach/ik/math.h"
 #include "support/office_environment.h"
+#include "support/temp_path.h"
 #include "support/test_rigs.h"
 #include "support/whole_body.h"
 
@@ -188,7 +189,8 @@ TEST(RigReach, RigsWithoutHumanLimbsAreRefusedWithWhy) {
 // behavior on the right arm and its mirror image on the left (unless the
 // behavior moves the left arm itself).
 std::string RigScene(const testing::RigShape& shape, const std::string& name, const std::string& behavior) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "reach_rig_reach";
+  // Per process (TempPath): parallel tests may write the same rig.
+  const std::filesystem::path dir = testing::TempPath("rig_reach");
   std::filesystem::create_directories(dir);
   const std::string bvh = (dir / (name + ".bvh")).string();
   testing::SaveRigBvh(testing::MakeHumanRig(shape), bvh);
