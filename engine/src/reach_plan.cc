@@ -88,8 +88,9 @@ void PlanArm(const CharacterComponent& cc, ReachComponent& rc, const CollisionWo
   plan.misses = 0;
   const double t0 = hand.motion_time, t1 = hand.motion.end_time();
   if (!(t1 - t0 > 1e-6) || !(search.max > search.min)) return;
-  const int count = std::clamp(static_cast<int>(std::ceil((t1 - t0) / kSampleStep)) + 1, 2,
-                               kMaxPlanSamples);
+  // Clamped as a double: a motion of 1e59 s has more steps than an int holds.
+  const int count = static_cast<int>(
+      std::clamp(std::ceil((t1 - t0) / kSampleStep) + 1, 2.0, static_cast<double>(kMaxPlanSamples)));
   std::array<double, kMaxPlanSamples> times{};
   plan.oriented = hand.target.has_orientation;
   const Character& ch = *cc.character;
