@@ -11,6 +11,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "reach/engine/collision_world.h"
+
 namespace reach::collision_detail {
 
 struct Aabb {
@@ -206,12 +208,31 @@ inline int RayTriangleParity(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
   return 1;
 }
 
-// Finite, orthonormal, right-handed rotation and finite translation.
+// Finite and within kMaxCollisionCoordinate (collision_world.h); NaN is not.
+inline bool InRange(double v) { return std::abs(v) <= kMaxCollisionCoordinate; }
+inline bool InRange(const Eigen::Vector3d& v) {
+  return (v.array().abs() <= kMaxCollisionCoordinate).all();
+}
+
+// Finite, orthonormal, right-handed rotation and a translation in range.
 inline bool IsRigid(const Eigen::Isometry3d& t) {
   if (!t.matrix().topRows<3>().allFinite()) return false;
+  if (!InRange(Eigen::Vector3d(t.translation()))) return false;
   const Eigen::Matrix3d r = t.linear();
   return (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-6 &&
          r.determinant() > 0;
+}
+
+// A pose IsRigid takes, with its rotation made exact: within IsRigid's 1e-6
+// a rotation may be off by more than rounding, and a simulated body must
+// read back a rotation. An exact one (to 1e-12) is returned as it is.
+inline Eigen::Isometry3d ExactRigid(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d r = t.linear();
+  if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-12) return t;
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(r).normalized().toRotationMatrix();
+  out.translation() = t.translation();
+  return out;
 }
 
 // Parents in range and acyclic, one rest transform per bone.

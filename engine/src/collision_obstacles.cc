@@ -15,6 +15,7 @@
 namespace reach {
 
 using collision_detail::Aabb;
+using collision_detail::InRange;
 using collision_detail::IsRigid;
 using collision_detail::Obstacle;
 using collision_detail::ObstacleKind;
@@ -92,7 +93,7 @@ std::unique_ptr<Obstacle> NewObstacle(std::string name, ObstacleKind kind) {
 
 AddObstacleResult CollisionWorld::AddBox(std::string name, const Eigen::Isometry3d& pose_ws,
                                          const Eigen::Vector3d& half_extents) {
-  if (!IsRigid(pose_ws) || !half_extents.allFinite() || (half_extents.array() <= 0).any()) {
+  if (!IsRigid(pose_ws) || !InRange(half_extents) || (half_extents.array() <= 0).any()) {
     return {};
   }
   auto ob = NewObstacle(std::move(name), ObstacleKind::kBox);
@@ -107,7 +108,7 @@ AddObstacleResult CollisionWorld::AddBox(std::string name, const Eigen::Isometry
 
 AddObstacleResult CollisionWorld::AddSphere(std::string name, const Eigen::Vector3d& center_ws,
                                             double radius) {
-  if (!center_ws.allFinite() || !std::isfinite(radius) || radius <= 0) return {};
+  if (!InRange(center_ws) || !InRange(radius) || radius <= 0) return {};
   auto ob = NewObstacle(std::move(name), ObstacleKind::kSphere);
   ob->convex = std::make_unique<btSphereShape>(radius);
   ob->radius = radius;
@@ -117,7 +118,7 @@ AddObstacleResult CollisionWorld::AddSphere(std::string name, const Eigen::Vecto
 
 AddObstacleResult CollisionWorld::AddCapsule(std::string name, const Eigen::Isometry3d& pose_ws,
                                              double radius, double half_length) {
-  if (!IsRigid(pose_ws) || !std::isfinite(radius) || radius <= 0 || !std::isfinite(half_length) ||
+  if (!IsRigid(pose_ws) || !InRange(radius) || radius <= 0 || !InRange(half_length) ||
       half_length < 0) {
     return {};
   }
@@ -134,7 +135,7 @@ AddObstacleResult CollisionWorld::AddHull(std::string name, const Eigen::Isometr
   AddObstacleResult r;
   if (!IsRigid(pose_ws)) return r;
   for (const Eigen::Vector3d& p : points) {
-    if (!p.allFinite()) return r;
+    if (!InRange(p)) return r;
   }
   if (!collision_detail::HasVolume(points)) {
     r.status = CollisionStatus::kDegenerateHull;
@@ -159,7 +160,7 @@ AddObstacleResult CollisionWorld::AddMesh(std::string name, const Eigen::Isometr
     return r;
   }
   for (const Eigen::Vector3d& v : vertices) {
-    if (!v.allFinite()) return r;
+    if (!InRange(v)) return r;
   }
   const int n = static_cast<int>(vertices.size());
   for (const int i : indices) {

@@ -111,7 +111,9 @@ class Collector {
 
 namespace {
 
-bool ValidOptions(const QueryOptions& o) { return std::isfinite(o.clearance) && o.clearance >= 0; }
+bool ValidOptions(const QueryOptions& o) {
+  return collision_detail::InRange(o.clearance) && o.clearance >= 0;
+}
 
 CollisionReport Failed(CollisionStatus status) {
   CollisionReport r;
@@ -184,8 +186,8 @@ CollisionStatus MakePart(const BodyPartDesc& desc, std::span<const int> parents,
   part->bone = desc.bone;
   part->shape = desc.shape;
   if (desc.shape == PartShape::kCapsule) {
-    if (!desc.a.allFinite() || !desc.b.allFinite() || !std::isfinite(desc.radius) ||
-        desc.radius <= 0) {
+    if (!collision_detail::InRange(desc.a) || !collision_detail::InRange(desc.b) ||
+        !collision_detail::InRange(desc.radius) || desc.radius <= 0) {
       return CollisionStatus::kInvalidInput;
     }
     part->a = desc.a;
@@ -205,7 +207,7 @@ CollisionStatus MakePart(const BodyPartDesc& desc, std::span<const int> parents,
   }
   if (desc.shape != PartShape::kHull) return CollisionStatus::kInvalidInput;
   for (const Eigen::Vector3d& p : desc.hull_points) {
-    if (!p.allFinite()) return CollisionStatus::kInvalidInput;
+    if (!collision_detail::InRange(p)) return CollisionStatus::kInvalidInput;
   }
   if (!collision_detail::HasVolume(desc.hull_points)) return CollisionStatus::kDegenerateHull;
   std::unique_ptr<btConvexHullShape> hull = collision_detail::MakeHullShape(desc.hull_points);
@@ -242,7 +244,7 @@ AddBodyResult CollisionWorld::AddBody(std::span<const int> parents,
   for (const Eigen::Isometry3d& t : rest_ms) {
     if (!IsRigid(t)) return r;
   }
-  if (filter.adjacent_hops < 0 || !std::isfinite(filter.rest_clearance) ||
+  if (filter.adjacent_hops < 0 || !collision_detail::InRange(filter.rest_clearance) ||
       filter.rest_clearance < 0) {
     return r;
   }

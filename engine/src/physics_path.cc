@@ -26,9 +26,9 @@ Eigen::Isometry3d EvaluatePath(std::span<const PathKey> path, PathEnd end, doubl
   if (path.empty()) return Eigen::Isometry3d::Identity();
   const PathKey& first = path.front();
   const PathKey& last = path.back();
-  if (!(t > first.time) || path.size() == 1) return first.pose_ws;
+  if (!(t > first.time) || path.size() == 1) return collision_detail::ExactRigid(first.pose_ws);
   if (t >= last.time) {
-    if (end == PathEnd::kHold) return last.pose_ws;
+    if (end == PathEnd::kHold) return collision_detail::ExactRigid(last.pose_ws);
     t = first.time + std::fmod(t - first.time, last.time - first.time);
   }
   size_t i = 1;

@@ -343,7 +343,8 @@ AddPhysicsBodyResult PhysicsWorld::AddBody(const PhysicsBodyDesc& desc) {
   if (r.status != PhysicsStatus::kOk) return r;
   Impl& m = *impl_;
   const Eigen::Isometry3d pose =
-      desc.path.empty() ? desc.pose_ws : EvaluatePath(desc.path, desc.path_end, time());
+      desc.path.empty() ? collision_detail::ExactRigid(desc.pose_ws)
+                        : EvaluatePath(desc.path, desc.path_end, time());
   m.own_change = true;
   const AddObstacleResult added = AddObstacleFor(*m.collision, desc, pose);
   m.own_change = false;
@@ -399,7 +400,7 @@ PhysicsStatus PhysicsWorld::SetTransform(PhysicsBodyId id, const Eigen::Isometry
   if (s == nullptr) return PhysicsStatus::kStaleId;
   if (s->motion == MotionType::kStatic) return PhysicsStatus::kWrongMotion;
   if (!ValidPose(pose_ws)) return PhysicsStatus::kInvalidInput;
-  impl_->PlaceRigid(*s, pose_ws);
+  impl_->PlaceRigid(*s, collision_detail::ExactRigid(pose_ws));
   impl_->SyncObstacle(*s);
   return PhysicsStatus::kOk;
 }
@@ -410,7 +411,7 @@ PhysicsStatus PhysicsWorld::SetKinematicTarget(PhysicsBodyId id, const Eigen::Is
   if (s->motion != MotionType::kKinematic) return PhysicsStatus::kWrongMotion;
   if (!ValidPose(pose_ws)) return PhysicsStatus::kInvalidInput;
   s->has_target = true;
-  s->target = pose_ws;
+  s->target = collision_detail::ExactRigid(pose_ws);
   s->on_path = false;
   return PhysicsStatus::kOk;
 }

@@ -219,10 +219,10 @@ TEST(CollisionWorld, SphereAndCapsuleObstacles) {
 
 // A capsule whose axis runs through a sphere's centre has no closest
 // direction: the normal is any perpendicular of the axis, unit for a short
-// axis along x and for one of 1e200 m (whose squared length overflows)
+// axis along x and for the longest the world takes (kMaxCollisionCoordinate)
 // ending at the centre.
 TEST(CollisionWorld, CapsuleThroughASphereCentreHasAUnitNormalAtAnyLength) {
-  for (const double length : {1e-6, 0.6, 1e200}) {
+  for (const double length : {1e-6, 0.6, kMaxCollisionCoordinate}) {
     CollisionWorld world;
     ASSERT_TRUE(world.AddSphere("ball", Vector3d(0, 1, 0), 0.2).ok());
     Probe probe;
@@ -1388,6 +1388,74 @@ TEST(CollisionWorld, BadBodiesAreRefusedWithAReason) {
   ASSERT_TRUE(empty.ok());
   std::array<Contact, 1> out;
   EXPECT_TRUE(world.QueryBody(empty.id, out).free());
+}
+
+// Finite values past kMaxCollisionCoordinate are refused everywhere a
+// position or a size comes in: a capsule part of radius 1e308 at 1e308 was taken, and its
+// contact with a sphere had a NaN point.
+TEST(CollisionWorld, ValuesBeyondTheCoordinateRangeAreRefused) {
+  constexpr double kMax = kMaxCollisionCoordinate, kBeyond = 1.5 * kMax, kHuge = 1.7976931348623157e308;
+  CollisionWorld world;
+  Isometry3d far = Isometry3d::Identity();
+  far.translation().y() = kBeyond;
+  Isometry3d edge = Isometry3d::Identity();
+  edge.translation().y() = -kMax;
+  EXPECT_TRUE(world.AddBox("edge", edge, Vector3d(1, 1, kMax)).ok());
+  EXPECT_EQ(world.AddBox("b", far, Vector3d(1, 1, 1)).status, CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.AddBox("b", Isometry3d::Identity(), Vector3d(1, kBeyond, 1)).status,
+            CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.AddSphere("s", Vector3d(0, 0, kHuge), 1).status, CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.AddSphere("s", Vector3d::Zero(), kHuge).status, CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.AddCapsule("c", Isometry3d::Identity(), kBeyond, 1).status, CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.AddCapsule("c", Isometry3d::Identity(), 0.1, kBeyond).status, CollisionStatus::kInvalidInput);
+  const std::vector<Vector3d> far_point = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, kBeyond}};
+  EXPECT_EQ(world.AddHull("h", Isometry3d::Identity(), far_point).status, CollisionStatus::kInvalidInput);
+  const std::vector<int> tri = {0, 1, 3};
+  EXPECT_EQ(world.AddMesh("m", Isometry3d::Identity(), far_point, tri).status, CollisionStatus::kInvalidInput);
+  const AddObstacleResult sphere = world.AddSphere("s", Vector3d(1.5, 1.5, 1.5), 1);
+  ASSERT_TRUE(sphere.ok());
+  EXPECT_EQ(world.SetObstacleTransform(sphere.id, far), CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.ObstacleCount(), 2);
+
+  const Chain c;
+  std::vector<BodyPartDesc> parts = ChainParts(c);
+  std::vector<BodyPartDesc> bad = parts;
+  bad[2].a = bad[2].b = Vector3d::Constant(kHuge);
+  bad[2].radius = kHuge;
+  EXPECT_EQ(world.AddBody(c.parents, c.rest, bad).status, CollisionStatus::kInvalidInput);
+  bad = parts;
+  bad[1].radius = kBeyond;
+  EXPECT_EQ(world.AddBody(c.parents, c.rest, bad).status, CollisionStatus::kInvalidInput);
+  bad = parts;
+  bad[0].shape = PartShape::kHull;
+  bad[0].hull_points = far_point;
+  EXPECT_EQ(world.AddBody(c.parents, c.rest, bad).status, CollisionStatus::kInvalidInput);
+  std::vector<Isometry3d> far_rest = c.rest;
+  far_rest[1] = far;
+  EXPECT_EQ(world.AddBody(c.parents, far_rest, parts).status, CollisionStatus::kInvalidInput);
+  SelfCollisionFilter filter;
+  filter.rest_clearance = kHuge;
+  EXPECT_EQ(world.AddBody(c.parents, c.rest, parts, filter).status, CollisionStatus::kInvalidInput);
+
+  const CharacterBodyId id = world.AddBody(c.parents, c.rest, parts).id;
+  ASSERT_TRUE(id.valid());
+  std::vector<Isometry3d> bones = c.rest;
+  bones[2] = far;
+  EXPECT_EQ(world.SetBoneTransforms(id, bones), CollisionStatus::kInvalidInput);
+  EXPECT_EQ(world.SetBoneTransforms(id, far, c.rest), CollisionStatus::kInvalidInput);
+  const BonePlacement placement{2, far};
+  std::array<Contact, 8> out;
+  EXPECT_EQ(world.QueryParts(id, std::span(&placement, 1), out).status, CollisionStatus::kInvalidInput);
+  QueryOptions wide;
+  wide.clearance = kHuge;
+  EXPECT_EQ(world.QueryBody(id, out, wide).status, CollisionStatus::kInvalidInput);
+  // What was taken still answers with finite contacts.
+  const CollisionReport r = world.QueryBody(id, out);
+  ASSERT_EQ(r.status, CollisionStatus::kOk);
+  for (int i = 0; i < r.contact_count; ++i) {
+    EXPECT_TRUE(out[size_t(i)].point_ws.allFinite());
+    EXPECT_TRUE(out[size_t(i)].normal_ws.allFinite());
+  }
 }
 
 TEST(CollisionWorld, BadQueriesAndTransformsGiveAStatus) {

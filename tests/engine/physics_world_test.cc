@@ -315,6 +315,63 @@ TEST(PhysicsWorld, MovesAndSwitchesGiveAStatusForBadInput) {
   EXPECT_TRUE(StateOf(physics, kinematic).pose_ws.isApprox(At(Vector3d(1, 1, 0)), 0));
 }
 
+// A rotation within the rigid tolerance (1e-6) but off by more than rounding
+// is taken and made exact: every body reads back a rotation. Seen: a
+// capsule added with diag(1, 1 - 3.6e-7, 1 - 3.6e-7) read back so.
+TEST(PhysicsWorld, RotationsWithinTheToleranceReadBackExact) {
+  CollisionWorld collision;
+  PhysicsWorld physics(collision);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> noise(-2e-7, 2e-7);  // within the tolerance
+  auto off = [&](const Eigen::Matrix3d& r) {
+    Isometry3d t = Isometry3d::Identity();
+    t.translation() = Vector3d(0, 1, 0);
+    t.linear() = r;
+    for (int i = 0; i < 9; ++i) t.linear().data()[i] += noise(rng);
+    return t;
+  };
+  auto exact = [](const Isometry3d& t) {
+    const Eigen::Matrix3d r = t.linear();
+    return (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-12 &&
+           std::abs(r.determinant() - 1) < 1e-12;
+  };
+  Isometry3d seen = Isometry3d::Identity();
+  seen.translation() = Vector3d(0, -2.6, 0);
+  seen.linear() = Eigen::Vector3d(1, -0.99999964423479226, -0.99999964423479226).asDiagonal();
+  PhysicsBodyDesc capsule = Box(Vector3d::Zero(), Vector3d(0.1, 0.1, 0.1));
+  capsule.shape.kind = BodyShapeKind::kCapsule;
+  capsule.shape.radius = 0.1;
+  capsule.shape.half_length = 0.2;
+  capsule.pose_ws = seen;
+  const PhysicsBodyId seen_id = physics.AddBody(capsule).id;
+  ASSERT_TRUE(seen_id.valid());
+  EXPECT_TRUE(exact(StateOf(physics, seen_id).pose_ws));
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::Matrix3d r = Rot(3.0 * k / 20, Vector3d(1, k, 2));
+    PhysicsBodyDesc d = Box(Vector3d::Zero(), Vector3d(0.1, 0.1, 0.1));
+    d.pose_ws = off(r);
+    const PhysicsBodyId dynamic = physics.AddBody(d).id;
+    ASSERT_TRUE(dynamic.valid()) << k;
+    EXPECT_TRUE(exact(StateOf(physics, dynamic).pose_ws)) << k;
+    EXPECT_TRUE(StateOf(physics, dynamic).pose_ws.isApprox(d.pose_ws, 1e-5)) << k;
+    ASSERT_EQ(physics.SetTransform(dynamic, off(r)), PhysicsStatus::kOk);
+    EXPECT_TRUE(exact(StateOf(physics, dynamic).pose_ws)) << k;
+    d.motion = MotionType::kKinematic;
+    d.path = {{0, off(r)}, {1, off(r.transpose())}};
+    const PhysicsBodyId on_path = physics.AddBody(d).id;
+    d.path.clear();
+    const PhysicsBodyId targeted = physics.AddBody(d).id;
+    ASSERT_EQ(physics.SetKinematicTarget(targeted, off(r)), PhysicsStatus::kOk);
+    EXPECT_TRUE(exact(StateOf(physics, on_path).pose_ws)) << k;
+    Simulate(physics, 2);
+    EXPECT_TRUE(exact(StateOf(physics, on_path).pose_ws)) << k;
+    EXPECT_TRUE(exact(StateOf(physics, targeted).pose_ws)) << k;
+    for (const PhysicsBodyId id : {dynamic, on_path, targeted}) {
+      ASSERT_EQ(physics.RemoveBody(id), PhysicsStatus::kOk);
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------
 // Stepping
 

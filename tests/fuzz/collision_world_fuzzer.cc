@@ -6,8 +6,8 @@
 // too many), filters naming unknown parts, bone transforms of any size and
 // value, self-pair switches, and queries with any placements, options and
 // output sizes. Checks:
-//   - primitives are accepted exactly when finite, sized > 0 (half length
-//     >= 0) and rigidly posed; statuses are the documented ones, ids are
+//   - primitives are accepted exactly when within kMaxCollisionCoordinate,
+//     sized > 0 (half length >= 0) and rigidly posed; statuses are the documented ones, ids are
 //     never reused, counts and triangle totals follow what was added and
 //     removed;
 //   - a query of an unknown body says kUnknownId; a query reports at most
@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -37,6 +38,10 @@ constexpr int kMaxOps = 48;
 
 bool Known(CollisionStatus s) { return static_cast<int>(s) <= static_cast<int>(CollisionStatus::kUnknownId); }
 
+// Within collision_world.h's kMaxCollisionCoordinate (NaN is not).
+bool InRange(double v) { return std::abs(v) <= kMaxCollisionCoordinate; }
+bool InRange(const Eigen::Vector3d& v) { return InRange(v.x()) && InRange(v.y()) && InRange(v.z()); }
+
 // A pose, and whether collision_world.h calls it rigid (finite, a proper
 // rotation). Non-rigid ones are clearly so: scaled, sheared or not finite.
 struct RandomPose {
@@ -47,7 +52,7 @@ struct RandomPose {
 RandomPose ReadPose(FuzzReader& in, double extent) {
   RandomPose r;
   r.pose.translation() = in.Vector(-extent, extent);
-  r.rigid = r.pose.translation().allFinite();
+  r.rigid = InRange(r.pose.translation());
   const uint8_t kind = in.Byte() % 4;
   if (kind == 1 || kind == 2) {
     double c[4];
@@ -65,7 +70,20 @@ RandomPose ReadPose(FuzzReader& in, double extent) {
   return r;
 }
 
-bool PositiveSize(double v) { return std::isfinite(v) && v > 0; }
+std::string Str(const Eigen::Vector3d& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.17g %.17g %.17g)", v.x(), v.y(), v.z());
+  return buf;
+}
+
+// A pose as its translation and its 3x3 part, row by row.
+std::string Str(const Eigen::Isometry3d& p) {
+  std::string s = Str(Eigen::Vector3d(p.translation()));
+  for (int r = 0; r < 3; ++r) s += " " + Str(Eigen::Vector3d(p.linear().row(r).transpose()));
+  return s;
+}
+
+bool PositiveSize(double v) { return InRange(v) && v > 0; }
 
 class Run {
  public:
@@ -81,13 +99,14 @@ class Run {
       r = world_.AddBox(name, p.pose, half);
     } else if (kind == 1) {
       const double radius = in.Any(0, 2);
-      valid = p.pose.translation().allFinite() && PositiveSize(radius);
+      valid = InRange(p.pose.translation()) && PositiveSize(radius);
       r = world_.AddSphere(name, p.pose.translation(), radius);
     } else {
       const double radius = in.Any(0, 1), half_length = in.Any(0, 2);
-      valid = valid && PositiveSize(radius) && std::isfinite(half_length) && half_length >= 0;
+      valid = valid && PositiveSize(radius) && InRange(half_length) && half_length >= 0;
       r = world_.AddCapsule(name, p.pose, radius, half_length);
     }
+    FUZZ_TRACE("AddPrimitive(kind %d, at %s) -> %s %u\n", kind, Str(p.pose).c_str(), ToString(r.status), r.id.value);
     FUZZ_CHECK(r.ok() == valid, "primitive %d (rigid %d): %s", kind, p.rigid, ToString(r.status));
     Added(r);
   }
@@ -101,6 +120,9 @@ class Run {
     MeshOptions o;
     o.closed = in.Bool();
     const AddObstacleResult r = world_.AddMesh(Name(in), p.pose, vertices, indices, o);
+    FUZZ_TRACE("AddMesh(%zu vertices, %zu indices, closed %d, at %s) -> %s %u, %d triangles\n", vertices.size(),
+               indices.size(), o.closed, Str(p.pose).c_str(), ToString(r.status), r.id.value, r.triangles);
+    for (const Eigen::Vector3d& v : vertices) FUZZ_TRACE("  vertex %s\n", Str(v).c_str());
     FUZZ_CHECK(Known(r.status), "AddMesh status %d", static_cast<int>(r.status));
     if (!p.rigid) FUZZ_CHECK(!r.ok(), "AddMesh took a non-rigid pose");
     if (indices.size() % 3 != 0 || indices.empty()) FUZZ_CHECK(!r.ok(), "AddMesh took %zu indices", indices.size());
@@ -116,6 +138,7 @@ class Run {
     const ObstacleId id{PickId(in, next_obstacle_)};
     const auto it = obstacles_.find(id.value);
     const CollisionStatus s = world_.RemoveObstacle(id);
+    FUZZ_TRACE("RemoveObstacle(%u) -> %s\n", id.value, ToString(s));
     if (it == obstacles_.end()) {
       FUZZ_CHECK(s == CollisionStatus::kUnknownId, "RemoveObstacle(%u) of no obstacle: %s", id.value, ToString(s));
       return;
@@ -156,6 +179,13 @@ class Run {
     f.rest_clearance = in.Any(0, 0.05);
     for (int k = in.Int(0, 2); k > 0; --k) f.ignored_pairs.emplace_back(Name(in), Name(in));
     const AddBodyResult r = world_.AddBody(parents, rest, parts, f);
+    FUZZ_TRACE("AddBody(%d bones, %zu parts) -> %s %u\n", bones, parts.size(), ToString(r.status), r.id.value);
+    for (const BodyPartDesc& p : parts) {
+      FUZZ_TRACE("  part bone %d %s a %s b %s radius %.17g, %zu hull points\n", p.bone,
+                 p.shape == PartShape::kHull ? "hull" : "capsule", Str(p.a).c_str(), Str(p.b).c_str(), p.radius,
+                 p.hull_points.size());
+      for (const Eigen::Vector3d& v : p.hull_points) FUZZ_TRACE("    hull point %s\n", Str(v).c_str());
+    }
     FUZZ_CHECK(Known(r.status), "AddBody status %d", static_cast<int>(r.status));
     if (static_cast<int>(parts.size()) > kMaxBodyParts) FUZZ_CHECK(!r.ok(), "AddBody took %zu parts", parts.size());
     if (!r.ok()) {
@@ -191,6 +221,8 @@ class Run {
     for (Eigen::Isometry3d& b : t) b = ReadPose(in, 1.5).pose;
     const CollisionStatus s = in.Bool() ? world_.SetBoneTransforms(id, t)
                                         : world_.SetBoneTransforms(id, ReadPose(in, 2).pose, t);
+    FUZZ_TRACE("SetBoneTransforms(%u, %zu bones) -> %s\n", id.value, t.size(), ToString(s));
+    for (const Eigen::Isometry3d& b : t) FUZZ_TRACE("  bone at %s\n", Str(b).c_str());
     FUZZ_CHECK(Known(s), "SetBoneTransforms status %d", static_cast<int>(s));
     if (it == bodies_.end()) FUZZ_CHECK(s == CollisionStatus::kUnknownId, "SetBoneTransforms of no body: %s", ToString(s));
   }
@@ -217,6 +249,9 @@ class Run {
       Check(r, out, id);
       return r;
     };
+    FUZZ_TRACE("Query(%u, %s, environment %d, self %d, clearance %.17g, %zu placements)\n", id.value,
+               body ? "body" : "parts", o.environment, o.self, o.clearance, placements.size());
+    for (const BonePlacement& p : placements) FUZZ_TRACE("  bone %d at %s\n", p.bone, Str(p.bone_ws).c_str());
     const CollisionReport r = query(o, out_size);
     if (!known) FUZZ_CHECK(r.status == CollisionStatus::kUnknownId, "a query of no body: %s", ToString(r.status));
     if (r.status != CollisionStatus::kOk) return;

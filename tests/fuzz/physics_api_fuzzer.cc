@@ -98,12 +98,20 @@ struct Case {
   Entity reacher;
 };
 
+void TracePose(const char* what, const Eigen::Isometry3d& t) {
+  const Eigen::Matrix4d& m = t.matrix();
+  FUZZ_TRACE("  %s (%.17g %.17g %.17g) rows (%.17g %.17g %.17g) (%.17g %.17g %.17g) (%.17g %.17g %.17g)\n", what,
+             m(0, 3), m(1, 3), m(2, 3), m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1),
+             m(2, 2));
+}
+
 void CheckBodies(const Case& c, const PhysicsWorld& physics) {
   for (const PhysicsBodyId id : c.live) {
     BodyState s;
     FUZZ_CHECK(physics.GetState(id, &s) == PhysicsStatus::kOk, "a live body is stale");
     FUZZ_CHECK(s.pose_ws.matrix().allFinite(), "a body's pose is not finite");
     const Eigen::Matrix3d r = s.pose_ws.linear();
+    if ((r.transpose() * r - Eigen::Matrix3d::Identity()).norm() >= 1e-6) TracePose("body", s.pose_ws);
     FUZZ_CHECK((r.transpose() * r - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
                    std::abs(r.determinant() - 1) < 1e-6,
                "a body's rotation is not a rotation");
@@ -158,6 +166,7 @@ void AddCharacter(Case& c) {
 void Step(FuzzReader& in, PhysicsWorld& physics) {
   const double dt = in.Any(-0.05, 0.2);
   const StepResult r = physics.Step(dt);
+  FUZZ_TRACE("Step(%g) -> %s, %d substeps\n", dt, ToString(r.status), r.substeps);
   const bool valid = std::isfinite(dt) && dt >= 0;
   FUZZ_CHECK((r.status == PhysicsStatus::kOk) == valid, "Step's status for dt %g", dt);
   FUZZ_CHECK(r.substeps >= 0 && r.substeps <= physics.settings().max_substeps, "%d substeps", r.substeps);
@@ -231,12 +240,19 @@ void Reach(FuzzReader& in, Case& c, PhysicsWorld& physics) {
 }
 
 void Operate(FuzzReader& in, Case& c, PhysicsWorld& physics) {
-  switch (in.Byte() % 12) {
+  const int op = in.Byte() % 12;
+  FUZZ_TRACE("op %d\n", op);
+  switch (op) {
     case 0:
     case 1: {
       if (c.live.size() >= static_cast<size_t>(kMaxLive)) break;
       const PhysicsBodyDesc d = Desc(in);
       const AddPhysicsBodyResult r = physics.AddBody(d);
+      FUZZ_TRACE("AddBody(%s, shape %d, mass %g, %zu path keys) -> %s %u:%u\n", ToString(d.motion),
+                 static_cast<int>(d.shape.kind), d.mass, d.path.size(), ToString(r.status), r.id.index,
+                 r.id.generation);
+      TracePose("at", d.pose_ws);
+      for (const PathKey& k : d.path) TracePose("path key", k.pose_ws);
       FUZZ_CHECK(r.status == CheckBodyDesc(d), "AddBody said %s, CheckBodyDesc %s", ToString(r.status),
                  ToString(CheckBodyDesc(d)));
       FUZZ_CHECK(r.ok() == r.id.valid(), "an id without a body, or a body without an id");
@@ -250,8 +266,17 @@ void Operate(FuzzReader& in, Case& c, PhysicsWorld& physics) {
       if (was) Forget(c, id);
       break;
     }
-    case 3: (void)physics.SetTransform(Pick(in, c), Pose(in)); break;
-    case 4: (void)physics.SetKinematicTarget(Pick(in, c), Pose(in)); break;
+    case 3:
+    case 4: {
+      const PhysicsBodyId id = Pick(in, c);
+      const Eigen::Isometry3d pose = Pose(in);
+      const bool target = op == 4;
+      const PhysicsStatus s = target ? physics.SetKinematicTarget(id, pose) : physics.SetTransform(id, pose);
+      FUZZ_TRACE("%s(%u:%u) -> %s\n", target ? "SetKinematicTarget" : "SetTransform", id.index, id.generation,
+                 ToString(s));
+      TracePose("to", pose);
+      break;
+    }
     case 5: {
       const PhysicsBodyId id = Pick(in, c);
       (void)physics.SetVelocity(id, Vec(in, -5, 5), Vec(in, -10, 10));

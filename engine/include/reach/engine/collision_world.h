@@ -51,7 +51,8 @@ struct Access;
 
 enum class [[nodiscard]] CollisionStatus : uint8_t {
   kOk,
-  kInvalidInput,     // NaN/Inf, non-rigid transform, non-positive size, bad option
+  kInvalidInput,     // NaN/Inf, past kMaxCollisionCoordinate, non-rigid transform,
+                     // non-positive size, bad option
   kEmptyMesh,        // no vertices, no triangles, or only degenerate triangles
   kIndexOutOfRange,  // triangle vertex, bone or part index outside its array
   kInvalidSkeleton,  // parent index out of range or cyclic; rest pose of wrong size
@@ -78,6 +79,13 @@ struct CharacterBodyId {
 
 // Distances within this of the contact threshold count as contact, m.
 inline constexpr double kContactTolerance = 1e-9;
+// Every position, point coordinate and size given to the world (poses'
+// translations, vertices, hull points, radii, half extents, clearances)
+// lies within +-kMaxCollisionCoordinate m; past it is kInvalidInput. Finite
+// values far past it overflow the distance arithmetic (a capsule of radius
+// 1e308 meets anything at a NaN point); within it double precision keeps
+// well under a micrometre.
+inline constexpr double kMaxCollisionCoordinate = 1e6;
 // Queries keep per-part scratch on the stack, hence a bound on parts per body.
 inline constexpr int kMaxBodyParts = 64;
 
