@@ -40,6 +40,13 @@ if(REACH_BUILD_ENGINE)
              COMMAND reach_continuity --max-ticks 40 --list 1)
     set_tests_properties(ReachContinuity.RunsEveryCaseForAFewTicks PROPERTIES
                          LABELS tools TIMEOUT 300)
+    # The sweep's first 12,720 ticks on the built-in rig flip no elbow: a
+    # tracked target set every tick while its hand was catching up counted
+    # as a jump there, and the elbow turned 125 degrees at tick 12,718.
+    add_test(NAME ReachContinuity.SweepTrackedWhileCatchingUpFlipsNoElbow
+             COMMAND reach_continuity --only sweep-builtin --max-ticks 12720 --max-flips 0)
+    set_tests_properties(ReachContinuity.SweepTrackedWhileCatchingUpFlipsNoElbow PROPERTIES
+                         LABELS tools TIMEOUT 300)
     # The shipped scenes keep the thresholds (measure.h Limits), whole.
     if(REACH_BUILD_SCENE)
       add_test(NAME ReachContinuity.ShippedScenesKeepTheThresholds

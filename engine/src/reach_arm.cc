@@ -437,9 +437,12 @@ bool SolveArm(const ArmTick& t, ReachHand* hand, LimbOutcome* out, LimbConfig* c
   goal.p = inv * hand->goal_ms;
   const Vector3d goal_bs = goal.p;
   // A goal that jumped (set somewhere else, not moved there) takes the hand
-  // with it: no catching up, and the elbow may jump too.
-  const bool jumped =
-      hand->fresh || (hand->goal_ws.position - hand->prev_goal_ws).norm() > kJump;
+  // with it: no catching up, and the elbow may jump too. Only a direct
+  // target can jump: a reach motion's and a tracker's goals move
+  // continuously, however fast (a tracker catching up moved 5 cm in a tick,
+  // and a search from the preferred swivel turned the elbow 125 degrees).
+  const bool jumped = hand->fresh || (hand->mode == HandMode::kDirect &&
+                                      (hand->goal_ws.position - hand->prev_goal_ws).norm() > kJump);
   if (jumped) hand->lagging = false;
   const bool was_lagging = hand->lagging;
   goal.p = inv * DesiredPoint(t, hand);

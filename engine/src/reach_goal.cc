@@ -159,6 +159,7 @@ bool StartTarget(const CharacterComponent& cc, ReachComponent& rc, Hand which,
       if (h.tracker.Reset(from) != ReachMotionStatus::kOk) return false;
       h.sample_count = 0;
       StartWrist(cc, h, which);
+      h.prev_goal_ws = from.position;  // the tracker sets off from the hand
     }
     // Newest first; a second call in one frame replaces that frame's sample.
     if (h.sample_count == 0 || h.samples[0].time != rc.time) {
@@ -168,7 +169,6 @@ bool StartTarget(const CharacterComponent& cc, ReachComponent& rc, Hand which,
     }
     h.samples[0] = TrackSample{rc.time, target.position_ws,
                                target.has_orientation ? target.orientation_ws : from.orientation};
-    h.prev_goal_ws = from.position;  // the tracker sets off from the hand
     h.mode = HandMode::kTrack;
     h.moving = false;
   } else if (target.animate) {

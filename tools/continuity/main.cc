@@ -28,13 +28,15 @@
 // at 1 m/s and on a 0.5 m circle once a second.
 //
 //   reach_continuity [--dt S] [--only NAME] [--max-ticks N] [--sweep-ticks N]
-//                    [--seed N] [--paper] [--check] [--list N] [--trace FROM:TO]
+//                    [--seed N] [--paper] [--check] [--max-flips N] [--list N]
+//                    [--trace FROM:TO]
 //
 // --trace prints every arm's outcome tick by tick over [FROM, TO] (with
 // --only, one case's).
 // --check: exit status 1 when a case breaks the thresholds (measure.h
 // Limits: 12 deg, 3 cm, 1 cm, 10 m/s^2, no flips, 0.5 deg on tick 1, tracking
-// lag 1 cm); --paper runs the paper's one-shot search instead (continuity
+// lag 1 cm); --max-flips N: exit status 1 when a case flips more than N
+// times (for the sweep, whose other figures are over); --paper runs the paper's one-shot search instead (continuity
 // off), for comparison. Exit status 1 too when a pose is not finite or a
 // case could not run, 2 for bad options.
 #include <cstdio>
@@ -53,6 +55,7 @@ struct Cli {
   Options run;
   std::string only;
   bool check = false;
+  int max_flips = -1;  // -1: not checked
   int list = 4;
 };
 
@@ -69,6 +72,7 @@ bool Parse(int argc, char** argv, Cli* c) {
     else if (a == "--sweep-ticks") c->run.sweep_ticks = std::atoi(v);
     else if (a == "--seed") c->run.seed = std::strtoull(v, nullptr, 10);
     else if (a == "--list") c->list = std::atoi(v);
+    else if (a == "--max-flips") c->max_flips = std::atoi(v);
     else if (a == "--trace") {
       if (std::sscanf(v, "%d:%d", &c->run.trace_from, &c->run.trace_to) != 2) return false;
     }
@@ -113,7 +117,7 @@ int Main(int argc, char** argv) {
   if (!Parse(argc, argv, &cli)) {
     std::fprintf(stderr,
                  "usage: reach_continuity [--dt S] [--only NAME] [--max-ticks N] [--sweep-ticks N] "
-                 "[--seed N] [--paper] [--check] [--list N]\n");
+                 "[--seed N] [--paper] [--check] [--max-flips N] [--list N] [--trace FROM:TO]\n");
     return 2;
   }
   std::printf("continuity at dt %.4g s (%s)\n\n", cli.run.dt,
@@ -123,7 +127,7 @@ int Main(int argc, char** argv) {
               "reached", "ticks", "lim/p");
   std::printf("%-16s %7s %6s %-18s %5s %5s %6s %6s %5s %5s %6s %7s %7s %5s\n", "", "", "deg", "",
               "cm", "cm", "cm", "m/s2", "", "deg", "cm", "tasks", "reached", "");
-  int broken = 0, unusable = 0;
+  int broken = 0, unusable = 0, flipped = 0;
   std::vector<std::string> notes;
   for (const Case& c : AllCases()) {
     if (!cli.only.empty() && c.name.find(cli.only) == std::string::npos) continue;
@@ -131,6 +135,7 @@ int Main(int argc, char** argv) {
     c.run(cli.run, &r);
     Print(c, r);
     unusable += r.non_finite > 0 || r.failed ? 1 : 0;
+    flipped += cli.max_flips >= 0 && r.flips > cli.max_flips ? 1 : 0;
     const std::string why = Broken(c, r);
     if (!why.empty()) {
       ++broken;
@@ -149,7 +154,8 @@ int Main(int argc, char** argv) {
   if (!notes.empty()) std::printf("\n");
   for (const std::string& n : notes) std::printf("%s\n", n.c_str());
   if (broken > 0) std::printf("\n%d case(s) over the thresholds\n", broken);
-  return unusable > 0 || (cli.check && broken > 0) ? 1 : 0;
+  if (flipped > 0) std::printf("%d case(s) with more than %d flips\n", flipped, cli.max_flips);
+  return unusable > 0 || flipped > 0 || (cli.check && broken > 0) ? 1 : 0;
 }
 
 }  // namespace
