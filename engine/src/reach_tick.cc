@@ -148,11 +148,12 @@ bool BodyFree(const CollisionWorld& collision, ReachComponent& rc,
   return !r.truncated;
 }
 
-// A goal that jumped takes the body with it: no recovery to wait for. A
-// reach motion starts from the hand: not a jump, seeded or not.
+// A goal that jumped takes the body with it: no recovery to wait for. Only
+// a direct target jumps: a reach motion and a tracker set off from the hand,
+// seeded or not, and move continuously however fast.
 bool GoalJumped(const ReachHand& hand) {
-  const bool unseeded = !hand.has_prev && hand.mode != HandMode::kMotion;
-  return hand.fresh || unseeded || (hand.goal_ws.position - hand.prev_goal_ws).norm() > kJump;
+  if (hand.mode != HandMode::kDirect) return false;
+  return hand.fresh || !hand.has_prev || (hand.goal_ws.position - hand.prev_goal_ws).norm() > kJump;
 }
 
 // Step 2: the behaviors at the goals' shoulder swings (paper "Overall Method").

@@ -600,6 +600,31 @@ TEST(ReachTick, ElbowMovesContinuouslyAlongASmoothPath) {
   }
 }
 
+// A tracked target (or a reach motion) set before the first tick sets off
+// from the hand: no jump, so the body eases in at its weight recovery rate
+// instead of taking its whole posture on tick 1 (the knees turned 4 degrees
+// there, re-solved under a body that jumped).
+TEST(ReachTick, ATrackedTargetSetBeforeTheFirstTickEasesTheBodyIn) {
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 20; ++trial) {
+    World world;
+    RigSetup rig = DefaultRig();
+    const Entity e = AddCharacter(world, rig.setup);
+    const Hand hand = trial % 2 == 0 ? Hand::kRight : Hand::kLeft;
+    HandTarget t = Target(RandomGoal(world, e, hand, rng), true);
+    t.track = trial % 4 < 2;
+    ASSERT_EQ(SetReachTarget(world, e, hand, t), TargetStatus::kOk);
+    Tick(world, TickOptions{});
+    const CharacterComponent* cc = world.Get<CharacterComponent>(e);
+    const Pose* init = GetInitialPose(world, e);
+    for (const LimbKind leg : {LimbKind::kRightLeg, LimbKind::kLeftLeg}) {
+      const size_t knee = static_cast<size_t>(cc->character->limb(leg).mid);
+      EXPECT_LE(AngleBetween(init->local[knee].rotation, cc->pose.local[knee].rotation), Deg(1.0))
+          << "trial " << trial << (t.track ? " tracked" : " reach motion");
+    }
+  }
+}
+
 TEST(ReachTickCollision, BodyCollisionLowersTheBehaviorWeight) {
   CollisionWorld collision;
   World world;
@@ -780,7 +805,7 @@ uint64_t RunTenCharacterScene(int workers, uint64_t seed) {
 // to what a tick computes changes it: when a change means to move the poses,
 // run this test, check the motion (reach run, reach_continuity), and paste
 // the hash it prints here in the same commit.
-constexpr uint64_t kTenCharacterScenePoseHash = 0x565d7de05c4cc2cd;
+constexpr uint64_t kTenCharacterScenePoseHash = 0x32389f2ceb3d25df;
 
 TEST(ReachDeterminism, TenCharacterSceneHashesAlikeSerialAndParallel) {
   const uint64_t serial = RunTenCharacterScene(0, 9);
