@@ -70,18 +70,31 @@ bool ValidMaterial(const BodyMaterial& m) {
 
 // Sizes and numbers of the shape (volume and triangles are the collision world's to check).
 bool ValidShape(const BodyShape& s) {
-  const double e = kMaxPhysicsExtent;
+  const double e = kMaxPhysicsExtent, small = kMinPhysicsSize;
   switch (s.kind) {
-    case BodyShapeKind::kBox: return Within(s.half_extents, e) && (s.half_extents.array() > 0).all();
-    case BodyShapeKind::kSphere: return Within(s.radius, e) && s.radius > 0;
+    case BodyShapeKind::kBox:
+      return Within(s.half_extents, e) && (s.half_extents.array() >= small).all();
+    case BodyShapeKind::kSphere: return Within(s.radius, e) && s.radius >= small;
     case BodyShapeKind::kCapsule:
-      return Within(s.radius, e) && s.radius > 0 && Within(s.half_length, e) && s.half_length >= 0;
+      return Within(s.radius, e) && s.radius >= small && Within(s.half_length, e) &&
+             s.half_length >= 0;
     case BodyShapeKind::kHull:
     case BodyShapeKind::kMesh:
       return std::all_of(s.points.begin(), s.points.end(),
                          [&](const Eigen::Vector3d& p) { return Within(p, e); });
   }
   return false;
+}
+
+// A hull at least kMinPhysicsSize across along each axis (thinner is no volume).
+bool ThickHull(const BodyShape& s) {
+  if (s.kind != BodyShapeKind::kHull || s.points.empty()) return true;
+  Eigen::Vector3d lo = s.points[0], hi = s.points[0];
+  for (const Eigen::Vector3d& p : s.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return ((hi - lo).array() >= kMinPhysicsSize).all();
 }
 
 bool ValidMass(double m, bool required) {
@@ -97,6 +110,7 @@ PhysicsStatus CheckDesc(const PhysicsBodyDesc& d) {
   if (d.shape.kind == BodyShapeKind::kMesh && d.motion != MotionType::kStatic) {
     return PhysicsStatus::kWrongMotion;
   }
+  if (!ThickHull(d.shape)) return PhysicsStatus::kDegenerateShape;
   if (!d.path.empty()) {
     if (d.motion != MotionType::kKinematic) return PhysicsStatus::kWrongMotion;
     if (CheckPath(d.path) != nullptr) return PhysicsStatus::kInvalidInput;

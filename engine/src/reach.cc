@@ -111,7 +111,10 @@ Entity AddCharacter(World& world, const CharacterSetup& setup, CollisionWorld* c
   const Character& ch = *setup.character;
   const Skeleton& sk = ch.skeleton();
   const int n = sk.joint_count();
-  if (!IsRigid(setup.model_to_world)) Fail("model_to_world must be finite with a unit rotation");
+  if (!engine_detail::ValidPlacement(setup.model_to_world)) {
+    Fail("model_to_world must have a unit rotation and a finite translation within +-1e6 m "
+         "(kMaxCollisionCoordinate)");
+  }
   const ReachSettings& st = setup.settings;
   if (const char* why = SettingsError(st)) Fail(std::string("settings: ") + why);
 

@@ -31,7 +31,6 @@ constexpr double kJump = 0.05;
 // How fast a slowed motion gets its speed back (and slows down), per second.
 constexpr double kSpeedChange = 5.0;
 
-bool IsRigid(const Transform& t) { return IsFinite(t.translation) && IsUnit(t.rotation); }
 
 bool GoalLevelFailure(LimbStatus s) {
   return s == LimbStatus::kUnreachableFar || s == LimbStatus::kUnreachableNear ||
@@ -472,12 +471,17 @@ SwivelSearch LegSearch(LimbKind kind, double preferred) {
   return search;
 }
 
+bool ValidPlacement(const Transform& t) {
+  return IsFinite(t.translation) && IsUnit(t.rotation) &&
+         t.translation.cwiseAbs().maxCoeff() <= kMaxCollisionCoordinate;
+}
+
 void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* collision,
                     double dt) {
   const Clock::time_point start = Clock::now();
   ReachOutcome& out = rc.outcome;
   out = ReachOutcome{};
-  if (!IsRigid(cc.model_to_world)) {
+  if (!ValidPlacement(cc.model_to_world)) {
     // A placement the game broke: say so and leave the pose as it was.
     out.status = LimbStatus::kInvalidInput;
     out.stage = ReachStage::kBody;

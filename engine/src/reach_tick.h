@@ -24,6 +24,11 @@ bool StartTarget(const CharacterComponent& cc, ReachComponent& rc, Hand hand,
 // ClearReachTarget: the hand stops; its arm blends back to the body posture.
 void ReleaseTarget(ReachComponent& rc, Hand hand);
 
+// A character's placement the tick takes: a unit rotation and a translation
+// within the collision world's range (kMaxCollisionCoordinate), with or
+// without a collision world, so that every character can be given one.
+bool ValidPlacement(const Transform& model_to_world);
+
 // The knee's swivel search: the default leg range, widened to hold p_init's
 // own knee swivel `preferred`, which it prefers.
 SwivelSearch LegSearch(LimbKind kind, double preferred);

@@ -669,7 +669,8 @@ class Builder {
     d.path_end = b.path_end;
     const PhysicsStatus status = CheckBodyDesc(d);
     if (status == PhysicsStatus::kDegenerateShape && b.shape == BodyShapeKind::kHull)
-      ThrowAt(b.shape_where, "<hull> 'points' of body '" + b.name + "' have no volume (all in one plane)");
+      ThrowAt(b.shape_where, "<hull> 'points' of body '" + b.name +
+                                 "' have no volume (all in one plane, or under 1 mm across along an axis)");
     if (status != PhysicsStatus::kOk)
       ThrowAt(b.where, "body '" + b.name + "': the physics world refuses it: " + ToString(status));
     return s;

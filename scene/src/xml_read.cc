@@ -78,6 +78,8 @@ constexpr double kMaxFriction = 100;
 constexpr double kMaxGravity = 1000;
 Bound Friction() { return Bound::Closed(0, kMaxFriction); }
 Bound Mass() { return Bound::Closed(kMinPhysicsMass, kMaxPhysicsMass, "kg"); }
+// A simulated body's half extents and radii (physics_world.h).
+Bound BodySize() { return Bound::Closed(kMinPhysicsSize, kMaxObstacleSize, "m"); }
 // A unit quaternion's components, with the unit test's tolerance.
 Bound QuaternionComponent() { return Bound::Symmetric(1 + kUnitTolerance); }
 // A posture joint's values: metres for a root translation, else angles.
@@ -635,13 +637,13 @@ struct SceneReader {
     const std::string_view tag = e.tag();
     if (tag == "box") {
       b->shape = BodyShapeKind::kBox;
-      b->half_extents = e.RequireVector<3>("half-extents", ObstacleSize());
+      b->half_extents = e.RequireVector<3>("half-extents", BodySize());
     } else if (tag == "sphere") {
       b->shape = BodyShapeKind::kSphere;
-      b->radius = e.RequireNumber("radius", ObstacleSize());
+      b->radius = e.RequireNumber("radius", BodySize());
     } else if (tag == "capsule") {
       b->shape = BodyShapeKind::kCapsule;
-      b->radius = e.RequireNumber("radius", ObstacleSize());
+      b->radius = e.RequireNumber("radius", BodySize());
       b->half_length = e.RequireNumber("half-length", Bound::Closed(0, kMaxObstacleSize, "m"));
     } else if (tag == "hull") {
       b->shape = BodyShapeKind::kHull;

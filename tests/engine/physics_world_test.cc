@@ -223,6 +223,28 @@ TEST(PhysicsWorld, BadBodiesAreRefusedWithAReasonAndAddNothing) {
     d.shape.kind = BodyShapeKind::kSphere;
     d.shape.radius = 0;
   });
+  // Below kMinPhysicsSize a shape has next to no inertia: a capsule of radius
+  // 1e-237 stepped to a NaN pose.
+  with("capsule thinner than a millimetre", S::kInvalidInput, [](PhysicsBodyDesc& d) {
+    d.shape.kind = BodyShapeKind::kCapsule;
+    d.shape.radius = 4.6250650404031828e-237;
+    d.shape.half_length = 1.7940519563547487e-226;
+  });
+  with("box thinner than a millimetre", S::kInvalidInput, [](PhysicsBodyDesc& d) {
+    d.shape.half_extents.z() = 0.5 * kMinPhysicsSize;
+  });
+  with("sphere smaller than a millimetre", S::kInvalidInput, [](PhysicsBodyDesc& d) {
+    d.shape.kind = BodyShapeKind::kSphere;
+    d.shape.radius = 1e-300;
+  });
+  with("hull flatter than a millimetre", S::kDegenerateShape, [](PhysicsBodyDesc& d) {
+    d.shape.kind = BodyShapeKind::kHull;
+    d.shape.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1e-4}};
+  });
+  with("hull of a micrometre", S::kDegenerateShape, [](PhysicsBodyDesc& d) {
+    d.shape.kind = BodyShapeKind::kHull;
+    d.shape.points = {{0, 0, 0}, {1e-6, 0, 0}, {0, 1e-6, 0}, {0, 0, 1e-6}};
+  });
   with("negative capsule length", S::kInvalidInput, [](PhysicsBodyDesc& d) {
     d.shape.kind = BodyShapeKind::kCapsule;
     d.shape.radius = 0.1;

@@ -386,6 +386,35 @@ TEST(ReachWorld, StaleCharacterIdsAreRejected) {
   EXPECT_NE(GetPose(world, second), nullptr);
 }
 
+// A placement past the collision world's range is refused where it comes in:
+// AddCharacter throws, and a tick whose placement the game moved there says
+// kInvalidInput and keeps the pose (the collision body could not be placed:
+// the tick asserted).
+TEST(ReachWorld, APlacementBeyondTheCollisionRangeIsRefused) {
+  CollisionWorld collision = MakeOffice();
+  World world;
+  RigSetup rig = DefaultRig();
+  RigSetup far = rig;
+  far.setup.model_to_world.translation.x() = 2 * kMaxCollisionCoordinate;
+  EXPECT_THROW(AddCharacter(world, far.setup, &collision), std::invalid_argument);
+  EXPECT_THROW(AddCharacter(world, far.setup), std::invalid_argument);
+  const Entity e = AddCharacter(world, rig.setup, &collision);
+  HandTarget t;
+  t.position_ws = Vector3d(-0.3, 1.2, 0.3);
+  t.has_orientation = false;
+  ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
+  TickOptions options;
+  options.collision = &collision;
+  Tick(world, options);
+  const Pose before = *GetPose(world, e);
+  world.Get<CharacterComponent>(e)->model_to_world.translation.y() = 1e300;
+  Tick(world, options);
+  EXPECT_EQ(GetOutcome(world, e)->status, LimbStatus::kInvalidInput);
+  for (size_t j = 0; j < before.local.size(); ++j) {
+    EXPECT_TRUE(GetPose(world, e)->local[j].translation == before.local[j].translation) << j;
+  }
+}
+
 // The API takes a quaternion within kUnitTolerance of unit; the collision
 // body then gets its bones and placement as orthonormal matrices, at
 // AddCharacter and at every tick.

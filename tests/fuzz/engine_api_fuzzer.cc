@@ -68,7 +68,12 @@ struct Side {
   CollisionWorld collision;
 };
 
-bool Rigid(const Transform& t) { return IsFinite(t.translation) && IsUnit(t.rotation); }
+// A placement reach.h takes: a unit rotation, the translation within the
+// collision world's range.
+bool Rigid(const Transform& t) {
+  return IsFinite(t.translation) && IsUnit(t.rotation) &&
+         t.translation.cwiseAbs().maxCoeff() <= kMaxCollisionCoordinate;
+}
 
 // A setup, and whether reach.h's AddCharacter should take it.
 struct RandomSetup {

@@ -252,6 +252,12 @@ void Operate(FuzzReader& in, Case& c, PhysicsWorld& physics) {
                  static_cast<int>(d.shape.kind), d.mass, d.path.size(), ToString(r.status), r.id.index,
                  r.id.generation);
       TracePose("at", d.pose_ws);
+      FUZZ_TRACE("  half extents (%.17g %.17g %.17g) radius %.17g half length %.17g, %zu points\n",
+                 d.shape.half_extents.x(), d.shape.half_extents.y(), d.shape.half_extents.z(), d.shape.radius,
+                 d.shape.half_length, d.shape.points.size());
+      FUZZ_TRACE("  velocity (%.17g %.17g %.17g) angular (%.17g %.17g %.17g)\n", d.linear_velocity_ws.x(),
+                 d.linear_velocity_ws.y(), d.linear_velocity_ws.z(), d.angular_velocity_ws.x(),
+                 d.angular_velocity_ws.y(), d.angular_velocity_ws.z());
       for (const PathKey& k : d.path) TracePose("path key", k.pose_ws);
       FUZZ_CHECK(r.status == CheckBodyDesc(d), "AddBody said %s, CheckBodyDesc %s", ToString(r.status),
                  ToString(CheckBodyDesc(d)));

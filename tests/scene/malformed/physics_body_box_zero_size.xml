@@ -1,4 +1,4 @@
-<!-- expect: 5: <box> 'half-extents': each value must be in (0, 100000] m, got '0' -->
+<!-- expect: 5: <box> 'half-extents': each value must be in [0.001, 100000] m, got '0' -->
 <scene version="1">
   <bodies>
     <body name="b">

@@ -1,4 +1,4 @@
-<!-- expect: 5: <hull> 'points' of body 'wedge' have no volume (all in one plane) -->
+<!-- expect: 5: <hull> 'points' of body 'wedge' have no volume (all in one plane, or under 1 mm across along an axis) -->
 <scene version="1">
   <bodies>
     <body name="wedge">

@@ -55,7 +55,8 @@ enum class [[nodiscard]] PhysicsStatus : uint8_t {
   kInvalidInput,     // NaN/Inf, non-rigid pose, bad size, mass, material or time; beyond the limits
   kStaleId,          // the body was removed (or the id was never this world's)
   kWrongMotion,      // the call is not for this body's motion (moving a static body, ...)
-  kDegenerateShape,  // a hull without volume, a mesh without triangles
+  kDegenerateShape,  // a hull without volume (or under kMinPhysicsSize across), a mesh
+                     // without triangles
 };
 // "ok", "invalid_input", "stale_id", "wrong_motion", "degenerate_shape".
 const char* ToString(PhysicsStatus status);
@@ -63,8 +64,13 @@ const char* ToString(PhysicsStatus status);
 // What the simulation takes, so that its sums stay finite: coordinates and
 // sizes (m) within +-kMaxPhysicsExtent, speeds (m/s, rad/s) within
 // kMaxPhysicsSpeed, masses (kg) within [kMinPhysicsMass, kMaxPhysicsMass].
+// A box's half extents and a sphere's and a capsule's radius are at least
+// kMinPhysicsSize (kInvalidInput), a hull's bounding box as much along each
+// axis (kDegenerateShape): a capsule of radius 1e-237 had no inertia to
+// invert and stepped to NaN.
 // Obstacles and characters' parts beyond the extent are not simulated.
 inline constexpr double kMaxPhysicsExtent = 1e5;
+inline constexpr double kMinPhysicsSize = 1e-3;
 inline constexpr double kMaxPhysicsSpeed = 1e4;
 inline constexpr double kMinPhysicsMass = 1e-6;
 inline constexpr double kMaxPhysicsMass = 1e9;

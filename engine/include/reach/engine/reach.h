@@ -212,7 +212,10 @@ struct ReachOutcome {
 
 struct CharacterComponent {
   std::shared_ptr<const Character> character;
-  Transform model_to_world;  // where the character stands
+  // Where the character stands: a unit rotation and a translation within
+  // +-kMaxCollisionCoordinate; a tick with any other gives kInvalidInput and
+  // leaves the pose.
+  Transform model_to_world;
   Pose pose;                 // the current pose (model space), written by the tick
 };
 
@@ -225,7 +228,7 @@ struct ReachComponent;
 
 struct CharacterSetup {
   std::shared_ptr<const Character> character;  // required
-  Transform model_to_world;
+  Transform model_to_world;  // as CharacterComponent's
   // p_init (its model transforms need not be current); the rest pose when absent.
   std::optional<Pose> initial_pose;
   // Behaviors, sharing one posture layout; null: that hand moves only its arm.
