@@ -33,6 +33,28 @@ class PairFilter final : public btOverlapFilterCallback {
 
 struct BodySlot;
 
+// What DynamicsWorld's island pass asks of its owner, around Bullet's.
+class IslandHooks {
+ public:
+  virtual void BeforeIslands() = 0;
+  virtual void AfterIslands() = 0;
+
+ protected:
+  ~IslandHooks() = default;
+};
+
+// Bullet's dynamics world with its owner's hooks around the island pass
+// (solveConstraints: islands built, sleeping ones skipped, the rest solved),
+// between the narrow phase and the integration of each substep.
+class DynamicsWorld final : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+  IslandHooks* hooks = nullptr;
+
+ protected:
+  void solveConstraints(btContactSolverInfo& info) override;
+};
+
 // No narrow phase between two static or kinematic objects (a held body and
 // the table, a character and a kinematic obstacle): nothing would respond.
 // Nor between a character's part and a body whose obstacle the collision
@@ -68,6 +90,8 @@ struct BodySlot {
   std::vector<PathKey> path;
   PathEnd path_end = PathEnd::kHold;
   bool on_path = false;
+  bool placed = false;  // kinematic: put somewhere (PlaceRigid) since the last Step
+  bool moving = false;  // kinematic: moves in this Step (a path, a target, placed)
 };
 
 struct EnvironmentMirror {
@@ -83,6 +107,7 @@ struct PartMirror {
   std::unique_ptr<btRigidBody> rigid;  // kinematic; the part's shape
   btTransform previous = btTransform::getIdentity();  // at the end of the last Step
   btTransform current = btTransform::getIdentity();   // where this Step takes it: its pose now
+  bool moving = false;  // this Step takes it somewhere (or teleports it)
 };
 
 struct CharacterMirror {
@@ -109,7 +134,7 @@ std::unique_ptr<btTriangleInfoMap> SmoothInternalEdges(btBvhTriangleMeshShape* m
 
 namespace reach {
 
-struct PhysicsWorld::Impl final : collision_detail::CollisionListener {
+struct PhysicsWorld::Impl final : collision_detail::CollisionListener, physics_detail::IslandHooks {
   Impl(CollisionWorld& collision, const PhysicsSettings& settings);
   ~Impl();
 
@@ -121,7 +146,7 @@ struct PhysicsWorld::Impl final : collision_detail::CollisionListener {
   physics_detail::Dispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &config};
+  physics_detail::DynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &config};
   physics_detail::PairFilter pair_filter;
 
   std::vector<physics_detail::BodySlot> slots;
@@ -153,8 +178,16 @@ struct PhysicsWorld::Impl final : collision_detail::CollisionListener {
   void DropBody(uint32_t index);  // removes the rigid body; the obstacle is the caller's
 
   // Stepping (physics_step.cc).
-  void MoveKinematic(int substep, int count);
+  void MoveKinematic(int substep, int count);  // and the sleeping bodies' boxes kept (KeepBox)
+  void KeepBox(btCollisionObject& object);
   void GatherContacts();
+  // Kinematic objects that stay where they are this Step sleep (Bullet
+  // wakes what an awake kinematic object's box overlaps, every substep).
+  void SetKinematicSleep();
+  template <typename F>
+  void ForEachMovingKinematic(F&& f);
+  void BeforeIslands() override;
+  void AfterIslands() override;
 
   // The collision world's listener (physics_mirror.cc).
   void ObstacleAdded(const collision_detail::Obstacle& obstacle) override;

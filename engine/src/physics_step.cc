@@ -23,11 +23,27 @@ double WholeSteps(double total, double h) { return std::floor(total / h + 1e-9);
 
 }  // namespace
 
+// Bullet updates the boxes of awake objects only, and its broadphase moves
+// a box left alone for two substeps to its tree of fixed boxes, and back
+// when it moves: allocations, each time a body falls asleep or wakes. A
+// sleeping body's box is set again as it is, which keeps it where it was.
+void PhysicsWorld::Impl::KeepBox(btCollisionObject& object) {
+  btBroadphaseProxy* proxy = object.getBroadphaseHandle();
+  if (proxy == nullptr) return;
+  const btVector3 lo = proxy->m_aabbMin, hi = proxy->m_aabbMax;
+  broadphase.setAabb(proxy, lo, hi, &dispatcher);
+}
+
 void PhysicsWorld::Impl::MoveKinematic(int substep, int count) {
   const double s = double(substep + 1) / double(count);
   const double t = double(substeps + 1) * settings.fixed_dt;
   for (const PhysicsBodyId id : live) {
     BodySlot& b = slots[id.index];
+    if (b.motion == MotionType::kStatic) continue;
+    if (!b.rigid->isActive()) {
+      KeepBox(*b.rigid);
+      continue;
+    }
     if (b.motion != MotionType::kKinematic || !(b.on_path || b.has_target)) continue;
     const btTransform to = b.on_path
                                ? ToBt(EvaluatePath(b.path, b.path_end, t) * b.frame.com_in_body)
@@ -37,9 +53,83 @@ void PhysicsWorld::Impl::MoveKinematic(int substep, int count) {
   }
   for (CharacterMirror& c : characters) {
     for (PartMirror& p : c.parts) {
-      p.rigid->setWorldTransform(physics_detail::Interpolate(p.previous, p.current, s));
+      if (p.moving) {
+        p.rigid->setWorldTransform(physics_detail::Interpolate(p.previous, p.current, s));
+      } else {
+        KeepBox(*p.rigid);
+      }
     }
   }
+}
+
+void physics_detail::DynamicsWorld::solveConstraints(btContactSolverInfo& info) {
+  if (hooks != nullptr) hooks->BeforeIslands();
+  btDiscreteDynamicsWorld::solveConstraints(info);
+  if (hooks != nullptr) hooks->AfterIslands();
+}
+
+template <typename F>
+void PhysicsWorld::Impl::ForEachMovingKinematic(F&& f) {
+  for (CharacterMirror& c : characters) {
+    for (PartMirror& p : c.parts) {
+      if (p.moving) f(*p.rigid);
+    }
+  }
+  for (const PhysicsBodyId id : live) {
+    BodySlot& b = slots[id.index];
+    if (b.motion == MotionType::kKinematic && b.moving) f(*b.rigid);
+  }
+}
+
+void PhysicsWorld::Impl::SetKinematicSleep() {
+  const btVector3 zero(0, 0, 0);
+  auto set = [&](btRigidBody& r, bool moving) {
+    if (moving) {
+      r.forceActivationState(DISABLE_DEACTIVATION);
+      return;
+    }
+    // Where it was, at rest: Bullet neither wakes its neighbours nor
+    // updates its box or its velocity while it sleeps.
+    r.forceActivationState(ISLAND_SLEEPING);
+    r.setLinearVelocity(zero);
+    r.setAngularVelocity(zero);
+    r.setInterpolationLinearVelocity(zero);
+    r.setInterpolationAngularVelocity(zero);
+  };
+  for (CharacterMirror& c : characters) {
+    for (PartMirror& p : c.parts) set(*p.rigid, p.moving);
+  }
+  for (const PhysicsBodyId id : live) {
+    BodySlot& b = slots[id.index];
+    if (b.motion == MotionType::kKinematic) set(*b.rigid, b.moving);
+  }
+}
+
+// Bullet's island pass wakes every body that shares a manifold with an
+// awake kinematic object, and a manifold lasts while their boxes overlap
+// (centimetres apart). Here a moving kinematic object wakes only the bodies
+// it touches (a contact point from this substep's narrow phase), then
+// sleeps through the pass; moved or not, it pushes the awake bodies it
+// touches, as a static one would with its velocity.
+void PhysicsWorld::Impl::BeforeIslands() {
+  auto moving = [](const btCollisionObject* o) {
+    return o->isKinematicObject() && o->getActivationState() != ISLAND_SLEEPING;
+  };
+  const int manifolds = dispatcher.getNumManifolds();
+  for (int i = 0; i < manifolds; ++i) {
+    const btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(i);
+    if (pm->getNumContacts() == 0) continue;
+    // Bullet's manifolds hold their objects as const; waking is what the island pass does to them.
+    auto* a = const_cast<btCollisionObject*>(pm->getBody0());
+    auto* b = const_cast<btCollisionObject*>(pm->getBody1());
+    if (moving(a) && !b->isStaticOrKinematicObject()) b->activate();
+    if (moving(b) && !a->isStaticOrKinematicObject()) a->activate();
+  }
+  ForEachMovingKinematic([](btRigidBody& r) { r.forceActivationState(ISLAND_SLEEPING); });
+}
+
+void PhysicsWorld::Impl::AfterIslands() {
+  ForEachMovingKinematic([](btRigidBody& r) { r.forceActivationState(DISABLE_DEACTIVATION); });
 }
 
 void PhysicsWorld::Impl::GatherContacts() {
@@ -58,9 +148,11 @@ void PhysicsWorld::Impl::GatherContacts() {
     }
     double impulse = 0, nearest = INFINITY;
     Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::UnitY();
+    // A sleeping body was not solved: its points' impulses are old ones.
+    const bool solved = body->getActivationState() != ISLAND_SLEEPING;
     for (int k = 0; k < pm->getNumContacts(); ++k) {
       const btManifoldPoint& p = pm->getContactPoint(k);
-      impulse += p.getAppliedImpulse();
+      if (solved) impulse += p.getAppliedImpulse();
       if (p.getDistance() >= nearest) continue;
       nearest = p.getDistance();
       // Bullet's normal points from body 1 toward body 0.
@@ -119,6 +211,7 @@ StepResult PhysicsWorld::Step(double dt) {
       const bool inside = pose.box_min.cwiseAbs().maxCoeff() <= kMaxPhysicsExtent &&
                           pose.box_max.cwiseAbs().maxCoeff() <= kMaxPhysicsExtent;
       p.current = inside ? pose.tf : p.previous;
+      p.moving = c.teleport || !(p.current == p.previous);
       if (!c.teleport) continue;
       p.previous = p.current;
       p.rigid->setWorldTransform(p.current);
@@ -128,7 +221,9 @@ StepResult PhysicsWorld::Step(double dt) {
   for (const PhysicsBodyId id : m.live) {
     BodySlot& b = m.slots[id.index];
     if (b.has_target) b.from = m.PoseOf(b);
+    b.moving = b.on_path || b.has_target || b.placed;
   }
+  m.SetKinematicSleep();
   for (int k = 0; k < r.substeps; ++k) {
     m.MoveKinematic(k, r.substeps);
     m.dynamics.stepSimulation(h, 0, h);
@@ -143,6 +238,7 @@ StepResult PhysicsWorld::Step(double dt) {
   for (const PhysicsBodyId id : m.live) {
     BodySlot& b = m.slots[id.index];
     b.has_target = false;
+    b.placed = false;
     if (b.motion != MotionType::kStatic) m.SyncObstacle(b);
   }
   return r;

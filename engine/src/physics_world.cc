@@ -147,6 +147,7 @@ PhysicsWorld::Impl::Impl(CollisionWorld& world, const PhysicsSettings& s)
   dynamics.setGravity(ToBt(settings.gravity_ws));
   dynamics.getSolverInfo().m_numIterations = settings.solver_iterations;
   dynamics.getPairCache()->setOverlapFilterCallback(&pair_filter);
+  dynamics.hooks = this;
   dispatcher.collision = collision;
   dispatcher.slots = &slots;
   physics_detail::InstallEdgeCallback();
@@ -200,6 +201,7 @@ void PhysicsWorld::Impl::PlaceRigid(BodySlot& slot, const Eigen::Isometry3d& pos
   rigid.clearForces();
   dynamics.updateSingleAabb(&rigid);
   if (slot.motion == MotionType::kDynamic) rigid.activate(true);
+  slot.placed = true;
   slot.has_target = false;
   slot.on_path = false;
 }
@@ -453,6 +455,7 @@ PhysicsStatus PhysicsWorld::SetMotionType(PhysicsBodyId id, MotionType motion,
     rigid.setAngularVelocity(btVector3(0, 0, 0));
     rigid.forceActivationState(DISABLE_DEACTIVATION);
     s->motion = MotionType::kKinematic;
+    s->placed = true;
     return PhysicsStatus::kOk;
   }
   rigid.setCollisionFlags(rigid.getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
@@ -484,7 +487,8 @@ PhysicsStatus PhysicsWorld::GetState(PhysicsBodyId id, BodyState* out) const {
                                      out->pose_ws.translation();
   out->linear_velocity_ws = ToEigen(rigid.getLinearVelocity()) - w.cross(com_offset);
   out->angular_velocity_ws = w;
-  out->sleeping = rigid.getActivationState() == ISLAND_SLEEPING;
+  // A kinematic body asleep (it stays where it is this Step) is still moved by the game.
+  out->sleeping = s->motion == MotionType::kDynamic && rigid.getActivationState() == ISLAND_SLEEPING;
   if (s->motion == MotionType::kStatic) {
     out->linear_velocity_ws.setZero();
     out->angular_velocity_ws.setZero();

@@ -672,6 +672,91 @@ TEST(PhysicsWorld, CharacterPartsPushBodiesAndReportTheirContacts) {
   EXPECT_EQ(physics.Step(kDt).status, PhysicsStatus::kOk);
 }
 
+// A kinematic object (a character's part, a kinematic body) wakes a
+// sleeping body by touching it while it moves: not by standing beside it or
+// passing it a centimetre away (Bullet's island pass wakes whatever shares
+// a manifold with an awake kinematic object), nor by touching it standing
+// still.
+TEST(PhysicsWorld, KinematicObjectsWakeOnlyTheBodiesTheyTouchMoving) {
+  for (const bool part : {true, false}) {
+    SCOPED_TRACE(part ? "a character's part" : "a kinematic body");
+    CollisionWorld collision;
+    // A 10 cm cube of a part or a body, its face 1 cm from the crate's.
+    const double h = 0.05;
+    auto at = [](double x, double z) { return At(Vector3d(x, 0.06, z)); };
+    BodyPartDesc cube;
+    cube.name = "cube";
+    cube.bone = 0;
+    cube.shape = PartShape::kHull;
+    for (int c = 0; c < 8; ++c) cube.hull_points.emplace_back(c & 1 ? h : -h, c & 2 ? h : -h, c & 4 ? h : -h);
+    const std::vector<int> parents{-1};
+    const std::vector<Isometry3d> rest{at(-0.11, 0)};
+    const CharacterBodyId character =
+        part ? collision.AddBody(parents, rest, std::span(&cube, 1)).id : CharacterBodyId{};
+    PhysicsWorld physics(collision);
+    (void)physics.AddBody(Floor());
+    PhysicsBodyDesc pusher = Box(Vector3d(-0.11, 0.06, 0), Vector3d::Constant(h));
+    pusher.motion = MotionType::kKinematic;
+    const PhysicsBodyId k = part ? PhysicsBodyId{} : physics.AddBody(pusher).id;
+    auto move = [&](const Isometry3d& to) {
+      if (part) {
+        const std::array<Isometry3d, 1> bone{to};
+        ASSERT_EQ(collision.SetBoneTransforms(character, bone), CollisionStatus::kOk);
+      } else {
+        ASSERT_EQ(physics.SetKinematicTarget(k, to), PhysicsStatus::kOk);
+      }
+      ASSERT_EQ(physics.Step(kDt).status, PhysicsStatus::kOk);
+    };
+    const PhysicsBodyId crate = physics.AddBody(Box(Vector3d(0, 0.05, 0), Vector3d::Constant(h), 0.5)).id;
+    Simulate(physics, 4.0);
+    ASSERT_TRUE(StateOf(physics, crate).sleeping) << "beside a kinematic object that stands still";
+    // Along the crate's side, 1 cm from it, and back: it sleeps on.
+    for (int i = 1; i <= 60; ++i) {
+      move(at(-0.11, 0.2 * std::sin(0.1 * i)));
+      ASSERT_TRUE(StateOf(physics, crate).sleeping) << "tick " << i;
+    }
+    // Into it at 1 m/s for 0.3 s: woken and pushed.
+    const double x0 = StateOf(physics, crate).pose_ws.translation().x();
+    move(at(-0.11, 0));
+    for (int i = 1; i <= 18; ++i) move(at(-0.11 + i * kDt, 0));
+    EXPECT_FALSE(StateOf(physics, crate).sleeping);
+    EXPECT_GT(StateOf(physics, crate).pose_ws.translation().x(), x0 + 0.15);
+    // The pusher stops against it: the crate comes to rest and sleeps again.
+    Simulate(physics, 4.0);
+    EXPECT_TRUE(StateOf(physics, crate).sleeping);
+  }
+}
+
+// A body falling asleep and woken again, in the broadphase's trees, with
+// the warm-up's cycle again: no allocation.
+TEST(PhysicsWorld, BodiesSleepingAndWakingAllocateNothing) {
+  CollisionWorld collision;
+  PhysicsWorld physics(collision);
+  (void)physics.AddBody(Floor());
+  PhysicsBodyDesc pusher = Box(Vector3d(-0.3, 0.06, 0), Vector3d::Constant(0.05));
+  pusher.motion = MotionType::kKinematic;
+  const PhysicsBodyId k = physics.AddBody(pusher).id;
+  const PhysicsBodyId crate = physics.AddBody(Box(Vector3d(0, 0.05, 0), Vector3d::Constant(0.05), 0.5)).id;
+  // A cycle of 4 s: a push of 0.1 m at 0.5 m/s there and back, then 3.6 s at rest.
+  int slept = 0, woke = 0;
+  auto cycle = [&] {
+    const double x = StateOf(physics, crate).pose_ws.translation().x() - 0.16;
+    for (int i = 0; i < 240; ++i) {
+      const double s = i < 12 ? i / 12.0 : i < 24 ? (24 - i) / 12.0 : 0;
+      ASSERT_EQ(physics.SetKinematicTarget(k, At(Vector3d(x + 0.1 * s, 0.06, 0))), PhysicsStatus::kOk);
+      ASSERT_EQ(physics.Step(kDt).status, PhysicsStatus::kOk);
+      if (i == 24) woke += !StateOf(physics, crate).sleeping;
+    }
+    slept += StateOf(physics, crate).sleeping;
+  };
+  for (int c = 0; c < 2; ++c) cycle();
+  const long before = test::AllocationCount();
+  for (int c = 0; c < 2; ++c) cycle();
+  EXPECT_EQ(test::AllocationCount() - before, 0);
+  EXPECT_EQ(woke, 4);  // each push woke it,
+  EXPECT_EQ(slept, 4);  // and it fell asleep again
+}
+
 TEST(PhysicsWorld, EnvironmentChangesReachTheSimulation) {
   CollisionWorld collision;
   PhysicsWorld physics(collision);
