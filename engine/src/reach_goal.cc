@@ -187,6 +187,7 @@ bool StartTarget(const CharacterComponent& cc, ReachComponent& rc, Hand which,
     h.lagging = false;
     StartWrist(cc, h, which);
     h.plan.needed = true;
+    h.plan.sampled = false;
     h.plan.valid = false;
   } else {
     if (!h.active || h.mode != HandMode::kDirect || h.target.has_orientation != target.has_orientation)
@@ -218,6 +219,7 @@ void ReleaseTarget(ReachComponent& rc, Hand which) {
   h.lagging = false;
   h.plan.valid = false;
   h.plan.needed = false;
+  h.plan.sampled = false;
   h.mode = HandMode::kDirect;
   h.riding = false;
 }

@@ -12,6 +12,7 @@
 
 #include "reach/engine/reach.h"
 #include "reach/ik/swivel_plan.h"
+#include "reach/ik/swivel_search.h"
 
 namespace reach {
 
@@ -29,20 +30,36 @@ struct TrackSample {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
-// The look-ahead of a hand's current motion (reach_plan.cc).
+// Where the arm's limits let it take one sample's goal of a plan
+// (reach_plan.cc): swivel intervals, conservative.
+struct PlanSampleLimits {
+  bool known = false;           // the sets hold; else each cell is solved
+  SwivelIntervalSet held;       // the goal as asked
+  SwivelIntervalSet position;   // the position only, the wrist neutral (a soft cell)
+};
+
+// The look-ahead of a hand's current motion (reach_plan.cc), made over two
+// ticks: the motion's first samples its goals ahead, the next plans the
+// swivel along them from where the arm is then.
 struct HandPlan {
-  bool needed = false;  // a motion started: plan at the next tick
+  bool needed = false;   // a motion started: plan at the next tick
+  bool sampled = false;  // needed: the samples are made, the path is next
   bool valid = false;
-  int misses = 0;       // ticks in a row the planned swivel was not taken
+  int misses = 0;        // ticks in a row the planned swivel was not taken
   SwivelPlan plan;
-  // Per sample: the goal (model space; the orientation of an oriented
-  // target, the wrist of a position-only one), and the model transform of
-  // the arm's frame parent in the predicted body posture.
+  // Per sample: its motion time, the goal (model space; the orientation of
+  // an oriented target, the wrist of a position-only one), the model
+  // transform of the arm's frame parent in the predicted body posture, and
+  // the swivels within the arm's limits there (over [range_min, range_max]).
   bool oriented = false;
+  int count = 0;
+  double range_min = 0, range_max = 0;  // rad
+  std::array<double, kMaxPlanSamples> time{};
   std::array<Eigen::Vector3d, kMaxPlanSamples> goal_ms{};
   std::array<Eigen::Quaterniond, kMaxPlanSamples> orientation_ms{};
   std::array<Eigen::Vector3d, kMaxPlanSamples> wrist{};
   std::array<Transform, kMaxPlanSamples> frame_parent_ms{};
+  std::array<PlanSampleLimits, kMaxPlanSamples> limits{};
 };
 
 // Per-hand state of a ReachComponent.

@@ -55,8 +55,9 @@
 // / cpu_p99_us (the whole tick in the thread's CPU time: a shared machine's
 // preemption left out; for BM_ReachTick100Carriers the process's, both
 // threads), awake (the bodies' mean awake fraction); BM_ReachTickDynamics
-// also start_reach_* (the reach half on the ticks that start a goal's motion,
-// one in 45: the motion's planning) and steady_reach_* (the other ticks), and
+// also start_reach_* (the reach half on the first two ticks of a goal's
+// motion, two in 45: the motion's plan, sampled on the first and searched on
+// the second) and steady_reach_* (the other ticks), and
 // awake_max (the most of the 50 bodies awake at once, sampled every 16 ticks).
 #include <benchmark/benchmark.h>
 
@@ -416,7 +417,7 @@ void BM_ReachTickDynamics(benchmark::State& state) {
   }
   const Transform placement = world.Get<CharacterComponent>(e)->model_to_world;
   TickClocks clocks;
-  Percentiles start_reach, steady_reach;  // the reach on ticks that start a goal's motion, and on the others
+  Percentiles start_reach, steady_reach;  // the reach on a goal motion's first two ticks, and on the others
   size_t i = 0, reached = 0, ticks = 0, queries = 0;
   const ReachOutcome* outcome = GetOutcome(world, e);
   double awake = 0, awake_max = 0;
@@ -427,6 +428,7 @@ void BM_ReachTickDynamics(benchmark::State& state) {
       awake_max = std::max(awake_max, a);
     }
     const bool start = ticks % kGoalTicks == 0;
+    const bool planning = ticks % kGoalTicks < 2;  // the plan's two ticks
     if (start && SetReachTarget(world, e, Hand::kRight, CarryGoal(goals, i++, placement)) != TargetStatus::kOk) {
       state.SkipWithError("a goal was refused");
       return;
@@ -435,7 +437,7 @@ void BM_ReachTickDynamics(benchmark::State& state) {
       state.SkipWithError("the tick failed or the box was dropped");
       return;
     }
-    (start ? start_reach : steady_reach).Add(clocks.reach.last());
+    (planning ? start_reach : steady_reach).Add(clocks.reach.last());
     benchmark::DoNotOptimize(outcome->status);
     reached += outcome->status == LimbStatus::kReached;
     queries += static_cast<size_t>(outcome->collision_queries);

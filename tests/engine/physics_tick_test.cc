@@ -559,7 +559,7 @@ Hashes RunDynamicsScene(int workers, uint64_t seed) {
 // Any change to what a tick or a physics step computes changes them: when a
 // change means to, run this test, check the scene (reach run), and paste the
 // hashes it prints here in the same commit.
-constexpr Hashes kDynamicsSceneHashes = {0x9bd209c42ff8ddde, 0x8d58aaa41306f972};
+constexpr Hashes kDynamicsSceneHashes = {0x9bd209c42ff8ddde, 0x153ee203aa6a5ab0};
 
 TEST(TickWithPhysics, SerialAndParallelTicksHashAlikeRunAfterRun) {
   const Hashes serial = RunDynamicsScene(0, 21);

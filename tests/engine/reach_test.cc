@@ -780,7 +780,7 @@ uint64_t RunTenCharacterScene(int workers, uint64_t seed) {
 // to what a tick computes changes it: when a change means to move the poses,
 // run this test, check the motion (reach run, reach_continuity), and paste
 // the hash it prints here in the same commit.
-constexpr uint64_t kTenCharacterScenePoseHash = 0x99e3a2964897c628;
+constexpr uint64_t kTenCharacterScenePoseHash = 0x1dacd76158e49fab;
 
 TEST(ReachDeterminism, TenCharacterSceneHashesAlikeSerialAndParallel) {
   const uint64_t serial = RunTenCharacterScene(0, 9);
