@@ -9,8 +9,10 @@
 
 namespace reach::engine_detail {
 
-// Plans hand h's swivel along the rest of its motion (hand.plan), from the
-// elbow the arm has now; `search` gives the range and the preferred swivel.
+// Plans hand h's swivel along the rest of its motion (hand.plan) over two
+// ticks: the first samples the motion ahead and holds the elbow where it is,
+// the second plans the path from the elbow the arm has then (hand.plan.needed
+// stays set in between); `search` gives the range and the preferred swivel.
 void PlanArm(const CharacterComponent& cc, ReachComponent& rc, const CollisionWorld* collision,
              int h, const SwivelSearch& search, ReachOutcome* out);
 

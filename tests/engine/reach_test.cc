@@ -501,6 +501,32 @@ TEST(ReachMotion, RetargetMidMotionReplansWithoutAJump) {
   EXPECT_LT((path.back() - t.position_ws).norm(), 1e-6);
 }
 
+// A motion's plan is made over its first two ticks (reach_plan.cc): the
+// first samples the goals ahead and holds the elbow on a plan of its own,
+// the second plans the path from there. Over seeded random motions the
+// swivel follows a plan from the first tick on, and the goals are reached.
+TEST(ReachMotion, SwivelFollowsAPlanFromAMotionsFirstTick) {
+  World world;
+  const Entity e = AddCharacter(world, DefaultRig().setup);
+  constexpr uint64_t kSeed = 41;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(kSeed));
+  std::mt19937_64 rng(kSeed);
+  constexpr int kMotions = 40;
+  int planned = 0, reached = 0;
+  for (int m = 0; m < kMotions; ++m) {
+    HandTarget t = Target(RandomGoal(world, e, Hand::kRight, rng), true);
+    t.duration = 0.5;
+    ASSERT_EQ(SetReachTarget(world, e, Hand::kRight, t), TargetStatus::kOk);
+    for (int k = 0; k < 45; ++k) {
+      Tick(world, TickOptions{});
+      if (k < 2) planned += GetOutcome(world, e)->arms[Hand::kRight].planned;
+    }
+    reached += GetOutcome(world, e)->status == LimbStatus::kReached;
+  }
+  EXPECT_EQ(planned, 2 * kMotions);
+  EXPECT_GE(reached, kMotions * 9 / 10) << reached << " of " << kMotions;
+}
+
 // Two behaviors move the body for two goals at once; goals away from full
 // extension stay within reach of the merged posture's shoulders.
 constexpr double kTwoArmFlexion = Deg(45);
