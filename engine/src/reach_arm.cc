@@ -436,12 +436,12 @@ bool SolveArm(const ArmTick& t, ReachHand* hand, LimbOutcome* out, LimbConfig* c
   goal.wrist = hand->goal_wrist;
   goal.p = inv * hand->goal_ms;
   const Vector3d goal_bs = goal.p;
-  // A goal that jumped (set somewhere else, not moved there) takes the hand
-  // with it: no catching up, and the elbow may jump too. Only a direct
-  // target can jump: a reach motion's and a tracker's goals move
-  // continuously, however fast (a tracker catching up moved 5 cm in a tick,
-  // and a search from the preferred swivel turned the elbow 125 degrees).
-  const bool jumped = hand->fresh || (hand->mode == HandMode::kDirect &&
+  // A goal that jumped (set somewhere else, or moved faster than kJump a
+  // tick) takes the hand with it: no catching up, and the elbow may jump
+  // too. A tracker's goal never jumps: it follows its target continuously
+  // (counted as a jump, a hand catching up 5 cm behind it searched from the
+  // preferred swivel, and the elbow turned 125 degrees with the goal still).
+  const bool jumped = hand->fresh || (hand->mode != HandMode::kTrack &&
                                       (hand->goal_ws.position - hand->prev_goal_ws).norm() > kJump);
   if (jumped) hand->lagging = false;
   const bool was_lagging = hand->lagging;

@@ -147,12 +147,13 @@ bool BodyFree(const CollisionWorld& collision, ReachComponent& rc,
   return !r.truncated;
 }
 
-// A goal that jumped takes the body with it: no recovery to wait for. Only
-// a direct target jumps: a reach motion and a tracker set off from the hand,
-// seeded or not, and move continuously however fast.
+// A goal that jumped takes the body with it: no recovery to wait for. A
+// reach motion and a tracker set off from the hand, seeded or not; a
+// tracker's goal never jumps (as for the arm, reach_arm.cc).
 bool GoalJumped(const ReachHand& hand) {
-  if (hand.mode != HandMode::kDirect) return false;
-  return hand.fresh || !hand.has_prev || (hand.goal_ws.position - hand.prev_goal_ws).norm() > kJump;
+  if (hand.mode == HandMode::kTrack) return false;
+  const bool unseeded = !hand.has_prev && hand.mode != HandMode::kMotion;
+  return hand.fresh || unseeded || (hand.goal_ws.position - hand.prev_goal_ws).norm() > kJump;
 }
 
 // Step 2: the behaviors at the goals' shoulder swings (paper "Overall Method").
