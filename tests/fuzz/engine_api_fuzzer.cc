@@ -233,7 +233,9 @@ class Run {
     const Eigen::Vector3d at = in.Vector(-1.5, 1.5);
     const double size = in.Any(0, 0.5);
     const bool sphere = in.Bool();
-    const bool valid = IsFinite(at) && std::isfinite(size) && size > 0;
+    // Within the collision world's range (collision_world.h), NaN not.
+    const bool valid = (at.array().abs() <= kMaxCollisionCoordinate).all() && size <= kMaxCollisionCoordinate &&
+                       size > 0;
     for (Side& side : sides_) {
       const AddObstacleResult r =
           sphere ? side.collision.AddSphere("ball", at, size)
