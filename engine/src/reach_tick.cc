@@ -31,7 +31,6 @@ constexpr double kJump = 0.05;
 // How fast a slowed motion gets its speed back (and slows down), per second.
 constexpr double kSpeedChange = 5.0;
 
-
 bool GoalLevelFailure(LimbStatus s) {
   return s == LimbStatus::kUnreachableFar || s == LimbStatus::kUnreachableNear ||
          s == LimbStatus::kDegenerate || s == LimbStatus::kInvalidInput;
