@@ -185,7 +185,7 @@ struct PhysicsWorld::Impl final : collision_detail::CollisionListener, physics_d
   // wakes what an awake kinematic object's box overlaps, every substep).
   void SetKinematicSleep();
   template <typename F>
-  void ForEachMovingKinematic(F&& f);
+  void ForEachKinematic(F&& f);
   void BeforeIslands() override;
   void AfterIslands() override;
 

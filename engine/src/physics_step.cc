@@ -68,16 +68,16 @@ void physics_detail::DynamicsWorld::solveConstraints(btContactSolverInfo& info) 
   if (hooks != nullptr) hooks->AfterIslands();
 }
 
+// f(rigid, moving) for every kinematic object: the characters' parts, then
+// the kinematic bodies.
 template <typename F>
-void PhysicsWorld::Impl::ForEachMovingKinematic(F&& f) {
+void PhysicsWorld::Impl::ForEachKinematic(F&& f) {
   for (CharacterMirror& c : characters) {
-    for (PartMirror& p : c.parts) {
-      if (p.moving) f(*p.rigid);
-    }
+    for (PartMirror& p : c.parts) f(*p.rigid, p.moving);
   }
   for (const PhysicsBodyId id : live) {
     BodySlot& b = slots[id.index];
-    if (b.motion == MotionType::kKinematic && b.moving) f(*b.rigid);
+    if (b.motion == MotionType::kKinematic) f(*b.rigid, b.moving);
   }
 }
 
@@ -96,13 +96,7 @@ void PhysicsWorld::Impl::SetKinematicSleep() {
     r.setInterpolationLinearVelocity(zero);
     r.setInterpolationAngularVelocity(zero);
   };
-  for (CharacterMirror& c : characters) {
-    for (PartMirror& p : c.parts) set(*p.rigid, p.moving);
-  }
-  for (const PhysicsBodyId id : live) {
-    BodySlot& b = slots[id.index];
-    if (b.motion == MotionType::kKinematic) set(*b.rigid, b.moving);
-  }
+  ForEachKinematic(set);
 }
 
 // Bullet's island pass wakes every body that shares a manifold with an
@@ -125,11 +119,15 @@ void PhysicsWorld::Impl::BeforeIslands() {
     if (moving(a) && !b->isStaticOrKinematicObject()) b->activate();
     if (moving(b) && !a->isStaticOrKinematicObject()) a->activate();
   }
-  ForEachMovingKinematic([](btRigidBody& r) { r.forceActivationState(ISLAND_SLEEPING); });
+  ForEachKinematic([](btRigidBody& r, bool moves) {
+    if (moves) r.forceActivationState(ISLAND_SLEEPING);
+  });
 }
 
 void PhysicsWorld::Impl::AfterIslands() {
-  ForEachMovingKinematic([](btRigidBody& r) { r.forceActivationState(DISABLE_DEACTIVATION); });
+  ForEachKinematic([](btRigidBody& r, bool moves) {
+    if (moves) r.forceActivationState(DISABLE_DEACTIVATION);
+  });
 }
 
 void PhysicsWorld::Impl::GatherContacts() {

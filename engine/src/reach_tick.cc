@@ -7,6 +7,7 @@
 
 #include "reach/ik/assert.h"
 #include "reach/ik/math.h"
+#include "collision_geometry.h"
 #include "reach_arm.h"
 #include "reach_plan.h"
 
@@ -472,8 +473,7 @@ SwivelSearch LegSearch(LimbKind kind, double preferred) {
 }
 
 bool ValidPlacement(const Transform& t) {
-  return IsFinite(t.translation) && IsUnit(t.rotation) &&
-         t.translation.cwiseAbs().maxCoeff() <= kMaxCollisionCoordinate;
+  return IsUnit(t.rotation) && collision_detail::InRange(t.translation);
 }
 
 void SolveCharacter(CharacterComponent& cc, ReachComponent& rc, CollisionWorld* collision,
